@@ -1,0 +1,44 @@
+// Forward pass, fragment stage: per-fragment lighting from the interpolated, renormalised normal,
+// or (PRECISION_VERTEX) the interpolated shading value as it arrives.
+#include "lib/common.glsl"
+
+#ifdef PRECISION_VERTEX
+in vec3 v_color;
+#ifdef USE_TWO_SIDED
+in vec3 v_color_back;
+#endif
+#else
+#include "lib/surface.glsl"
+#include "lib/lights_pars.glsl"
+#include "lib/models.glsl"
+#include "lib/light_loop.glsl"
+in vec3 v_position;
+#ifdef PRECISION_FACE
+flat in vec3 v_normal;
+#else
+in vec3 v_normal;
+#endif
+#endif
+
+layout(location = 0) out vec4 f_color;
+
+void main() {
+#ifdef PRECISION_VERTEX
+#ifdef USE_TWO_SIDED
+    vec3 color = gl_FrontFacing ? v_color : v_color_back;
+#else
+    vec3 color = v_color;
+#endif
+#else
+#ifdef SKIP_RENORMALIZE
+    vec3 N = v_normal;  // debug: shows what interpolation does to the normal's length
+#else
+    vec3 N = safe_normalize(v_normal);  // interpolation shortens the normal: renormalise
+#endif
+#ifdef USE_TWO_SIDED
+    if (!gl_FrontFacing) N = -N;
+#endif
+    vec3 color = shade(make_surface(v_position, N));
+#endif
+    f_color = vec4(color, 1.0);
+}

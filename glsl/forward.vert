@@ -1,0 +1,42 @@
+// Forward pass, vertex stage: places the vertex, and either lights it here (PRECISION_VERTEX,
+// Gouraud: the shading value is interpolated) or passes position and normal on to be interpolated.
+#include "lib/common.glsl"
+#include "lib/transform_pars.glsl"
+
+layout(location = POSITION_LOC) in vec3 a_position;
+layout(location = NORMAL_LOC) in vec3 a_normal;
+
+#ifdef PRECISION_VERTEX
+#include "lib/surface.glsl"
+#include "lib/lights_pars.glsl"
+#include "lib/models.glsl"
+#include "lib/light_loop.glsl"
+out vec3 v_color;
+#ifdef USE_TWO_SIDED
+out vec3 v_color_back;
+#endif
+#else
+out vec3 v_position;
+#ifdef PRECISION_FACE
+flat out vec3 v_normal;  // one normal per face: the mesh was unwelded with face normals
+#else
+out vec3 v_normal;
+#endif
+#endif
+
+void main() {
+    gl_Position = u_mvp * vec4(a_position, 1.0);
+    vec3 P, N;
+    to_lighting_space(a_position, a_normal, P, N);
+#ifdef PRECISION_VERTEX
+    Surface s = make_surface(P, safe_normalize(N));
+    v_color = shade(s);
+#ifdef USE_TWO_SIDED
+    s.normal = -s.normal;
+    v_color_back = shade(s);
+#endif
+#else
+    v_position = P;
+    v_normal = N;
+#endif
+}

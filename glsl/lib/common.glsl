@@ -1,0 +1,21 @@
+// Guards shared by every stage: nothing here may produce NaN or Inf for any input.
+
+// Unit vector, or zero where v has (almost) no length: a zero-length normal or a light exactly on
+// the surface then contributes nothing instead of NaN.
+vec3 safe_normalize(vec3 v) {
+    float len2 = dot(v, v);
+    return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);
+}
+
+// x^a for x in [0, 1] with x^0 = 1 (GLSL leaves pow(0, 0) undefined).
+float safe_pow(float x, float a) {
+    x = clamp(x, 0.0, 1.0);
+    if (a <= 0.0) return 1.0;
+    return x <= 0.0 ? 0.0 : pow(x, a);
+}
+
+// GLSL's smoothstep is undefined for edge0 >= edge1; this one is a hard step there.
+float safe_smoothstep(float edge0, float edge1, float x) {
+    float t = clamp((x - edge0) / max(edge1 - edge0, 1e-6), 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}

@@ -1,0 +1,5 @@
+// Every lighting model; exactly one MODEL_* is defined, so only its chunk is compiled.
+#include "lambert.glsl"
+#include "half_lambert.glsl"
+#include "phong.glsl"
+#include "blinn_phong.glsl"

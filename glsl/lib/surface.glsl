@@ -1,0 +1,36 @@
+// The shading inputs at one point, all in the lighting space (SPACE_*), and the material uniforms.
+
+uniform vec3 u_albedo;       // material.color, linear
+uniform float u_ka;
+uniform float u_kd;
+uniform float u_ks;
+uniform float u_shininess;
+uniform float u_blinn_exponent;
+
+uniform vec3 u_eye;          // eye position in lighting space
+uniform vec3 u_view_dir;     // toward the viewer, for PROJECTION_ORTHOGRAPHIC
+
+struct Surface {
+    vec3 position;
+    vec3 normal;   // unit (or zero where undefined)
+    vec3 view;     // unit, toward the eye
+    vec3 albedo;
+};
+
+// Light reflected toward the eye, split so that models can weight the parts.
+struct Reflected {
+    vec3 diffuse;
+    vec3 specular;
+};
+
+vec3 view_direction(vec3 position) {
+#ifdef PROJECTION_ORTHOGRAPHIC
+    return u_view_dir;
+#else
+    return safe_normalize(u_eye - position);
+#endif
+}
+
+Surface make_surface(vec3 position, vec3 normal) {
+    return Surface(position, normal, view_direction(position), u_albedo);
+}

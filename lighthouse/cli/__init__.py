@@ -1,0 +1,68 @@
+"""``lighthouse <command>``: a click group with one module per command, and the one error boundary.
+
+Expected failures (LighthouseError) print one line on stderr and exit with their status (2 bad
+input, 1 failed render); anything else is a bug, shown with its traceback under --traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from lighthouse import __version__
+from lighthouse.cli.app import App
+from lighthouse.errors import LighthouseError
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.option(
+    "--backend",
+    type=click.Choice(["auto", "egl", "osmesa"]),
+    default=None,
+    envvar="LIGHTHOUSE_BACKEND",
+    help="Headless OpenGL backend (default auto: EGL, then OSMesa). Env: LIGHTHOUSE_BACKEND.",
+)
+@click.option("--traceback", is_flag=True, help="Show the Python traceback of a failure (for debugging).")
+@click.version_option(__version__, prog_name="lighthouse")
+@click.pass_context
+def cli(ctx: click.Context, backend: str | None, traceback: bool) -> None:
+    """A command-line shader playground: YAML scenes rendered headless with the classic lighting models."""
+    ctx.obj = App(backend=backend, traceback=traceback)
+    App.current = ctx.obj
+
+
+def _register() -> None:
+    from lighthouse.cli import info, keys, render, shaders
+
+    for module in (render, info, shaders, keys):
+        cli.add_command(module.command)
+
+
+_register()
+
+
+def main(argv: list[str] | None = None) -> None:
+    try:
+        cli.main(args=argv, prog_name="lighthouse", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("interrupted", err=True)
+        sys.exit(130)
+    except click.ClickException as exc:
+        exc.show()
+        sys.exit(exc.exit_code)
+    except click.exceptions.Exit as exc:
+        sys.exit(exc.exit_code)
+    except LighthouseError as exc:
+        if App.current and App.current.traceback:
+            raise
+        click.echo(f"error: {exc}", err=True)
+        sys.exit(exc.exit_code)
+    except Exception as exc:
+        if App.current and App.current.traceback:
+            raise
+        click.echo(
+            f"internal error: {type(exc).__name__}: {exc} (run with --traceback for details)", err=True
+        )
+        sys.exit(1)
+    sys.exit(App.current.exit_code if App.current else 0)

@@ -1,0 +1,154 @@
+"""``lighthouse render``: scenes to PNG or EXR files, all in one process, context and program cache."""
+
+from __future__ import annotations
+
+import re
+import sys
+import time
+from pathlib import Path
+
+import click
+
+from lighthouse.cli.app import App, pass_app
+from lighthouse.errors import LighthouseError, SceneError
+
+
+def parse_size(text: str | None) -> str | None:
+    """'640x480' -> the --set value '[640, 480]'."""
+    if text is None:
+        return None
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not m:
+        raise SceneError(f"--size {text}: expected WIDTHxHEIGHT, e.g. 512x512")
+    return f"[{m.group(1)}, {m.group(2)}]"
+
+
+def output_paths(scenes: list[Path], out: Path | None, fmt: str | None) -> list[tuple[Path, str | None]]:
+    """Where each scene is written, and its format when the command line decides it."""
+    folder = out is None or out.is_dir() or str(out).endswith(("/", "\\")) or len(scenes) > 1
+    if not folder:
+        suffix = out.suffix.lower().lstrip(".")
+        if fmt and suffix and suffix != fmt:
+            raise SceneError(f"-o {out}: the suffix .{suffix} contradicts --format {fmt}")
+        return [(out, fmt or (suffix if suffix in ("png", "exr") else None))]
+    base = out or Path(".")
+    if base.exists() and not base.is_dir():
+        raise SceneError(f"-o {out}: several scenes need a folder, and this is a file")
+    stems = [s.stem for s in scenes]
+    dupes = {s for s in stems if stems.count(s) > 1}
+    if dupes:
+        raise SceneError(
+            f"scenes share the name {', '.join(sorted(dupes))}: they would overwrite each other in {base}"
+        )
+    return [(base / s.stem, fmt) for s in scenes]  # suffix added once the scene's format is known
+
+
+def png_text(scene, version: str) -> dict[str, str]:
+    import msgspec
+
+    settings = msgspec.json.encode(scene.file.scene, order="sorted").decode()
+    return {"Software": f"lighthouse {version}", "lighthouse:scene": settings}
+
+
+@click.command("render")
+@click.argument("scenes", nargs=-1, required=True, type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    "out",
+    type=click.Path(path_type=Path),
+    default=None,
+    help="Output file for one scene, or folder for several (each <scene stem>.<format>). Default: .",
+)
+@click.option("--size", default=None, metavar="WxH", help="Override render.size, e.g. 1024x768.")
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["png", "exr"]),
+    default=None,
+    help="Override render.format (default: the -o suffix, else the scene's).",
+)
+@click.option(
+    "--set",
+    "sets",
+    multiple=True,
+    metavar="KEY.PATH=VALUE",
+    help="Override any scene key, e.g. --set shading.model=phong (repeatable).",
+)
+@click.option(
+    "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
+)
+@pass_app
+def command(
+    app: App,
+    scenes: tuple[Path, ...],
+    out: Path | None,
+    size: str | None,
+    fmt: str | None,
+    sets: tuple[str, ...],
+    verbose: bool,
+) -> None:
+    """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
+    from lighthouse import __version__
+    from lighthouse.output.images import write_image
+    from lighthouse.render import Session
+
+    overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
+    targets = output_paths(list(scenes), out, fmt)
+    start = time.perf_counter()
+    show_bar = len(scenes) > 1 and sys.stderr.isatty()
+    with Session(app.backend) as session:
+        items = list(zip(scenes, targets, strict=True))
+        with (
+            click.progressbar(items, label="rendering", file=sys.stderr) if show_bar else _plain(items) as bar
+        ):
+            for scene_path, (target, forced_fmt) in bar:
+                try:
+                    scene = session.load(scene_path, overrides)
+                    for w in scene.warnings:
+                        app.warn(w)
+                    image = session.render(scene)
+                    r = scene.render
+                    chosen = forced_fmt or r.format
+                    path = (
+                        target
+                        if target.suffix.lower() == f".{chosen}"
+                        else target.with_name(f"{target.name}.{chosen}")
+                    )
+                    alpha = len(r.background) == 4 and r.background[3] < 1.0
+                    write_image(
+                        image,
+                        path,
+                        chosen,
+                        r.encoding,
+                        alpha,
+                        png_text(scene, __version__) if chosen == "png" else {"lighthouse": __version__},
+                    )
+                except LighthouseError as exc:
+                    if app.traceback:
+                        raise
+                    app.error(str(exc))
+                    app.fail(exc.exit_code)
+                    continue
+                click.echo(str(path))
+        if verbose:
+            s = session.stats
+            backend = session._gpu.backend if session._gpu else "none"
+            click.echo(
+                f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s; 1 context ({backend}); "
+                f"{s['programs_compiled']} program(s) compiled, {s['program_hits']} reused",
+                err=True,
+            )
+
+
+class _plain:
+    """The progress bar's interface without a bar (not a terminal, or one scene)."""
+
+    def __init__(self, items) -> None:
+        self.items = items
+
+    def __enter__(self):
+        return iter(self.items)
+
+    def __exit__(self, *exc) -> None:
+        pass

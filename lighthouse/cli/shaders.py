@@ -1,0 +1,37 @@
+"""``lighthouse shaders``: the assembled GLSL of every program a scene needs (no context needed)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from lighthouse.cli.app import App, pass_app
+
+
+@click.command("shaders")
+@click.argument("scene", type=click.Path(path_type=Path, dir_okay=False))
+@click.option("--set", "sets", multiple=True, metavar="KEY.PATH=VALUE", help="Override a scene key first.")
+@click.option(
+    "--list", "only_list", is_flag=True, help="List the programs and their defines, not the sources."
+)
+@pass_app
+def command(app: App, scene: Path, sets: tuple[str, ...], only_list: bool) -> None:
+    """Print the assembled vertex and fragment sources of each distinct program SCENE compiles."""
+    from lighthouse.scene import load_scene, resolve
+    from lighthouse.shaders import FORWARD_STAGES, assemble, program_features
+
+    resolved = resolve(load_scene(scene, sets))
+    programs: dict[tuple, tuple] = {}
+    for node in resolved.nodes:
+        f = program_features(resolved, node)
+        programs.setdefault(f.key, (f, []))[1].append(node.name)
+    for number, (f, users) in enumerate(programs.values(), start=1):
+        click.echo(f"// program {number}: {', '.join(users)}")
+        click.echo(f"// defines: {' '.join(k if v is None else f'{k}={v}' for k, v in f.defines().items())}")
+        if only_list:
+            continue
+        for stage in FORWARD_STAGES:
+            src = assemble(stage, f.defines())
+            click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
+            click.echo(src.source)

@@ -1,0 +1,86 @@
+"""The one factory for the headless OpenGL context: EGL (through glcontext) or OSMesa."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+from lighthouse.errors import ContextError
+
+BACKENDS = ("auto", "egl", "osmesa")
+PACKAGES = {"egl": "libegl1 libegl-mesa0 libgl1-mesa-dri", "osmesa": "libosmesa6"}
+
+
+def _egl():
+    import moderngl
+
+    return moderngl.create_context(standalone=True, backend="egl", require=330)
+
+
+def _osmesa():
+    import moderngl
+
+    from lighthouse.gpu.osmesa import OSMesaLoader
+
+    moderngl.init_context(OSMesaLoader())
+    ctx = moderngl.get_context()
+    if ctx.version_code < 330:
+        raise OSError(f"OpenGL {ctx.version_code} < 3.3")
+    return ctx
+
+
+@dataclass
+class GpuContext:
+    """A moderngl context and what made it; release it (or use ``with``) to free the driver's state."""
+
+    ctx: object
+    backend: str
+    stats: dict = field(default_factory=lambda: {"programs_compiled": 0, "program_hits": 0})
+
+    def info(self) -> dict[str, object]:
+        i = self.ctx.info
+        return {
+            "backend": self.backend,
+            "GL_RENDERER": i["GL_RENDERER"],
+            "GL_VERSION": i["GL_VERSION"],
+            "GL_VENDOR": i["GL_VENDOR"],
+            "max_texture_size": i["GL_MAX_TEXTURE_SIZE"],
+            "max_renderbuffer_size": i["GL_MAX_RENDERBUFFER_SIZE"],
+            "max_samples": self.ctx.max_samples,
+        }
+
+    def release(self) -> None:
+        if self.ctx is not None:
+            self.ctx.release()
+            self.ctx = None
+
+    def __enter__(self) -> GpuContext:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.release()
+
+
+CREATED = {"count": 0}  # contexts made in this process: tests check that a batch makes one
+
+
+def create_context(backend: str | None = None) -> GpuContext:
+    """``auto`` tries EGL, then OSMesa; a failure names both attempts and the packages to install."""
+    backend = (backend or os.environ.get("LIGHTHOUSE_BACKEND") or "auto").lower()
+    if backend not in BACKENDS:
+        raise ContextError(f"unknown backend '{backend}': not one of {', '.join(BACKENDS)}")
+    order = ("egl", "osmesa") if backend == "auto" else (backend,)
+    makers = {"egl": _egl, "osmesa": _osmesa}
+    failures = []
+    for name in order:
+        try:
+            ctx = makers[name]()
+        except Exception as exc:  # glcontext and ctypes raise assorted types; each is reported
+            failures.append(
+                f"{name}: {str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__}"
+            )
+            continue
+        CREATED["count"] += 1
+        return GpuContext(ctx, name)
+    install = " or ".join(f"{PACKAGES[n]} ({n})" for n in order)
+    raise ContextError(f"no headless OpenGL 3.3 context ({'; '.join(failures)}); install {install}")

@@ -1,0 +1,60 @@
+"""Meshes on the GPU: vertex and index buffers per (mesh, flat), vertex arrays per program."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lighthouse.scene.geometry import MeshData, unweld
+from lighthouse.shaders.features import NORMAL_LOC, POSITION_LOC
+
+
+class GpuMesh:
+    def __init__(self, ctx, mesh: MeshData) -> None:
+        self.ctx = ctx
+        self.triangles = mesh.triangles
+        self.positions = ctx.buffer(np.ascontiguousarray(mesh.positions, dtype="f4").tobytes())
+        self.normals = ctx.buffer(np.ascontiguousarray(mesh.normals, dtype="f4").tobytes())
+        self.indices = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype="u4").tobytes())
+        self._vaos: dict[int, object] = {}
+
+    def vao(self, program):
+        """The vertex array binding this mesh's buffers to ``program``'s attribute locations."""
+        vao = self._vaos.get(id(program))
+        if vao is None:
+            content = [(self.positions, "3f", "a_position")]
+            if "a_normal" in program:
+                content.append((self.normals, "3f", "a_normal"))
+            vao = self.ctx.vertex_array(program, content, index_buffer=self.indices, index_element_size=4)
+            self._vaos[id(program)] = vao
+        return vao
+
+    def release(self) -> None:
+        for vao in self._vaos.values():
+            vao.release()
+        for buf in (self.positions, self.normals, self.indices):
+            buf.release()
+
+
+assert (POSITION_LOC, NORMAL_LOC) == (0, 1)  # the shaders' layout(location) match these buffers
+
+
+class MeshBuffers:
+    """Each (mesh, flat) uploaded once per run; flat meshes are unwelded with face normals."""
+
+    def __init__(self, ctx) -> None:
+        self.ctx = ctx
+        self._meshes: dict[tuple[int, bool], tuple[MeshData, GpuMesh]] = {}
+
+    def get(self, mesh: MeshData, flat: bool) -> GpuMesh:
+        key = (id(mesh), flat)
+        entry = self._meshes.get(key)
+        if entry is None:
+            # Keeping the MeshData in the entry pins its id() for the life of the cache.
+            entry = (mesh, GpuMesh(self.ctx, unweld(mesh) if flat else mesh))
+            self._meshes[key] = entry
+        return entry[1]
+
+    def release(self) -> None:
+        for _, gpu in self._meshes.values():
+            gpu.release()
+        self._meshes.clear()

@@ -1,0 +1,53 @@
+"""Compiled programs, cached by (stage files, sorted defines): each distinct program once per run."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from lighthouse.errors import ShaderError
+from lighthouse.shaders.assemble import Assembled, assemble
+from lighthouse.shaders.driver_log import format_compile_error
+
+_STAGE = re.compile(r"^(vertex|fragment|geometry)_shader\s*=+\s*(?P<log>.*)$", re.S | re.M)
+
+
+class ProgramCache:
+    def __init__(self, ctx, search: tuple[Path, ...] | None = None, stats: dict | None = None) -> None:
+        self.ctx = ctx
+        self.search = search
+        self.stats = stats if stats is not None else {"programs_compiled": 0, "program_hits": 0}
+        self._programs: dict[tuple, tuple[object, tuple[Assembled, ...]]] = {}
+
+    def get(self, stages: tuple[str, str], defines: dict, key: tuple):
+        """The program for ``stages`` specialised by ``defines``; ``key`` is their derived cache key."""
+        full_key = (stages, key)
+        hit = self._programs.get(full_key)
+        if hit is not None:
+            self.stats["program_hits"] += 1
+            return hit[0]
+        vs, fs = (assemble(name, defines, self.search) for name in stages)
+        try:
+            program = self.ctx.program(vertex_shader=vs.source, fragment_shader=fs.source)
+        except Exception as exc:  # moderngl raises a bare Error with the driver's log
+            raise ShaderError(self._explain(str(exc), vs, fs)) from None
+        self.stats["programs_compiled"] += 1
+        self._programs[full_key] = (program, (vs, fs))
+        return program
+
+    def sources(self) -> list[tuple[tuple, tuple[Assembled, ...]]]:
+        return [(k, srcs) for k, (_, srcs) in self._programs.items()]
+
+    def _explain(self, message: str, vs: Assembled, fs: Assembled) -> str:
+        roots = tuple(self.search or ())
+        m = _STAGE.search(message)
+        if "Linker" in message or m is None:
+            log = message.split("=\n", 1)[-1] if "=" in message else message
+            return f"GLSL link error ({vs.files[0].name} + {fs.files[0].name}): {log.strip()}"
+        stage = m.group(1)
+        return format_compile_error(stage, m.group("log"), vs if stage == "vertex" else fs, roots)
+
+    def release(self) -> None:
+        for program, _ in self._programs.values():
+            program.release()
+        self._programs.clear()

@@ -1,0 +1,71 @@
+"""Float renders to PNG (8-bit, sRGB by default, settings in text chunks) and EXR (float32 linear)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse.errors import RenderError
+from lighthouse.output.atomic import atomic_path
+from lighthouse.output.encode import to_8bit
+
+FORMATS = ("png", "exr")
+
+
+def write_png(
+    image: np.ndarray,
+    path: Path,
+    encoding: str = "srgb",
+    alpha: bool = False,
+    text: dict[str, str] | None = None,
+) -> None:
+    from PIL import Image, PngImagePlugin
+
+    info = PngImagePlugin.PngInfo()
+    for key, value in (text or {}).items():
+        info.add_itxt(key, value)
+    pixels = to_8bit(image, encoding, alpha)
+    with atomic_path(path) as tmp:
+        Image.fromarray(pixels, "RGBA" if alpha else "RGB").save(tmp, format="PNG", pnginfo=info)
+
+
+def write_exr(image: np.ndarray, path: Path, text: dict[str, str] | None = None) -> None:
+    import OpenEXR  # about 0.2 s to import: only EXR output pays for it
+
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    header.update({k: v for k, v in (text or {}).items()})
+    rgba = np.ascontiguousarray(image, dtype=np.float32)
+    channels = {"RGBA": rgba}
+    with atomic_path(path) as tmp, OpenEXR.File(header, channels) as f:
+        f.write(str(tmp))
+
+
+def read_exr(path: Path) -> np.ndarray:
+    import OpenEXR
+
+    with OpenEXR.File(str(path)) as f:
+        channels = f.channels()
+        if "RGBA" in channels:
+            return np.asarray(channels["RGBA"].pixels, dtype=np.float32)
+        return np.stack(
+            [np.asarray(channels[c].pixels, dtype=np.float32) for c in "RGBA" if c in channels], -1
+        )
+
+
+def write_image(
+    image: np.ndarray,
+    path: Path,
+    fmt: str,
+    encoding: str = "srgb",
+    alpha: bool = False,
+    text: dict[str, str] | None = None,
+) -> None:
+    if not np.isfinite(image).all():
+        raise RenderError(f"{path}: the render holds NaN or Inf values; nothing was written")
+    if fmt == "png":
+        write_png(image, path, encoding, alpha, text)
+    elif fmt == "exr":
+        write_exr(image, path, text)
+    else:
+        raise RenderError(f"unknown format '{fmt}': not one of {', '.join(FORMATS)}")

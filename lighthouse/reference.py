@@ -1,0 +1,288 @@
+"""Exact NumPy ray caster: the ground truth the OpenGL renderer is tested against.
+
+One ray per pixel centre is intersected analytically with unit spheres and unit planes carried
+by arbitrary invertible affine matrices, so hit positions are exact and normals come from the
+analytic surface (not from a tessellated mesh or interpolated vertex normals). Cameras, lights,
+lighting models and the two-sided rule follow docs/conventions.md line by line.
+
+The module imports only NumPy and the standard library; an adapter converts the app's scene
+into the Ref* types below, so the reference shares no code with the renderer it checks.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+Vec3 = tuple[float, float, float]
+MODELS = ("lambert", "half-lambert", "phong", "blinn-phong")
+
+
+@dataclass(frozen=True)
+class RefCamera:
+    position: Vec3
+    target: Vec3
+    up: Vec3
+    fov: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+    projection: str = "perspective"
+    height: float = 2.0
+
+
+@dataclass(frozen=True)
+class RefMaterial:
+    color: Vec3
+    ka: float
+    kd: float
+    ks: float
+    shininess: float
+
+
+@dataclass(frozen=True, eq=False)
+class RefObject:
+    shape: str
+    matrix: np.ndarray
+    material: RefMaterial
+    model: str
+    blinn_exponent: float = 4.0
+    two_sided: bool = True
+
+
+@dataclass(frozen=True)
+class RefLight:
+    type: str
+    color: Vec3
+    intensity: float = 1.0
+    position: Vec3 = (0.0, 0.0, 0.0)
+    direction: Vec3 = (0.0, -1.0, 0.0)
+    attenuation: Vec3 = (1.0, 0.0, 0.0)
+    inner: float = 15.0
+    outer: float = 25.0
+
+
+@dataclass(frozen=True, eq=False)
+class RefImage:
+    rgba: np.ndarray
+    mask: np.ndarray
+    object_index: np.ndarray
+    position: np.ndarray
+    normal: np.ndarray
+
+
+def _normalize(v: ArrayLike) -> np.ndarray:
+    """Unit vectors along the last axis; zero-length vectors stay 0 instead of NaN."""
+    v = np.asarray(v, dtype=np.float64)
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.divide(v, n, out=np.zeros(np.broadcast_shapes(v.shape, n.shape)), where=n > 0)
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Dot product along the last axis, keeping it as length 1 for broadcasting."""
+    return np.sum(a * b, axis=-1, keepdims=True)
+
+
+def _basis(camera: RefCamera) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """gluLookAt's eye, side s, true up u and forward f (the eye looks along f, i.e. -z)."""
+    eye = np.asarray(camera.position, dtype=np.float64)
+    f = _normalize(np.asarray(camera.target, dtype=np.float64) - eye)
+    s = _normalize(np.cross(f, np.asarray(camera.up, dtype=np.float64)))
+    return eye, s, np.cross(s, f), f
+
+
+def view_matrix(camera: RefCamera) -> np.ndarray:
+    """gluLookAt(position, target, up) as a 4x4 float64 matrix for column vectors."""
+    eye, s, u, f = _basis(camera)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
+    m[:3, 3] = -(m[:3, :3] @ eye)
+    return m
+
+
+def projection_matrix(camera: RefCamera, aspect: float) -> np.ndarray:
+    """gluPerspective(fov, aspect, near, far), or glOrtho of the camera's height box."""
+    n, f = float(camera.near), float(camera.far)
+    m = np.zeros((4, 4))
+    if camera.projection == "perspective":
+        c = 1.0 / math.tan(math.radians(camera.fov) / 2.0)
+        m[0, 0], m[1, 1] = c / aspect, c
+        m[2, 2], m[2, 3] = (f + n) / (n - f), 2.0 * f * n / (n - f)
+        m[3, 2] = -1.0
+    elif camera.projection == "orthographic":
+        top = camera.height / 2.0
+        m[0, 0], m[1, 1] = 1.0 / (top * aspect), 1.0 / top
+        m[2, 2], m[2, 3] = -2.0 / (f - n), -(f + n) / (f - n)
+        m[3, 3] = 1.0
+    else:
+        raise ValueError(f"unknown projection {camera.projection!r}")
+    return m
+
+
+def _pixel_ndc(size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """(H, W) NDC x and y of the pixel centres, row 0 at the top."""
+    w, h = size
+    x = (np.arange(w) + 0.5) / w * 2.0 - 1.0
+    y = 1.0 - (np.arange(h) + 0.5) / h * 2.0
+    return np.meshgrid(x, y)
+
+
+def camera_rays(camera: RefCamera, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """World-space (H, W, 3) ray origins and unit directions through the pixel centres."""
+    eye, s, u, f = _basis(camera)
+    x, y = (a[..., None] for a in _pixel_ndc(size))
+    aspect = size[0] / size[1]
+    if camera.projection == "perspective":
+        ty = math.tan(math.radians(camera.fov) / 2.0)
+        d = _normalize(x * (ty * aspect) * s + y * ty * u + f)
+        return np.broadcast_to(eye, d.shape).copy(), d
+    if camera.projection == "orthographic":
+        top = camera.height / 2.0
+        # Origins lie on the eye plane (eye depth 0); a negative near makes t < 0 hits visible.
+        o = eye + x * (top * aspect) * s + y * top * u
+        return o, np.broadcast_to(f, o.shape).copy()
+    raise ValueError(f"unknown projection {camera.projection!r}")
+
+
+def _light(light: RefLight, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unit vector L toward the light and the radiance arriving at P, both (..., 3)."""
+    color = np.asarray(light.color, dtype=np.float64) * light.intensity
+    if light.type == "directional":
+        L = np.broadcast_to(-_normalize(light.direction), P.shape)
+        return L, np.broadcast_to(color, P.shape)
+    if light.type not in ("point", "spot"):
+        raise ValueError(f"unknown light type {light.type!r}")
+    delta = np.asarray(light.position, dtype=np.float64) - P
+    d = np.linalg.norm(delta, axis=-1, keepdims=True)
+    L = _normalize(delta)
+    c, lin, q = (float(a) for a in light.attenuation)
+    radiance = color / np.maximum(c + lin * d + q * d * d, 1e-6)
+    if light.type == "spot":
+        ci, co = math.cos(math.radians(light.inner)), math.cos(math.radians(light.outer))
+        x = _dot(-L, _normalize(light.direction))
+        t = np.clip((x - co) / max(ci - co, 1e-6), 0.0, 1.0)
+        radiance = radiance * (t * t * (3.0 - 2.0 * t))
+    return L, radiance
+
+
+def shade(
+    model: str,
+    P: ArrayLike,
+    N: ArrayLike,
+    V: ArrayLike,
+    material: RefMaterial,
+    lights: Sequence[RefLight],
+    blinn_exponent: float = 4.0,
+) -> np.ndarray:
+    """Linear rgb (..., 3) of a lighting model of conventions.md at points P, normals N, views V."""
+    if model not in MODELS:
+        raise ValueError(f"unknown lighting model {model!r}")
+    P = np.asarray(P, dtype=np.float64)
+    N, V = _normalize(N), _normalize(V)
+    shape = np.broadcast_shapes(P.shape, N.shape, V.shape)
+    P = np.broadcast_to(P, shape)
+    albedo = np.asarray(material.color, dtype=np.float64)
+    out = np.zeros(shape)
+    specular = model in ("phong", "blinn-phong")
+    if specular:
+        out += material.ka * albedo
+    # A negative exponent would make 0^a infinite; conventions only define a >= 0.
+    a = max(float(material.shininess), 0.0)
+    for light in lights:
+        L, radiance = _light(light, P)
+        NL = _dot(N, L)
+        if model == "lambert":
+            out += radiance * albedo * np.maximum(NL, 0.0)
+        elif model == "half-lambert":
+            # A light on the surface (L = 0) is no light, not the 0.5 of a grazing one.
+            lit = _dot(L, L) > 0.0
+            out += radiance * albedo * np.where(lit, 0.5 * NL + 0.5, 0.0)
+        else:
+            if model == "phong":
+                base, e = _dot(2.0 * NL * N - L, V), a
+            else:
+                base, e = _dot(N, _normalize(L + V)), max(float(blinn_exponent), 0.0) * a
+            s = np.where(NL > 0.0, np.power(np.maximum(base, 0.0), e), 0.0)
+            out += radiance * (material.kd * albedo * np.maximum(NL, 0.0) + material.ks * s)
+    return out
+
+
+def _roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
+    """Ray parameters (N,) of the object-space hits, nan where a root does not exist."""
+    if obj.shape == "sphere":
+        a = np.sum(d * d, axis=-1)
+        b = np.sum(o * d, axis=-1)
+        c = np.sum(o * o, axis=-1) - 1.0
+        disc = b * b - a * c
+        hit = (disc >= 0.0) & (a > 0.0)
+        # Stable quadratic: q = -(b + sign(b) sqrt(disc)); roots q/a and c/q.
+        q = -(b + np.copysign(np.sqrt(np.where(hit, disc, 0.0)), b))
+        t1 = np.divide(q, a, out=np.full_like(a, np.nan), where=hit)
+        t2 = np.divide(c, q, out=t1.copy(), where=hit & (q != 0.0))
+        return [t1, t2]
+    if obj.shape == "plane":
+        dy = d[:, 1]
+        t = np.divide(-o[:, 1], dy, out=np.full_like(dy, np.nan), where=dy != 0.0)
+        p = o + np.nan_to_num(t)[:, None] * d
+        inside = (np.abs(p[:, 0]) <= 1.0) & (np.abs(p[:, 2]) <= 1.0)
+        return [np.where(inside, t, np.nan)]
+    raise ValueError(f"unknown shape {obj.shape!r}")
+
+
+def render_reference(
+    camera: RefCamera,
+    objects: Sequence[RefObject],
+    lights: Sequence[RefLight],
+    size: tuple[int, int],
+    background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
+) -> RefImage:
+    """Ray-cast the scene at size (width, height): shaded rgba plus hit masks, positions, normals."""
+    w, h = size
+    eye, _, _, f = _basis(camera)
+    ortho = camera.projection == "orthographic"
+    ro, rd = (a.reshape(-1, 3) for a in camera_rays(camera, size))
+    depth0, depth_rate = (ro - eye) @ f, rd @ f
+    best_t = np.full(w * h, np.inf)
+    best_k = np.full(w * h, -1, dtype=np.int32)
+    inverses = [np.linalg.inv(np.asarray(obj.matrix, dtype=np.float64)) for obj in objects]
+    for k, (obj, inv) in enumerate(zip(objects, inverses, strict=True)):
+        o, d = ro @ inv[:3, :3].T + inv[:3, 3], rd @ inv[:3, :3].T
+        for t in _roots(obj, o, d):
+            depth = depth0 + t * depth_rate
+            # Each root is clipped on its own, like GL: a near plane cutting a sphere shows its back.
+            ok = (depth >= camera.near) & (depth <= camera.far) & (ortho | (t > 0.0))
+            better = ok & (t < best_t)
+            best_t[better], best_k[better] = t[better], k
+    hit = best_k >= 0
+    P = np.full((w * h, 3), np.nan)
+    N = np.full((w * h, 3), np.nan)
+    rgb = np.zeros((w * h, 3))
+    for k, (obj, inv) in enumerate(zip(objects, inverses, strict=True)):
+        sel = best_k == k
+        if not sel.any():
+            continue
+        t, o, d = best_t[sel, None], ro[sel], rd[sel]
+        p = o + t * d
+        if obj.shape == "sphere":
+            n_obj = (o @ inv[:3, :3].T + inv[:3, 3]) + t * (d @ inv[:3, :3].T)
+        else:
+            n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
+        n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
+        if obj.shape == "plane" and obj.two_sided:
+            n = np.where(_dot(n, d) > 0.0, -n, n)
+        v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
+        rgb[sel] = shade(obj.model, p, n, v, obj.material, lights, obj.blinn_exponent)
+        P[sel], N[sel] = p, n
+    rgba = np.empty((w * h, 4))
+    rgba[:] = np.asarray(background, dtype=np.float64)
+    rgba[hit, :3], rgba[hit, 3] = rgb[hit], 1.0
+    return RefImage(
+        rgba=rgba.reshape(h, w, 4).astype(np.float32),
+        mask=hit.reshape(h, w),
+        object_index=best_k.reshape(h, w),
+        position=P.reshape(h, w, 3),
+        normal=N.reshape(h, w, 3),
+    )

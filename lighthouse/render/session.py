@@ -1,0 +1,53 @@
+"""A run: one context, one program cache and one mesh cache for every scene it renders."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse.gpu.context import GpuContext, create_context
+from lighthouse.render.frame import Frame
+from lighthouse.scene import ResolvedScene, load_scene, resolve
+from lighthouse.scene.meshes import MeshCache
+
+
+class Session:
+    def __init__(self, backend: str | None = None, search: tuple[Path, ...] | None = None) -> None:
+        self.backend = backend
+        self.search = search
+        self.meshes = MeshCache()
+        self._gpu: GpuContext | None = None
+        self._frame: Frame | None = None
+
+    @property
+    def frame(self) -> Frame:
+        """Made on first use, so that loading and validating scenes costs no context."""
+        if self._frame is None:
+            self._gpu = create_context(self.backend)
+            self._frame = Frame(self._gpu, self.search)
+        return self._frame
+
+    @property
+    def stats(self) -> dict:
+        return self._gpu.stats if self._gpu else {"programs_compiled": 0, "program_hits": 0}
+
+    def load(self, path: str | Path, overrides=()) -> ResolvedScene:
+        return resolve(load_scene(path, overrides), self.meshes)
+
+    def render(self, scene: ResolvedScene) -> np.ndarray:
+        return self.frame.render(scene)
+
+    def close(self) -> None:
+        if self._frame is not None:
+            self._frame.release()
+            self._frame = None
+        if self._gpu is not None:
+            self._gpu.release()
+            self._gpu = None
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

@@ -1,0 +1,140 @@
+"""Plain YAML data to the typed model, with msgspec's errors rewritten into located one-liners."""
+
+from __future__ import annotations
+
+import difflib
+import re
+from typing import Any
+
+import msgspec
+
+from lighthouse.scene import model
+from lighthouse.scene.source import KeyPath, Source
+
+_AT = re.compile(r"^(?P<msg>.*?)(?: - at `\$(?P<path>[^`]*)`)?$", re.S)
+_PART = re.compile(r"\.([^.\[]+)|\[(\d+)\]")
+_TYPE_WORDS = {
+    "float": "a number",
+    "int": "an integer",
+    "str": "a string",
+    "array": "a list",
+    "object": "a mapping",
+    "bool": "true or false",
+    "null": "null",
+}
+# Choices of every enumerated key, by key name: the names mean the same wherever they appear.
+CHOICES: dict[str, tuple[str, ...]] = {
+    "type": tuple(model.LIGHT_TYPES),
+    "model": model.MODELS,
+    "precision": model.PRECISIONS,
+    "space": model.SPACES,
+    "projection": ("perspective", "orthographic"),
+    "format": ("png", "exr"),
+    "encoding": ("srgb", "linear"),
+}
+
+
+def _parse_path(text: str) -> KeyPath:
+    return tuple(
+        m.group(1) if m.group(1) is not None else int(m.group(2)) for m in _PART.finditer(text or "")
+    )
+
+
+def _lookup(data: Any, path: KeyPath) -> Any:
+    for part in path:
+        try:
+            data = data[part]
+        except (KeyError, IndexError, TypeError):
+            return None
+    return data
+
+
+def _show(value: Any) -> str:
+    if isinstance(value, str):
+        return repr(value)
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if value is None:
+        return "null"
+    if isinstance(value, dict):
+        return "a mapping"
+    return str(value)
+
+
+def _fields_at(path: KeyPath, root_type: type, data: Any) -> list[str]:
+    """The valid keys of the struct at ``path`` (for suggestions); [] where unknown."""
+    import msgspec.inspect as mi  # only on the error path
+
+    def unwrap(t: Any, here: Any) -> Any:
+        while True:
+            if isinstance(t, mi.Metadata):
+                t = t.type
+            elif isinstance(t, (mi.ListType, mi.TupleType)) and not isinstance(t, mi.VarTupleType):
+                return t
+            elif isinstance(t, mi.UnionType):
+                structs = [u for u in t.types if isinstance(u, mi.StructType)]
+                tag = here.get("type") if isinstance(here, dict) else None
+                match = (
+                    [u for u in structs if u.tag == tag]
+                    or structs
+                    or [u for u in t.types if not isinstance(u, mi.NoneType)]
+                )
+                if not match:
+                    return t
+                t = match[0]
+            else:
+                return t
+
+    t = unwrap(mi.type_info(root_type), data)
+    for part in path:
+        data = _lookup(data, (part,))
+        if isinstance(part, int):
+            t = unwrap(t.item_type, data) if isinstance(t, mi.ListType) else None
+        elif isinstance(t, mi.StructType):
+            t = unwrap(next((f.type for f in t.fields if f.name == part), None), data)
+        else:
+            return []
+    return [f.name for f in t.fields] if isinstance(t, mi.StructType) else []
+
+
+def _rewrite(msg: str, path: KeyPath, data: Any, root_type: type) -> tuple[KeyPath, str, bool]:
+    """(path, message, located at the key) for one msgspec message."""
+    m = re.match(r"Object contains unknown field `(.+)`", msg)
+    if m:
+        key = m.group(1)
+        valid = _fields_at(path, root_type, data)
+        hint = difflib.get_close_matches(key, valid, n=1)
+        tail = (
+            f" (did you mean '{hint[0]}'?)"
+            if hint
+            else (f"; valid keys: {', '.join(valid)}" if valid else "")
+        )
+        return path + (key,), f"unknown key '{key}'{tail}", True
+    m = re.match(r"Object missing required field `(.+)`", msg)
+    if m:
+        return path, f"missing required key '{m.group(1)}'", False
+    value = _lookup(data, path)
+    if msg.startswith(("Invalid value", "Invalid enum value")) and path and path[-1] in CHOICES:
+        choices = CHOICES[path[-1]]
+        hint = difflib.get_close_matches(str(value), choices, n=1)
+        tail = f" (did you mean '{hint[0]}'?)" if hint else ""
+        return path, f"{_show(value)} is not one of {', '.join(choices)}{tail}", False
+    text = re.sub(
+        r"`([^`]+)`", lambda t: " or ".join(_TYPE_WORDS.get(w, w) for w in t.group(1).split(" | ")), msg
+    )
+    text = re.sub(r"(\d+\.\d*?)0+\b", r"\1", text).replace(".0 ", " ")
+    text = re.sub(r"\.(?=$|,)", "", text)
+    text = text[0].lower() + text[1:]
+    text = text.split(", got")[0] + f", got {_show(value)}"
+    return path, text, False
+
+
+def convert(data: Any, target: type, src: Source, root: KeyPath = ()) -> Any:
+    """Validate ``data`` (found at ``root`` in the scene) into ``target``, or raise a located SceneError."""
+    try:
+        return msgspec.convert(data, target)
+    except msgspec.ValidationError as exc:
+        m = _AT.match(str(exc))
+        rel = _parse_path(m.group("path"))
+        path, text, at_key = _rewrite(m.group("msg"), rel, data, target)
+        raise src.error(root + path, text, at_key=at_key) from None

@@ -1,0 +1,138 @@
+"""The typed, frozen scene model: every key, its type, default and meaning.
+
+msgspec validates the YAML data against these structs (unknown keys are errors); the checks that
+span several keys live in ``validate.py``. The README's key table is generated from the
+descriptions here (``lighthouse keys``), so they are the one place a key is documented.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+import msgspec
+from msgspec import Meta
+
+Num = Annotated[float, Meta(description="number")]
+Pos = Annotated[float, Meta(gt=0)]
+NonNeg = Annotated[float, Meta(ge=0)]
+Vec3 = tuple[float, float, float]
+Color = tuple[NonNeg, NonNeg, NonNeg]
+
+
+def doc(t, text: str):
+    return Annotated[t, Meta(description=text)]
+
+
+class _Struct(msgspec.Struct, frozen=True, forbid_unknown_fields=True, kw_only=True):
+    pass
+
+
+class Camera(_Struct):
+    position: doc(Vec3 | None, "eye position; default: framed to fit every object") = None
+    target: doc(Vec3 | None, "point looked at; default: the centre of the objects") = None
+    up: doc(Vec3, "up direction") = (0.0, 1.0, 0.0)
+    fov: doc(Annotated[float, Meta(gt=0, lt=180)], "vertical field of view, degrees, in (0, 180)") = 45.0
+    near: doc(Pos, "near clip distance, > 0") = 0.1
+    far: doc(Pos, "far clip distance, > near") = 100.0
+    projection: doc(Literal["perspective", "orthographic"], "perspective or orthographic") = "perspective"
+    height: doc(Pos | None, "orthographic view height in world units; default: framed") = None
+    parent: doc(str | None, "object whose world matrix carries the camera") = None
+
+
+class _Light(_Struct, tag_field="type"):
+    color: doc(Color, "linear RGB colour") = (1.0, 1.0, 1.0)
+    intensity: doc(NonNeg, "scales the colour") = 1.0
+    parent: doc(str | None, "object whose world matrix carries the light") = None
+
+
+Attenuation = doc(tuple[NonNeg, NonNeg, NonNeg], "[constant, linear, quadratic]: 1 / (c + l d + q d^2)")
+
+
+class PointLight(_Light, tag="point"):
+    position: doc(Vec3, "light position") = (2.0, 2.0, 3.0)
+    attenuation: Attenuation = (1.0, 0.0, 0.0)
+
+
+class DirectionalLight(_Light, tag="directional"):
+    direction: doc(Vec3, "direction the light travels (non-zero)") = (-1.0, -1.0, -1.0)
+
+
+class SpotLight(_Light, tag="spot"):
+    position: doc(Vec3, "light position") = (0.0, 3.0, 0.0)
+    direction: doc(Vec3, "axis of the cone (non-zero)") = (0.0, -1.0, 0.0)
+    inner: doc(Annotated[float, Meta(ge=0, lt=90)], "half-angle of full light, degrees, <= outer") = 15.0
+    outer: doc(Annotated[float, Meta(gt=0, lt=90)], "half-angle where the light reaches 0, degrees") = 25.0
+    attenuation: Attenuation = (1.0, 0.0, 0.0)
+
+
+Light = Union[PointLight, DirectionalLight, SpotLight]
+LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": SpotLight}
+
+
+class Material(_Struct):
+    color: doc(Color, "surface (albedo) colour, linear RGB") = (0.8, 0.8, 0.8)
+    ka: doc(NonNeg, "ambient coefficient (phong, blinn-phong)") = 0.1
+    kd: doc(NonNeg, "diffuse coefficient (phong, blinn-phong)") = 0.7
+    ks: doc(NonNeg, "specular coefficient (phong, blinn-phong)") = 0.5
+    shininess: doc(NonNeg, "specular exponent alpha") = 32.0
+
+
+MODELS = ("lambert", "half-lambert", "phong", "blinn-phong")
+PRECISIONS = ("face", "vertex", "fragment")
+SPACES = ("object", "world", "eye")
+
+
+class Shading(_Struct):
+    model: doc(Literal[MODELS], "lambert, half-lambert, phong or blinn-phong") = "blinn-phong"
+    precision: doc(Literal[PRECISIONS], "face, vertex (Gouraud) or fragment") = "fragment"
+    space: doc(Literal[SPACES], "space the lighting is computed in: object, world or eye") = "world"
+    blinn_exponent: doc(Pos, "Blinn-Phong specular exponent is blinn_exponent * shininess") = 4.0
+    two_sided: doc(bool, "light the back of open meshes (planes) with the flipped normal") = True
+
+
+# Positivity is checked in validate.py: msgspec 0.23 corrupts memory on a union of constrained floats
+# with a tuple of them.
+Scale = Union[float, tuple[float, float, float]]
+
+
+class Object(_Struct):
+    name: doc(str | None, "unique name, for parent references; default objects[i]") = None
+    mesh: doc(
+        str | None,
+        "primitive (sphere, icosphere, cube, plane, torus, cylinder, cone), a mesh file "
+        "(obj, ply, stl, off, glb) relative to the scene, or null for a transform-only node",
+    ) = "sphere"
+    detail: doc(
+        Annotated[int, Meta(ge=0, le=512)] | None, "tessellation of a primitive; default per primitive"
+    ) = None
+    parent: doc(str | None, "name of the object whose world matrix this one's is relative to") = None
+    translate: doc(Vec3, "translation") = (0.0, 0.0, 0.0)
+    rotate: doc(Vec3, "rotation about X, then Y, then Z, degrees") = (0.0, 0.0, 0.0)
+    scale: doc(Scale, "uniform scale or [x, y, z], each > 0") = 1.0
+    material: doc(Material, "surface material") = Material()
+    shading: doc(Shading, "any key of the scene's shading, overridden for this object") = Shading()
+
+
+Background = Annotated[list[Annotated[float, Meta(ge=0, le=1)]], Meta(min_length=3, max_length=4)]
+
+
+class Render(_Struct):
+    size: doc(tuple[Annotated[int, Meta(ge=1)], Annotated[int, Meta(ge=1)]], "[width, height] in pixels") = (
+        512,
+        512,
+    )
+    samples: doc(Annotated[int, Meta(ge=1, le=64)], "MSAA samples per pixel (1 = off)") = 1
+    background: doc(Background, "[r, g, b] or [r, g, b, a]; alpha < 1 writes an RGBA PNG") = msgspec.field(
+        default_factory=lambda: [0.0, 0.0, 0.0]
+    )
+    format: doc(Literal["png", "exr"], "png (8-bit) or exr (float32 linear)") = "png"
+    encoding: doc(Literal["srgb", "linear"], "PNG encoding of the linear render") = "srgb"
+
+
+class Scene(_Struct, kw_only=True):
+    name: doc(str | None, "title of the scene; default: the file's stem") = None
+    camera: doc(Camera, "the viewer") = Camera()
+    lights: doc(list[Light] | None, "lights; default: one white point light above the camera") = None
+    objects: doc(Annotated[list[Object], Meta(min_length=1)], "the objects drawn (at least one)")
+    shading: doc(Shading, "shading for every object") = Shading()
+    render: doc(Render, "output settings") = Render()

@@ -1,0 +1,87 @@
+"""``--set key.path=value``: edits to the plain scene data before it is validated.
+
+Paths are the ones errors print (``objects[0].material.ks``); a list item may also be named by its
+``name`` (``objects.banzai.scale``). Values are YAML (``[256, 256]``, ``phong``, ``0.2``).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from lighthouse.errors import SceneError
+from lighthouse.scene.source import KeyPath, Source, format_path, parse_yaml
+
+_SEGMENT = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+
+
+def parse_key_path(text: str) -> tuple:
+    """'objects[0].material.ks' -> ('objects', 0, 'material', 'ks'); digits alone are indices."""
+    if not text or not re.fullmatch(r"[^.\[\]]+(\.[^.\[\]]+|\[\d+\])*", text):
+        raise SceneError(f"--set {text}: expected a key path like shading.model or objects[0].material.ks")
+    parts: list = []
+    for m in _SEGMENT.finditer(text):
+        name, index = m.groups()
+        parts.append(int(index) if index is not None else (int(name) if name.isdigit() else name))
+    return tuple(parts)
+
+
+def split_assignment(text: str) -> tuple[str, str]:
+    key, sep, value = text.partition("=")
+    if not sep:
+        raise SceneError(f"--set {text}: expected key.path=value")
+    return key.strip(), value
+
+
+def _resolve_names(data: Any, path: tuple, label: str) -> KeyPath:
+    """Replace list-item names by their indices, checking the path walks through the data."""
+    out: list = []
+    node = data
+    for i, part in enumerate(path):
+        last = i == len(path) - 1
+        if isinstance(node, list):
+            if isinstance(part, str):
+                idx = next(
+                    (j for j, item in enumerate(node) if isinstance(item, dict) and item.get("name") == part),
+                    None,
+                )
+                if idx is None:
+                    raise SceneError(f"{label}: {format_path(tuple(out))} has no item named '{part}'")
+                part = idx
+            elif not 0 <= part < len(node):
+                raise SceneError(f"{label}: {format_path(tuple(out))} has {len(node)} items, no [{part}]")
+        elif isinstance(node, dict) or node is None:
+            if isinstance(part, int):
+                raise SceneError(f"{label}: {format_path(tuple(out))} is not a list")
+        else:
+            raise SceneError(f"{label}: {format_path(tuple(out))} is not a mapping or list")
+        out.append(part)
+        if not last:
+            node = node[part] if isinstance(node, list) else (node or {}).get(part)
+    return tuple(out)
+
+
+def apply_overrides(data: Any, assignments: tuple[str, ...] | list[str], src: Source) -> Any:
+    """Apply each ``key.path=value`` to ``data`` in order; errors name the --set they came from."""
+    if not assignments:
+        return data
+    data = data if isinstance(data, dict) else {}
+    for text in assignments:
+        key, raw = split_assignment(text)
+        label = f"--set {key}"
+        path = _resolve_names(data, parse_key_path(key), label)
+        value, marks = parse_yaml(raw, label, Source(label), root=path)
+        # Marks of an override's value point at the option, not at a line of the file.
+        for table in (src.values, src.keys):
+            for p in [p for p in table if p[: len(path)] == path]:
+                del table[p]
+        src.values.update(dict.fromkeys(marks.values, label))
+        src.keys.update(dict.fromkeys(marks.keys, label))
+        src.keys[path] = label
+        node = data
+        for part in path[:-1]:
+            if isinstance(node, dict) and node.get(part) is None:
+                node[part] = {}
+            node = node[part]
+        node[path[-1]] = value
+    return data

@@ -1,0 +1,186 @@
+"""A validated scene to what the renderer draws: meshes built, world matrices composed through the
+parent hierarchy (forward kinematics), camera framed and lights placed in world space."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from lighthouse import maths
+from lighthouse.errors import SceneError
+from lighthouse.scene.geometry import MeshData
+from lighthouse.scene.load import SceneFile
+from lighthouse.scene.meshes import MeshCache
+from lighthouse.scene.model import Camera, Material, Render, Shading
+
+
+@dataclass(frozen=True, eq=False)
+class Node:
+    """One drawable object: its mesh, world matrix, material and effective shading."""
+
+    index: int
+    name: str
+    mesh: MeshData
+    matrix: np.ndarray
+    material: Material
+    shading: Shading
+
+
+@dataclass(frozen=True, eq=False)
+class View:
+    position: np.ndarray
+    target: np.ndarray
+    up: np.ndarray
+    camera: Camera
+    height: float  # orthographic height (framed when not given)
+
+    def view_matrix(self) -> np.ndarray:
+        return maths.look_at(self.position, self.target, self.up)
+
+    def projection_matrix(self, aspect: float) -> np.ndarray:
+        c = self.camera
+        if c.projection == "orthographic":
+            return maths.orthographic(self.height, aspect, c.near, c.far)
+        return maths.perspective(c.fov, aspect, c.near, c.far)
+
+
+@dataclass(frozen=True, eq=False)
+class WorldLight:
+    """A light in world space; ``radiance`` is colour times intensity."""
+
+    type: str
+    radiance: np.ndarray
+    position: np.ndarray
+    direction: np.ndarray  # unit, the way the light travels
+    attenuation: tuple[float, float, float]
+    inner: float
+    outer: float
+
+
+@dataclass(frozen=True, eq=False)
+class ResolvedScene:
+    file: SceneFile
+    nodes: tuple[Node, ...]
+    view: View
+    lights: tuple[WorldLight, ...]
+    warnings: tuple[str, ...]
+
+    @property
+    def render(self) -> Render:
+        return self.file.scene.render
+
+    @property
+    def name(self) -> str:
+        return self.file.name
+
+
+def _world_matrices(scene, names: dict[str, int]) -> list[np.ndarray]:
+    local = [maths.local_matrix(o.translate, o.rotate, o.scale) for o in scene.objects]
+    world: dict[int, np.ndarray] = {}
+
+    def resolve(i: int) -> np.ndarray:
+        if i not in world:
+            parent = scene.objects[i].parent
+            world[i] = local[i] if parent is None else resolve(names[parent]) @ local[i]
+        return world[i]
+
+    return [resolve(i) for i in range(len(scene.objects))]
+
+
+def _frame(nodes: list[Node]) -> tuple[np.ndarray, float]:
+    """Centre and radius of a sphere holding every node's world bounding box."""
+    if not nodes:
+        return np.zeros(3), 1.0
+    corners = []
+    for n in nodes:
+        lo, hi = n.mesh.bounds()
+        box = np.array(
+            [[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+        )
+        corners.append((n.matrix @ box.T).T[:, :3])
+    pts = np.concatenate(corners)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    return (lo + hi) / 2, max(float(np.linalg.norm(hi - lo)) / 2, 1e-6)
+
+
+def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | None) -> View:
+    centre, radius = _frame(nodes)
+    distance = radius / math.sin(math.radians(cam.fov) / 2) * 1.05
+    target = np.array(cam.target, dtype=np.float64) if cam.target is not None else centre
+    position = (
+        np.array(cam.position, dtype=np.float64)
+        if cam.position is not None
+        else target + np.array([0.0, 0.0, distance])
+    )
+    up = np.array(cam.up, dtype=np.float64)
+    if parent is not None:
+        position, target = maths.transform_point(parent, position), maths.transform_point(parent, target)
+        up = maths.transform_direction(parent, up)
+    height = cam.height if cam.height is not None else 2.2 * radius * max(1.0, 1.0 / aspect)
+    return View(position, target, up, cam, height)
+
+
+def _default_light(view: View) -> WorldLight:
+    forward = view.target - view.position
+    distance = float(np.linalg.norm(forward))
+    right = maths.normalize(np.cross(forward, view.up))
+    up = maths.normalize(np.cross(right, forward))
+    position = view.position + 0.5 * distance * (up - right)  # above and to the left of the eye
+    return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+
+
+def _world_light(light, parent: np.ndarray | None) -> WorldLight:
+    pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
+    direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+    if parent is not None:
+        pos, direction = maths.transform_point(parent, pos), maths.transform_direction(parent, direction)
+    return WorldLight(
+        light.type if hasattr(light, "type") else type(light).__struct_config__.tag,
+        np.array(light.color, dtype=np.float64) * light.intensity,
+        pos,
+        maths.normalize(direction),
+        tuple(getattr(light, "attenuation", (1.0, 0.0, 0.0))),
+        getattr(light, "inner", 0.0),
+        getattr(light, "outer", 0.0),
+    )
+
+
+def resolve(file: SceneFile, meshes: MeshCache | None = None) -> ResolvedScene:
+    scene, src = file.scene, file.source
+    meshes = meshes or MeshCache()
+    names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
+    matrices = _world_matrices(scene, names)
+    nodes, warnings = [], []
+    for i, obj in enumerate(scene.objects):
+        if obj.mesh is None:
+            continue
+        try:
+            mesh = meshes.get(obj.mesh, obj.detail, file.base)
+        except SceneError as exc:
+            raise src.error(
+                ("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)
+            ) from None
+        name = obj.name or f"objects[{i}]"
+        if obj.shading.space == "object" and not maths.is_uniform_scale(matrices[i]):
+            warnings.append(
+                f"{src.where(('objects', i))}: {name}: object-space lighting under non-uniform scale "
+                "distorts normals and angles (lights are moved in, the normals are not); "
+                "use shading.space: world or eye"
+            )
+        nodes.append(Node(i, name, mesh, matrices[i], obj.material, obj.shading))
+    w, h = scene.render.size
+    cam_parent = matrices[names[scene.camera.parent]] if scene.camera.parent else None
+    view = _view(scene.camera, nodes, w / h, cam_parent)
+    if scene.lights is None:
+        lights = (_default_light(view),)
+    else:
+        lights = tuple(
+            _world_light(light, matrices[names[light.parent]] if light.parent else None)
+            for light in scene.lights
+        )
+    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings))
+
+
+__all__ = ["Node", "ResolvedScene", "View", "WorldLight", "resolve"]

@@ -1,0 +1,109 @@
+"""YAML read with its node marks, and the one helper that formats every location.
+
+PyYAML's safe constructor drops the marks, so the document is composed into nodes first and
+walked here into plain data plus a table from key path to (line, col) of the value and of the key.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from lighthouse.errors import SceneError
+
+KeyPath = tuple  # of str | int
+
+
+def format_path(path: KeyPath) -> str:
+    """('lights', 0, 'type') -> 'lights[0].type'."""
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
+@dataclass
+class Source:
+    """Where a scene's values came from: file name and a mark per key path."""
+
+    name: str
+    values: dict = field(default_factory=dict)  # path -> (line, col) of the value node
+    keys: dict = field(default_factory=dict)  # path -> (line, col) of the mapping key
+
+    def where(self, path: KeyPath, at_key: bool = False) -> str:
+        table = self.keys if at_key else self.values
+        p = tuple(path)
+        while p not in table and p not in self.values and p:
+            p = p[:-1]
+        mark = table.get(p) or self.values.get(p)
+        if isinstance(mark, str):  # a value given on the command line (--set)
+            return mark
+        return f"{self.name}:{mark[0]}:{mark[1]}" if mark else self.name
+
+    def error(self, path: KeyPath, message: str, at_key: bool = False) -> SceneError:
+        loc = self.where(path, at_key)
+        prefix = f"{format_path(path)}: " if path else ""
+        return SceneError(f"{loc}: {prefix}{message}")
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+def _mark(node: yaml.Node) -> tuple[int, int]:
+    return node.start_mark.line + 1, node.start_mark.column + 1
+
+
+def _walk(loader: _Loader, node: yaml.Node, path: KeyPath, src: Source) -> Any:
+    src.values[path] = _mark(node)
+    if isinstance(node, yaml.MappingNode):
+        out: dict = {}
+        for key_node, value_node in node.value:
+            key = loader.construct_object(key_node, deep=True)
+            if not isinstance(key, str):
+                raise src.error(path, f"keys must be strings, got {key!r}")
+            if key in out:
+                raise SceneError(
+                    f"{src.name}:{_mark(key_node)[0]}:{_mark(key_node)[1]}: "
+                    f"{format_path(path + (key,))}: duplicate key"
+                )
+            src.keys[path + (key,)] = _mark(key_node)
+            out[key] = _walk(loader, value_node, path + (key,), src)
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        return [_walk(loader, n, path + (i,), src) for i, n in enumerate(node.value)]
+    value = loader.construct_object(node, deep=True)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise src.error(path, f"expected a finite number, got {node.value}")
+    return value
+
+
+def parse_yaml(text: str, name: str, src: Source | None = None, root: KeyPath = ()) -> tuple[Any, Source]:
+    """Parse YAML text (safe tags only) into plain data and its marks, under ``root``."""
+    src = src or Source(name)
+    loader = _Loader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None, src
+        return _walk(loader, node, root, src), src
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{name}:{mark.line + 1}:{mark.column + 1}" if mark else name
+        raise SceneError(f"{where}: invalid YAML: {exc.problem or exc.context}") from None
+    except yaml.YAMLError as exc:
+        raise SceneError(f"{name}: invalid YAML: {exc}") from None
+    finally:
+        loader.dispose()
+
+
+def read_yaml(path: Path) -> tuple[Any, Source]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"{path}: cannot read scene: {getattr(exc, 'strerror', None) or exc}") from None
+    return parse_yaml(text, str(path))

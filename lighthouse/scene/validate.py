@@ -1,0 +1,72 @@
+"""Checks that span several keys or objects, each error located at the key that must change."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lighthouse.scene.model import DirectionalLight, Scene, SpotLight
+from lighthouse.scene.source import Source
+
+
+def _length(v) -> float:
+    return float(np.linalg.norm(np.asarray(v, dtype=np.float64)))
+
+
+def check_scene(scene: Scene, src: Source) -> None:
+    cam = scene.camera
+    if cam.near >= cam.far:
+        raise src.error(("camera", "far"), f"far ({cam.far:g}) must be greater than near ({cam.near:g})")
+    if _length(cam.up) == 0:
+        raise src.error(("camera", "up"), "must not be zero-length")
+    if cam.position is not None and cam.target is not None:
+        view = np.subtract(cam.target, cam.position)
+        if _length(view) == 0:
+            raise src.error(("camera", "target"), "must differ from camera.position")
+        if _length(np.cross(view, cam.up)) <= 1e-9 * _length(view) * _length(cam.up):
+            raise src.error(("camera", "up"), "must not be parallel to the view direction")
+    names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
+    for i, light in enumerate(scene.lights or ()):
+        if isinstance(light, (DirectionalLight, SpotLight)) and _length(light.direction) == 0:
+            raise src.error(("lights", i, "direction"), "must not be zero-length")
+        if isinstance(light, SpotLight) and light.inner > light.outer:
+            raise src.error(
+                ("lights", i, "inner"), f"inner ({light.inner:g}) must not exceed outer ({light.outer:g})"
+            )
+        if getattr(light, "attenuation", (1,))[0:3] == (0, 0, 0):
+            raise src.error(("lights", i, "attenuation"), "must not be all zero")
+        if light.parent is not None and light.parent not in names:
+            raise src.error(("lights", i, "parent"), _unknown_parent(light.parent, names))
+    if cam.parent is not None and cam.parent not in names:
+        raise src.error(("camera", "parent"), _unknown_parent(cam.parent, names))
+    _check_objects(scene, src, names)
+
+
+def _unknown_parent(name: str, names: dict) -> str:
+    import difflib
+
+    hint = difflib.get_close_matches(name, [n for n in names], n=1)
+    return f"no object is named '{name}'" + (f" (did you mean '{hint[0]}'?)" if hint else "")
+
+
+def _check_objects(scene: Scene, src: Source, names: dict) -> None:
+    seen: dict[str, int] = {}
+    for i, obj in enumerate(scene.objects):
+        if obj.name is not None:
+            if obj.name in seen:
+                raise src.error(
+                    ("objects", i, "name"), f"duplicate name '{obj.name}' (also objects[{seen[obj.name]}])"
+                )
+            seen[obj.name] = i
+        scale = obj.scale if isinstance(obj.scale, tuple) else (obj.scale,)
+        if any(s <= 0 for s in scale):
+            raise src.error(("objects", i, "scale"), f"every scale must be > 0, got {obj.scale}")
+        if obj.parent is not None and obj.parent not in names:
+            raise src.error(("objects", i, "parent"), _unknown_parent(obj.parent, names))
+    for i in range(len(scene.objects)):
+        chain, j = [i], i
+        while scene.objects[j].parent is not None:
+            j = names[scene.objects[j].parent]
+            if j in chain:
+                loop = " -> ".join(scene.objects[k].name for k in chain[chain.index(j) :] + [j])
+                raise src.error(("objects", i, "parent"), f"parents form a cycle: {loop}")
+            chain.append(j)

@@ -1,0 +1,75 @@
+"""The one function that turns (scene, object) into a program's features; the ``#define`` block
+and the program cache key are both derived from the result, never written out twice."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+from lighthouse.scene.resolve import Node, ResolvedScene
+
+# Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
+POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
+
+
+def _macro(value: str) -> str:
+    return value.upper().replace("-", "_")
+
+
+@dataclass(frozen=True)
+class Features:
+    """What one object's forward program must be able to do; nothing more is compiled."""
+
+    model: str
+    precision: str
+    space: str
+    num_point_lights: int
+    num_dir_lights: int
+    num_spot_lights: int
+    two_sided: bool
+    orthographic: bool
+    skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
+
+    def defines(self) -> dict[str, str | None]:
+        d: dict[str, str | None] = {
+            f"MODEL_{_macro(self.model)}": None,
+            f"PRECISION_{_macro(self.precision)}": None,
+            f"SPACE_{_macro(self.space)}": None,
+            "NUM_POINT_LIGHTS": str(self.num_point_lights),
+            "NUM_DIR_LIGHTS": str(self.num_dir_lights),
+            "NUM_SPOT_LIGHTS": str(self.num_spot_lights),
+            "POSITION_LOC": str(POSITION_LOC),
+            "NORMAL_LOC": str(NORMAL_LOC),
+            "UV_LOC": str(UV_LOC),
+        }
+        flags = {
+            "USE_TWO_SIDED": self.two_sided,
+            "PROJECTION_ORTHOGRAPHIC": self.orthographic,
+            "SKIP_RENORMALIZE": self.skip_renormalize,
+        }
+        d.update({k: None for k, on in flags.items() if on})
+        return d
+
+    @property
+    def key(self) -> tuple:
+        return tuple(sorted((k, v or "") for k, v in self.defines().items()))
+
+    def describe(self) -> str:
+        return ", ".join(f"{f.name}={getattr(self, f.name)}" for f in fields(self))
+
+
+def program_features(scene: ResolvedScene, node: Node) -> Features:
+    counts = {
+        t: sum(1 for light in scene.lights if light.type == t) for t in ("point", "directional", "spot")
+    }
+    s = node.shading
+    return Features(
+        model=s.model,
+        precision=s.precision,
+        space=s.space,
+        num_point_lights=counts["point"],
+        num_dir_lights=counts["directional"],
+        num_spot_lights=counts["spot"],
+        # Back faces of a closed mesh never show: two-sided lighting there would be wasted work.
+        two_sided=s.two_sided and not node.mesh.closed,
+        orthographic=scene.view.camera.projection == "orthographic",
+    )

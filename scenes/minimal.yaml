@@ -1,0 +1,2 @@
+# The smallest scene: every other key has a default (a framed camera, one white point light).
+objects: [{mesh: sphere}]
