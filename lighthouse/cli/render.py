@@ -76,6 +76,13 @@ def png_text(scene, version: str) -> dict[str, str]:
     help="Override any scene key, e.g. --set shading.model=phong (repeatable).",
 )
 @click.option(
+    "--glsl",
+    "glsl_dir",
+    type=click.Path(path_type=Path, file_okay=False, exists=True),
+    default=None,
+    help="A folder of GLSL files that override or add to the built-in glsl/ by name.",
+)
+@click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
 @pass_app
@@ -86,18 +93,20 @@ def command(
     size: str | None,
     fmt: str | None,
     sets: tuple[str, ...],
+    glsl_dir: Path | None,
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
     from lighthouse import __version__
     from lighthouse.output.images import write_image
     from lighthouse.render import Session
+    from lighthouse.shaders import search_path
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
     targets = output_paths(list(scenes), out, fmt)
     start = time.perf_counter()
     show_bar = len(scenes) > 1 and sys.stderr.isatty()
-    with Session(app.backend) as session:
+    with Session(app.backend, search_path(glsl_dir)) as session:
         items = list(zip(scenes, targets, strict=True))
         with (
             click.progressbar(items, label="rendering", file=sys.stderr) if show_bar else _plain(items) as bar

@@ -13,13 +13,20 @@ from lighthouse.cli.app import App, pass_app
 @click.argument("scene", type=click.Path(path_type=Path, dir_okay=False))
 @click.option("--set", "sets", multiple=True, metavar="KEY.PATH=VALUE", help="Override a scene key first.")
 @click.option(
+    "--glsl",
+    "glsl_dir",
+    type=click.Path(path_type=Path, file_okay=False, exists=True),
+    default=None,
+    help="A folder of GLSL files that override or add to the built-in glsl/ by name.",
+)
+@click.option(
     "--list", "only_list", is_flag=True, help="List the programs and their defines, not the sources."
 )
 @pass_app
-def command(app: App, scene: Path, sets: tuple[str, ...], only_list: bool) -> None:
+def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None, only_list: bool) -> None:
     """Print the assembled vertex and fragment sources of each distinct program SCENE compiles."""
     from lighthouse.scene import load_scene, resolve
-    from lighthouse.shaders import FORWARD_STAGES, assemble, program_features
+    from lighthouse.shaders import FORWARD_STAGES, assemble, program_features, search_path
 
     resolved = resolve(load_scene(scene, sets))
     programs: dict[tuple, tuple] = {}
@@ -32,6 +39,6 @@ def command(app: App, scene: Path, sets: tuple[str, ...], only_list: bool) -> No
         if only_list:
             continue
         for stage in FORWARD_STAGES:
-            src = assemble(stage, f.defines())
+            src = assemble(stage, f.defines(), search_path(glsl_dir))
             click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
             click.echo(src.source)

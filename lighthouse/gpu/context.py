@@ -51,6 +51,8 @@ class GpuContext:
 
     def release(self) -> None:
         if self.ctx is not None:
+            # Current while it is destroyed; no __exit__ after, the context object is gone by then.
+            self.ctx.__enter__()
             self.ctx.release()
             self.ctx = None
 

@@ -42,20 +42,24 @@ class Frame:
     def prepare(self, scene: ResolvedScene) -> None:
         """Compile every program the scene needs (separately timed by the bench)."""
         self.check_limits(scene)
-        self.forward.programs_for(scene)
+        with self.ctx:
+            self.forward.programs_for(scene)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
         """The scene as linear RGBA float32, (H, W, 4), row 0 at the top."""
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
-        target = self.targets.get(size, samples)
-        target.fbo.use()
-        self.ctx.viewport = (0, 0, *size)
-        target.fbo.clear(*background_rgba(scene.render.background), depth=1.0)
-        self.forward.run(self.ctx, scene, size)
-        return target.read()
+        # Made current on every call: another context (a second Session in this process) may be.
+        with self.ctx:
+            target = self.targets.get(size, samples)
+            target.fbo.use()
+            self.ctx.viewport = (0, 0, *size)
+            target.fbo.clear(*background_rgba(scene.render.background), depth=1.0)
+            self.forward.run(self.ctx, scene, size)
+            return target.read()
 
     def release(self) -> None:
-        self.targets.release()
-        self.meshes.release()
-        self.programs.release()
+        with self.ctx:
+            self.targets.release()
+            self.meshes.release()
+            self.programs.release()

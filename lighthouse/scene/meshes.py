@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import os
 from pathlib import Path
 
 import numpy as np
@@ -27,19 +28,25 @@ def unknown_mesh_message(name: str) -> str:
     )
 
 
+def shown(path: Path) -> str:
+    """A path as the user would type it: relative to the working directory when inside it."""
+    rel = os.path.relpath(path)
+    return path.as_posix() if rel.startswith("..") else rel
+
+
 def load_mesh_file(path: Path) -> MeshData:
     """Read a mesh file as one triangle mesh; raises SceneError (without location) on failure."""
     if not path.is_file():
-        raise SceneError(f"mesh file not found: {path}")
+        raise SceneError(f"mesh file not found: {shown(path)}")
     import trimesh  # heavy (about 0.4 s): only scenes with mesh files pay for it
 
     try:
         loaded = trimesh.load(str(path), force="mesh", process=True)
     except Exception as exc:  # trimesh raises many types for unreadable files
-        raise SceneError(f"cannot read mesh file {path}: {exc}") from None
+        raise SceneError(f"cannot read mesh file {shown(path)}: {exc}") from None
     faces = np.asarray(getattr(loaded, "faces", np.zeros((0, 3))))
     if len(faces) == 0:
-        raise SceneError(f"mesh file {path} has no faces")
+        raise SceneError(f"mesh file {shown(path)} has no faces")
     uv = getattr(getattr(loaded, "visual", None), "uv", None)
     uvs = None if uv is None or len(uv) != len(loaded.vertices) else np.asarray(uv)
     return MeshData.build(
@@ -70,7 +77,7 @@ class MeshCache:
         d = prim.default_detail if detail is None else detail
         if d > prim.max_detail:
             raise SceneError(
-                f"detail {d} is too fine for a {name} (at most {prim.max_detail}: {prim.detail_means})"
+                f"detail {d} is too fine for {name} (at most {prim.max_detail}: {prim.detail_means})"
             )
         key = ("primitive", name, d)
         if key not in self._meshes:

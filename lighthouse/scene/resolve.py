@@ -90,19 +90,15 @@ def _world_matrices(scene, names: dict[str, int]) -> list[np.ndarray]:
 
 
 def _frame(nodes: list[Node]) -> tuple[np.ndarray, float]:
-    """Centre and radius of a sphere holding every node's world bounding box."""
+    """Centre (of the world bounding box) and radius (to the farthest vertex) holding every node."""
     if not nodes:
         return np.zeros(3), 1.0
-    corners = []
-    for n in nodes:
-        lo, hi = n.mesh.bounds()
-        box = np.array(
-            [[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
-        )
-        corners.append((n.matrix @ box.T).T[:, :3])
-    pts = np.concatenate(corners)
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    return (lo + hi) / 2, max(float(np.linalg.norm(hi - lo)) / 2, 1e-6)
+    points = [n.mesh.positions.astype(np.float64) @ n.matrix[:3, :3].T + n.matrix[:3, 3] for n in nodes]
+    lo = np.min([p.min(axis=0) for p in points], axis=0)
+    hi = np.max([p.max(axis=0) for p in points], axis=0)
+    centre = (lo + hi) / 2
+    radius = max(float(np.linalg.norm(p - centre, axis=1).max()) for p in points)
+    return centre, max(radius, 1e-6)
 
 
 def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | None) -> View:

@@ -59,7 +59,9 @@ def _check_objects(scene: Scene, src: Source, names: dict) -> None:
             seen[obj.name] = i
         scale = obj.scale if isinstance(obj.scale, tuple) else (obj.scale,)
         if any(s <= 0 for s in scale):
-            raise src.error(("objects", i, "scale"), f"every scale must be > 0, got {obj.scale}")
+            shown = ", ".join(f"{v:g}" for v in scale)
+            shown = f"[{shown}]" if isinstance(obj.scale, tuple) else shown
+            raise src.error(("objects", i, "scale"), f"every scale must be > 0, got {shown}")
         if obj.parent is not None and obj.parent not in names:
             raise src.error(("objects", i, "parent"), _unknown_parent(obj.parent, names))
     for i in range(len(scene.objects)):

@@ -53,9 +53,17 @@ def display_path(path: Path, roots: tuple[Path, ...] = ()) -> str:
     return str(path)
 
 
-def find_file(name: str, search: tuple[Path, ...], relative_to: Path | None = None) -> Path | None:
-    candidates = ([relative_to / name] if relative_to else []) + [d / name for d in search]
-    return next((c.resolve() for c in candidates if c.is_file()), None)
+def find_file(name: str, search: tuple[Path, ...], from_dir: str = "") -> tuple[Path, str] | None:
+    """(file, logical name) of an include: relative to the including file's folder, then to each
+    root; the roots are layered (a user folder over the built-in glsl/), so a chunk is overridden
+    by name even when a built-in file includes it."""
+    logical = [f"{from_dir}/{name}" if from_dir else name, name]
+    for rel in dict.fromkeys(logical):
+        for root in search:
+            candidate = root / rel
+            if candidate.is_file():
+                return candidate.resolve(), Path(rel).as_posix()
+    return None
 
 
 def line_directive(file_id: int, line: int) -> str:
@@ -74,13 +82,13 @@ def define_lines(defines: dict[str, str | int | None]) -> list[str]:
 def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = None) -> Assembled:
     """The complete source for ``stage_file`` (found in ``search``) specialised by ``defines``."""
     search = search or (builtin_glsl_dir(),)
-    top = find_file(stage_file, search)
-    if top is None:
+    found = find_file(stage_file, search)
+    if found is None:
         raise ShaderError(f"shader file not found: {stage_file} (searched {', '.join(map(str, search))})")
     files: list[Path] = []
     out: list[str] = [VERSION, *define_lines(defines)]
 
-    def include(path: Path, stack: tuple[Path, ...], where: str) -> None:
+    def include(path: Path, logical: str, stack: tuple[Path, ...], where: str) -> None:
         if path in stack:
             chain = " -> ".join(display_path(p, search) for p in (*stack, path))
             raise ShaderError(f"{where}: #include cycle: {chain}")
@@ -103,13 +111,14 @@ def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = N
                 out.append(line)
                 continue
             here = f"{display_path(path, search)}:{number}"
-            target = find_file(m.group(1), search, path.parent)
+            parent = Path(logical).parent.as_posix()
+            target = find_file(m.group(1), search, "" if parent == "." else parent)
             if target is None:
                 raise ShaderError(f'{here}: #include "{m.group(1)}" not found')
-            include(target, (*stack, path), here)
+            include(*target, (*stack, path), here)
             out.append(line_directive(file_id, number + 1))
 
-    include(top, (), stage_file)
+    include(*found, (), stage_file)
     return Assembled(
         "\n".join(out) + "\n",
         tuple(files),
