@@ -49,12 +49,22 @@ class GpuContext:
             "max_samples": self.ctx.max_samples,
         }
 
+    def use(self) -> None:
+        """Make this context current, if it is not already.
+
+        Never released back with __exit__: on llvmpipe each release and re-acquire costs about 2 ms
+        a frame (a third of a 512x512 frame), so the context stays current until another is used.
+        """
+        if _CURRENT[0] is not self:
+            self.ctx.__enter__()
+            _CURRENT[0] = self
+
     def release(self) -> None:
         if self.ctx is not None:
-            # Current while it is destroyed; no __exit__ after, the context object is gone by then.
-            self.ctx.__enter__()
+            self.use()  # current while it is destroyed
             self.ctx.release()
             self.ctx = None
+            _CURRENT[0] = None
 
     def __enter__(self) -> GpuContext:
         return self
@@ -64,6 +74,7 @@ class GpuContext:
 
 
 CREATED = {"count": 0}  # contexts made in this process: tests check that a batch makes one
+_CURRENT: list[GpuContext | None] = [None]  # the context last made current in this process
 
 
 def create_context(backend: str | None = None) -> GpuContext:
@@ -83,6 +94,8 @@ def create_context(backend: str | None = None) -> GpuContext:
             )
             continue
         CREATED["count"] += 1
-        return GpuContext(ctx, name)
+        gpu = GpuContext(ctx, name)
+        _CURRENT[0] = gpu  # a new context is current
+        return gpu
     install = " or ".join(f"{PACKAGES[n]} ({n})" for n in order)
     raise ContextError(f"no headless OpenGL 3.3 context ({'; '.join(failures)}); install {install}")

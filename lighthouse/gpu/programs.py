@@ -13,7 +13,7 @@ _STAGE = re.compile(r"^(vertex|fragment|geometry)_shader\s*=+\s*(?P<log>.*)$", r
 
 
 class ProgramCache:
-    """Call with the context current (``with ctx:``), as the Frame does."""
+    """Call with the context current (``GpuContext.use()``), as the Frame does."""
 
     def __init__(self, ctx, search: tuple[Path, ...] | None = None, stats: dict | None = None) -> None:
         self.ctx = ctx

@@ -8,7 +8,8 @@ from lighthouse.errors import RenderError
 
 
 class Target:
-    """A float framebuffer of ``size`` with ``samples`` MSAA samples, read back as (H, W, 4) top-down."""
+    """A float framebuffer of ``size`` with ``samples`` MSAA samples, read back as (H, W, 4) top-down
+    (a view with a negative row stride: every frame gets its own array)."""
 
     def __init__(self, ctx, size: tuple[int, int], samples: int = 1) -> None:
         self.ctx, self.size, self.samples = ctx, size, samples
@@ -34,8 +35,10 @@ class Target:
         if self.resolved is not self.fbo:
             self.ctx.copy_framebuffer(self.resolved, self.fbo)
         w, h = self.size
-        data = self.resolved.read(components=4, dtype="f4")
-        return np.frombuffer(data, dtype=np.float32).reshape(h, w, 4)[::-1].copy()
+        image = np.empty((h, w, 4), dtype=np.float32)
+        self.resolved.read_into(image, components=4, dtype="f4")
+        # GL's rows run bottom-up: a flipped view, not a copy (a 4 MB copy is a tenth of a frame).
+        return image[::-1]
 
     def release(self) -> None:
         for obj in self._objects:

@@ -1,6 +1,13 @@
-"""The forward pass: every object drawn once with its specialised program into the frame's target."""
+"""The forward pass: every object drawn once with its specialised program into the frame's target.
+
+A scene is planned once (programs compiled, meshes uploaded, every uniform packed to bytes) and the
+plan is kept, so re-rendering a scene (the bench, hot reload) only writes bytes and draws.
+"""
 
 from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -10,21 +17,45 @@ from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import FORWARD_STAGES, program_features
 
 
-def _set(program, name: str, value) -> None:
-    """Set a float uniform the program uses; the compiler drops unused ones, which is not an error."""
-    if name in program:
-        program[name].write(np.ascontiguousarray(value, dtype=np.float32).tobytes())
+@dataclass(frozen=True, eq=False)
+class Draw:
+    vao: object
+    uniforms: tuple[tuple[object, bytes], ...]  # (uniform, packed value) for what the program uses
+    cull: bool
 
 
-def _set_matrix(program, name: str, m: np.ndarray) -> None:
-    if name in program:
-        program[name].write(maths.gl_bytes(m))
+def _floats(value) -> bytes:
+    return np.ascontiguousarray(value, dtype=np.float32).tobytes()
+
+
+def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:
+    space = lighting_space(scene, node, view)
+    toward_viewer = maths.normalize(scene.view.position - scene.view.target)
+    m = node.material
+    values = {
+        "u_mvp": maths.gl_bytes(proj @ view @ node.matrix),
+        "u_to_space": maths.gl_bytes(space.model_to_space),
+        "u_normal_to_space": maths.gl_bytes(maths.normal_matrix(space.model_to_space)),
+        "u_eye": _floats(space.point(scene.view.position)),
+        "u_view_dir": _floats(space.direction(toward_viewer)),
+        "u_length_to_world": _floats(space.length_to_world),
+        "u_albedo": _floats(m.color),
+        "u_ka": _floats(m.ka),
+        "u_kd": _floats(m.kd),
+        "u_ks": _floats(m.ks),
+        "u_shininess": _floats(m.shininess),
+        "u_blinn_exponent": _floats(node.shading.blinn_exponent),
+    }
+    values.update({name: _floats(v) for name, v in light_uniforms(scene, space).items()})
+    return values
 
 
 class ForwardPass:
-    def __init__(self, programs, meshes) -> None:
+    def __init__(self, programs, meshes, keep: int = 16) -> None:
         self.programs = programs
         self.meshes = meshes
+        self.keep = keep
+        self._plans: OrderedDict[int, tuple[ResolvedScene, list[Draw]]] = OrderedDict()
 
     def programs_for(self, scene: ResolvedScene) -> list[tuple]:
         """(node, features, program) for every node: compiles what the scene needs, once."""
@@ -34,34 +65,26 @@ class ForwardPass:
             out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines(), f.key)))
         return out
 
-    def run(self, ctx, scene: ResolvedScene, size: tuple[int, int]) -> None:
-        w, h = size
-        view = scene.view.view_matrix()
-        proj = scene.view.projection_matrix(w / h)
-        eye_world = scene.view.position
-        toward_viewer = maths.normalize(scene.view.position - scene.view.target)
+    def plan(self, scene: ResolvedScene) -> list[Draw]:
+        hit = self._plans.get(id(scene))
+        if hit is not None and hit[0] is scene:
+            return hit[1]
+        w, h = scene.render.size
+        view, proj = scene.view.view_matrix(), scene.view.projection_matrix(w / h)
+        draws = []
         for node, features, program in self.programs_for(scene):
-            space = lighting_space(scene, node, view)
-            _set_matrix(program, "u_mvp", proj @ view @ node.matrix)
-            _set_matrix(program, "u_to_space", space.model_to_space)
-            _set_matrix(program, "u_normal_to_space", maths.normal_matrix(space.model_to_space))
-            _set(program, "u_eye", space.point(eye_world))
-            _set(program, "u_view_dir", space.direction(toward_viewer))
-            _set(program, "u_length_to_world", space.length_to_world)
-            m = node.material
-            _set(program, "u_albedo", m.color)
-            for name, value in (
-                ("u_ka", m.ka),
-                ("u_kd", m.kd),
-                ("u_ks", m.ks),
-                ("u_shininess", m.shininess),
-                ("u_blinn_exponent", node.shading.blinn_exponent),
-            ):
-                _set(program, name, value)
-            for name, value in light_uniforms(scene, space).items():
-                _set(program, name, value)
-            ctx.enable_only(
-                ctx.DEPTH_TEST | (0 if features.two_sided or not node.mesh.closed else ctx.CULL_FACE)
-            )
+            values = _uniform_values(scene, node, view, proj)
+            uniforms = tuple((program[name], data) for name, data in values.items() if name in program)
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
-            gpu.vao(program).render()
+            draws.append(Draw(gpu.vao(program), uniforms, cull=node.mesh.closed and not features.two_sided))
+        self._plans[id(scene)] = (scene, draws)  # the scene is kept, so its id is not reused meanwhile
+        while len(self._plans) > self.keep:
+            self._plans.popitem(last=False)
+        return draws
+
+    def run(self, ctx, scene: ResolvedScene) -> None:
+        for draw in self.plan(scene):
+            for uniform, data in draw.uniforms:
+                uniform.write(data)
+            ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0))
+            draw.vao.render()

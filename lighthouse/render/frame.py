@@ -42,24 +42,23 @@ class Frame:
     def prepare(self, scene: ResolvedScene) -> None:
         """Compile every program the scene needs (separately timed by the bench)."""
         self.check_limits(scene)
-        with self.ctx:
-            self.forward.programs_for(scene)
+        self.gpu.use()
+        self.forward.plan(scene)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
         """The scene as linear RGBA float32, (H, W, 4), row 0 at the top."""
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
-        # Made current on every call: another context (a second Session in this process) may be.
-        with self.ctx:
-            target = self.targets.get(size, samples)
-            target.fbo.use()
-            self.ctx.viewport = (0, 0, *size)
-            target.fbo.clear(*background_rgba(scene.render.background), depth=1.0)
-            self.forward.run(self.ctx, scene, size)
-            return target.read()
+        self.gpu.use()  # another context (a second Session in this process) may be current
+        target = self.targets.get(size, samples)
+        target.fbo.use()
+        self.ctx.viewport = (0, 0, *size)
+        target.fbo.clear(*background_rgba(scene.render.background), depth=1.0)
+        self.forward.run(self.ctx, scene)
+        return target.read()
 
     def release(self) -> None:
-        with self.ctx:
-            self.targets.release()
-            self.meshes.release()
-            self.programs.release()
+        self.gpu.use()
+        self.targets.release()
+        self.meshes.release()
+        self.programs.release()

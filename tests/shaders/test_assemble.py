@@ -73,7 +73,8 @@ def test_compile_error_names_the_original_file_and_line_through_includes(session
     user = write(tmp_path / "glsl", {"lib/blinn_phong.glsl": "\n".join(text) + "\n"})
     ctx = session.frame.ctx
     cache = ProgramCache(ctx, (user, builtin_glsl_dir()))
-    with ctx, pytest.raises(ShaderError) as info:
+    session.frame.gpu.use()
+    with pytest.raises(ShaderError) as info:
         cache.get(FORWARD_STAGES, FEATURES.defines(), FEATURES.key)
     message = str(info.value)
     first = message.splitlines()[0]
@@ -96,8 +97,8 @@ def test_every_builtin_program_compiles(session):
             ("world", 0, 0, 0, False, False),
         )
     ]
-    with ctx:
-        for f in combos:
-            cache.get(FORWARD_STAGES, f.defines(), f.key)
-        assert cache.stats["programs_compiled"] == len({f.key for f in combos})
-        cache.release()
+    session.frame.gpu.use()
+    for f in combos:
+        cache.get(FORWARD_STAGES, f.defines(), f.key)
+    assert cache.stats["programs_compiled"] == len({f.key for f in combos})
+    cache.release()

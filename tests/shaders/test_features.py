@@ -31,16 +31,18 @@ def test_defines_follow_the_scene_and_nothing_unused_is_compiled():
 
 
 def test_one_program_per_distinct_feature_set(session):
-    scene = resolve(scene_from_text(SCENE))
     frame = session.frame
     before = dict(frame.programs.stats)
-    frame.render(scene)
-    frame.render(scene)
+    frame.render(resolve(scene_from_text(SCENE)))
     compiled = frame.programs.stats["programs_compiled"] - before["programs_compiled"]
     assert compiled <= 2  # a/b share one program, c has its own (fewer if an earlier test made them)
-    assert frame.programs.stats["program_hits"] - before["program_hits"] >= 4
+    scene = resolve(scene_from_text(SCENE))  # an equal scene, resolved anew: nothing to compile
+    hits = frame.programs.stats["program_hits"]
+    frame.render(scene)
+    assert frame.programs.stats["programs_compiled"] - before["programs_compiled"] == compiled
+    assert frame.programs.stats["program_hits"] - hits == 3
     f = program_features(scene, scene.nodes[0])
-    with frame.ctx:
-        prog = frame.programs.get(("forward.vert", "forward.frag"), f.defines(), f.key)
+    frame.gpu.use()
+    prog = frame.programs.get(("forward.vert", "forward.frag"), f.defines(), f.key)
     names = set(prog)
     assert "u_point_position" in names and not any(n.startswith(("u_spot", "u_dir")) for n in names)

@@ -25,19 +25,19 @@ void main() {{
 def test_guards_give_defined_values(session):
     ctx = session.frame.ctx
     common = (builtin_glsl_dir() / "lib" / "common.glsl").read_text()
-    with ctx:
-        prog = ctx.program(vertex_shader=VS, fragment_shader=FS.format(common=common))
-        color = ctx.renderbuffer((3, 1), 4, dtype="f4")
-        fbo = ctx.framebuffer([color])
-        vao = ctx.vertex_array(prog, [])
-        try:
-            fbo.use()
-            ctx.viewport = (0, 0, 3, 1)
-            vao.render(vertices=3)
-            out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(3, 4)
-        finally:
-            for obj in (vao, fbo, color, prog):
-                obj.release()
+    session.frame.gpu.use()
+    prog = ctx.program(vertex_shader=VS, fragment_shader=FS.format(common=common))
+    color = ctx.renderbuffer((3, 1), 4, dtype="f4")
+    fbo = ctx.framebuffer([color])
+    vao = ctx.vertex_array(prog, [])
+    try:
+        fbo.use()
+        ctx.viewport = (0, 0, 3, 1)
+        vao.render(vertices=3)
+        out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(3, 4)
+    finally:
+        for obj in (vao, fbo, color, prog):
+            obj.release()
     np.testing.assert_array_equal(out[0], [0, 0, 0, 1])  # zero vector -> 0, not NaN
     np.testing.assert_allclose(out[1], [1, 0, 0, 0.25], atol=1e-6)  # 0^0 = 1, clamps to [0, 1]
     np.testing.assert_allclose(out[2], [0, 1, 0.5, 1], atol=1e-6)  # equal edges: a hard step

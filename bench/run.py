@@ -1,0 +1,145 @@
+"""``make bench``: lighthouse's cost against a minimal hand-written ModernGL program, in one run.
+
+Measures, for the reference sphere (scenes/reference_sphere.yaml, 512x512):
+  cold start  process start to PNG written, median of several runs, interleaved with the baseline;
+  frame time  one frame in a warm process (uniforms, draw, float readback), median after warm-up;
+  batch       50 scenes in one process against the same 50 in 50 processes.
+Every figure is a ratio measured in the same run, since the machine is shared and noisy.
+Writes bench/results/core.json.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENE = ROOT / "scenes" / "reference_sphere.yaml"
+LIGHTHOUSE = [sys.executable, "-m", "lighthouse"]
+MINIMAL = [sys.executable, str(ROOT / "bench" / "minimal.py")]
+
+
+def timed(cmd: list[str]) -> float:
+    t = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t
+
+
+def cold_start(runs: int, out: Path) -> dict:
+    ours, base = [], []
+    for _ in range(runs):  # interleaved, so drift on the machine hits both alike
+        base.append(timed([*MINIMAL, str(out / "minimal.png")]))
+        ours.append(timed([*LIGHTHOUSE, "render", str(SCENE), "-o", str(out / "lighthouse.png")]))
+    m_ours, m_base = statistics.median(ours), statistics.median(base)
+    return {"lighthouse_s": m_ours, "minimal_s": m_base, "ratio": m_ours / m_base, "runs": runs}
+
+
+def frame_time(frames: int) -> dict:
+    code = (
+        "import sys, time, statistics\n"
+        "from lighthouse.render import Session\n"
+        "s = Session(); sc = s.load(sys.argv[1])\n"
+        "for _ in range(3): s.render(sc)\n"
+        "t = []\n"
+        f"for _ in range({frames}):\n"
+        "    a = time.perf_counter(); s.render(sc); t.append(time.perf_counter() - a)\n"
+        "print(statistics.median(t))\n"
+    )
+    ours, base = [], []
+    for _ in range(3):
+        base.append(
+            float(
+                subprocess.run(
+                    [*MINIMAL, "--frames", str(frames)], check=True, capture_output=True, text=True
+                ).stdout
+            )
+        )
+        ours.append(
+            float(
+                subprocess.run(
+                    [sys.executable, "-c", code, str(SCENE)], check=True, capture_output=True, text=True
+                ).stdout
+            )
+        )
+    m_ours, m_base = statistics.median(ours), statistics.median(base)
+    return {"lighthouse_s": m_ours, "minimal_s": m_base, "ratio": m_ours / m_base, "frames": frames}
+
+
+def batch(count: int, out: Path) -> dict:
+    scenes = out / "scenes"
+    scenes.mkdir(exist_ok=True)
+    text = SCENE.read_text()
+    models = ["lambert", "half-lambert", "phong", "blinn-phong"]
+    precisions = ["face", "vertex", "fragment"]
+    paths = []
+    for i in range(count):
+        t = text.replace("model: blinn-phong", f"model: {models[i % 4]}")
+        t = t.replace("precision: fragment", f"precision: {precisions[i % 3]}")
+        t = t.replace("color: [0.8, 0.3, 0.2]", f"color: [0.8, {0.2 + 0.6 * i / count:.3f}, 0.2]")
+        t = t.replace("size: [512, 512]", "size: [256, 256]")
+        p = scenes / f"scene_{i:02d}.yaml"
+        p.write_text(t)
+        paths.append(str(p))
+    one = timed([*LIGHTHOUSE, "render", *paths, "-o", str(out / "one")])
+    many = sum(timed([*LIGHTHOUSE, "render", p, "-o", str(out / "many") + "/"]) for p in paths)
+    return {"one_process_s": one, "separate_processes_s": many, "speedup": many / one, "scenes": count}
+
+
+def machine() -> dict:
+    from lighthouse.gpu.context import create_context
+
+    with create_context() as gpu:
+        info = gpu.info()
+    return {
+        "python": platform.python_version(),
+        "cpu_count": __import__("os").cpu_count(),
+        "platform": platform.platform(),
+        "backend": info["backend"],
+        "renderer": info["GL_RENDERER"],
+        "gl_version": info["GL_VERSION"],
+    }
+
+
+def main() -> None:
+    from lighthouse import __version__
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp)
+        results = {"version": __version__, "machine": machine()}
+        print(
+            f"machine: {results['machine']['renderer']} via {results['machine']['backend']}, "
+            f"{results['machine']['cpu_count']} cores",
+            flush=True,
+        )
+        results["cold_start"] = c = cold_start(9, out)
+        print(
+            f"cold start   lighthouse {c['lighthouse_s'] * 1000:6.0f} ms"
+            f"   minimal {c['minimal_s'] * 1000:6.0f} ms   ratio {c['ratio']:.2f}  (aim <= 1.5)",
+            flush=True,
+        )
+        results["frame"] = f = frame_time(40)
+        print(
+            f"frame time   lighthouse {f['lighthouse_s'] * 1000:6.1f} ms"
+            f"   minimal {f['minimal_s'] * 1000:6.1f} ms   ratio {f['ratio']:.2f}  (aim <= 1.3)",
+            flush=True,
+        )
+        results["batch"] = b = batch(50, out)
+        print(
+            f"50 scenes    one process {b['one_process_s']:6.2f} s"
+            f"   50 processes {b['separate_processes_s']:6.2f} s   speedup {b['speedup']:.1f}x  (aim >= 5)",
+            flush=True,
+        )
+    dest = ROOT / "bench" / "results"
+    dest.mkdir(exist_ok=True)
+    (dest / "core.json").write_text(json.dumps(results, indent=2) + "\n")
+    print(f"wrote {dest / 'core.json'}")
+
+
+if __name__ == "__main__":
+    main()
