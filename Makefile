@@ -29,3 +29,9 @@ lint: setup
 
 clean:
 	rm -rf $(VENV) out
+
+readme-keys: setup
+	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('README.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
+
+readme-images: setup
+	$(BIN)/lighthouse render scenes/*.yaml -o docs/images/
