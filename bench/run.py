@@ -106,6 +106,14 @@ def machine() -> dict:
     }
 
 
+def report(name: str, ours: float, base: float, ratio: float, word: str, aim: str) -> None:
+    print(
+        f"{name:12s} lighthouse {ours * 1000:8.1f} ms   baseline {base * 1000:8.1f} ms   {word} {ratio:5.2f}"
+        f"  (aim {aim})",
+        flush=True,
+    )
+
+
 def main() -> None:
     from lighthouse import __version__
 
@@ -118,23 +126,11 @@ def main() -> None:
             flush=True,
         )
         results["cold_start"] = c = cold_start(9, out)
-        print(
-            f"cold start   lighthouse {c['lighthouse_s'] * 1000:6.0f} ms"
-            f"   minimal {c['minimal_s'] * 1000:6.0f} ms   ratio {c['ratio']:.2f}  (aim <= 1.5)",
-            flush=True,
-        )
+        report("cold start", c["lighthouse_s"], c["minimal_s"], c["ratio"], "ratio", "<= 1.5")
         results["frame"] = f = frame_time(40)
-        print(
-            f"frame time   lighthouse {f['lighthouse_s'] * 1000:6.1f} ms"
-            f"   minimal {f['minimal_s'] * 1000:6.1f} ms   ratio {f['ratio']:.2f}  (aim <= 1.3)",
-            flush=True,
-        )
+        report("frame time", f["lighthouse_s"], f["minimal_s"], f["ratio"], "ratio", "<= 1.3")
         results["batch"] = b = batch(50, out)
-        print(
-            f"50 scenes    one process {b['one_process_s']:6.2f} s"
-            f"   50 processes {b['separate_processes_s']:6.2f} s   speedup {b['speedup']:.1f}x  (aim >= 5)",
-            flush=True,
-        )
+        report("50 scenes", b["one_process_s"], b["separate_processes_s"], b["speedup"], "speedup", ">= 5")
     dest = ROOT / "bench" / "results"
     dest.mkdir(exist_ok=True)
     (dest / "core.json").write_text(json.dumps(results, indent=2) + "\n")

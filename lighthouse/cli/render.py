@@ -10,6 +10,7 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
+from lighthouse.cli.options import glsl_option, set_option
 from lighthouse.errors import LighthouseError, SceneError
 
 
@@ -68,20 +69,8 @@ def png_text(scene, version: str) -> dict[str, str]:
     default=None,
     help="Override render.format (default: the -o suffix, else the scene's).",
 )
-@click.option(
-    "--set",
-    "sets",
-    multiple=True,
-    metavar="KEY.PATH=VALUE",
-    help="Override any scene key, e.g. --set shading.model=phong (repeatable).",
-)
-@click.option(
-    "--glsl",
-    "glsl_dir",
-    type=click.Path(path_type=Path, file_okay=False, exists=True),
-    default=None,
-    help="A folder of GLSL files that override or add to the built-in glsl/ by name.",
-)
+@set_option
+@glsl_option
 @click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )

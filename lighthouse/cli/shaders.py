@@ -7,18 +7,13 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
+from lighthouse.cli.options import glsl_option, set_option
 
 
 @click.command("shaders")
 @click.argument("scene", type=click.Path(path_type=Path, dir_okay=False))
-@click.option("--set", "sets", multiple=True, metavar="KEY.PATH=VALUE", help="Override a scene key first.")
-@click.option(
-    "--glsl",
-    "glsl_dir",
-    type=click.Path(path_type=Path, file_okay=False, exists=True),
-    default=None,
-    help="A folder of GLSL files that override or add to the built-in glsl/ by name.",
-)
+@set_option
+@glsl_option
 @click.option(
     "--list", "only_list", is_flag=True, help="List the programs and their defines, not the sources."
 )
