@@ -9,10 +9,14 @@ in vec3 v_color_back;
 #endif
 #else
 #include "lib/surface.glsl"
+#include "lib/albedo.glsl"
 #include "lib/lights_pars.glsl"
 #include "lib/models.glsl"
 #include "lib/light_loop.glsl"
 in vec3 v_position;
+#ifdef USE_ALBEDO_MAP
+in vec2 v_uv;
+#endif
 #ifdef PRECISION_FACE
 flat in vec3 v_normal;
 #else
@@ -38,7 +42,12 @@ void main() {
 #ifdef USE_TWO_SIDED
     if (!gl_FrontFacing) N = -N;
 #endif
-    vec3 color = shade(make_surface(v_position, N));
+#ifdef USE_ALBEDO_MAP
+    vec3 albedo = surface_albedo(v_uv);
+#else
+    vec3 albedo = u_albedo;
+#endif
+    vec3 color = shade(make_surface(v_position, N, albedo));
 #endif
     f_color = vec4(color, 1.0);
 }

@@ -5,9 +5,13 @@
 
 layout(location = POSITION_LOC) in vec3 a_position;
 layout(location = NORMAL_LOC) in vec3 a_normal;
+#ifdef USE_ALBEDO_MAP
+layout(location = UV_LOC) in vec2 a_uv;
+#endif
 
 #ifdef PRECISION_VERTEX
 #include "lib/surface.glsl"
+#include "lib/albedo.glsl"
 #include "lib/lights_pars.glsl"
 #include "lib/models.glsl"
 #include "lib/light_loop.glsl"
@@ -17,6 +21,9 @@ out vec3 v_color_back;
 #endif
 #else
 out vec3 v_position;
+#ifdef USE_ALBEDO_MAP
+out vec2 v_uv;
+#endif
 #ifdef PRECISION_FACE
 flat out vec3 v_normal;  // one normal per face: the mesh was unwelded with face normals
 #else
@@ -29,7 +36,12 @@ void main() {
     vec3 P, N;
     to_lighting_space(a_position, a_normal, P, N);
 #ifdef PRECISION_VERTEX
-    Surface s = make_surface(P, safe_normalize(N));
+#ifdef USE_ALBEDO_MAP
+    vec3 albedo = surface_albedo_lod0(a_uv);
+#else
+    vec3 albedo = u_albedo;
+#endif
+    Surface s = make_surface(P, safe_normalize(N), albedo);
     v_color = shade(s);
 #ifdef USE_TWO_SIDED
     s.normal = -s.normal;
@@ -38,5 +50,8 @@ void main() {
 #else
     v_position = P;
     v_normal = N;
+#ifdef USE_ALBEDO_MAP
+    v_uv = a_uv;
+#endif
 #endif
 }

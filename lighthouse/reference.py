@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 Vec3 = tuple[float, float, float]
-MODELS = ("lambert", "half-lambert", "phong", "blinn-phong")
+MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
 
 
 @dataclass(frozen=True)
@@ -44,6 +44,22 @@ class RefMaterial:
 
 
 @dataclass(frozen=True, eq=False)
+class RefNPR:
+    """The non-photorealistic models' parameters: a baked ramp table (entry i for I' in
+    [i/n, (i+1)/n)), Gooch's colours and weights, and cel's specular threshold."""
+
+    ramp: np.ndarray | None = None  # (n, 3)
+    cool: Vec3 = (0.0, 0.0, 1.0)
+    warm: Vec3 = (1.0, 1.0, 0.0)
+    b: float = 0.4
+    y: float = 0.4
+    alpha: float = 0.2
+    beta: float = 0.6
+    reserialize: bool = True
+    cel_specular: float | None = None
+
+
+@dataclass(frozen=True, eq=False)
 class RefObject:
     shape: str
     matrix: np.ndarray
@@ -51,6 +67,7 @@ class RefObject:
     model: str
     blinn_exponent: float = 4.0
     two_sided: bool = True
+    npr: RefNPR | None = None
 
 
 @dataclass(frozen=True)
@@ -176,6 +193,7 @@ def shade(
     material: RefMaterial,
     lights: Sequence[RefLight],
     blinn_exponent: float = 4.0,
+    npr: RefNPR | None = None,
 ) -> np.ndarray:
     """Linear rgb (..., 3) of a lighting model of conventions.md at points P, normals N, views V."""
     if model not in MODELS:
@@ -186,9 +204,9 @@ def shade(
     P = np.broadcast_to(P, shape)
     albedo = np.asarray(material.color, dtype=np.float64)
     out = np.zeros(shape)
-    specular = model in ("phong", "blinn-phong")
-    if specular:
+    if model in ("phong", "blinn-phong", "cel"):
         out += material.ka * albedo
+    npr = npr or RefNPR()
     # A negative exponent would make 0^a infinite; conventions only define a >= 0.
     a = max(float(material.shininess), 0.0)
     for light in lights:
@@ -197,9 +215,21 @@ def shade(
         if model == "lambert":
             out += radiance * albedo * np.maximum(NL, 0.0)
         elif model == "half-lambert":
-            # A light on the surface (L = 0) is no light, not the 0.5 of a grazing one.
-            lit = _dot(L, L) > 0.0
-            out += radiance * albedo * np.where(lit, 0.5 * NL + 0.5, 0.0)
+            out += radiance * albedo * _serialized(NL, L)
+        elif model == "cel":
+            out += radiance * albedo * _ramp(npr.ramp, _serialized(NL, L))
+            if npr.cel_specular is not None:
+                spec = np.power(np.clip(_dot(N, _normalize(L + V)), 0.0, 1.0), max(blinn_exponent, 0.0) * a)
+                out += radiance * material.ks * ((NL > 0.0) & (spec >= npr.cel_specular))
+        elif model in ("gooch", "cel-gooch"):
+            t = _serialized(NL, L)
+            if model == "cel-gooch":
+                t = _ramp(npr.ramp, t)[..., :1]
+            if npr.reserialize:
+                t = 0.5 * t + 0.25
+            k_cool = npr.b * np.asarray(npr.cool) + npr.alpha * albedo
+            k_warm = npr.y * np.asarray(npr.warm) + npr.beta * albedo
+            out += radiance * ((1.0 - t) * k_cool + t * k_warm)
         else:
             if model == "phong":
                 base, e = _dot(2.0 * NL * N - L, V), a
@@ -208,6 +238,20 @@ def shade(
             s = np.where(NL > 0.0, np.power(np.maximum(base, 0.0), e), 0.0)
             out += radiance * (material.kd * albedo * np.maximum(NL, 0.0) + material.ks * s)
     return out
+
+
+def _serialized(NL: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """I' = 0.5 N.L + 0.5, and 0 where L = 0 (a light on the surface is no light)."""
+    return np.where(_dot(L, L) > 0.0, 0.5 * NL + 0.5, 0.0)
+
+
+def _ramp(table: np.ndarray | None, x: np.ndarray) -> np.ndarray:
+    """The baked ramp's entry for I' = x: floor(x * n), clamped."""
+    if table is None:
+        raise ValueError("cel models need a ramp table")
+    n = len(table)
+    index = np.clip(np.floor(x[..., 0] * n).astype(np.int64), 0, n - 1)
+    return np.asarray(table, dtype=np.float64)[index]
 
 
 def _roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
@@ -274,7 +318,7 @@ def render_reference(
         if obj.shape == "plane" and obj.two_sided:
             n = np.where(_dot(n, d) > 0.0, -n, n)
         v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
-        rgb[sel] = shade(obj.model, p, n, v, obj.material, lights, obj.blinn_exponent)
+        rgb[sel] = shade(obj.model, p, n, v, obj.material, lights, obj.blinn_exponent, obj.npr)
         P[sel], N[sel] = p, n
     rgba = np.empty((w * h, 4))
     rgba[:] = np.asarray(background, dtype=np.float64)

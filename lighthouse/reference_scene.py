@@ -7,11 +7,26 @@ and planes; any other mesh has no exact answer and is an error.
 from __future__ import annotations
 
 from lighthouse.errors import SceneError
-from lighthouse.reference import RefCamera, RefImage, RefLight, RefMaterial, RefObject, render_reference
+from lighthouse.reference import (
+    RefCamera,
+    RefImage,
+    RefLight,
+    RefMaterial,
+    RefNPR,
+    RefObject,
+    render_reference,
+)
 from lighthouse.render.frame import background_rgba
 from lighthouse.scene.resolve import ResolvedScene
 
 ANALYTIC = {"sphere": "sphere", "icosphere": "sphere", "plane": "plane"}
+
+
+def _npr(node) -> RefNPR:
+    s, g = node.shading, node.shading.gooch
+    return RefNPR(
+        node.ramp, tuple(g.cool), tuple(g.warm), g.b, g.y, g.alpha, g.beta, g.reserialize, s.cel_specular
+    )
 
 
 def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], list[RefLight]]:
@@ -36,6 +51,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 node.shading.model,
                 node.shading.blinn_exponent,
                 node.shading.two_sided,
+                _npr(node),
             )
         )
     lights = [

@@ -31,6 +31,6 @@ vec3 view_direction(vec3 position) {
 #endif
 }
 
-Surface make_surface(vec3 position, vec3 normal) {
-    return Surface(position, normal, view_direction(position), u_albedo);
+Surface make_surface(vec3 position, vec3 normal, vec3 albedo) {
+    return Surface(position, normal, view_direction(position), albedo);
 }

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from lighthouse.scene.geometry import MeshData, unweld
-from lighthouse.shaders.features import NORMAL_LOC, POSITION_LOC
+from lighthouse.shaders.features import NORMAL_LOC, POSITION_LOC, UV_LOC
 
 
 class GpuMesh:
@@ -15,6 +15,9 @@ class GpuMesh:
         self.positions = ctx.buffer(np.ascontiguousarray(mesh.positions, dtype="f4").tobytes())
         self.normals = ctx.buffer(np.ascontiguousarray(mesh.normals, dtype="f4").tobytes())
         self.indices = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype="u4").tobytes())
+        self.uvs = (
+            None if mesh.uvs is None else ctx.buffer(np.ascontiguousarray(mesh.uvs, dtype="f4").tobytes())
+        )
         self._vaos: dict[int, object] = {}
 
     def vao(self, program):
@@ -24,6 +27,8 @@ class GpuMesh:
             content = [(self.positions, "3f", "a_position")]
             if "a_normal" in program:
                 content.append((self.normals, "3f", "a_normal"))
+            if "a_uv" in program and self.uvs is not None:
+                content.append((self.uvs, "2f", "a_uv"))
             vao = self.ctx.vertex_array(program, content, index_buffer=self.indices, index_element_size=4)
             self._vaos[id(program)] = vao
         return vao
@@ -31,11 +36,12 @@ class GpuMesh:
     def release(self) -> None:
         for vao in self._vaos.values():
             vao.release()
-        for buf in (self.positions, self.normals, self.indices):
-            buf.release()
+        for buf in (self.positions, self.normals, self.indices, self.uvs):
+            if buf is not None:
+                buf.release()
 
 
-assert (POSITION_LOC, NORMAL_LOC) == (0, 1)  # the shaders' layout(location) match these buffers
+assert (POSITION_LOC, NORMAL_LOC, UV_LOC) == (0, 1, 2)  # the shaders' layout(location) match these buffers
 
 
 class MeshBuffers:

@@ -13,8 +13,11 @@ import numpy as np
 
 from lighthouse import maths
 from lighthouse.render.space import light_uniforms, lighting_space
+from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import FORWARD_STAGES, program_features
+
+RAMP_UNIT, ALBEDO_UNIT = 0, 1
 
 
 @dataclass(frozen=True, eq=False)
@@ -22,6 +25,7 @@ class Draw:
     vao: object
     uniforms: tuple[tuple[object, bytes], ...]  # (uniform, packed value) for what the program uses
     cull: bool
+    textures: tuple[tuple[object, int], ...] = ()  # (texture, unit)
 
 
 def _floats(value) -> bytes:
@@ -47,13 +51,29 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
         "u_blinn_exponent": _floats(node.shading.blinn_exponent),
     }
     values.update({name: _floats(v) for name, v in light_uniforms(scene, space).items()})
+    s = node.shading
+    g = s.gooch
+    values.update(
+        {
+            "u_cel_specular": _floats(s.cel_specular or 0.0),
+            "u_gooch_cool": _floats(g.cool),
+            "u_gooch_warm": _floats(g.warm),
+            "u_gooch_bya": _floats((g.b, g.y, g.alpha, g.beta)),
+            "u_ramp": np.int32(RAMP_UNIT).tobytes(),
+            "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes(),
+        }
+    )
+    if node.ramp is not None:
+        edges, bands = ramp_bands(node.ramp)
+        values.update({"u_ramp_edges": _floats(edges), "u_ramp_values": _floats(bands)})
     return values
 
 
 class ForwardPass:
-    def __init__(self, programs, meshes, keep: int = 16) -> None:
+    def __init__(self, programs, meshes, textures, keep: int = 16) -> None:
         self.programs = programs
         self.meshes = meshes
+        self.textures = textures
         self.keep = keep
         self._plans: OrderedDict[int, tuple[ResolvedScene, list[Draw]]] = OrderedDict()
 
@@ -76,7 +96,13 @@ class ForwardPass:
             values = _uniform_values(scene, node, view, proj)
             uniforms = tuple((program[name], data) for name, data in values.items() if name in program)
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
-            draws.append(Draw(gpu.vao(program), uniforms, cull=node.mesh.closed and not features.two_sided))
+            textures = []
+            if features.cel_method == "ramp":
+                textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
+            if node.albedo is not None:
+                textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
+            cull = node.mesh.closed and not features.two_sided
+            draws.append(Draw(gpu.vao(program), uniforms, cull, tuple(textures)))
         self._plans[id(scene)] = (scene, draws)  # the scene is kept, so its id is not reused meanwhile
         while len(self._plans) > self.keep:
             self._plans.popitem(last=False)
@@ -86,5 +112,7 @@ class ForwardPass:
         for draw in self.plan(scene):
             for uniform, data in draw.uniforms:
                 uniform.write(data)
+            for texture, unit in draw.textures:
+                texture.use(unit)
             ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0))
             draw.vao.render()

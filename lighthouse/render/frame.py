@@ -7,6 +7,7 @@ import numpy as np
 from lighthouse.gpu.meshes import MeshBuffers
 from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
+from lighthouse.gpu.textures import TextureCache
 from lighthouse.render.forward import ForwardPass
 from lighthouse.scene.resolve import ResolvedScene
 
@@ -25,7 +26,8 @@ class Frame:
         self.programs = ProgramCache(self.ctx, search, gpu.stats)
         self.meshes = MeshBuffers(self.ctx)
         self.targets = TargetPool(self.ctx)
-        self.forward = ForwardPass(self.programs, self.meshes)
+        self.textures = TextureCache(self.ctx)
+        self.forward = ForwardPass(self.programs, self.meshes, self.textures)
 
     def check_limits(self, scene: ResolvedScene) -> None:
         src, r = scene.file.source, scene.render
@@ -60,5 +62,6 @@ class Frame:
     def release(self) -> None:
         self.gpu.use()
         self.targets.release()
+        self.textures.release()
         self.meshes.release()
         self.programs.release()

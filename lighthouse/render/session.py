@@ -9,14 +9,14 @@ import numpy as np
 from lighthouse.gpu.context import GpuContext, create_context
 from lighthouse.render.frame import Frame
 from lighthouse.scene import ResolvedScene, load_scene, resolve
-from lighthouse.scene.meshes import MeshCache
+from lighthouse.scene.resolve import Resources
 
 
 class Session:
     def __init__(self, backend: str | None = None, search: tuple[Path, ...] | None = None) -> None:
         self.backend = backend
         self.search = search
-        self.meshes = MeshCache()
+        self.resources = Resources()
         self._gpu: GpuContext | None = None
         self._frame: Frame | None = None
 
@@ -33,7 +33,7 @@ class Session:
         return self._gpu.stats if self._gpu else {"programs_compiled": 0, "program_hits": 0}
 
     def load(self, path: str | Path, overrides=()) -> ResolvedScene:
-        return resolve(load_scene(path, overrides), self.meshes)
+        return resolve(load_scene(path, overrides), self.resources)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
         return self.frame.render(scene)

@@ -31,6 +31,11 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "projection": ("perspective", "orthographic"),
     "format": ("png", "exr"),
     "encoding": ("srgb", "linear"),
+    "method": model.OUTLINE_METHODS,
+    "cel_method": ("ramp", "branches"),
+    "units": ("pixels", "world"),
+    "source": ("depth", "normal", "color", "luminance"),
+    "albedo_wrap": ("repeat", "clamp"),
 }
 
 

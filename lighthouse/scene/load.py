@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from lighthouse.scene.convert import convert
-from lighthouse.scene.model import Scene, Shading
+from lighthouse.scene.model import POST_OUTLINES, Outline, Scene, Shading
 from lighthouse.scene.overrides import apply_overrides
 from lighthouse.scene.source import Source, parse_yaml, read_yaml
 from lighthouse.scene.validate import check_scene
@@ -31,23 +31,31 @@ class SceneFile:
         return self.path.parent
 
 
-def _merge_shading(data: dict, src: Source) -> None:
-    """Give each object the scene's shading keys under its own overrides (after checking the scene's)."""
-    scene_shading = data.get("shading", {})
-    convert(scene_shading, Shading, src, ("shading",))
+def _inherit(data: dict, src: Source, key: str, struct: type, inherits=lambda raw: True) -> None:
+    """Give each object the scene's ``key`` under its own overrides (after checking the scene's)."""
+    scene_value = data.get(key)
+    if scene_value is None:
+        return
+    convert(scene_value, struct, src, (key,))
+    if not isinstance(scene_value, dict) or not inherits(scene_value):
+        return
     for obj in data.get("objects") or ():
-        if isinstance(obj, dict) and isinstance(scene_shading, dict):
-            own = obj.get("shading", {})
-            if isinstance(own, dict):
-                obj["shading"] = {**scene_shading, **own}
-            # otherwise the typed conversion reports objects[i].shading's type
+        if not isinstance(obj, dict):
+            continue  # the typed conversion reports it
+        if key not in obj:
+            obj[key] = dict(scene_value)
+        elif isinstance(obj[key], dict):
+            obj[key] = {**scene_value, **obj[key]}
+        # otherwise (null, or a wrong type) the object's own value stands
 
 
 def build_scene(data: Any, src: Source, path: Path, overrides=()) -> SceneFile:
     data = apply_overrides(data, overrides, src)
     if not isinstance(data, dict):
         raise src.error((), "expected a mapping of scene keys (camera, lights, objects, shading, render)")
-    _merge_shading(data, src)
+    _inherit(data, src, "shading", Shading)
+    # Post-process outlines belong to the frame; hull and wireframe are drawn per object.
+    _inherit(data, src, "outline", Outline, lambda raw: raw.get("method", "hull") not in POST_OUTLINES)
     scene = convert(data, Scene, src)
     check_scene(scene, src)
     return SceneFile(scene, src, path)

@@ -75,19 +75,103 @@ class Material(_Struct):
     kd: doc(NonNeg, "diffuse coefficient (phong, blinn-phong)") = 0.7
     ks: doc(NonNeg, "specular coefficient (phong, blinn-phong)") = 0.5
     shininess: doc(NonNeg, "specular exponent alpha") = 32.0
+    albedo_map: doc(
+        str | None,
+        "an image (sRGB, mipmapped) multiplying the colour, sampled with the mesh's "
+        "UVs; relative to the scene",
+    ) = None
+    albedo_wrap: doc(Literal["repeat", "clamp"], "how UVs outside [0, 1] sample the albedo map") = "repeat"
 
 
-MODELS = ("lambert", "half-lambert", "phong", "blinn-phong")
+MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
+RAMP_MODELS = ("cel", "cel-gooch")
 PRECISIONS = ("face", "vertex", "fragment")
 SPACES = ("object", "world", "eye")
+Unit = Annotated[float, Meta(ge=0, le=1)]
+
+
+class Ramp(_Struct):
+    """How cel shading re-maps the serialized coefficient I' = 0.5 N.L + 0.5 (give one of the three)."""
+
+    steps: doc(
+        Annotated[int, Meta(ge=1, le=256)] | None,
+        "N equal bands of I', valued 0, 1/(N-1), ..., 1; the default (4) when no key is given",
+    ) = None
+    stops: doc(
+        Annotated[list[tuple[Unit, Unit]], Meta(min_length=1)] | None,
+        "[[x, value], ...]: from each x (ascending) up, the value",
+    ) = None
+    image: doc(str | None, "a 1D strip image (its middle row, sRGB), read with nearest filtering") = None
+
+
+class Gooch(_Struct):
+    """Cool-to-warm shading after Gooch et al. 1998: mix(k_cool, k_warm, t)."""
+
+    cool: doc(Color, "the cool colour (the paper's blue)") = (0.0, 0.0, 1.0)
+    warm: doc(Color, "the warm colour (the paper's yellow)") = (1.0, 1.0, 0.0)
+    b: doc(Unit, "k_cool = b * cool + alpha * albedo") = 0.4
+    y: doc(Unit, "k_warm = y * warm + beta * albedo") = 0.4
+    alpha: doc(Unit, "share of the surface colour in k_cool") = 0.2
+    beta: doc(Unit, "share of the surface colour in k_warm") = 0.6
+    reserialize: doc(bool, "the lecture's t = 0.5 I' + 0.25 (a portion of the gradient), else t = I'") = True
 
 
 class Shading(_Struct):
-    model: doc(Literal[MODELS], "lambert, half-lambert, phong or blinn-phong") = "blinn-phong"
+    model: doc(Literal[MODELS], "lambert, half-lambert, phong, blinn-phong, cel, gooch or cel-gooch") = (
+        "blinn-phong"
+    )
     precision: doc(Literal[PRECISIONS], "face, vertex (Gouraud) or fragment") = "fragment"
     space: doc(Literal[SPACES], "space the lighting is computed in: object, world or eye") = "world"
     blinn_exponent: doc(Pos, "Blinn-Phong specular exponent is blinn_exponent * shininess") = 4.0
     two_sided: doc(bool, "light the back of open meshes (planes) with the flipped normal") = True
+    ramp: doc(Ramp, "cel and cel-gooch: the ramp over I'") = Ramp()
+    cel_method: doc(
+        Literal["ramp", "branches"],
+        "cel lookup: a ramp texture, or the lecture's if/else chain (the same image)",
+    ) = "ramp"
+    cel_specular: doc(
+        Annotated[float, Meta(gt=0, lt=1)] | None,
+        "cel: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
+    ) = None
+    gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
+
+
+OUTLINE_METHODS = ("none", "hull", "wireframe", "sobel", "canny")
+POST_OUTLINES = ("sobel", "canny")
+
+
+class Outline(_Struct):
+    """Toon outlines: a second geometry pass (hull, wireframe) or post-processing edges (sobel, canny)."""
+
+    method: doc(
+        Literal[OUTLINE_METHODS], "hull, wireframe (per object), sobel or canny (whole frame), none"
+    ) = "hull"
+    color: doc(Color, "outline colour, linear RGB") = (0.0, 0.0, 0.0)
+    width: doc(
+        Annotated[float, Meta(gt=0, le=64)],
+        "line width: pixels (hull, sobel and canny dilate to it; "
+        "wireframe lines), or world units for a hull with units: world",
+    ) = 2.0
+    units: doc(Literal["pixels", "world"], "hull: width constant on screen (pixels) or in the scene") = (
+        "pixels"
+    )
+    depth_threshold: doc(
+        Annotated[float, Meta(gt=0)], "sobel: a depth step, relative to the depth, that is an edge"
+    ) = 0.1
+    normal_threshold: doc(
+        Annotated[float, Meta(gt=0)], "sobel: a Sobel magnitude of the normals that is an edge"
+    ) = 1.0
+    source: doc(Literal["depth", "normal", "color", "luminance"], "canny: the image edges are found in") = (
+        "luminance"
+    )
+    sigma: doc(
+        Annotated[float, Meta(gt=0, le=8)], "canny: standard deviation of the Gaussian blur, pixels"
+    ) = 1.0
+    low: doc(Annotated[float, Meta(ge=0)], "canny: weak-edge threshold on the gradient magnitude") = 0.05
+    high: doc(Annotated[float, Meta(gt=0)], "canny: strong-edge threshold (>= low)") = 0.15
+    iterations: doc(
+        Annotated[int, Meta(ge=1, le=4096)], "canny: hysteresis passes at most (it stops when stable)"
+    ) = 256
 
 
 # Positivity is checked in validate.py: msgspec 0.23 corrupts memory on a union of constrained floats
@@ -111,6 +195,9 @@ class Object(_Struct):
     scale: doc(Scale, "uniform scale or [x, y, z], each > 0") = 1.0
     material: doc(Material, "surface material") = Material()
     shading: doc(Shading, "any key of the scene's shading, overridden for this object") = Shading()
+    outline: doc(
+        Outline | None, "hull or wireframe outline of this object, over the scene's; null for none"
+    ) = None
 
 
 Background = Annotated[list[Annotated[float, Meta(ge=0, le=1)]], Meta(min_length=3, max_length=4)]
@@ -135,4 +222,7 @@ class Scene(_Struct, kw_only=True):
     lights: doc(list[Light] | None, "lights; default: one white point light above the camera") = None
     objects: doc(Annotated[list[Object], Meta(min_length=1)], "the objects drawn (at least one)")
     shading: doc(Shading, "shading for every object") = Shading()
+    outline: doc(
+        Outline | None, "outline of every object (hull, wireframe) or of the frame (sobel, canny)"
+    ) = None
     render: doc(Render, "output settings") = Render()

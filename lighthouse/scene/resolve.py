@@ -11,14 +11,16 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.errors import SceneError
 from lighthouse.scene.geometry import MeshData
+from lighthouse.scene.images import ImageCache
 from lighthouse.scene.load import SceneFile
 from lighthouse.scene.meshes import MeshCache
-from lighthouse.scene.model import Camera, Material, Render, Shading
+from lighthouse.scene.model import POST_OUTLINES, RAMP_MODELS, Camera, Material, Outline, Render, Shading
+from lighthouse.scene.ramps import ramp_table
 
 
 @dataclass(frozen=True, eq=False)
 class Node:
-    """One drawable object: its mesh, world matrix, material and effective shading."""
+    """One drawable object: its mesh, world matrix, material, effective shading and outline."""
 
     index: int
     name: str
@@ -26,6 +28,17 @@ class Node:
     matrix: np.ndarray
     material: Material
     shading: Shading
+    ramp: np.ndarray | None = None  # (RAMP_SIZE, 3) baked cel ramp, for the ramp models
+    albedo: np.ndarray | None = None  # (H, W, 4) uint8 sRGB albedo map, row 0 at the top
+    outline: Outline | None = None  # hull or wireframe
+
+
+class Resources:
+    """The CPU-side caches of a run: meshes and images, each read once."""
+
+    def __init__(self) -> None:
+        self.meshes = MeshCache()
+        self.images = ImageCache()
 
 
 @dataclass(frozen=True, eq=False)
@@ -66,6 +79,7 @@ class ResolvedScene:
     view: View
     lights: tuple[WorldLight, ...]
     warnings: tuple[str, ...]
+    post_outline: Outline | None = None  # sobel or canny over the whole frame
 
     @property
     def render(self) -> Render:
@@ -143,29 +157,64 @@ def _world_light(light, parent: np.ndarray | None) -> WorldLight:
     )
 
 
-def resolve(file: SceneFile, meshes: MeshCache | None = None) -> ResolvedScene:
+def _own_or_scene(src, obj_path: tuple, scene_path: tuple) -> tuple:
+    """Where a key the object may have inherited from the scene was written."""
+    return obj_path if obj_path in src.values else scene_path
+
+
+def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> Node:
+    obj, src = file.scene.objects[i], file.source
+    try:
+        mesh = res.meshes.get(obj.mesh, obj.detail, file.base)
+    except SceneError as exc:
+        raise src.error(("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)) from None
+    name = obj.name or f"objects[{i}]"
+    ramp = None
+    if obj.shading.model in RAMP_MODELS:
+        strip = None
+        if obj.shading.ramp.image is not None:
+            where = _own_or_scene(
+                src, ("objects", i, "shading", "ramp", "image"), ("shading", "ramp", "image")
+            )
+            try:
+                strip = res.images.get(obj.shading.ramp.image, file.base)
+            except SceneError as exc:
+                raise src.error(where, str(exc)) from None
+        ramp = ramp_table(obj.shading.ramp, strip)
+    albedo = None
+    if obj.material.albedo_map is not None:
+        where = ("objects", i, "material", "albedo_map")
+        if mesh.uvs is None:
+            raise src.error(where, f"{name}: its mesh '{obj.mesh}' has no UVs to sample an albedo map with")
+        try:
+            albedo = res.images.get(obj.material.albedo_map, file.base)
+        except SceneError as exc:
+            raise src.error(where, str(exc)) from None
+    outline = (
+        obj.outline
+        if obj.outline is not None and obj.outline.method not in ("none", *POST_OUTLINES)
+        else None
+    )
+    return Node(i, name, mesh, matrix, obj.material, obj.shading, ramp, albedo, outline)
+
+
+def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScene:
     scene, src = file.scene, file.source
-    meshes = meshes or MeshCache()
+    res = resources or Resources()
     names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
     matrices = _world_matrices(scene, names)
     nodes, warnings = [], []
     for i, obj in enumerate(scene.objects):
         if obj.mesh is None:
             continue
-        try:
-            mesh = meshes.get(obj.mesh, obj.detail, file.base)
-        except SceneError as exc:
-            raise src.error(
-                ("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)
-            ) from None
-        name = obj.name or f"objects[{i}]"
+        node = _node(file, i, matrices[i], res)
         if obj.shading.space == "object" and not maths.is_uniform_scale(matrices[i]):
             warnings.append(
-                f"{src.where(('objects', i))}: {name}: object-space lighting under non-uniform scale "
+                f"{src.where(('objects', i))}: {node.name}: object-space lighting under non-uniform scale "
                 "distorts normals and angles (lights are moved in, the normals are not); "
                 "use shading.space: world or eye"
             )
-        nodes.append(Node(i, name, mesh, matrices[i], obj.material, obj.shading))
+        nodes.append(node)
     w, h = scene.render.size
     cam_parent = matrices[names[scene.camera.parent]] if scene.camera.parent else None
     view = _view(scene.camera, nodes, w / h, cam_parent)
@@ -176,7 +225,8 @@ def resolve(file: SceneFile, meshes: MeshCache | None = None) -> ResolvedScene:
             _world_light(light, matrices[names[light.parent]] if light.parent else None)
             for light in scene.lights
         )
-    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings))
+    post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
+    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post)
 
 
-__all__ = ["Node", "ResolvedScene", "View", "WorldLight", "resolve"]
+__all__ = ["Node", "ResolvedScene", "Resources", "View", "WorldLight", "resolve"]

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
-from lighthouse.scene.model import DirectionalLight, Scene, SpotLight
+from lighthouse.scene.model import POST_OUTLINES, RAMP_MODELS, DirectionalLight, Scene, SpotLight
 from lighthouse.scene.source import Source
 
 
@@ -39,6 +41,36 @@ def check_scene(scene: Scene, src: Source) -> None:
     if cam.parent is not None and cam.parent not in names:
         raise src.error(("camera", "parent"), _unknown_parent(cam.parent, names))
     _check_objects(scene, src, names)
+    _check_npr(scene, src)
+
+
+def _check_npr(scene: Scene, src: Source) -> None:
+    """Ramps, outlines: the keys that only make sense together."""
+    places = [(("shading",), scene.shading)] + [
+        (("objects", i, "shading"), o.shading) for i, o in enumerate(scene.objects)
+    ]
+    for path, shading in places:
+        r = shading.ramp
+        given = [k for k in ("steps", "stops", "image") if getattr(r, k) is not None]
+        if len(given) > 1:
+            raise src.error(path + ("ramp",), f"give one of steps, stops or image, not {' and '.join(given)}")
+        if r.stops is not None and any(b[0] < a[0] for a, b in itertools.pairwise(r.stops)):
+            raise src.error(path + ("ramp", "stops"), "the stops' x values must ascend")
+        if shading.cel_specular is not None and shading.model not in RAMP_MODELS:
+            raise src.error(path + ("cel_specular",), f"applies to cel shading, not {shading.model}")
+    o = scene.outline
+    if o is not None and o.method == "canny" and o.low > o.high:
+        raise src.error(("outline", "low"), f"low ({o.low:g}) must not exceed high ({o.high:g})")
+    if o is not None and o.method in POST_OUTLINES and scene.render.samples > 1:
+        raise src.error(
+            ("render", "samples"), f"{o.method} outlines work on single-sample buffers: use samples: 1"
+        )
+    for i, obj in enumerate(scene.objects):
+        if obj.outline is not None and obj.outline.method in POST_OUTLINES:
+            raise src.error(
+                ("objects", i, "outline", "method"),
+                f"{obj.outline.method} is a post-process of the whole frame: set it in the scene's outline",
+            )
 
 
 def _unknown_parent(name: str, names: dict) -> str:

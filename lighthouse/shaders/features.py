@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 
+from lighthouse.scene.model import RAMP_MODELS
+from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 
 # Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
@@ -27,6 +29,11 @@ class Features:
     num_spot_lights: int
     two_sided: bool
     orthographic: bool
+    albedo_map: bool = False
+    cel_method: str | None = None  # "ramp" or "branches" for the ramp models
+    ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
+    cel_specular: bool = False
+    gooch_reserialize: bool = False
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
 
     def defines(self) -> dict[str, str | None]:
@@ -41,9 +48,16 @@ class Features:
             "NORMAL_LOC": str(NORMAL_LOC),
             "UV_LOC": str(UV_LOC),
         }
+        if self.cel_method == "ramp":
+            d.update({"USE_RAMP_TEXTURE": None, "RAMP_SIZE": str(RAMP_SIZE)})
+        elif self.cel_method == "branches":
+            d.update({"USE_RAMP_BRANCHES": None, "NUM_RAMP_BANDS": str(self.ramp_bands)})
         flags = {
             "USE_TWO_SIDED": self.two_sided,
             "PROJECTION_ORTHOGRAPHIC": self.orthographic,
+            "USE_ALBEDO_MAP": self.albedo_map,
+            "USE_CEL_SPECULAR": self.cel_specular,
+            "GOOCH_RESERIALIZE": self.gooch_reserialize,
             "SKIP_RENORMALIZE": self.skip_renormalize,
         }
         d.update({k: None for k, on in flags.items() if on})
@@ -72,4 +86,11 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         # Back faces of a closed mesh never show: two-sided lighting there would be wasted work.
         two_sided=s.two_sided and not node.mesh.closed,
         orthographic=scene.view.camera.projection == "orthographic",
+        albedo_map=node.albedo is not None,
+        cel_method=s.cel_method if s.model in RAMP_MODELS else None,
+        ramp_bands=len(ramp_bands(node.ramp)[0])
+        if s.model in RAMP_MODELS and s.cel_method == "branches"
+        else 0,
+        cel_specular=s.model == "cel" and s.cel_specular is not None,
+        gooch_reserialize=s.model in ("gooch", "cel-gooch") and s.gooch.reserialize,
     )

@@ -1,0 +1,44 @@
+"""Textures on the GPU: cel ramps (float, nearest) and albedo maps (sRGB, mipmapped), each made once."""
+
+from __future__ import annotations
+
+import numpy as np
+
+GL_SRGB8_ALPHA8 = 0x8C43
+
+
+class TextureCache:
+    def __init__(self, ctx) -> None:
+        self.ctx = ctx
+        self._textures: dict[tuple, tuple[object, object]] = {}
+
+    def ramp(self, table: np.ndarray):
+        """A RAMP_SIZE x 1 RGB32F texture of a baked ramp, read with texelFetch (no filtering)."""
+        key = ("ramp", table.tobytes())
+        if key not in self._textures:
+            tex = self.ctx.texture(
+                (len(table), 1), 3, np.ascontiguousarray(table, np.float32).tobytes(), dtype="f4"
+            )
+            tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+            tex.repeat_x = tex.repeat_y = False
+            self._textures[key] = (None, tex)
+        return self._textures[key][1]
+
+    def albedo(self, image: np.ndarray, wrap: str):
+        """An sRGB8_ALPHA8 texture (so sampling returns linear values), mipmapped, trilinear."""
+        key = ("albedo", id(image), wrap)
+        if key not in self._textures:
+            h, w = image.shape[:2]
+            rows = np.ascontiguousarray(image[::-1])  # GL's first row is the bottom (v = 0)
+            tex = self.ctx.texture((w, h), 4, rows.tobytes(), internal_format=GL_SRGB8_ALPHA8)
+            tex.build_mipmaps()
+            tex.filter = (self.ctx.LINEAR_MIPMAP_LINEAR, self.ctx.LINEAR)
+            tex.repeat_x = tex.repeat_y = wrap == "repeat"
+            # The image is kept in the entry, so its id() is not reused while the texture lives.
+            self._textures[key] = (image, tex)
+        return self._textures[key][1]
+
+    def release(self) -> None:
+        for _, tex in self._textures.values():
+            tex.release()
+        self._textures.clear()
