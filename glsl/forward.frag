@@ -25,6 +25,10 @@ in vec3 v_normal;
 #endif
 
 layout(location = 0) out vec4 f_color;
+#ifdef USE_GBUFFER
+in vec4 v_gbuffer;
+layout(location = 1) out vec4 f_gbuffer;
+#endif
 
 void main() {
 #ifdef PRECISION_VERTEX
@@ -50,4 +54,8 @@ void main() {
     vec3 color = shade(make_surface(v_position, N, albedo));
 #endif
     f_color = vec4(color, 1.0);
+#ifdef USE_GBUFFER
+    vec3 eye_normal = safe_normalize(v_gbuffer.xyz);
+    f_gbuffer = vec4(gl_FrontFacing ? eye_normal : -eye_normal, v_gbuffer.w);
+#endif
 }

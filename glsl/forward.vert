@@ -8,6 +8,10 @@ layout(location = NORMAL_LOC) in vec3 a_normal;
 #ifdef USE_ALBEDO_MAP
 layout(location = UV_LOC) in vec2 a_uv;
 #endif
+#ifdef USE_GBUFFER
+#include "lib/gbuffer_pars.glsl"
+out vec4 v_gbuffer;  // eye normal (renormalised per fragment), eye depth
+#endif
 
 #ifdef PRECISION_VERTEX
 #include "lib/surface.glsl"
@@ -33,6 +37,9 @@ out vec3 v_normal;
 
 void main() {
     gl_Position = u_mvp * vec4(a_position, 1.0);
+#ifdef USE_GBUFFER
+    v_gbuffer = vec4(u_normal_to_eye * a_normal, -(u_model_view * vec4(a_position, 1.0)).z);
+#endif
     vec3 P, N;
     to_lighting_space(a_position, a_normal, P, N);
 #ifdef PRECISION_VERTEX

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.scene.geometry import MeshData, unweld
+from lighthouse.scene.geometry import MeshData, hull_normals, unweld
 from lighthouse.shaders.features import NORMAL_LOC, POSITION_LOC, UV_LOC
 
 
 class GpuMesh:
     def __init__(self, ctx, mesh: MeshData) -> None:
         self.ctx = ctx
+        self.mesh = mesh
+        self.hull = None  # hull normals, made the first time an outline asks
         self.triangles = mesh.triangles
         self.positions = ctx.buffer(np.ascontiguousarray(mesh.positions, dtype="f4").tobytes())
         self.normals = ctx.buffer(np.ascontiguousarray(mesh.normals, dtype="f4").tobytes())
@@ -33,10 +35,22 @@ class GpuMesh:
             self._vaos[id(program)] = vao
         return vao
 
+    def hull_vao(self, program):
+        """A vertex array feeding hull normals (see geometry.hull_normals) as the normal attribute."""
+        key = ("hull", id(program))
+        vao = self._vaos.get(key)
+        if vao is None:
+            if self.hull is None:
+                self.hull = self.ctx.buffer(hull_normals(self.mesh).tobytes())
+            content = [(self.positions, "3f", "a_position"), (self.hull, "3f", "a_hull_normal")]
+            vao = self.ctx.vertex_array(program, content, index_buffer=self.indices, index_element_size=4)
+            self._vaos[key] = vao
+        return vao
+
     def release(self) -> None:
         for vao in self._vaos.values():
             vao.release()
-        for buf in (self.positions, self.normals, self.indices, self.uvs):
+        for buf in (self.positions, self.normals, self.indices, self.uvs, self.hull):
             if buf is not None:
                 buf.release()
 

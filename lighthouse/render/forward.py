@@ -40,6 +40,8 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
         "u_mvp": maths.gl_bytes(proj @ view @ node.matrix),
         "u_to_space": maths.gl_bytes(space.model_to_space),
         "u_normal_to_space": maths.gl_bytes(maths.normal_matrix(space.model_to_space)),
+        "u_model_view": maths.gl_bytes(view @ node.matrix),
+        "u_normal_to_eye": maths.gl_bytes(maths.normal_matrix(view @ node.matrix)),
         "u_eye": _floats(space.point(scene.view.position)),
         "u_view_dir": _floats(space.direction(toward_viewer)),
         "u_length_to_world": _floats(space.length_to_world),

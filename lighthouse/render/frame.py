@@ -9,6 +9,8 @@ from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
 from lighthouse.gpu.textures import TextureCache
 from lighthouse.render.forward import ForwardPass
+from lighthouse.render.outlines import OutlinePass
+from lighthouse.render.post import PostPass
 from lighthouse.scene.resolve import ResolvedScene
 
 
@@ -28,6 +30,9 @@ class Frame:
         self.targets = TargetPool(self.ctx)
         self.textures = TextureCache(self.ctx)
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
+        self.passes_run: list[str] = []  # what the last render ran, in order
+        self.outlines = OutlinePass(self.programs, self.meshes)
+        self.post = PostPass(self.ctx, self.programs)
 
     def check_limits(self, scene: ResolvedScene) -> None:
         src, r = scene.file.source, scene.render
@@ -46,21 +51,35 @@ class Frame:
         self.check_limits(scene)
         self.gpu.use()
         self.forward.plan(scene)
+        if self.outlines.wanted(scene):
+            self.outlines.plan(scene)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
         """The scene as linear RGBA float32, (H, W, 4), row 0 at the top."""
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
         self.gpu.use()  # another context (a second Session in this process) may be current
-        target = self.targets.get(size, samples)
+        target = self.targets.get(size, samples, gbuffer=scene.post_outline is not None)
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
-        target.fbo.clear(*background_rgba(scene.render.background), depth=1.0)
+        target.clear(background_rgba(scene.render.background), scene.view.camera.far)
         self.forward.run(self.ctx, scene)
+        self.passes_run = ["forward"]
+        if self.outlines.wanted(scene):
+            target.color_only.use()
+            self.outlines.run(self.ctx, scene)
+            self.passes_run.append("outline")
+        if scene.post_outline is not None:
+            out = self.post.run(scene, target)
+            self.passes_run.append(scene.post_outline.method)
+            image = np.empty((size[1], size[0], 4), np.float32)
+            out.read_into(image, components=4, dtype="f4")
+            return image[::-1]
         return target.read()
 
     def release(self) -> None:
         self.gpu.use()
+        self.post.release()
         self.targets.release()
         self.textures.release()
         self.meshes.release()

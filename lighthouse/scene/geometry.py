@@ -62,3 +62,24 @@ def unweld(mesh: MeshData) -> MeshData:
 def normalize_rows(v: np.ndarray) -> np.ndarray:
     length = np.linalg.norm(v, axis=1, keepdims=True)
     return np.divide(v, length, out=np.zeros_like(v, dtype=np.float64), where=length > 0)
+
+
+def hull_normals(mesh: MeshData) -> np.ndarray:
+    """Per-vertex normals averaged over every vertex at the same position, each face weighted by
+    its angle at the corner (so a cube corner gets (1, 1, 1)/sqrt(3) however its faces are split
+    into triangles). A hull pushed out along them stays closed at hard creases, where the shading
+    normals of coincident vertices differ (a flat-shaded cube)."""
+    p = mesh.positions.astype(np.float64)
+    scale = max(float(np.abs(p).max()), 1e-12)
+    keys = np.round(p / scale * 1e6).astype(np.int64)  # coincident to 1e-6 of the mesh's size
+    _, group = np.unique(keys, axis=0, return_inverse=True)
+    group = group.reshape(-1)
+    tri = p[mesh.faces]
+    unit = face_normals(mesh.positions, mesh.faces)
+    sums = np.zeros((group.max() + 1, 3))
+    for k in range(3):
+        a = normalize_rows(tri[:, (k + 1) % 3] - tri[:, k])
+        b = normalize_rows(tri[:, (k + 2) % 3] - tri[:, k])
+        angle = np.arccos(np.clip(np.sum(a * b, axis=1), -1.0, 1.0))
+        np.add.at(sums, group[mesh.faces[:, k]], unit * angle[:, None])
+    return normalize_rows(sums[group]).astype(np.float32)

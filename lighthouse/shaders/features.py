@@ -34,6 +34,7 @@ class Features:
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
     gooch_reserialize: bool = False
+    gbuffer: bool = False  # write normals and depth for a post-process outline
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
 
     def defines(self) -> dict[str, str | None]:
@@ -58,6 +59,7 @@ class Features:
             "USE_ALBEDO_MAP": self.albedo_map,
             "USE_CEL_SPECULAR": self.cel_specular,
             "GOOCH_RESERIALIZE": self.gooch_reserialize,
+            "USE_GBUFFER": self.gbuffer,
             "SKIP_RENORMALIZE": self.skip_renormalize,
         }
         d.update({k: None for k, on in flags.items() if on})
@@ -93,4 +95,13 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         else 0,
         cel_specular=s.model == "cel" and s.cel_specular is not None,
         gooch_reserialize=s.model in ("gooch", "cel-gooch") and s.gooch.reserialize,
+        gbuffer=scene.post_outline is not None,
     )
+
+
+def outline_features(node: Node) -> dict[str, str | None]:
+    """Defines of a node's outline program (hull or wireframe)."""
+    d: dict[str, str | None] = {"POSITION_LOC": str(POSITION_LOC), "NORMAL_LOC": str(NORMAL_LOC)}
+    if node.outline is not None and node.outline.method == "hull" and node.outline.units == "world":
+        d["HULL_UNITS_WORLD"] = None
+    return d

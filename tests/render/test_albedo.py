@@ -33,8 +33,11 @@ render: {size: [128, 128], background: [0, 0, 0, 0]}
     x, z = np.meshgrid(c, c)  # rows run along +z (the camera's up is -z)
     u, v = (x + 1) / 2, 1 - (z + 1) / 2
     col, row = np.floor(u * 8).astype(int), np.floor((1 - v) * 8).astype(int)
-    expected = np.where(((row + col) % 2 == 1)[..., None], srgb_to_linear(np.array(BLUE) / 255),
-                        srgb_to_linear(np.array(RED) / 255))
+    expected = np.where(
+        ((row + col) % 2 == 1)[..., None],
+        srgb_to_linear(np.array(BLUE) / 255),
+        srgb_to_linear(np.array(RED) / 255),
+    )
     # Away from the cells' borders (trilinear filtering blends across them).
     fu, fv = (u * 8) % 1, ((1 - v) * 8) % 1
     inner = (np.abs(fu - 0.5) < 0.3) & (np.abs(fv - 0.5) < 0.3)
@@ -45,8 +48,10 @@ render: {size: [128, 128], background: [0, 0, 0, 0]}
 def test_repeat_and_clamp_outside_the_unit_square(session, tmp_path):
     checker(tmp_path / "checker.png", cells=2)
     # A quad whose UVs run to 2: repeat shows the checker twice across, clamp smears the last texels.
-    (tmp_path / "quad.obj").write_text("v -1 0 1\nv 1 0 1\nv 1 0 -1\nv -1 0 -1\nvt 0 0\nvt 2 0\nvt 2 2\nvt 0 2\n"
-                                        "vn 0 1 0\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n")
+    (tmp_path / "quad.obj").write_text(
+        "v -1 0 1\nv 1 0 1\nv 1 0 -1\nv -1 0 -1\nvt 0 0\nvt 2 0\nvt 2 2\nvt 0 2\n"
+        "vn 0 1 0\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
+    )
     scene = """
 camera: {position: [0, 5, 0.0001], target: [0, 0, 0], up: [0, 0, -1], projection: orthographic, height: 2}
 lights: [{type: directional, direction: [0, -1, 0]}]

@@ -45,15 +45,22 @@ def test_cel_steps_give_at_most_n_shades_with_edges_where_the_coefficient_crosse
     assert wrong.sum() < 0.005 * mask.sum() and (distance < 0.01).all(), (wrong.sum(), distance.max())
 
 
-@pytest.mark.parametrize("ramp", ["{steps: 4}", "{stops: [[0, 0.05], [0.3, 0.4], [0.62, 0.8], [0.9, 1.0]]}", "IMAGE"])
+@pytest.mark.parametrize(
+    "ramp", ["{steps: 4}", "{stops: [[0, 0.05], [0.3, 0.4], [0.62, 0.8], [0.9, 1.0]]}", "IMAGE"]
+)
 @pytest.mark.parametrize("model", ["cel", "cel-gooch"])
 def test_ramp_texture_and_branches_give_the_same_image(session, tmp_path, ramp, model):
     if ramp == "IMAGE":
-        strip = np.array([[[30, 10, 60], [90, 60, 120], [200, 150, 90], [255, 240, 200], [255, 255, 255]]], np.uint8)
+        strip = np.array(
+            [[[30, 10, 60], [90, 60, 120], [200, 150, 90], [255, 240, 200], [255, 255, 255]]], np.uint8
+        )
         Image.fromarray(strip).save(tmp_path / "warm.png")
         ramp = "{image: warm.png}"
-    text = SCENE.format(model=model, method="ramp", extra=f", ramp: {ramp}, cel_specular: 0.9" if model == "cel"
-                        else f", ramp: {ramp}")
+    text = SCENE.format(
+        model=model,
+        method="ramp",
+        extra=f", ramp: {ramp}, cel_specular: 0.9" if model == "cel" else f", ramp: {ramp}",
+    )
     (tmp_path / "s.yaml").write_text(text)
     a = session.render(resolve(load_scene(tmp_path / "s.yaml")))
     b = session.render(resolve(load_scene(tmp_path / "s.yaml", ["shading.cel_method=branches"])))
@@ -74,8 +81,9 @@ def test_gooch_moves_lit_side_to_warm_and_unlit_side_to_cool(session):
     albedo = np.array([0.8, 0.3, 0.2])
     k_warm, k_cool = 0.4 * np.array([1, 1, 0]) + 0.6 * albedo, 0.4 * np.array([0, 0, 1]) + 0.2 * albedo
     t = lambda n: 0.5 * (0.5 * n + 0.5) + 0.25  # noqa: E731 - the lecture's re-serialized blend
-    np.testing.assert_allclose(img[lit][:, :3], (1 - t(ndl[lit]))[:, None] * k_cool + t(ndl[lit])[:, None] * k_warm,
-                               atol=2e-4)
+    np.testing.assert_allclose(
+        img[lit][:, :3], (1 - t(ndl[lit]))[:, None] * k_cool + t(ndl[lit])[:, None] * k_warm, atol=2e-4
+    )
     warm, cool = img[lit][:, :3].mean(0), img[unlit][:, :3].mean(0)
     # Toward warm where lit, toward cool where not (the re-serialized t stays in [0.25, 0.75]).
     assert np.linalg.norm(warm - k_warm) < np.linalg.norm(cool - k_warm)

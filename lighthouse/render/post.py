@@ -1,0 +1,190 @@
+"""Post-processing outlines: edges found in images of the frame, composited over it.
+
+sobel: a Sobel pass over the geometry buffer (eye normals and depth, written by the forward pass
+as a second render target), dilation to the line width, composite.
+canny: the whole pipeline as GPU passes: a scalar source image, a separable Gaussian blur, Sobel
+gradient with non-maximum suppression and the double threshold, hysteresis repeated until an
+occlusion query counts no change (or the iteration bound), dilation, composite.
+Every pass is one full-screen triangle into a float texture; ``keep`` names the intermediate
+images to read back (the tests compare them with SciPy and scikit-image).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from lighthouse.scene.model import Outline
+from lighthouse.scene.resolve import ResolvedScene
+
+FULLSCREEN = "fullscreen.vert"
+HYSTERESIS_CHECK_EVERY = 4  # iterations between occlusion-query checks (each check is a sync)
+
+
+def gaussian_weights(sigma: float) -> np.ndarray:
+    """Centre-first one-sided weights, radius int(4 sigma + 0.5), as SciPy's gaussian_filter."""
+    radius = max(int(4.0 * sigma + 0.5), 1)
+    w = np.exp(-0.5 * (np.arange(radius + 1) / sigma) ** 2)
+    return (w / (w[0] + 2.0 * w[1:].sum())).astype(np.float32)
+
+
+def dilate_radius(width: float) -> int:
+    return max(math.ceil((width - 1.0) / 2.0), 0)
+
+
+class Images:
+    """Float textures and framebuffers of one size, by name, reused across frames."""
+
+    def __init__(self, ctx) -> None:
+        self.ctx = ctx
+        self._items: dict[tuple, tuple[object, object]] = {}
+
+    def get(self, name: str, size: tuple[int, int]):
+        key = (name, size)
+        if key not in self._items:
+            tex = self.ctx.texture(size, 4, dtype="f4")
+            tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+            tex.repeat_x = tex.repeat_y = False
+            self._items[key] = (tex, self.ctx.framebuffer([tex]))
+        return self._items[key]
+
+    def release(self) -> None:
+        for tex, fbo in self._items.values():
+            fbo.release()
+            tex.release()
+        self._items.clear()
+
+
+class PostPass:
+    def __init__(self, ctx, programs) -> None:
+        self.ctx = ctx
+        self.programs = programs
+        self.images = Images(ctx)
+        self._vao = None
+        self._query = None
+        self.kept: dict[str, np.ndarray] = {}
+        self.keep: set[str] = set()
+        self.iterations = 0  # hysteresis passes run in the last frame
+
+    def _program(self, frag: str, defines: dict | None = None):
+        defines = defines or {}
+        return self.programs.get(
+            (FULLSCREEN, frag), defines, tuple(sorted((k, v or "") for k, v in defines.items()))
+        )
+
+    def _draw(self, program, out: str, size, textures: dict[str, object], values: dict | None = None):
+        """One full-screen pass of ``program`` into image ``out``, sampling ``textures``."""
+        if self._vao is None:
+            self._vao = {}
+        vao = self._vao.get(id(program))
+        if vao is None:
+            vao = self._vao[id(program)] = self.ctx.vertex_array(program, [])
+        for unit, (name, tex) in enumerate(textures.items()):
+            if name in program:  # a source the defines left out is dropped by the compiler
+                tex.use(unit)
+                program[name].value = unit
+        for name, value in (values or {}).items():
+            if name in program:
+                program[name].value = value
+        tex, fbo = self.images.get(out, size)
+        fbo.use()
+        self.ctx.disable(self.ctx.DEPTH_TEST | self.ctx.CULL_FACE | self.ctx.BLEND)
+        vao.render(vertices=3)
+        if out in self.keep:
+            self.kept[out] = self.read(out, size)
+        return tex
+
+    def read(self, name: str, size) -> np.ndarray:
+        tex, _ = self.images.get(name, size)
+        w, h = size
+        return np.frombuffer(tex.read(), np.float32).reshape(h, w, 4)[::-1]
+
+    def run(self, scene: ResolvedScene, target) -> object:
+        """Edges of ``target`` (colour and geometry buffer) composited: returns the framebuffer to read."""
+        o: Outline = scene.post_outline
+        size = tuple(scene.render.size)
+        if "gbuffer" in self.keep:
+            w, h = size
+            self.kept["gbuffer"] = np.frombuffer(target.gbuffer_texture.read(), np.float32).reshape(h, w, 4)[
+                ::-1
+            ]
+        if o.method == "sobel":
+            edges = self._draw(
+                self._program("post/sobel_edges.frag"),
+                "sobel",
+                size,
+                {"u_gbuffer": target.gbuffer_texture},
+                {"u_depth_threshold": o.depth_threshold, "u_normal_threshold": o.normal_threshold},
+            )
+            channel = 2
+        else:
+            edges = self._canny(o, size, target)
+            channel = 0
+        mask = self._draw(
+            self._program(
+                "post/dilate.frag",
+                {"DILATE_RADIUS": str(dilate_radius(o.width)), "EDGE_CHANNEL": str(channel)},
+            ),
+            "mask",
+            size,
+            {"u_edges": edges},
+        )
+        self._draw(
+            self._program("post/composite.frag"),
+            "out",
+            size,
+            {"u_color": target.color_texture, "u_mask": mask},
+            {"u_outline_color": tuple(o.color)},
+        )
+        return self.images.get("out", size)[1]
+
+    def _canny(self, o: Outline, size, target):
+        source = f"CANNY_SOURCE_{o.source.upper()}"
+        src = self._draw(
+            self._program("post/canny_source.frag", {source: None}),
+            "canny_source",
+            size,
+            {"u_color": target.color_texture, "u_gbuffer": target.gbuffer_texture},
+        )
+        w = gaussian_weights(o.sigma)
+        blur = self._program("post/blur.frag", {"KERNEL_RADIUS": str(len(w) - 1)})
+        blur["u_weights"].write(w.tobytes())
+        half = self._draw(blur, "blur_x", size, {"u_image": src}, {"u_step": (1, 0)})
+        smooth = self._draw(blur, "canny_blurred", size, {"u_image": half}, {"u_step": (0, 1)})
+        state = self._draw(
+            self._program("post/canny_nms.frag"),
+            "canny_nms",
+            size,
+            {"u_image": smooth},
+            {"u_low": o.low, "u_high": o.high},
+        )
+        return self._hysteresis(state, size, o.iterations)
+
+    def _hysteresis(self, state, size, bound: int):
+        step = self._program("post/canny_hysteresis.frag")
+        changed = self._program("post/changed.frag")
+        names = ("hyst_a", "hyst_b")
+        current, self.iterations = state, 0
+        if self._query is None:
+            self._query = self.ctx.query(samples=True)
+        while self.iterations < bound:
+            previous = current
+            current = self._draw(step, names[self.iterations % 2], size, {"u_state": previous})
+            self.iterations += 1
+            if self.iterations % HYSTERESIS_CHECK_EVERY == 0 or self.iterations == bound:
+                with self._query:
+                    self._draw(changed, "changed", size, {"u_a": previous, "u_b": current})
+                if self._query.samples == 0:
+                    break
+        if "canny" in self.keep:
+            self.kept["canny"] = np.frombuffer(current.read(), np.float32).reshape(size[1], size[0], 4)[::-1]
+        return current
+
+    def release(self) -> None:
+        for vao in (self._vao or {}).values():
+            vao.release()
+        release_query = getattr(self._query, "release", None)
+        if release_query is not None:
+            release_query()
+        self.images.release()
