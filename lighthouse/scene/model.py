@@ -160,7 +160,7 @@ class Outline(_Struct):
     ) = 0.1
     normal_threshold: doc(
         Annotated[float, Meta(gt=0)], "sobel: a Sobel magnitude of the normals that is an edge"
-    ) = 1.0
+    ) = 2.0
     source: doc(Literal["depth", "normal", "color", "luminance"], "canny: the image edges are found in") = (
         "luminance"
     )
