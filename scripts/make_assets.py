@@ -53,7 +53,8 @@ def teapot() -> tuple[np.ndarray, np.ndarray]:
     body = np.stack([np.sin(np.pi * s) * 1.0 + 0.25 * np.sin(np.pi * s) ** 3, 1.4 * s - 0.7], 1)
     body[0, 0] = body[-1, 0] = 1e-4
     body[:, 0] = np.maximum(body[:, 0], np.where(s > 0.9, 0.38, 0.0))  # a rim for the lid
-    lid = np.array([[0.4, 0.72], [0.36, 0.8], [0.22, 0.86], [0.1, 0.9], [0.12, 0.98], [0.09, 1.04], [1e-4, 1.06]])
+    lid = np.array([[0.4, 0.72], [0.36, 0.8], [0.22, 0.86], [0.1, 0.9], [0.12, 0.98], [0.09, 1.04],
+                    [1e-4, 1.06]])
     parts = [lathe(body), lathe(lid, 48)]
     u = np.linspace(0, 1, 32)
     spout = np.stack([0.7 + 1.0 * u, -0.3 + 0.8 * u**1.6, 0 * u], 1)
