@@ -33,5 +33,16 @@ clean:
 readme-keys: setup
 	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('README.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
 
+LH := $(BIN)/lighthouse
 readme-images: setup
-	$(BIN)/lighthouse render scenes/*.yaml -o docs/images/
+	$(LH) render scenes/*.yaml -o docs/images/
+	$(LH) compare scenes/reference_sphere.yaml --vary 'objects[0].detail=6,12,24,48' \
+		--vary shading.precision=face,vertex,fragment --reference analytic --diff --size 144x144 -o docs/images/sheet_precision.png
+	$(LH) compare scenes/reference_sphere.yaml --vary shading.model=lambert,half-lambert,phong,blinn-phong \
+		--reference analytic --size 176x176 -o docs/images/sheet_models.png
+	$(LH) compare scenes/light_point.yaml --vary 'lights[0]={type: point, position: [0.8, 1.2, 0.6], attenuation: [1, 0.2, 0.6]},{type: directional, direction: [-1, -2, -1]},{type: spot, position: [0, 3, 0], direction: [0, -1, 0]}' \
+		--size 256x192 -o docs/images/sheet_lights.png
+	$(LH) compare scenes/toon_sphere.yaml --vary shading.model=cel,gooch,cel-gooch,blinn-phong --set shading.cel_specular=null \
+		--size 176x176 -o docs/images/sheet_npr.png
+	$(LH) compare scenes/outline_hull.yaml --vary outline.method=hull,wireframe,sobel,canny --set render.samples=1 \
+		--size 240x180 -o docs/images/sheet_outlines.png

@@ -31,6 +31,7 @@ class Frame:
         self.textures = TextureCache(self.ctx)
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
         self.passes_run: list[str] = []  # what the last render ran, in order
+        self.coverage: np.ndarray | None = None  # the last render's coverage, (H, W) in [0, 1]
         self.outlines = OutlinePass(self.programs, self.meshes)
         self.post = PostPass(self.ctx, self.programs)
 
@@ -62,7 +63,10 @@ class Frame:
         target = self.targets.get(size, samples, gbuffer=scene.post_outline is not None)
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
-        target.clear(background_rgba(scene.render.background), scene.view.camera.far)
+        background = background_rgba(scene.render.background)
+        # Cleared with alpha 0, so that alpha is coverage while the passes run (the metrics need
+        # it); the background's own alpha is composited under it at the end.
+        target.clear((*background[:3], 0.0), scene.view.camera.far)
         self.forward.run(self.ctx, scene)
         self.passes_run = ["forward"]
         if self.outlines.wanted(scene):
@@ -74,8 +78,12 @@ class Frame:
             self.passes_run.append(scene.post_outline.method)
             image = np.empty((size[1], size[0], 4), np.float32)
             out.read_into(image, components=4, dtype="f4")
-            return image[::-1]
-        return target.read()
+            image = image[::-1]
+        else:
+            image = target.read()
+        self.coverage = image[..., 3].copy()
+        image[..., 3] += background[3] * (1.0 - image[..., 3])
+        return image
 
     def release(self) -> None:
         self.gpu.use()

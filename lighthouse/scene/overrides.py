@@ -61,14 +61,18 @@ def _resolve_names(data: Any, path: tuple, label: str) -> KeyPath:
     return tuple(out)
 
 
-def apply_overrides(data: Any, assignments: tuple[str, ...] | list[str], src: Source) -> Any:
-    """Apply each ``key.path=value`` to ``data`` in order; errors name the --set they came from."""
+def apply_overrides(data: Any, assignments, src: Source) -> Any:
+    """Apply each ``key.path=value`` to ``data`` in order; errors name the option they came from.
+
+    An assignment is a string (from --set) or an (option, string) pair, e.g. ("--vary", "k=v").
+    """
     if not assignments:
         return data
     data = data if isinstance(data, dict) else {}
-    for text in assignments:
+    for item in assignments:
+        option, text = item if isinstance(item, tuple) else ("--set", item)
         key, raw = split_assignment(text)
-        label = f"--set {key}"
+        label = f"{option} {key}"
         path = _resolve_names(data, parse_key_path(key), label)
         value, marks = parse_yaml(raw, label, Source(label), root=path)
         # Marks of an override's value point at the option, not at a line of the file.

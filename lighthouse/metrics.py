@@ -1,0 +1,73 @@
+"""Error of a render against another (the exact reference, or a baseline), in 8-bit steps.
+
+One definition serves the comparison sheets and the bench: RMSE and max of the linear RGB
+difference over the pixels both images cover, less a one-pixel ring at the silhouette (where a
+tessellated outline and the exact one differ by construction), and the coverage mismatch apart.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+STEP = 1.0 / 255.0
+
+
+@dataclass(frozen=True)
+class ErrorStats:
+    rmse_steps: float
+    max_steps: float
+    frac_over_step: float  # of compared pixels, off by more than one 8-bit step
+    coverage_mismatch: float  # fraction of the image covered by one and not the other
+    pixels: int
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+    def short(self) -> str:
+        return f"rmse {self.rmse_steps:.2f}  max {self.max_steps:.1f}"
+
+
+def coverage(image: np.ndarray) -> np.ndarray:
+    return image[..., 3] > 0
+
+
+def error_stats(
+    actual: np.ndarray,
+    expected: np.ndarray,
+    actual_mask: np.ndarray | None = None,
+    expected_mask: np.ndarray | None = None,
+    erode: int = 1,
+) -> ErrorStats:
+    """Compare ``actual`` with ``expected`` (H, W, 4 linear) where both are covered; the masks come
+    from alpha unless given (over an opaque background a render's alpha is not its coverage: pass
+    Frame.coverage)."""
+    if actual.shape != expected.shape:
+        raise ValueError(f"shapes differ: {actual.shape} and {expected.shape}")
+    a_mask = coverage(actual) if actual_mask is None else actual_mask
+    e_mask = coverage(expected) if expected_mask is None else expected_mask
+    both = a_mask & e_mask
+    if erode and both.any():
+        from scipy.ndimage import binary_erosion
+
+        eroded = binary_erosion(both, iterations=erode)
+        both = eroded if eroded.any() else both
+    mismatch = float((a_mask ^ e_mask).mean())
+    if not both.any():
+        return ErrorStats(0.0, 0.0, 0.0, mismatch, 0)
+    d = np.abs(actual[..., :3][both].astype(np.float64) - expected[..., :3][both].astype(np.float64))
+    return ErrorStats(
+        float(np.sqrt((d**2).mean()) / STEP),
+        float(d.max() / STEP),
+        float((d.max(axis=1) > STEP).mean()),
+        mismatch,
+        int(both.sum()),
+    )
+
+
+def difference(actual: np.ndarray, expected: np.ndarray) -> np.ndarray:
+    """Per-pixel absolute difference (max over RGB), in 8-bit steps."""
+    return (
+        np.abs(actual[..., :3].astype(np.float64) - expected[..., :3].astype(np.float64)).max(axis=-1) / STEP
+    )

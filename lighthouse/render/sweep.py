@@ -1,0 +1,121 @@
+"""The cells of a comparison: one scene rendered at every combination of varied settings, in one
+session, each timed, with its exact reference and its error when asked."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse.errors import LighthouseError, SceneError
+from lighthouse.metrics import ErrorStats, difference, error_stats
+from lighthouse.scene.vary import Vary, cell_overrides, parse_vary
+
+TIMED_FRAMES = 3  # the time under a cell is the median of these, after a warm-up frame
+
+
+@dataclass
+class CellResult:
+    index: tuple[int, ...]
+    settings: dict[str, str]
+    image: np.ndarray | None = None
+    coverage: np.ndarray | None = None  # (H, W) bool
+    failed: str | None = None
+    seconds: float | None = None
+    reference: np.ndarray | None = None
+    stats: ErrorStats | None = None  # against its own exact reference
+    diff: np.ndarray | None = None  # in 8-bit steps, against the reference or the baseline
+
+
+@dataclass
+class Sweep:
+    varies: list[Vary]
+    cells: dict[tuple[int, ...], CellResult] = field(default_factory=dict)
+    seconds: float = 0.0
+    name: str = ""
+    size: tuple[int, int] = (0, 0)
+
+
+def parse_baseline(text: str | None, varies: list[Vary]) -> tuple[int, int] | None:
+    """``key=value`` of a varied key: (which key, which value)."""
+    if text is None:
+        return None
+    key, _, value = text.partition("=")
+    for k, v in enumerate(varies):
+        if v.key == key:
+            if value in v.texts:
+                return k, v.texts.index(value)
+            raise SceneError(
+                f"--baseline {text}: {value!r} is not one of {key}'s values ({', '.join(v.texts)})"
+            )
+    raise SceneError(f"--baseline {text}: {key} is not a varied key ({', '.join(v.key for v in varies)})")
+
+
+def sweep(
+    session,
+    path: Path,
+    vary_options: list[str],
+    overrides: list,
+    reference: bool,
+    diff: bool,
+    baseline: str | None,
+    progress=None,
+) -> Sweep:
+    """Validate every cell first (bad input stops everything), then render them all."""
+    from lighthouse.reference_scene import reference_image, reference_inputs
+
+    varies = [parse_vary(v) for v in vary_options]
+    if len({v.key for v in varies}) != len(varies):
+        raise SceneError("--vary: each key once")
+    base = parse_baseline(baseline, varies)
+    if diff and base is None and not reference:
+        raise SceneError("--diff needs --reference analytic or --baseline key=value")
+    result = Sweep(varies)
+    scenes = {}
+    for index in cell_overrides(varies):
+        cell_sets = list(overrides) + [
+            ("--vary", v.assignment(i)) for v, i in zip(varies, index, strict=True)
+        ]
+        scenes[index] = session.load(path, cell_sets)
+        if reference:
+            reference_inputs(scenes[index])  # a mesh with no exact answer fails here, before rendering
+        result.cells[index] = CellResult(
+            index, {v.key: v.texts[i] for v, i in zip(varies, index, strict=True)}
+        )
+    first = next(iter(scenes.values()))
+    result.name, result.size = first.name, tuple(first.render.size)
+    start = time.perf_counter()
+    for index, scene in progress(list(scenes.items())) if progress else scenes.items():
+        cell = result.cells[index]
+        try:
+            # The first draw of a program also JIT-compiles it on llvmpipe: time warm frames only.
+            cell.image = np.ascontiguousarray(session.render(scene))
+            cell.coverage = session.frame.coverage > 0
+            times = []
+            for _ in range(TIMED_FRAMES):
+                t = time.perf_counter()
+                session.render(scene)
+                times.append(time.perf_counter() - t)
+            cell.seconds = float(np.median(times))
+        except LighthouseError as exc:
+            cell.failed = str(exc).splitlines()[0]
+            continue
+        if reference:
+            ref = reference_image(scene)
+            cell.reference = ref.rgba
+            cell.stats = error_stats(cell.image, ref.rgba, cell.coverage, ref.mask)
+    result.seconds = time.perf_counter() - start
+    for index, cell in result.cells.items():
+        if not diff or cell.image is None:
+            continue
+        if base is not None:
+            other = list(index)
+            other[base[0]] = base[1]
+            target = result.cells[tuple(other)].image
+        else:
+            target = cell.reference
+        if target is not None and target.shape == cell.image.shape:
+            cell.diff = difference(cell.image, target)
+    return result

@@ -1,0 +1,211 @@
+"""Comparison sheets: geometry for 1, 2 and 3 varied keys, labels that can be found, the reference
+column's error figures, difference panels, file mode, and failures."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image, ImageDraw
+
+from lighthouse.cli import main
+from lighthouse.cli.app import App
+from lighthouse.cli.compare import file_sheet, scene_sheet
+from lighthouse.output.encode import to_8bit
+from lighthouse.output.heatmap import colormap
+from lighthouse.output.sheet import BG, FG, SIZES, draw, font, layout
+from lighthouse.reference_scene import reference_image
+from lighthouse.scene import load_scene, resolve
+
+ROOT = Path(__file__).parents[2]
+SPHERE = ROOT / "scenes" / "reference_sphere.yaml"
+SMALL = ["render.size=[64, 48]", "objects[0].detail=12"]
+
+
+def cli(*args: str) -> int:
+    try:
+        main(list(args))
+    except SystemExit as exc:
+        return exc.code
+    return 0
+
+
+def build(varies, reference=None, diff=False, baseline=None):
+    return scene_sheet(App(), SPHERE, varies, list(SMALL), None, reference, diff, baseline)
+
+
+def test_one_key_is_a_row(session):
+    sheet, _ = build(["shading.model=lambert,phong,blinn-phong"])
+    lay = layout(sheet)
+    cells = sorted(lay.images.items())
+    assert [k for k, _ in cells] == [(0, 0, 0), (0, 0, 1), (0, 0, 2)]
+    ys = {xy[1] for _, xy in cells}
+    xs = [xy[0] for _, xy in cells]
+    assert len(ys) == 1 and np.all(np.diff(xs) == 64 + 8)  # one row, cells a gap apart
+    pixels = draw(sheet, lay)
+    for (g, r, c), (x, y) in cells:  # every cell is painted where the layout says, unchanged
+        expected = to_8bit(sheet.grids[g].cells[r][c].image)
+        np.testing.assert_array_equal(pixels[y : y + 48, x : x + 64], expected)
+
+
+def test_two_keys_are_a_grid_first_down_second_across(session):
+    sheet, table = build(["shading.model=lambert,phong", "shading.precision=face,vertex,fragment"])
+    lay = layout(sheet)
+    assert sorted(lay.images) == [(0, r, c) for r in range(2) for c in range(3)]
+    assert lay.images[(0, 0, 1)][1] == lay.images[(0, 0, 0)][1] < lay.images[(0, 1, 0)][1]
+    assert lay.images[(0, 1, 0)][0] == lay.images[(0, 0, 0)][0]
+    headers = [t for k, t, _ in lay.texts if k == "header"]
+    assert "shading.model=phong" in headers and any(h.startswith("shading.precision=") for h in headers)
+    assert [c["settings"] for c in table["cells"]][:2] == [
+        {"shading.model": "lambert", "shading.precision": "face"},
+        {"shading.model": "lambert", "shading.precision": "vertex"},
+    ]
+    w, h = lay.size
+    for x, y in lay.images.values():  # inside the sheet, within its padding
+        assert 16 <= x and x + 64 <= w - 16 and 16 <= y and y + 48 <= h - 16
+
+
+def test_three_keys_stack_one_grid_per_value_of_the_third(session):
+    sheet, _ = build(
+        ["shading.model=lambert,phong", "shading.precision=vertex,fragment", "objects[0].detail=8,16"]
+    )
+    lay = layout(sheet)
+    assert sorted({g for g, _, _ in lay.images}) == [0, 1]
+    headings = [t for k, t, _ in lay.texts if k == "heading"]
+    assert headings == ["objects[0].detail=8", "objects[0].detail=16"]
+    bottom_of_first = max(y for (g, _, _), (_, y) in lay.images.items() if g == 0)
+    top_of_second = min(y for (g, _, _), (_, y) in lay.images.items() if g == 1)
+    assert top_of_second > bottom_of_first + 48
+
+
+def test_a_label_can_be_found_where_the_layout_put_it(session):
+    sheet, _ = build(["shading.model=lambert,phong"])
+    lay = layout(sheet)
+    pixels = draw(sheet, lay)
+    kind, text, (x, y) = next(t for t in lay.texts if t[1] == "phong")  # "model=" wraps before it
+    # Draw the same label alone, with the same font, and find it at that place in the sheet.
+    f = font(SIZES[kind])
+    x1, y1 = f.getbbox(text)[2:]
+    stamp = Image.new("RGB", (x1, y1), BG)
+    ImageDraw.Draw(stamp).text((0, 0), text, fill=FG, font=f)
+    np.testing.assert_array_equal(pixels[y : y + y1, x : x + x1], np.asarray(stamp))
+    dark = np.asarray(stamp).mean(-1) < 128
+    assert dark.sum() > 30  # there is text in it, dark on the light sheet background
+
+
+def test_reference_column_and_error_figures_match_the_reference_module(session):
+    sheet, table = build(["shading.precision=vertex,fragment"], reference="analytic")
+    assert sheet.grids[0].col_headers[-1] == "exact reference"
+    for cell, row in zip(sheet.grids[0].cells[0][:2], table["cells"], strict=True):
+        scene = resolve(
+            load_scene(SPHERE, [*SMALL, f"shading.precision={row['settings']['shading.precision']}"])
+        )
+        ref = reference_image(scene)
+        np.testing.assert_array_equal(
+            sheet.grids[0].cells[0][2].image,
+            reference_image(resolve(load_scene(SPHERE, [*SMALL, "shading.precision=vertex"]))).rgba,
+        )
+        from scipy.ndimage import binary_erosion
+
+        # Coverage from a transparent-background render of the same settings.
+        clear = session.render(
+            resolve(
+                load_scene(
+                    SPHERE,
+                    [
+                        *SMALL,
+                        "render.background=[0, 0, 0, 0]",
+                        f"shading.precision={row['settings']['shading.precision']}",
+                    ],
+                )
+            )
+        )
+        both = binary_erosion((clear[..., 3] > 0) & ref.mask)
+        err = np.abs(cell.image[..., :3][both] - ref.rgba[..., :3][both]) * 255
+        assert row["error"]["rmse_steps"] == pytest.approx(np.sqrt((err**2).mean()), rel=1e-6)
+        assert row["error"]["max_steps"] == pytest.approx(err.max(), rel=1e-6)
+        assert row["render_s"] > 0
+
+
+def test_difference_panels_are_zero_for_identical_inputs(tmp_path):
+    a = tmp_path / "a.png"
+    assert cli("render", str(SPHERE), "-o", str(a), "--size", "48x48") == 0
+    sheet, table = file_sheet([a, a], diff=True, baseline=None)
+    for cell in sheet.grids[0].cells[0]:
+        assert cell.diff is not None and cell.diff.max() == 0
+    assert table["cells"][1]["error"]["rmse_steps"] == 0
+    lay = layout(sheet)
+    x, y = lay.diffs[(0, 0, 1)]
+    np.testing.assert_array_equal(
+        draw(sheet, lay)[y : y + 48, x : x + 48], np.broadcast_to(colormap(np.zeros(1)), (48, 48, 3))
+    )
+
+
+def test_file_mode_shows_exr_like_png_and_rejects_mismatched_sizes(tmp_path, capsys):
+    png, exr, small = tmp_path / "a.png", tmp_path / "a.exr", tmp_path / "small.png"
+    for out, size in ((png, "48x48"), (exr, "48x48"), (small, "32x32")):
+        assert cli("render", str(SPHERE), "-o", str(out), "--size", size) == 0
+    sheet, _ = file_sheet([png, exr], diff=True, baseline=None)
+    from lighthouse.output.images import read_exr
+
+    unclipped = read_exr(exr)[..., :3].max(-1) <= 1.0  # above 1, the PNG clips what the EXR keeps
+    # Half an sRGB step is up to 1.2 linear steps near white: the PNG's rounding, nothing more.
+    assert sheet.grids[0].cells[0][1].diff[unclipped].max() < 1.25
+    capsys.readouterr()
+    assert cli("compare", str(png), str(small), "-o", str(tmp_path / "s.png")) == 2
+    err = capsys.readouterr().err
+    assert "small.png: 32x32, but" in err and "must be the same size" in err
+    assert not (tmp_path / "s.png").exists()
+
+
+def test_bad_vary_fails_before_any_cell_renders(tmp_path, capsys):
+    out = tmp_path / "sheet.png"
+    assert cli("compare", str(SPHERE), "--vary", "shading.model=phong,phongg", "-o", str(out)) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: --vary shading.model: shading.model: 'phongg' is not one of")
+    assert not out.exists()
+    assert cli("compare", str(SPHERE), "--vary", "shading.modle=phong", "-o", str(out)) == 2
+    assert "unknown key 'modle' (did you mean 'model'?)" in capsys.readouterr().err
+
+
+def test_a_failing_cell_becomes_an_error_tile_and_the_sheet_completes(tmp_path, capsys):
+    out = tmp_path / "sheet.png"
+    code = cli("compare", str(SPHERE), "--vary", "render.size=[48, 48],[40000, 48]", "-o", str(out), "--json")
+    assert code == 1 and out.exists()
+    table = json.loads(out.with_suffix(".json").read_text())
+    assert (
+        table["cells"][0]["failed"] is None and "exceeds this context's limit" in table["cells"][1]["failed"]
+    )
+    assert "error: cell render.size=[40000, 48]" in capsys.readouterr().err
+
+
+def test_exr_sheet_holds_the_raw_linear_cells(tmp_path):
+    out = tmp_path / "sheet.exr"
+    assert (
+        cli(
+            "compare", str(SPHERE), "--vary", "shading.model=phong,lambert", "--size", "40x40", "-o", str(out)
+        )
+        == 0
+    )
+    from lighthouse.output.images import read_exr
+
+    grid = read_exr(out)
+    assert grid[..., :3].max() > 1.0  # linear values above 1 survive (a PNG sheet would clip them)
+
+
+def test_check_spaces_passes_for_rigid_scenes_and_explains_non_uniform_scale(capsys):
+    assert cli("check", "--spaces", str(ROOT / "scenes" / "world.yaml"), "--set", "render.size=[96, 72]") == 0
+    assert "agree within 8-bit quantisation" in capsys.readouterr().out
+    code = cli(
+        "check",
+        "--spaces",
+        str(ROOT / "scenes" / "world.yaml"),
+        "--set",
+        "render.size=[96, 72]",
+        "--set",
+        "objects.banzai.scale=[1, 1.6, 0.8]",
+    )
+    err = capsys.readouterr().err
+    assert code == 1 and "non-uniform scale of banzai, head" in err
