@@ -64,7 +64,7 @@ def test_two_keys_are_a_grid_first_down_second_across(session):
     ]
     w, h = lay.size
     for x, y in lay.images.values():  # inside the sheet, within its padding
-        assert 16 <= x and x + 64 <= w - 16 and 16 <= y and y + 48 <= h - 16
+        assert x >= 16 and x + 64 <= w - 16 and y >= 16 and y + 48 <= h - 16
 
 
 def test_three_keys_stack_one_grid_per_value_of_the_third(session):
