@@ -19,10 +19,12 @@ demo: setup
 	$(BIN)/lighthouse render scenes/*.yaml -o out/
 
 test: setup
+	./scripts/ensure-browser
 	$(BIN)/python -m pytest -q
 
 bench: setup
 	$(BIN)/python bench/run.py
+	$(BIN)/python bench/watch_latency.py
 
 lint: setup
 	$(BIN)/ruff check lighthouse tests bench

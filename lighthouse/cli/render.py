@@ -95,7 +95,7 @@ def command(
     targets = output_paths(list(scenes), out, fmt)
     start = time.perf_counter()
     show_bar = len(scenes) > 1 and sys.stderr.isatty()
-    with Session(app.backend, search_path(glsl_dir)) as session:
+    with Session(app.backend, search_path(glsl_dir) if glsl_dir else None) as session:
         items = list(zip(scenes, targets, strict=True))
         with (
             click.progressbar(items, label="rendering", file=sys.stderr) if show_bar else _plain(items) as bar

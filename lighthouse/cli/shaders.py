@@ -34,6 +34,9 @@ def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None,
         if only_list:
             continue
         for stage in FORWARD_STAGES:
-            src = assemble(stage, f.defines(), search_path(glsl_dir))
+            folder = glsl_dir or (
+                resolved.file.base / resolved.file.scene.shaders if resolved.file.scene.shaders else None
+            )
+            src = assemble(stage, f.defines(), search_path(folder))
             click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
             click.echo(src.source)

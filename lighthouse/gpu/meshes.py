@@ -47,6 +47,10 @@ class GpuMesh:
             self._vaos[key] = vao
         return vao
 
+    def drop_program(self, program) -> None:
+        for key in [k for k in self._vaos if k == id(program) or k == ("hull", id(program))]:
+            self._vaos.pop(key).release()
+
     def release(self) -> None:
         for vao in self._vaos.values():
             vao.release()
@@ -73,6 +77,16 @@ class MeshBuffers:
             entry = (mesh, GpuMesh(self.ctx, unweld(mesh) if flat else mesh))
             self._meshes[key] = entry
         return entry[1]
+
+    def drop_program(self, program) -> None:
+        for _, gpu in self._meshes.values():
+            gpu.drop_program(program)
+
+    def retain(self, meshes) -> None:
+        """Release the buffers of every mesh not in ``meshes`` (an edited mesh file's old version)."""
+        keep = {id(m) for m in meshes}
+        for key in [k for k in self._meshes if k[0] not in keep]:
+            self._meshes.pop(key)[1].release()
 
     def release(self) -> None:
         for _, gpu in self._meshes.values():

@@ -23,7 +23,7 @@ class ProgramCache:
 
     def get(self, stages: tuple[str, str], defines: dict, key: tuple):
         """The program for ``stages`` specialised by ``defines``; ``key`` is their derived cache key."""
-        full_key = (stages, key)
+        full_key = (stages, key, self.search)  # the same defines over other roots are another program
         hit = self._programs.get(full_key)
         if hit is not None:
             self.stats["program_hits"] += 1
@@ -39,6 +39,22 @@ class ProgramCache:
 
     def sources(self) -> list[tuple[tuple, tuple[Assembled, ...]]]:
         return [(k, srcs) for k, (_, srcs) in self._programs.items()]
+
+    def files(self) -> set[Path]:
+        """Every GLSL file some cached program was assembled from (what a watcher watches)."""
+        return {f for _, srcs in self._programs.values() for src in srcs for f in src.files}
+
+    def invalidate(self, changed: set[Path]) -> list:
+        """Drop (and release) every program assembled from a changed file; returns them, so that
+        the vertex arrays bound to them can be dropped too. The next get() compiles anew."""
+        changed = {Path(p).resolve() for p in changed}
+        stale = [
+            k for k, (_, srcs) in self._programs.items() if any(f in changed for s in srcs for f in s.files)
+        ]
+        dropped = [self._programs.pop(k)[0] for k in stale]
+        for program in dropped:
+            program.release()
+        return dropped
 
     def _explain(self, message: str, vs: Assembled, fs: Assembled) -> str:
         roots = tuple(self.search or ())

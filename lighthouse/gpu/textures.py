@@ -38,6 +38,16 @@ class TextureCache:
             self._textures[key] = (image, tex)
         return self._textures[key][1]
 
+    def retain(self, images, ramps) -> None:
+        """Release every texture not made from ``images`` (albedo maps) or ``ramps`` (tables)."""
+        keep_images = {id(i) for i in images}
+        keep_ramps = {r.tobytes() for r in ramps}
+        for key in list(self._textures):
+            if (key[0] == "albedo" and key[1] not in keep_images) or (
+                key[0] == "ramp" and key[1] not in keep_ramps
+            ):
+                self._textures.pop(key)[1].release()
+
     def release(self) -> None:
         for _, tex in self._textures.values():
             tex.release()

@@ -110,6 +110,11 @@ class ForwardPass:
             self._plans.popitem(last=False)
         return draws
 
+    def forget(self, keep: ResolvedScene | None = None) -> None:
+        """Drop the plans (they hold programs and uniforms), all or all but ``keep``'s."""
+        for key in [k for k, (scene, _) in self._plans.items() if scene is not keep]:
+            del self._plans[key]
+
     def run(self, ctx, scene: ResolvedScene) -> None:
         for draw in self.plan(scene):
             for uniform, data in draw.uniforms:

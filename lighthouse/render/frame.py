@@ -24,6 +24,7 @@ class Frame:
 
     def __init__(self, gpu, search=None) -> None:
         self.gpu = gpu
+        self.search = search  # GLSL roots from the command line; a scene's shaders: folder otherwise
         self.ctx = gpu.ctx
         self.programs = ProgramCache(self.ctx, search, gpu.stats)
         self.meshes = MeshBuffers(self.ctx)
@@ -47,10 +48,17 @@ class Frame:
                 ("render", "samples"), f"{r.samples} exceeds this context's {self.ctx.max_samples}"
             )
 
+    def _use_roots(self, scene: ResolvedScene) -> None:
+        from lighthouse.shaders import search_path
+
+        folder = scene.file.scene.shaders
+        self.programs.search = self.search or (search_path(scene.file.base / folder) if folder else None)
+
     def prepare(self, scene: ResolvedScene) -> None:
         """Compile every program the scene needs (separately timed by the bench)."""
         self.check_limits(scene)
         self.gpu.use()
+        self._use_roots(scene)
         self.forward.plan(scene)
         if self.outlines.wanted(scene):
             self.outlines.plan(scene)
@@ -60,6 +68,7 @@ class Frame:
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
         self.gpu.use()  # another context (a second Session in this process) may be current
+        self._use_roots(scene)
         target = self.targets.get(size, samples, gbuffer=scene.post_outline is not None)
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
@@ -84,6 +93,29 @@ class Frame:
         self.coverage = image[..., 3].copy()
         image[..., 3] += background[3] * (1.0 - image[..., 3])
         return image
+
+    def shaders_changed(self, files) -> int:
+        """A GLSL edit: recompile (on next use) only the programs that include a changed file."""
+        self.gpu.use()
+        dropped = self.programs.invalidate(set(files))
+        for program in dropped:
+            self.meshes.drop_program(program)
+            self.post.drop_program(program)
+        if dropped:
+            self.forward.forget()
+            self.outlines.forget()
+        return len(dropped)
+
+    def retain(self, scene: ResolvedScene) -> None:
+        """Keep the GPU state ``scene`` uses, release the rest (long watch runs must not grow)."""
+        self.gpu.use()
+        self.forward.forget(keep=scene)
+        self.outlines.forget(keep=scene)
+        self.meshes.retain([n.mesh for n in scene.nodes])
+        self.textures.retain(
+            [n.albedo for n in scene.nodes if n.albedo is not None],
+            [n.ramp for n in scene.nodes if n.ramp is not None],
+        )
 
     def release(self) -> None:
         self.gpu.use()

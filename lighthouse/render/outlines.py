@@ -75,6 +75,11 @@ class OutlinePass:
         self._plans = {id(scene): (scene, draws)}  # one scene at a time is enough here
         return draws
 
+    def forget(self, keep: ResolvedScene | None = None) -> None:
+        """Drop the plans (they hold programs and uniforms), all or all but ``keep``'s."""
+        for key in [k for k, (scene, _) in self._plans.items() if scene is not keep]:
+            del self._plans[key]
+
     def run(self, ctx, scene: ResolvedScene) -> None:
         for d in self.plan(scene):
             for uniform, data in d.uniforms:

@@ -181,6 +181,11 @@ class PostPass:
             self.kept["canny"] = np.frombuffer(current.read(), np.float32).reshape(size[1], size[0], 4)[::-1]
         return current
 
+    def drop_program(self, program) -> None:
+        vao = (self._vao or {}).pop(id(program), None)
+        if vao is not None:
+            vao.release()
+
     def release(self) -> None:
         for vao in (self._vao or {}).values():
             vao.release()

@@ -39,5 +39,7 @@ class ImageCache:
         if key not in self._images:
             image = read_image(path)
             image.setflags(write=False)
+            for old in [k for k in self._images if k[0] == key[0]]:  # one version per file
+                del self._images[old]
             self._images[key] = image
         return self._images[key]

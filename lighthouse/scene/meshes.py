@@ -69,7 +69,11 @@ class MeshCache:
                 stamp = None
             key = ("file", str(path), stamp)
             if key not in self._meshes:
-                self._meshes[key] = load_mesh_file(path)
+                mesh = load_mesh_file(path)
+                # One version per file: an edited file replaces its old mesh (long watch runs).
+                for old in [k for k in self._meshes if k[:2] == key[:2]]:
+                    del self._meshes[old]
+                self._meshes[key] = mesh
             return self._meshes[key]
         prim = PRIMITIVES.get(name)
         if prim is None:

@@ -226,3 +226,7 @@ class Scene(_Struct, kw_only=True):
         Outline | None, "outline of every object (hull, wireframe) or of the frame (sobel, canny)"
     ) = None
     render: doc(Render, "output settings") = Render()
+    shaders: doc(
+        str | None,
+        "a folder of GLSL files over the built-in glsl/, by name (relative to the scene; --glsl wins)",
+    ) = None

@@ -1,0 +1,157 @@
+"""The render side of hot reload: one session kept across changes, re-doing only what a change
+needs, keeping the last good image when anything fails."""
+
+from __future__ import annotations
+
+import io
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse.errors import LighthouseError
+from lighthouse.live.deps import referenced_files
+from lighthouse.render import Session
+from lighthouse.shaders import search_path
+
+GLSL_SUFFIXES = (".glsl", ".vert", ".frag")
+
+
+@dataclass(frozen=True)
+class Outcome:
+    ok: bool
+    line: str  # what changed, compile and render time (or the error)
+    error: str | None = None
+
+
+class LiveRenderer:
+    def __init__(
+        self, scene: Path, out: Path, glsl_dir: Path | None = None, backend: str | None = None, overrides=()
+    ) -> None:
+        self.scene_arg = scene  # as given: errors name it so
+        self.scene_path = scene.resolve()
+        self.out = out
+        self.glsl_dir = glsl_dir.resolve() if glsl_dir else None
+        self.overrides = list(overrides)
+        self.session = Session(backend, search_path(glsl_dir) if glsl_dir else None)
+        self.scene = None  # the last scene that loaded
+        self.png: bytes | None = None  # the last good image, encoded, for the browser
+        self.version = 0
+        self.error: str | None = None
+        self.last_line = ""
+        self.keep_png = False  # the browser page wants the image too
+
+    # -- what to watch
+    def files(self) -> set[Path]:
+        files = {self.scene_path}
+        if self.scene is not None:
+            files |= referenced_files(self.scene.file.scene, self.scene.file.base)
+            files |= self.session.frame.programs.files()
+        return files
+
+    def user_glsl(self) -> Path | None:
+        """--glsl, else the scene's shaders: folder."""
+        if self.glsl_dir is not None:
+            return self.glsl_dir
+        if self.scene is not None and self.scene.file.scene.shaders:
+            return (self.scene.file.base / self.scene.file.scene.shaders).resolve()
+        return None
+
+    def glsl_dirs(self) -> set[Path]:
+        user = self.user_glsl()
+        return {user} if user else set()
+
+    def relevant(self, path: Path) -> bool:
+        user = self.user_glsl()
+        return path in self.files() or (
+            user is not None and user in path.parents and path.suffix in GLSL_SUFFIXES
+        )
+
+    # -- a change
+    def update(self, changed: set[Path] | None = None) -> Outcome:
+        """Re-render after ``changed`` (None: the first render)."""
+        changed = changed or set()
+        glsl = {p for p in changed if p.suffix in GLSL_SUFFIXES}
+        data = changed - glsl
+        what = (", ".join(sorted(self._shown(p) for p in changed)) + " changed") if changed else "start"
+        start = time.perf_counter()
+        frame = self.session.frame
+        stats = frame.programs.stats
+        try:
+            if glsl:
+                frame.shaders_changed(self._shadowed(glsl))
+            # A GLSL-only change keeps the scene as it was: nothing to parse.
+            if self.scene is None or data:
+                scene = self.session.load(self.scene_arg, self.overrides)
+            else:
+                scene = self.scene
+            frame.retain(scene)
+            before = stats["programs_compiled"]
+            t0 = time.perf_counter()
+            frame.prepare(scene)
+            t_compile = time.perf_counter() - t0
+            t1 = time.perf_counter()
+            image = frame.render(scene)
+            t_render = time.perf_counter() - t1
+            self._write(scene, image)
+        except LighthouseError as exc:
+            self.error = str(exc)
+            self.version += 1
+            self.last_line = f"{what}: error, keeping the last good image"
+            return Outcome(False, self.last_line, self.error)
+        self.scene, self.error = scene, None
+        compiled = stats["programs_compiled"] - before
+        self.version += 1
+        total = time.perf_counter() - start
+        self.last_line = (
+            f"{what}: {compiled} program(s) compiled in {t_compile * 1000:.0f} ms, "
+            f"render {t_render * 1000:.0f} ms, total {total * 1000:.0f} ms -> {self.out}"
+        )
+        for w in scene.warnings:
+            self.last_line += f"\nwarning: {w}"
+        return Outcome(True, self.last_line)
+
+    def _shadowed(self, glsl: set[Path]) -> set[Path]:
+        """The changed files, and the built-in files that a user file of the same name overrides
+        (a new override must recompile the programs that included the built-in one)."""
+        out = set(glsl)
+        user = self.user_glsl()
+        if user is not None:
+            builtin = search_path()[-1]
+            out |= {builtin / p.relative_to(user) for p in glsl if user in p.parents}
+        return out
+
+    def _write(self, scene, image: np.ndarray) -> None:
+        from lighthouse import __version__
+        from lighthouse.cli.render import png_text
+        from lighthouse.output.encode import to_8bit
+        from lighthouse.output.images import write_image
+
+        r = scene.render
+        fmt = self.out.suffix.lower().lstrip(".") if self.out.suffix.lower() in (".png", ".exr") else r.format
+        alpha = len(r.background) == 4 and r.background[3] < 1.0
+        write_image(
+            image, self.out, fmt, r.encoding, alpha, png_text(scene, __version__) if fmt == "png" else {}
+        )
+        if not self.keep_png:
+            return
+        if fmt == "png":
+            self.png = self.out.read_bytes()
+        else:  # the browser shows EXR output as PNG output would look
+            from PIL import Image
+
+            buf = io.BytesIO()
+            Image.fromarray(to_8bit(image, r.encoding, alpha)).save(buf, format="PNG", compress_level=1)
+            self.png = buf.getvalue()
+
+    def _shown(self, path: Path) -> str:
+        for root in (self.scene_path.parent, *(self.glsl_dirs())):
+            try:
+                return str(path.relative_to(root))
+            except ValueError:
+                continue
+        return str(path)
+
+    def close(self) -> None:
+        self.session.close()

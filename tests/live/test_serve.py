@@ -1,0 +1,111 @@
+"""The live page's server: only the page, its script, the image and the event stream are served
+(traversal attempts get 404), 127.0.0.1 only, a taken port is a clear error; and the page in a
+real browser updates without reloading, shows errors over the last good image, and clears them."""
+
+from __future__ import annotations
+
+import http.client
+import json
+import shutil
+import socket
+from pathlib import Path
+
+import pytest
+
+from lighthouse.errors import SceneError
+from lighthouse.live.server import LiveState, serve
+from tests.live.watcher import Watcher
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+TRAVERSALS = ["/../pyproject.toml", "/%2e%2e/%2e%2e/etc/passwd", "/static/../../etc/passwd", "//etc/passwd",
+              "/image.png/../../etc/passwd", "/index.html", "/static/app.js", "/app.js/..%2f..%2fetc%2fpasswd",
+              "/.%2e/.%2e/etc/hostname", "/..\\..\\etc\\passwd"]
+
+
+def get(port: int, path: str) -> tuple[int, bytes, str]:
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+    conn.putrequest("GET", path, skip_accept_encoding=True)  # the path exactly as written
+    conn.endheaders()
+    r = conn.getresponse()
+    body = r.read() if path != "/events" else r.fp.readline() + r.fp.readline()
+    conn.close()
+    return r.status, body, r.getheader("Content-Type") or ""
+
+
+@pytest.fixture
+def server():
+    state = LiveState()
+    srv = serve(state, 0)
+    yield state, srv.server_address[1]
+    state.close()
+    srv.shutdown()
+
+
+def test_only_the_page_script_image_and_events_are_served(server):
+    state, port = server
+    assert srv_bound_to_loopback(port)
+    status, body, ctype = get(port, "/")
+    assert status == 200 and b"<img" in body and ctype.startswith("text/html")
+    assert get(port, "/app.js")[0] == 200
+    assert get(port, "/image.png")[0] == 404  # nothing rendered yet
+    state.publish(1, b"\x89PNG fake", None, "start: ...")
+    assert get(port, "/image.png")[:2] == (200, b"\x89PNG fake")
+    status, body, _ = get(port, "/events")
+    assert status == 200 and json.loads(body.decode().split("data: ", 1)[1])["version"] == 1
+    for path in TRAVERSALS:
+        assert get(port, path)[0] == 404, path
+
+
+def srv_bound_to_loopback(port: int) -> bool:
+    """Nothing answers on the machine's other addresses (when it has one)."""
+    try:
+        other = socket.gethostbyname(socket.gethostname())
+    except OSError:
+        return True
+    if other.startswith("127."):
+        return True
+    with socket.socket() as s:
+        s.settimeout(1)
+        return s.connect_ex((other, port)) != 0
+
+
+def test_a_taken_port_is_a_clear_error():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        with pytest.raises(SceneError, match=rf"--serve {port}: cannot listen on 127.0.0.1:{port} .*--serve 0"):
+            serve(LiveState(), port)
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (make test installs it as root)")
+def test_the_page_updates_live_and_shows_errors_in_a_real_browser(tmp_path):
+    from playwright.sync_api import sync_playwright
+
+    w = Watcher(tmp_path, "--serve", "0")
+    address = w.wait_line(lambda s: s.startswith("serving http://127.0.0.1:")).split()[1]
+    w.rendered()
+    w.watching()
+    shader = Path(w.dir / "glsl" / "lib" / "blinn_phong.glsl")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox", "--headless=new"])
+        try:
+            page = browser.new_page()
+            page.goto(address)
+            page.wait_for_function("document.getElementById('render').dataset.version !== undefined", timeout=20000)
+            page.evaluate("window.__same_page = true")  # gone if the page reloads
+            first = page.eval_on_selector("#render", "e => e.dataset.version")
+            w.edit(shader, "    vec3 H = ", "    vec3 H = 0.5 * ")
+            page.wait_for_function(f"document.getElementById('render').dataset.version !== '{first}'", timeout=20000)
+            assert page.evaluate("window.__same_page") is True
+            assert page.eval_on_selector("#render", "e => e.naturalWidth") == 96
+            w.edit(shader, "    vec3 H = 0.5 * ", "    vec3 H = oops ")
+            page.wait_for_selector("#error.shown", timeout=20000)
+            assert "blinn_phong.glsl" in page.inner_text("#error")
+            w.edit(shader, "    vec3 H = oops ", "    vec3 H = ")
+            page.wait_for_selector("#error.shown", state="hidden", timeout=20000)
+            for path in TRAVERSALS[:3]:
+                assert page.request.get(address.rstrip("/") + path).status == 404
+        finally:
+            browser.close()
+    assert w.stop() == 0

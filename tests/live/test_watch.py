@@ -1,0 +1,90 @@
+"""``lighthouse watch`` driven for real: edits to shaders, the scene and a mesh show in the image;
+errors keep the last good image and print the mapped file:line; the loop survives everything."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from tests.live.watcher import Watcher
+
+DIFFUSE = "    r.diffuse += light.radiance * u_kd * s.albedo * NL;"
+GREEN = "    r.diffuse += light.radiance * u_kd * s.albedo * NL * vec3(0.1, 1.0, 0.1);"
+
+
+def pixels(path):
+    return np.asarray(Image.open(path).convert("RGB")).astype(int)
+
+
+@pytest.fixture
+def watcher(tmp_path):
+    w = Watcher(tmp_path)
+    w.rendered()
+    w.watching()
+    yield w
+    assert w.stop() == 0  # Ctrl-C exits cleanly
+
+
+def test_a_shader_colour_change_shows_in_the_pixels(watcher):
+    before = pixels(watcher.out)[48, 48]
+    watcher.edit(watcher.dir / "glsl" / "lib" / "blinn_phong.glsl", DIFFUSE, GREEN)
+    line = watcher.rendered()
+    assert "blinn_phong.glsl changed: 1 program(s) compiled" in line
+    after = pixels(watcher.out)[48, 48]
+    assert after[0] < before[0] - 40 and abs(after[1] - before[1]) < 40  # red gone, green kept
+
+
+def test_a_syntax_error_keeps_the_last_image_and_names_the_line(watcher):
+    shader = watcher.dir / "glsl" / "lib" / "blinn_phong.glsl"
+    good = watcher.out.read_bytes()
+    line_no = next(i for i, t in enumerate(shader.read_text().splitlines(), 1) if "vec3 H =" in t)
+    watcher.edit(shader, "    vec3 H = ", "    vec3 H = oops ")
+    error = watcher.wait_line(lambda s: s.startswith("error: "))
+    assert error.startswith(f"error: glsl/lib/blinn_phong.glsl:{line_no}: ") and "fragment shader" in error
+    watcher.wait_line(lambda s: "keeping the last good image" in s)
+    assert watcher.out.read_bytes() == good
+    watcher.edit(shader, "    vec3 H = oops ", "    vec3 H = ")  # fixed: it renders again
+    assert "1 program(s) compiled" in watcher.rendered()
+
+
+def test_a_yaml_edit_re_renders_without_compiling(watcher):
+    watcher.edit(watcher.scene, "color: [0.8, 0.3, 0.2]", "color: [0.2, 0.3, 0.8]")
+    line = watcher.rendered()
+    assert line.startswith("s.yaml changed: 0 program(s) compiled")
+    r, g, b = pixels(watcher.out)[48, 48]
+    assert b > r
+
+
+def test_deleting_and_recreating_the_scene_keeps_it_alive(watcher):
+    text = watcher.scene.read_text()
+    watcher.scene.unlink()
+    tmp = watcher.dir / ".s.yaml.tmp"
+    tmp.write_text(text.replace("ka: 0.1", "ka: 0.4"))
+    tmp.rename(watcher.scene)  # as editors save: delete, write elsewhere, rename into place
+    watcher.rendered()
+    assert watcher.proc.poll() is None
+
+
+def test_a_yaml_error_is_reported_like_render_and_fixed_by_the_next_save(watcher):
+    watcher.edit(watcher.scene, "model: blinn-phong", "model: blinn-phongg")
+    error = watcher.wait_line(lambda s: s.startswith("error: "))
+    assert error.startswith("error: s.yaml:") and "shading.model: 'blinn-phongg' is not one of" in error
+    watcher.edit(watcher.scene, "model: blinn-phongg", "model: phong")
+    watcher.rendered()
+
+
+def test_a_mesh_edit_reloads_that_mesh(tmp_path):
+    (tmp_path / "tri.obj").write_text("v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n")
+    w = Watcher(tmp_path)
+    w.rendered()
+    w.watching()
+    w.edit(w.scene, "mesh: sphere, detail: 64", "mesh: tri.obj")
+    w.rendered()
+    covered_before = (pixels(w.out).sum(-1) > 0).sum()
+    (tmp_path / "tri.obj").write_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\n"
+                                      "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n")
+    line = w.rendered()
+    assert line.startswith("tri.obj changed: 0 program(s) compiled")
+    assert (pixels(w.out).sum(-1) > 0).sum() > 1.5 * covered_before  # a square now, not a triangle
+    assert w.stop() == 0
