@@ -17,9 +17,18 @@ from lighthouse.live.server import LiveState, serve
 from tests.live.watcher import Watcher
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-TRAVERSALS = ["/../pyproject.toml", "/%2e%2e/%2e%2e/etc/passwd", "/static/../../etc/passwd", "//etc/passwd",
-              "/image.png/../../etc/passwd", "/index.html", "/static/app.js", "/app.js/..%2f..%2fetc%2fpasswd",
-              "/.%2e/.%2e/etc/hostname", "/..\\..\\etc\\passwd"]
+TRAVERSALS = [
+    "/../pyproject.toml",
+    "/%2e%2e/%2e%2e/etc/passwd",
+    "/static/../../etc/passwd",
+    "//etc/passwd",
+    "/image.png/../../etc/passwd",
+    "/index.html",
+    "/static/app.js",
+    "/app.js/..%2f..%2fetc%2fpasswd",
+    "/.%2e/.%2e/etc/hostname",
+    "/..\\..\\etc\\passwd",
+]
 
 
 def get(port: int, path: str) -> tuple[int, bytes, str]:
@@ -74,11 +83,15 @@ def test_a_taken_port_is_a_clear_error():
         s.bind(("127.0.0.1", 0))
         s.listen()
         port = s.getsockname()[1]
-        with pytest.raises(SceneError, match=rf"--serve {port}: cannot listen on 127.0.0.1:{port} .*--serve 0"):
+        with pytest.raises(
+            SceneError, match=rf"--serve {port}: cannot listen on 127.0.0.1:{port} .*--serve 0"
+        ):
             serve(LiveState(), port)
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (make test installs it as root)")
+@pytest.mark.skipif(
+    CHROMIUM is None, reason="Debian's chromium is not installed (make test installs it as root)"
+)
 def test_the_page_updates_live_and_shows_errors_in_a_real_browser(tmp_path):
     from playwright.sync_api import sync_playwright
 
@@ -92,11 +105,15 @@ def test_the_page_updates_live_and_shows_errors_in_a_real_browser(tmp_path):
         try:
             page = browser.new_page()
             page.goto(address)
-            page.wait_for_function("document.getElementById('render').dataset.version !== undefined", timeout=20000)
+            page.wait_for_function(
+                "document.getElementById('render').dataset.version !== undefined", timeout=20000
+            )
             page.evaluate("window.__same_page = true")  # gone if the page reloads
             first = page.eval_on_selector("#render", "e => e.dataset.version")
             w.edit(shader, "    vec3 H = ", "    vec3 H = 0.5 * ")
-            page.wait_for_function(f"document.getElementById('render').dataset.version !== '{first}'", timeout=20000)
+            page.wait_for_function(
+                f"document.getElementById('render').dataset.version !== '{first}'", timeout=20000
+            )
             assert page.evaluate("window.__same_page") is True
             assert page.eval_on_selector("#render", "e => e.naturalWidth") == 96
             w.edit(shader, "    vec3 H = 0.5 * ", "    vec3 H = oops ")

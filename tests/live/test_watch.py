@@ -52,7 +52,7 @@ def test_a_yaml_edit_re_renders_without_compiling(watcher):
     watcher.edit(watcher.scene, "color: [0.8, 0.3, 0.2]", "color: [0.2, 0.3, 0.8]")
     line = watcher.rendered()
     assert line.startswith("s.yaml changed: 0 program(s) compiled")
-    r, g, b = pixels(watcher.out)[48, 48]
+    r, _, b = pixels(watcher.out)[48, 48]
     assert b > r
 
 
@@ -82,8 +82,9 @@ def test_a_mesh_edit_reloads_that_mesh(tmp_path):
     w.edit(w.scene, "mesh: sphere, detail: 64", "mesh: tri.obj")
     w.rendered()
     covered_before = (pixels(w.out).sum(-1) > 0).sum()
-    (tmp_path / "tri.obj").write_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\n"
-                                      "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n")
+    (tmp_path / "tri.obj").write_text(
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
+    )
     line = w.rendered()
     assert line.startswith("tri.obj changed: 0 program(s) compiled")
     assert (pixels(w.out).sum(-1) > 0).sum() > 1.5 * covered_before  # a square now, not a triangle

@@ -23,14 +23,32 @@ class Watcher:
         (tmp / "glsl" / "lib").mkdir(parents=True)
         shutil.copy(ROOT / "glsl" / "lib" / "blinn_phong.glsl", tmp / "glsl" / "lib" / "blinn_phong.glsl")
         self.scene = tmp / "s.yaml"
-        self.scene.write_text((ROOT / "scenes" / scene).read_text().replace("size: [512, 512]", "size: [96, 96]"))
+        self.scene.write_text(
+            (ROOT / "scenes" / scene).read_text().replace("size: [512, 512]", "size: [96, 96]")
+        )
         self.out = tmp / "out.png"
         self.lines: queue.Queue[str] = queue.Queue()
         self.seen: list[str] = []
         env = dict(os.environ, PYTHONUNBUFFERED="1")
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "lighthouse", "watch", "s.yaml", "-o", "out.png", "--glsl", "glsl", *extra],
-            cwd=tmp, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+            [
+                sys.executable,
+                "-m",
+                "lighthouse",
+                "watch",
+                "s.yaml",
+                "-o",
+                "out.png",
+                "--glsl",
+                "glsl",
+                *extra,
+            ],
+            cwd=tmp,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=env,
+        )
         for stream in (self.proc.stdout, self.proc.stderr):
             threading.Thread(target=self._pump, args=(stream,), daemon=True).start()
 
@@ -46,7 +64,9 @@ class Watcher:
                 line = self.lines.get(timeout=0.1)
             except queue.Empty:
                 if self.proc.poll() is not None:
-                    raise AssertionError(f"watch exited ({self.proc.returncode}); output: {self.seen}")
+                    raise AssertionError(
+                        f"watch exited ({self.proc.returncode}); output: {self.seen}"
+                    ) from None
                 continue
             self.seen.append(line)
             if predicate(line):
