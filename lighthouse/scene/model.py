@@ -124,6 +124,11 @@ class Shading(_Struct):
     space: doc(Literal[SPACES], "space the lighting is computed in: object, world or eye") = "world"
     blinn_exponent: doc(Pos, "Blinn-Phong specular exponent is blinn_exponent * shininess") = 4.0
     two_sided: doc(bool, "light the back of open meshes (planes) with the flipped normal") = True
+    renormalize: doc(
+        bool,
+        "debug: false skips renormalising the interpolated normal per fragment (to see "
+        "what that costs in accuracy)",
+    ) = True
     ramp: doc(Ramp, "cel and cel-gooch: the ramp over I'") = Ramp()
     cel_method: doc(
         Literal["ramp", "branches"],

@@ -157,6 +157,16 @@ def _world_light(light, parent: np.ndarray | None) -> WorldLight:
     )
 
 
+DEPTH_RATIO_WARNING = 1e5
+DEPTH_BITS = 24
+
+
+def view_depth_resolution(view: View, cam) -> float:
+    """The smallest depth step a 24-bit buffer tells apart at the camera's target distance."""
+    z = float(np.linalg.norm(view.target - view.position))
+    return z * z / (cam.near * 2**DEPTH_BITS) * (1 - cam.near / cam.far)
+
+
 def _own_or_scene(src, obj_path: tuple, scene_path: tuple) -> tuple:
     """Where a key the object may have inherited from the scene was written."""
     return obj_path if obj_path in src.values else scene_path
@@ -224,6 +234,15 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         lights = tuple(
             _world_light(light, matrices[names[light.parent]] if light.parent else None)
             for light in scene.lights
+        )
+    cam = scene.camera
+    if cam.far / cam.near > DEPTH_RATIO_WARNING:
+        # 24-bit depth: resolution at distance z is about z^2 / (near * 2^24); measured in
+        # tests/stability/test_depth_precision.py.
+        warnings.append(
+            f"{src.where(('camera', 'near'))}: camera.far / camera.near = {cam.far / cam.near:.0e}: "
+            f"the depth buffer resolves about {view_depth_resolution(view, cam):.2g} world units at the target, so "
+            "surfaces closer than that fight; raise near or lower far"
         )
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
     return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post)

@@ -96,6 +96,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         cel_specular=s.model == "cel" and s.cel_specular is not None,
         gooch_reserialize=s.model in ("gooch", "cel-gooch") and s.gooch.reserialize,
         gbuffer=scene.post_outline is not None,
+        skip_renormalize=not s.renormalize and s.precision == "fragment",
     )
 
 
