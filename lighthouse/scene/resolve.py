@@ -241,8 +241,8 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         # tests/stability/test_depth_precision.py.
         warnings.append(
             f"{src.where(('camera', 'near'))}: camera.far / camera.near = {cam.far / cam.near:.0e}: "
-            f"the depth buffer resolves about {view_depth_resolution(view, cam):.2g} world units at the target, so "
-            "surfaces closer than that fight; raise near or lower far"
+            f"the depth buffer resolves about {view_depth_resolution(view, cam):.2g} world units at the "
+            "target, so surfaces closer than that fight; raise near or lower far"
         )
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
     return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post)
