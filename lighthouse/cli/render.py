@@ -72,6 +72,12 @@ def png_text(scene, version: str) -> dict[str, str]:
 @set_option
 @glsl_option
 @click.option(
+    "--explain",
+    is_flag=True,
+    help="Print each object's tessellation (and detail: auto's choice), the "
+    "programs and passes, and what was not compiled.",
+)
+@click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
 @pass_app
@@ -83,6 +89,7 @@ def command(
     fmt: str | None,
     sets: tuple[str, ...],
     glsl_dir: Path | None,
+    explain: bool,
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
@@ -105,6 +112,10 @@ def command(
                     scene = session.load(scene_path, overrides)
                     for w in scene.warnings:
                         app.warn(w)
+                    if explain:
+                        from lighthouse.render.explain import explain as explain_lines
+
+                        click.echo("\n".join(explain_lines(scene)))
                     image = session.render(scene)
                     r = scene.render
                     chosen = forced_fmt or r.format

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from lighthouse.gpu.meshes import MeshBuffers
@@ -33,6 +35,10 @@ class Frame:
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
         self.passes_run: list[str] = []  # what the last render ran, in order
         self.coverage: np.ndarray | None = None  # the last render's coverage, (H, W) in [0, 1]
+        self.time_gpu = False  # the bench: time the passes with a timer query (a sync per frame)
+        self.last_gpu_ns: int | None = None
+        self.last_draw_s: float | None = None  # the passes, synced with finish(), no readback
+        self._timer = None
         self.outlines = OutlinePass(self.programs, self.meshes)
         self.post = PostPass(self.ctx, self.programs)
 
@@ -76,20 +82,25 @@ class Frame:
         # Cleared with alpha 0, so that alpha is coverage while the passes run (the metrics need
         # it); the background's own alpha is composited under it at the end.
         target.clear((*background[:3], 0.0), scene.view.camera.far)
-        self.forward.run(self.ctx, scene)
-        self.passes_run = ["forward"]
-        if self.outlines.wanted(scene):
-            target.color_only.use()
-            self.outlines.run(self.ctx, scene)
-            self.passes_run.append("outline")
-        if scene.post_outline is not None:
-            out = self.post.run(scene, target)
-            self.passes_run.append(scene.post_outline.method)
+        if self.time_gpu:
+            if self._timer is None:
+                self._timer = self.ctx.query(time=True)
+            start = time.perf_counter()
+            with self._timer:
+                out = self._passes(scene, target)
+                self.ctx.finish()  # so that the wall time below holds the rasterising too
+            self.last_draw_s = time.perf_counter() - start
+            # On llvmpipe the query misses most of the rasterising (done by worker threads at the
+            # flush): the bench reports it beside the synced wall time, and charts the latter.
+            self.last_gpu_ns = self._timer.elapsed
+        else:
+            out = self._passes(scene, target)
+        if out is None:
+            image = target.read()
+        else:
             image = np.empty((size[1], size[0], 4), np.float32)
             out.read_into(image, components=4, dtype="f4")
             image = image[::-1]
-        else:
-            image = target.read()
         self.coverage = image[..., 3].copy()
         image[..., 3] += background[3] * (1.0 - image[..., 3])
         return image
@@ -116,6 +127,19 @@ class Frame:
             [n.albedo for n in scene.nodes if n.albedo is not None],
             [n.ramp for n in scene.nodes if n.ramp is not None],
         )
+
+    def _passes(self, scene: ResolvedScene, target):
+        """Run the passes the scene asks for; returns the framebuffer to read, or None for the target."""
+        self.forward.run(self.ctx, scene)
+        self.passes_run = ["forward"]
+        if self.outlines.wanted(scene):
+            target.color_only.use()
+            self.outlines.run(self.ctx, scene)
+            self.passes_run.append("outline")
+        if scene.post_outline is None:
+            return None
+        self.passes_run.append(scene.post_outline.method)
+        return self.post.run(scene, target)
 
     def release(self) -> None:
         self.gpu.use()

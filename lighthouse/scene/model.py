@@ -192,8 +192,13 @@ class Object(_Struct):
         "(obj, ply, stl, off, glb) relative to the scene, or null for a transform-only node",
     ) = "sphere"
     detail: doc(
-        Annotated[int, Meta(ge=0, le=512)] | None, "tessellation of a primitive; default per primitive"
+        Annotated[int, Meta(ge=0, le=512)] | Literal["auto"] | None,
+        "tessellation of a primitive; default per primitive; auto: the lowest whose error at this object's "
+        "size on screen stays under auto_tolerance (sphere, icosphere)",
     ) = None
+    auto_tolerance: doc(
+        Pos, "detail: auto's error bound, in 8-bit steps (RMSE against the exact reference)"
+    ) = 1.0
     parent: doc(str | None, "name of the object whose world matrix this one's is relative to") = None
     translate: doc(Vec3, "translation") = (0.0, 0.0, 0.0)
     rotate: doc(Vec3, "rotation about X, then Y, then Z, degrees") = (0.0, 0.0, 0.0)

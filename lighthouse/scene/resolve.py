@@ -31,6 +31,7 @@ class Node:
     ramp: np.ndarray | None = None  # (RAMP_SIZE, 3) baked cel ramp, for the ramp models
     albedo: np.ndarray | None = None  # (H, W, 4) uint8 sRGB albedo map, row 0 at the top
     outline: Outline | None = None  # hull or wireframe
+    auto: object | None = None  # the AutoChoice behind detail: auto
 
 
 class Resources:
@@ -175,7 +176,9 @@ def _own_or_scene(src, obj_path: tuple, scene_path: tuple) -> tuple:
 def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> Node:
     obj, src = file.scene.objects[i], file.source
     try:
-        mesh = res.meshes.get(obj.mesh, obj.detail, file.base)
+        # detail: auto needs the view, which needs the meshes' bounds: the default detail stands in
+        # (a primitive's bounds do not depend on its detail) until _auto_details picks.
+        mesh = res.meshes.get(obj.mesh, None if obj.detail == "auto" else obj.detail, file.base)
     except SceneError as exc:
         raise src.error(("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)) from None
     name = obj.name or f"objects[{i}]"
@@ -208,6 +211,20 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> Node:
     return Node(i, name, mesh, matrix, obj.material, obj.shading, ramp, albedo, outline)
 
 
+def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Node:
+    from dataclasses import replace
+
+    from lighthouse.scene.auto_detail import choose, effective_exponent, projected_radius
+
+    obj = file.scene.objects[node.index]
+    radius = projected_radius(node.matrix, view, file.scene.render.size)
+    exponent = effective_exponent(obj.shading, obj.material)
+    choice = choose(obj.mesh, obj.shading.precision, exponent, radius, obj.auto_tolerance)
+    if choice is None:
+        return replace(node, auto=None)  # no table for this mesh: its default detail, and explain says so
+    return replace(node, mesh=res.meshes.get(obj.mesh, choice.detail, file.base), auto=choice)
+
+
 def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScene:
     scene, src = file.scene, file.source
     res = resources or Resources()
@@ -228,6 +245,9 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     w, h = scene.render.size
     cam_parent = matrices[names[scene.camera.parent]] if scene.camera.parent else None
     view = _view(scene.camera, nodes, w / h, cam_parent)
+    nodes = [
+        _auto_detail(file, n, view, res) if scene.objects[n.index].detail == "auto" else n for n in nodes
+    ]
     if scene.lights is None:
         lights = (_default_light(view),)
     else:

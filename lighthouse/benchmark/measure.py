@@ -1,0 +1,86 @@
+"""Measuring one configuration: compile time apart, then warm frames (the passes synced with
+finish(), the whole frame with readback, and the timer query), and the error against the exact
+reference (cached: it depends on neither precision nor tessellation)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from lighthouse.metrics import error_stats
+from lighthouse.reference_scene import reference_image
+from lighthouse.scene import resolve, scene_from_text
+
+WARMUP, FRAMES = 2, 7
+
+
+@dataclass
+class Measurement:
+    triangles: int
+    compile_ms: float
+    draw_ms: float  # median: the passes, synced (the rendering cost)
+    draw_p10_ms: float
+    draw_p90_ms: float
+    frame_ms: float  # median: the whole frame, readback included
+    gpu_ms: float  # median of the timer query (on llvmpipe it misses the threaded rasterising)
+    rmse_steps: float | None = None
+    max_steps: float | None = None
+    frac_over_step: float | None = None
+    coverage_mismatch: float | None = None
+
+
+class Measurer:
+    def __init__(self, session, frames: int = FRAMES) -> None:
+        self.session = session
+        self.frames = frames
+        self._refs: dict[str, object] = {}
+
+    def reference(self, scene, key: str):
+        if key not in self._refs:
+            self._refs[key] = reference_image(scene)
+        return self._refs[key]
+
+    def measure_text(self, text: str, ref_key: str | None) -> Measurement:
+        return self.measure(resolve(scene_from_text(text), self.session.resources), ref_key)
+
+    def measure(self, scene, ref_key: str | None = None) -> Measurement:
+        frame = self.session.frame
+        before = frame.programs.stats["programs_compiled"]
+        t = time.perf_counter()
+        frame.prepare(scene)
+        compile_ms = (
+            (time.perf_counter() - t) * 1000 if frame.programs.stats["programs_compiled"] > before else 0.0
+        )
+        frame.time_gpu = True
+        try:
+            for _ in range(WARMUP):
+                image = frame.render(scene)
+            draw, whole, gpu = [], [], []
+            for _ in range(self.frames):
+                t = time.perf_counter()
+                image = frame.render(scene)
+                whole.append(time.perf_counter() - t)
+                draw.append(frame.last_draw_s)
+                gpu.append(frame.last_gpu_ns / 1e9)
+        finally:
+            frame.time_gpu = False
+        coverage = frame.coverage > 0
+        ms = lambda xs, q=50: float(np.percentile(xs, q) * 1000)  # noqa: E731
+        m = Measurement(
+            sum(n.mesh.triangles for n in scene.nodes),
+            compile_ms,
+            ms(draw),
+            ms(draw, 10),
+            ms(draw, 90),
+            ms(whole),
+            ms(gpu),
+        )
+        if ref_key is not None:
+            ref = self.reference(scene, ref_key)
+            s = error_stats(image, ref.rgba, coverage, ref.mask)
+            m.rmse_steps, m.max_steps = s.rmse_steps, s.max_steps
+            m.frac_over_step, m.coverage_mismatch = s.frac_over_step, s.coverage_mismatch
+        self.session.frame.retain(scene)  # long sweeps must not keep every mesh
+        return m

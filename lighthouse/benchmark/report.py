@@ -1,0 +1,114 @@
+"""Bench output: bench.csv and bench.json (one row per configuration, with the machine) and
+bench.png: error against time with the Pareto front, and error against triangle count."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import platform
+from pathlib import Path
+
+MARKERS = {"face": "s", "vertex": "^", "fragment": "o"}
+FLOOR = 1e-3  # errors below this (in 8-bit steps) are drawn at it on the log axis
+
+
+def machine(gpu_info: dict) -> dict:
+    from lighthouse import __version__
+
+    return {
+        "lighthouse": __version__,
+        "python": platform.python_version(),
+        "platform": platform.platform(),
+        "cpu_count": os.cpu_count(),
+        "backend": gpu_info.get("backend"),
+        "renderer": gpu_info.get("GL_RENDERER"),
+        "gl_version": gpu_info.get("GL_VERSION"),
+    }
+
+
+def pareto(rows: list[dict], x: str = "draw_ms", y: str = "rmse_steps") -> list[dict]:
+    """Rows no other row beats in both cost and error, fastest first."""
+    pts = sorted((r for r in rows if r.get(y) is not None), key=lambda r: (r[x], r[y]))
+    front, best = [], float("inf")
+    for r in pts:
+        if r[y] < best:
+            front.append(r)
+            best = r[y]
+    return front
+
+
+def write_tables(rows: list[dict], extras: dict, meta: dict, out: Path) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    paths = [out / "bench.csv", out / "bench.json"]
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    with open(paths[0], "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=[*keys, *meta])
+        w.writeheader()
+        for r in rows:
+            w.writerow({**r, **meta})
+    paths[1].write_text(json.dumps({"machine": meta, "rows": rows, "extras": extras}, indent=1) + "\n")
+    return paths
+
+
+def chart(rows: list[dict], meta: dict, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    models = list(dict.fromkeys(r["model"] for r in rows))
+    colours = {m: plt.get_cmap("tab10")(i % 10) for i, m in enumerate(models)}
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(15, 6.5))
+    for r in rows:
+        if r.get("rmse_steps") is None:
+            continue
+        y = max(r["rmse_steps"], FLOOR)
+        style = dict(
+            marker=MARKERS.get(r["precision"], "o"), color=colours[r["model"]], s=18, alpha=0.7, lw=0
+        )
+        ax.scatter(r["draw_ms"], y, **style)
+        bx.scatter(r["triangles"], y, **style)
+    front = pareto(rows)
+    if front:
+        ax.plot(
+            [r["draw_ms"] for r in front],
+            [max(r["rmse_steps"], FLOOR) for r in front],
+            "k-",
+            lw=1,
+            drawstyle="steps-post",
+            label="Pareto front",
+        )
+        for r in front:
+            ax.annotate(
+                f"{r['model']}/{r['precision']}/d{r['detail']}",
+                (r["draw_ms"], max(r["rmse_steps"], FLOOR)),
+                fontsize=7,
+                xytext=(4, 3),
+                textcoords="offset points",
+            )
+    for a in (ax, bx):
+        a.set_xscale("log")
+        a.set_yscale("log")
+        a.axhline(1.0, color="grey", lw=0.8, ls="--")
+        a.set_ylabel("RMSE against the exact reference (8-bit steps)")
+        a.grid(True, which="both", alpha=0.2)
+    ax.set_xlabel("frame cost: the passes, synced (ms, median)")
+    bx.set_xlabel("triangles")
+    ax.set_title("error against time")
+    bx.set_title("error against tessellation")
+    handles = [plt.Line2D([], [], color=colours[m], marker="o", lw=0, label=m) for m in models]
+    handles += [plt.Line2D([], [], color="k", marker=mk, lw=0, label=p) for p, mk in MARKERS.items()]
+    handles += [
+        plt.Line2D([], [], color="k", lw=1, label="Pareto front"),
+        plt.Line2D([], [], color="grey", ls="--", lw=0.8, label="one 8-bit step"),
+    ]
+    bx.legend(handles=handles, fontsize=8, loc="upper right")
+    fig.suptitle(
+        f"lighthouse bench: {meta.get('renderer')} via {meta.get('backend')}, {meta.get('cpu_count')} cores",
+        fontsize=11,
+    )
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,82 @@
+"""``lighthouse bench``: every method's cost against its error (CSV, JSON and a chart with the
+Pareto front), the cel and outline timings, and (--detail-table) the table behind detail: auto."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from lighthouse.cli.app import App, pass_app
+
+
+def _bar(items, label: str):
+    """A progress bar that shows the configuration in flight (on a terminal)."""
+    if not sys.stderr.isatty():
+        yield from items
+        return
+    with click.progressbar(
+        items,
+        label=label,
+        file=sys.stderr,
+        item_show_func=lambda c: c.label() if hasattr(c, "label") else str(c or ""),
+    ) as bar:
+        yield from bar
+
+
+@click.command("bench")
+@click.argument("scenes", nargs=-1, type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    "out",
+    type=click.Path(path_type=Path, file_okay=False),
+    default=Path("bench/results"),
+    help="Folder for bench.csv, bench.json and bench.png.",
+)
+@click.option("--quick", is_flag=True, help="A small subset of the built-in suite (a minute, not several).")
+@click.option(
+    "--frames", type=int, default=7, show_default=True, help="Timed frames per configuration (median)."
+)
+@click.option(
+    "--detail-table", is_flag=True, help="Measure the detail: auto table and write it into the package."
+)
+@pass_app
+def command(
+    app: App, scenes: tuple[Path, ...], out: Path, quick: bool, frames: int, detail_table: bool
+) -> None:
+    """Measure speed against accuracy: the built-in suite on analytic primitives, or SCENES' methods."""
+    from lighthouse.benchmark import extras, report
+    from lighthouse.benchmark.measure import Measurer
+    from lighthouse.benchmark.suite import builtin_suite
+    from lighthouse.benchmark.user_scenes import scene_rows
+    from lighthouse.render import Session
+
+    with Session(app.backend) as session:
+        meta = report.machine(session.frame.gpu.info())
+        measurer = Measurer(session, frames)
+        if detail_table:
+            from lighthouse.benchmark import detail_table as dt
+
+            table = dt.generate(measurer, lambda jobs: _bar(jobs, "detail table"))
+            click.echo(dt.write(table, meta))
+            return
+        if scenes:
+            rows = scene_rows(session, measurer, list(scenes), lambda c: _bar(c, "configurations"))
+        else:
+            rows = []
+            for config in _bar(builtin_suite(quick), "configurations"):
+                m = measurer.measure_text(config.scene_text(), f"{config.model}/{config.light}/{config.size}")
+                rows.append({**config.as_dict(), **vars(m)})
+        more = {
+            "cel": extras.cel_methods(measurer, 256 if quick else 512),
+            "outlines": extras.outline_methods(measurer, 256 if quick else 512),
+        }
+    for path in report.write_tables(rows, more, meta, out):
+        click.echo(str(path))
+    if any(r.get("rmse_steps") is not None for r in rows):
+        click.echo(str(report.chart(rows, meta, out / "bench.png")))
+    cel, outl = more["cel"]["draw_ms"], more["outlines"]["draw_ms"]
+    click.echo("cel: " + ", ".join(f"{k} {v:.2f} ms" for k, v in cel.items()), err=True)
+    click.echo("outlines: " + ", ".join(f"{k} {v:.2f} ms" for k, v in outl.items()), err=True)
