@@ -46,3 +46,66 @@ def outline_methods(measurer: Measurer, size: int = 512) -> dict:
         k: SCENE.format(method="ramp", ramp="{steps: 4}", outline=o, size=size) for k, o in outlines.items()
     }
     return {"size": size, "draw_ms": _interleaved(measurer, texts)}
+
+
+AUTO_SCENES = {
+    "reference sphere": """
+camera: {position: [0, 0, 3.5]}
+lights: [{type: point, position: [2, 2, 3]}]
+objects: [{mesh: icosphere, detail: DETAIL, material: {color: [0.8, 0.3, 0.2], ks: 0.5, shininess: 32}}]
+shading: {model: blinn-phong, precision: fragment}
+render: {size: [512, 512], background: [0, 0, 0, 0]}
+""",
+    "five spheres, near to far": """
+camera: {position: [0, 0.5, 6], target: [0, 0, -6], fov: 45}
+lights: [{type: point, position: [3, 4, 5]}]
+objects:
+  - {mesh: icosphere, detail: DETAIL, translate: [-2.2, 0, 0], material: {color: [0.8, 0.3, 0.2]}}
+  - {mesh: icosphere, detail: DETAIL, translate: [0, 0, -3], material: {color: [0.3, 0.8, 0.2]}}
+  - {mesh: icosphere, detail: DETAIL, translate: [2.5, 0, -6], material: {color: [0.2, 0.3, 0.8]}}
+  - {mesh: icosphere, detail: DETAIL, translate: [-4, 0.5, -12], material: {color: [0.8, 0.8, 0.2]}}
+  - {mesh: icosphere, detail: DETAIL, translate: [5, 1, -20], material: {color: [0.8, 0.2, 0.8]}}
+shading: {model: blinn-phong, precision: fragment}
+render: {size: [512, 512], background: [0, 0, 0, 0]}
+""",
+}
+FIXED_HIGH = 7  # 327 680 triangles a sphere
+
+
+def auto_detail(measurer: Measurer) -> dict:
+    """detail: auto against a fixed high tessellation: speed-up, and the error each has."""
+    from lighthouse.metrics import error_stats
+    from lighthouse.reference_scene import reference_image
+    from lighthouse.scene import resolve, scene_from_text
+
+    out = {}
+    session = measurer.session
+    for name, text in AUTO_SCENES.items():
+        scenes = {
+            k: resolve(scene_from_text(text.replace("DETAIL", d)), session.resources)
+            for k, d in (("auto", "auto"), ("fixed", str(FIXED_HIGH)))
+        }
+        times: dict[str, list[float]] = {"auto": [], "fixed": []}
+        for _ in range(ROUNDS):
+            for k, sc in scenes.items():
+                times[k].append(measurer.measure(sc).draw_ms)
+        ref = reference_image(scenes["auto"])
+        images = {}
+        for k, sc in scenes.items():
+            images[k] = (session.render(sc), session.frame.coverage > 0)
+        err = {k: error_stats(img, ref.rgba, cov, ref.mask).rmse_steps for k, (img, cov) in images.items()}
+        between = error_stats(images["auto"][0], images["fixed"][0], images["auto"][1], images["fixed"][1])
+        auto_ms, fixed_ms = statistics.median(times["auto"]), statistics.median(times["fixed"])
+        out[name] = {
+            "auto_ms": auto_ms,
+            "fixed_ms": fixed_ms,
+            "speedup": fixed_ms / auto_ms,
+            "auto_triangles": sum(n.mesh.triangles for n in scenes["auto"].nodes),
+            "fixed_triangles": sum(n.mesh.triangles for n in scenes["fixed"].nodes),
+            "auto_details": [n.auto.detail if n.auto else None for n in scenes["auto"].nodes],
+            "auto_rmse_steps": err["auto"],
+            "fixed_rmse_steps": err["fixed"],
+            "auto_vs_fixed_max_steps": between.max_steps,
+            "auto_vs_fixed_rmse_steps": between.rmse_steps,
+        }
+    return out

@@ -80,3 +80,10 @@ def command(
     cel, outl = more["cel"]["draw_ms"], more["outlines"]["draw_ms"]
     click.echo("cel: " + ", ".join(f"{k} {v:.2f} ms" for k, v in cel.items()), err=True)
     click.echo("outlines: " + ", ".join(f"{k} {v:.2f} ms" for k, v in outl.items()), err=True)
+    for name, a in more.get("auto", {}).items():
+        click.echo(
+            f"detail auto, {name}: {a['speedup']:.1f}x faster than detail {extras.FIXED_HIGH} "
+            f"({a['auto_triangles']} vs {a['fixed_triangles']} triangles), RMSE {a['auto_rmse_steps']:.2f} "
+            f"vs {a['fixed_rmse_steps']:.2f} steps",
+            err=True,
+        )

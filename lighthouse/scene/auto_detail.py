@@ -15,6 +15,11 @@ import numpy as np
 TABLE_PATH = Path(__file__).resolve().parent.parent / "data" / "detail_table.json"
 RADII = (16, 32, 64, 128, 256)  # projected radius buckets, pixels
 EXPONENTS = (0, 32, 128, 512)  # effective specular exponent buckets (0: no specular term)
+# The table was measured on one setup (orthographic view, one point light); scenes differ (the
+# highlight's place, perspective, the silhouette's share of a small object) by up to about 1.5x
+# in tests/benchmark/test_bench.py, so auto aims under this share of the tolerance.
+MARGIN = 0.6
+SILHOUETTE_PX = 0.5  # and its outline within half a pixel of the exact one
 MESH_DETAILS = {"icosphere": tuple(range(8)), "sphere": (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128)}
 
 
@@ -62,18 +67,31 @@ def _bucket(value: float, buckets) -> int:
     return next((b for b in buckets if b >= value), buckets[-1])
 
 
+def sagitta(mesh: str, detail: int) -> float:
+    """How far the tessellated surface falls inside the unit sphere, at most (object units): the
+    silhouette's error is this times the projected radius, in pixels."""
+    from lighthouse.scene.geometry import face_normals
+    from lighthouse.scene.primitives import PRIMITIVES
+
+    m = PRIMITIVES[mesh].make(detail)
+    planes = np.abs(np.sum(face_normals(m.positions, m.faces) * m.positions[m.faces[:, 0]], axis=1))
+    return float(1.0 - planes.min())
+
+
 def choose(
     mesh: str, precision: str, exponent: float, radius_px: float, tolerance: float
 ) -> AutoChoice | None:
-    """The lowest detail under ``tolerance``; None where the table has no entry for ``mesh``."""
+    """The lowest detail under ``tolerance`` whose silhouette is also within SILHOUETTE_PX of the
+    exact one; None where the table has no entry for ``mesh``."""
     t = table()
     if t is None or mesh not in t["entries"]:
         return None
     e, r = _bucket(exponent, EXPONENTS), _bucket(radius_px, RADII)
     errors = {int(d): v for d, v in t["entries"][mesh][precision][str(e)][str(r)].items()}
+    sag = {int(d): v for d, v in t["sagitta"][mesh].items()}
     note = "" if radius_px <= RADII[-1] else f"larger than the table's {RADII[-1]} px: its largest size used"
     for d in sorted(errors):
-        if errors[d] <= tolerance:
+        if errors[d] <= MARGIN * tolerance and sag[d] * radius_px <= SILHOUETTE_PX:
             return AutoChoice(d, radius_px, exponent, errors[d], note)
     d = max(errors)
     return AutoChoice(
