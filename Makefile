@@ -25,6 +25,7 @@ test: setup
 bench: setup
 	$(BIN)/python bench/run.py
 	$(BIN)/python bench/watch_latency.py
+	$(BIN)/lighthouse bench -o bench/results
 
 lint: setup
 	$(BIN)/ruff check lighthouse tests bench

@@ -56,7 +56,9 @@ void main() {
 #endif
 #else
     v_position = P;
-    v_normal = N;
+    // Unit length before interpolation too: the normal matrix scales it under scale, and what the
+    // fragment stage's renormalisation (or SKIP_RENORMALIZE) is about is interpolation alone.
+    v_normal = safe_normalize(N);
 #ifdef USE_ALBEDO_MAP
     v_uv = a_uv;
 #endif

@@ -39,10 +39,12 @@ def error_stats(
     actual_mask: np.ndarray | None = None,
     expected_mask: np.ndarray | None = None,
     erode: int = 1,
+    expected_objects: np.ndarray | None = None,
 ) -> ErrorStats:
     """Compare ``actual`` with ``expected`` (H, W, 4 linear) where both are covered; the masks come
     from alpha unless given (over an opaque background a render's alpha is not its coverage: pass
-    Frame.coverage)."""
+    Frame.coverage). With ``expected_objects`` (the reference's object index per pixel) the ring is
+    left out at the silhouettes between objects too, not only against the background."""
     if actual.shape != expected.shape:
         raise ValueError(f"shapes differ: {actual.shape} and {expected.shape}")
     a_mask = coverage(actual) if actual_mask is None else actual_mask
@@ -51,7 +53,13 @@ def error_stats(
     if erode and both.any():
         from scipy.ndimage import binary_erosion
 
-        eroded = binary_erosion(both, iterations=erode)
+        if expected_objects is not None:
+            inner = np.zeros_like(both)
+            for k in np.unique(expected_objects[expected_objects >= 0]):
+                inner |= binary_erosion(both & (expected_objects == k), iterations=erode)
+            eroded = inner
+        else:
+            eroded = binary_erosion(both, iterations=erode)
         both = eroded if eroded.any() else both
     mismatch = float((a_mask ^ e_mask).mean())
     if not both.any():

@@ -19,6 +19,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 Vec3 = tuple[float, float, float]
+# N.L at or below this is the unlit side (glsl/lib/common.glsl: float rounding of a light in the
+# surface's plane must not switch a specular term on).
+TERMINATOR_EPS = 1e-5
 MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
 
 
@@ -220,7 +223,7 @@ def shade(
             out += radiance * albedo * _ramp(npr.ramp, _serialized(NL, L))
             if npr.cel_specular is not None:
                 spec = np.power(np.clip(_dot(N, _normalize(L + V)), 0.0, 1.0), max(blinn_exponent, 0.0) * a)
-                out += radiance * material.ks * ((NL > 0.0) & (spec >= npr.cel_specular))
+                out += radiance * material.ks * ((NL > TERMINATOR_EPS) & (spec >= npr.cel_specular))
         elif model in ("gooch", "cel-gooch"):
             t = _serialized(NL, L)
             if model == "cel-gooch":
@@ -235,8 +238,9 @@ def shade(
                 base, e = _dot(2.0 * NL * N - L, V), a
             else:
                 base, e = _dot(N, _normalize(L + V)), max(float(blinn_exponent), 0.0) * a
-            s = np.where(NL > 0.0, np.power(np.maximum(base, 0.0), e), 0.0)
-            out += radiance * (material.kd * albedo * np.maximum(NL, 0.0) + material.ks * s)
+            lit = NL > TERMINATOR_EPS
+            s = np.where(lit, np.power(np.maximum(base, 0.0), e), 0.0)
+            out += radiance * np.where(lit, material.kd * albedo * NL + material.ks * s, 0.0)
     return out
 
 

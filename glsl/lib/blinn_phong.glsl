@@ -3,7 +3,7 @@
 #ifdef MODEL_BLINN_PHONG
 void RE_Direct(Incident light, Surface s, inout Reflected r) {
     float NL = dot(s.normal, light.direction);
-    if (NL <= 0.0) return;
+    if (NL <= TERMINATOR_EPS) return;
     vec3 H = safe_normalize(light.direction + s.view);
     r.diffuse += light.radiance * u_kd * s.albedo * NL;
     r.specular += light.radiance * u_ks * safe_pow(dot(s.normal, H), u_blinn_exponent * u_shininess);

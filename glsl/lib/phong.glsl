@@ -2,7 +2,7 @@
 #ifdef MODEL_PHONG
 void RE_Direct(Incident light, Surface s, inout Reflected r) {
     float NL = dot(s.normal, light.direction);
-    if (NL <= 0.0) return;
+    if (NL <= TERMINATOR_EPS) return;
     vec3 R = 2.0 * NL * s.normal - light.direction;  // reflect(-L, N)
     r.diffuse += light.radiance * u_kd * s.albedo * NL;
     r.specular += light.radiance * u_ks * safe_pow(dot(R, s.view), u_shininess);

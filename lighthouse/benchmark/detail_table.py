@@ -10,7 +10,7 @@ from lighthouse.scene.auto_detail import EXPONENTS, MESH_DETAILS, RADII, TABLE_P
 
 SCENE = """
 camera: {{position: [0, 0, 5], projection: orthographic, height: 2.2}}
-lights: [{{type: point, position: [2, 2, 3]}}]
+lights: [{{type: point, position: {light}}}]
 objects:
   - {{mesh: {mesh}, detail: {detail}, material: {{color: [0.8, 0.3, 0.2], ks: 0.5, shininess: {shininess}}}}}
 shading: {{model: {model}, precision: {precision}}}
@@ -23,7 +23,13 @@ def size_for(radius_px: int) -> int:
     return math.ceil(2.2 * radius_px)
 
 
+# Where a sharp highlight falls on the tessellation changes its error several times over (near an
+# icosahedron's five-valent vertices it is worst): each entry is the worst over these lights.
+LIGHTS = ("[2, 2, 3]", "[-3, 1, 2.5]", "[0.5, -2.5, 3]", "[2.5, 0.3, 1]", "[-0.8, 3, 1.5]", "[0, 0, 4]")
+
+
 def generate(measurer, progress=None) -> dict:
+    from lighthouse.scene.auto_detail import sagitta
     from lighthouse.scene.model import PRECISIONS
 
     jobs = [
@@ -37,18 +43,30 @@ def generate(measurer, progress=None) -> dict:
     entries: dict = {}
     for mesh, p, e, r, d in progress(jobs) if progress else jobs:
         model, shininess = ("lambert", 32) if e == 0 else ("blinn-phong", e / 4)
-        text = SCENE.format(
-            mesh=mesh, detail=d, shininess=shininess, model=model, precision=p, size=size_for(r)
-        )
-        m = measurer.measure_text(text, f"{e}/{r}")
-        entries.setdefault(mesh, {}).setdefault(p, {}).setdefault(str(e), {}).setdefault(str(r), {})[
-            str(d)
-        ] = round(m.rmse_steps, 4)
+        worst = 0.0
+        for k, light in enumerate(LIGHTS):
+            text = SCENE.format(
+                mesh=mesh,
+                detail=d,
+                shininess=shininess,
+                model=model,
+                precision=p,
+                size=size_for(r),
+                light=light,
+            )
+            worst = max(worst, measurer.measure_text(text, f"{e}/{r}/{k}").rmse_steps)
+        cell = entries.setdefault(mesh, {}).setdefault(p, {}).setdefault(str(e), {}).setdefault(str(r), {})
+        cell[str(d)] = round(worst, 4)
+    sag = {
+        mesh: {str(d): round(sagitta(mesh, d), 7) for d in details} for mesh, details in MESH_DETAILS.items()
+    }
     return {
-        "unit": "RMSE in 8-bit steps against the exact reference",
+        "unit": "RMSE in 8-bit steps against the exact reference, the worst of the lights",
         "radii_px": list(RADII),
         "exponents": list(EXPONENTS),
+        "lights": list(LIGHTS),
         "entries": entries,
+        "sagitta": sag,
     }
 
 

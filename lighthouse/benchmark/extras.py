@@ -93,8 +93,17 @@ def auto_detail(measurer: Measurer) -> dict:
         images = {}
         for k, sc in scenes.items():
             images[k] = (session.render(sc), session.frame.coverage > 0)
-        err = {k: error_stats(img, ref.rgba, cov, ref.mask).rmse_steps for k, (img, cov) in images.items()}
-        between = error_stats(images["auto"][0], images["fixed"][0], images["auto"][1], images["fixed"][1])
+        err = {
+            k: error_stats(img, ref.rgba, cov, ref.mask, expected_objects=ref.object_index).rmse_steps
+            for k, (img, cov) in images.items()
+        }
+        between = error_stats(
+            images["auto"][0],
+            images["fixed"][0],
+            images["auto"][1],
+            images["fixed"][1],
+            expected_objects=ref.object_index,
+        )
         auto_ms, fixed_ms = statistics.median(times["auto"]), statistics.median(times["fixed"])
         out[name] = {
             "auto_ms": auto_ms,

@@ -79,7 +79,7 @@ class Measurer:
         )
         if ref_key is not None:
             ref = self.reference(scene, ref_key)
-            s = error_stats(image, ref.rgba, coverage, ref.mask)
+            s = error_stats(image, ref.rgba, coverage, ref.mask, expected_objects=ref.object_index)
             m.rmse_steps, m.max_steps = s.rmse_steps, s.max_steps
             m.frac_over_step, m.coverage_mismatch = s.frac_over_step, s.coverage_mismatch
         self.session.frame.retain(scene)  # long sweeps must not keep every mesh

@@ -57,6 +57,10 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    # One size and light type per chart, so that points differ only in method (all rows are in the CSV).
+    size = max(r["size"] for r in rows)
+    light = "point" if any(r.get("light") == "point" for r in rows) else rows[0].get("light")
+    rows = [r for r in rows if r["size"] == size and r.get("light") == light]
     models = list(dict.fromkeys(r["model"] for r in rows))
     colours = {m: plt.get_cmap("tab10")(i % 10) for i, m in enumerate(models)}
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(15, 6.5))
@@ -95,7 +99,7 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
         a.grid(True, which="both", alpha=0.2)
     ax.set_xlabel("frame cost: the passes, synced (ms, median)")
     bx.set_xlabel("triangles")
-    ax.set_title("error against time")
+    ax.set_title(f"error against time ({size}x{size}, {light} light; icosphere detail d)")
     bx.set_title("error against tessellation")
     handles = [plt.Line2D([], [], color=colours[m], marker="o", lw=0, label=m) for m in models]
     handles += [plt.Line2D([], [], color="k", marker=mk, lw=0, label=p) for p, mk in MARKERS.items()]

@@ -3,25 +3,16 @@ Pareto front), the cel and outline timings, and (--detail-table) the table behin
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import click
 
 from lighthouse.cli.app import App, pass_app
+from lighthouse.cli.options import progress
 
 
 def _bar(items, label: str):
-    """A progress bar that shows the configuration in flight (on a terminal)."""
-    if not sys.stderr.isatty():
-        yield from items
-        return
-    with click.progressbar(
-        items,
-        label=label,
-        file=sys.stderr,
-        item_show_func=lambda c: c.label() if hasattr(c, "label") else str(c or ""),
-    ) as bar:
+    with progress(items, label, show=lambda c: c.label() if hasattr(c, "label") else "") as bar:
         yield from bar
 
 
@@ -73,6 +64,8 @@ def command(
             "cel": extras.cel_methods(measurer, 256 if quick else 512),
             "outlines": extras.outline_methods(measurer, 256 if quick else 512),
         }
+        if not quick:
+            more["auto"] = extras.auto_detail(measurer)
     for path in report.write_tables(rows, more, meta, out):
         click.echo(str(path))
     if any(r.get("rmse_steps") is not None for r in rows):

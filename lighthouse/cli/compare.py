@@ -4,14 +4,13 @@ with the exact reference, errors, times and difference heat maps."""
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import click
 import numpy as np
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import set_option
+from lighthouse.cli.options import progress, set_option
 from lighthouse.errors import SceneError
 
 IMAGE_SUFFIXES = (".png", ".exr")
@@ -102,23 +101,6 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
         app.fail(1)
 
 
-def _progress(items):
-    if len(items) > 1 and sys.stderr.isatty():
-        return click.progressbar(items, label="cells", file=sys.stderr)
-    return _Plain(items)
-
-
-class _Plain:
-    def __init__(self, items) -> None:
-        self.items = items
-
-    def __enter__(self):
-        return iter(self.items)
-
-    def __exit__(self, *exc) -> None:
-        pass
-
-
 def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff, baseline):
     from lighthouse import __version__
     from lighthouse.cli.render import parse_size
@@ -130,13 +112,11 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
     overrides = sets + ([f"render.size={parse_size(size)}"] if size else [])
     with Session(app.backend) as session:
 
-        def progress(items):
-            with _progress(items) as bar:
+        def cells(items):
+            with progress(items, "cells") as bar:
                 yield from bar
 
-        result = sweep(
-            session, scene_path, varies, overrides, reference is not None, diff, baseline, progress
-        )
+        result = sweep(session, scene_path, varies, overrides, reference is not None, diff, baseline, cells)
         info = session._gpu.info() if session._gpu else {"GL_RENDERER": "?", "backend": "?"}
     v = result.varies
     rows_v, cols_v = (v[0], v[1]) if len(v) > 1 else (None, v[0])

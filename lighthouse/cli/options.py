@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+from contextlib import contextmanager
 from pathlib import Path
 
 import click
@@ -21,3 +23,15 @@ glsl_option = click.option(
     default=None,
     help="A folder of GLSL files that override or add to the built-in glsl/ by name.",
 )
+
+
+@contextmanager
+def progress(items, label: str, show=None):
+    """Iterate ``items`` with a progress bar on stderr when it is a terminal and there is more than
+    one item; ``show`` names the item in flight."""
+    items = list(items)
+    if len(items) > 1 and sys.stderr.isatty():
+        with click.progressbar(items, label=label, file=sys.stderr, item_show_func=show) as bar:
+            yield bar
+    else:
+        yield iter(items)

@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import re
-import sys
 import time
 from pathlib import Path
 
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import glsl_option, set_option
+from lighthouse.cli.options import glsl_option, progress, set_option
 from lighthouse.errors import LighthouseError, SceneError
 
 
@@ -101,12 +100,9 @@ def command(
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
     targets = output_paths(list(scenes), out, fmt)
     start = time.perf_counter()
-    show_bar = len(scenes) > 1 and sys.stderr.isatty()
     with Session(app.backend, search_path(glsl_dir) if glsl_dir else None) as session:
         items = list(zip(scenes, targets, strict=True))
-        with (
-            click.progressbar(items, label="rendering", file=sys.stderr) if show_bar else _plain(items) as bar
-        ):
+        with progress(items, "rendering") as bar:
             for scene_path, (target, forced_fmt) in bar:
                 try:
                     scene = session.load(scene_path, overrides)
@@ -148,16 +144,3 @@ def command(
                 f"{s['programs_compiled']} program(s) compiled, {s['program_hits']} reused",
                 err=True,
             )
-
-
-class _plain:
-    """The progress bar's interface without a bar (not a terminal, or one scene)."""
-
-    def __init__(self, items) -> None:
-        self.items = items
-
-    def __enter__(self):
-        return iter(self.items)
-
-    def __exit__(self, *exc) -> None:
-        pass

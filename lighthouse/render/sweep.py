@@ -105,7 +105,9 @@ def sweep(
         if reference:
             ref = reference_image(scene)
             cell.reference = ref.rgba
-            cell.stats = error_stats(cell.image, ref.rgba, cell.coverage, ref.mask)
+            cell.stats = error_stats(
+                cell.image, ref.rgba, cell.coverage, ref.mask, expected_objects=ref.object_index
+            )
     result.seconds = time.perf_counter() - start
     for index, cell in result.cells.items():
         if not diff or cell.image is None:

@@ -13,11 +13,11 @@ from pathlib import Path
 import numpy as np
 
 TABLE_PATH = Path(__file__).resolve().parent.parent / "data" / "detail_table.json"
-RADII = (16, 32, 64, 128, 256)  # projected radius buckets, pixels
+RADII = (16, 64, 256)  # projected radius buckets, pixels (the RMSE depends little on it)
 EXPONENTS = (0, 32, 128, 512)  # effective specular exponent buckets (0: no specular term)
-# The table was measured on one setup (orthographic view, one point light); scenes differ (the
-# highlight's place, perspective, the silhouette's share of a small object) by up to about 1.5x
-# in tests/benchmark/test_bench.py, so auto aims under this share of the tolerance.
+# The table was measured on one view (orthographic) with six lights, the worst kept; scenes still
+# differ (perspective, the silhouette's share of a small object) by up to about 1.5x in
+# tests/benchmark/test_bench.py, so auto aims under this share of the tolerance.
 MARGIN = 0.6
 SILHOUETTE_PX = 0.5  # and its outline within half a pixel of the exact one
 MESH_DETAILS = {"icosphere": tuple(range(8)), "sphere": (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128)}

@@ -7,6 +7,7 @@ walked here into plain data plus a table from key path to (line, col) of the val
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -52,6 +53,15 @@ class Source:
 
 class _Loader(yaml.SafeLoader):
     pass
+
+
+# PyYAML resolves plain scalars by YAML 1.1, where 1e-4 (no dot) is a string; scene files mean the
+# number, as YAML 1.2 and JSON read it.
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
 
 
 def _mark(node: yaml.Node) -> tuple[int, int]:

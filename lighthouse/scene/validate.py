@@ -56,7 +56,8 @@ def _check_npr(scene: Scene, src: Source) -> None:
             raise src.error(path + ("ramp",), f"give one of steps, stops or image, not {' and '.join(given)}")
         if r.stops is not None and any(b[0] < a[0] for a, b in itertools.pairwise(r.stops)):
             raise src.error(path + ("ramp", "stops"), "the stops' x values must ascend")
-        if shading.cel_specular is not None and shading.model not in RAMP_MODELS:
+        written = path + ("cel_specular",) in src.values  # not merely inherited from the scene's
+        if shading.cel_specular is not None and shading.model not in RAMP_MODELS and written:
             raise src.error(path + ("cel_specular",), f"applies to cel shading, not {shading.model}")
     o = scene.outline
     if o is not None and o.method == "canny" and o.low > o.high:

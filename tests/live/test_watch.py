@@ -40,8 +40,9 @@ def test_a_syntax_error_keeps_the_last_image_and_names_the_line(watcher):
     good = watcher.out.read_bytes()
     line_no = next(i for i, t in enumerate(shader.read_text().splitlines(), 1) if "vec3 H =" in t)
     watcher.edit(shader, "    vec3 H = ", "    vec3 H = oops ")
-    error = watcher.wait_line(lambda s: s.startswith("error: "))
-    assert error.startswith(f"error: glsl/lib/blinn_phong.glsl:{line_no}: ") and "fragment shader" in error
+    # An in-place save can be seen half-written under load: wait for the error of the whole file.
+    error = watcher.wait_line(lambda s: s.startswith(f"error: glsl/lib/blinn_phong.glsl:{line_no}: "))
+    assert "fragment shader" in error
     watcher.wait_line(lambda s: "keeping the last good image" in s)
     assert watcher.out.read_bytes() == good
     watcher.edit(shader, "    vec3 H = oops ", "    vec3 H = ")  # fixed: it renders again
