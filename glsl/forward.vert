@@ -56,9 +56,14 @@ void main() {
 #endif
 #else
     v_position = P;
-    // Unit length before interpolation too: the normal matrix scales it under scale, and what the
-    // fragment stage's renormalisation (or SKIP_RENORMALIZE) is about is interpolation alone.
+#ifdef SKIP_RENORMALIZE
+    // Unit length here, so that what the debug switch shows is interpolation's shortening alone.
     v_normal = safe_normalize(N);
+#else
+    // Not normalised: interpolating M^-T n as it is keeps the exact direction under non-uniform
+    // scale (normalising first doubles the error there; tests/stability/test_object_space_scale.py).
+    v_normal = N;
+#endif
 #ifdef USE_ALBEDO_MAP
     v_uv = a_uv;
 #endif

@@ -55,8 +55,12 @@ def orthographic(height: float, aspect: float, near: float, far: float) -> np.nd
 
 
 def normal_matrix(m: np.ndarray) -> np.ndarray:
-    """Inverse transpose of the 3x3 part: what carries normals through ``m``."""
-    return np.linalg.inv(m[:3, :3]).T
+    """Inverse transpose of the 3x3 part: what carries normals through ``m``, divided by its own
+    scale (the cube root of its determinant) so that normals stay near unit length at any scene
+    scale; only their direction matters, and a 1e-16 long normal would fall under the shaders'
+    zero-length guard (tests/stability/test_scene_scale.py)."""
+    n = np.linalg.inv(m[:3, :3]).T
+    return n / abs(np.linalg.det(n)) ** (1.0 / 3.0)
 
 
 def transform_point(m: np.ndarray, p) -> np.ndarray:

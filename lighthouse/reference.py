@@ -246,7 +246,7 @@ def shade(
 
 def _serialized(NL: np.ndarray, L: np.ndarray) -> np.ndarray:
     """I' = 0.5 N.L + 0.5, and 0 where L = 0 (a light on the surface is no light)."""
-    return np.where(_dot(L, L) > 0.0, 0.5 * NL + 0.5, 0.0)
+    return np.where(_dot(L, L) > 0.0, np.clip(0.5 * NL + 0.5, 0.0, 1.0), 0.0)
 
 
 def _ramp(table: np.ndarray | None, x: np.ndarray) -> np.ndarray:

@@ -39,6 +39,9 @@ CHOICES: dict[str, tuple[str, ...]] = {
 }
 
 
+EXPECTED = {"detail": "an integer from 0 to 512, or auto"}
+
+
 def _parse_path(text: str) -> KeyPath:
     return tuple(
         m.group(1) if m.group(1) is not None else int(m.group(2)) for m in _PART.finditer(text or "")
@@ -130,6 +133,8 @@ def _rewrite(msg: str, path: KeyPath, data: Any, root_type: type) -> tuple[KeyPa
     text = re.sub(r"(\d+\.\d*?)0+\b", r"\1", text).replace(".0 ", " ")
     text = re.sub(r"\.(?=$|,)", "", text)
     text = text[0].lower() + text[1:]
+    if path and path[-1] in EXPECTED:  # a key whose type msgspec can only spell generically
+        text = f"expected {EXPECTED[path[-1]]}"
     text = text.split(", got")[0] + f", got {_show(value)}"
     return path, text, False
 

@@ -39,7 +39,8 @@ def _inherit(data: dict, src: Source, key: str, struct: type, inherits=lambda ra
     convert(scene_value, struct, src, (key,))
     if not isinstance(scene_value, dict) or not inherits(scene_value):
         return
-    for obj in data.get("objects") or ():
+    objects = data.get("objects")
+    for obj in objects if isinstance(objects, list) else ():  # a wrong type is the conversion's to report
         if not isinstance(obj, dict):
             continue  # the typed conversion reports it
         if key not in obj:

@@ -47,6 +47,9 @@ def load_mesh_file(path: Path) -> MeshData:
     faces = np.asarray(getattr(loaded, "faces", np.zeros((0, 3))))
     if len(faces) == 0:
         raise SceneError(f"mesh file {shown(path)} has no faces")
+    v = np.asarray(loaded.vertices, dtype=np.float64)[faces]
+    if not np.any(np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1) > 0):
+        raise SceneError(f"mesh file {shown(path)} has no face of non-zero area")
     uv = getattr(getattr(loaded, "visual", None), "uv", None)
     uvs = None if uv is None or len(uv) != len(loaded.vertices) else np.asarray(uv)
     return MeshData.build(

@@ -18,8 +18,10 @@ from lighthouse.scene.auto_detail import table
 
 
 def test_pareto_front_keeps_only_unbeaten_rows():
-    rows = [{"draw_ms": t, "rmse_steps": e, "id": i} for i, (t, e) in
-            enumerate([(1, 10), (2, 5), (3, 7), (4, 1), (5, 1), (0.5, 20), (6, 0.5)])]
+    rows = [
+        {"draw_ms": t, "rmse_steps": e, "id": i}
+        for i, (t, e) in enumerate([(1, 10), (2, 5), (3, 7), (4, 1), (5, 1), (0.5, 20), (6, 0.5)])
+    ]
     assert [r["id"] for r in pareto(rows)] == [5, 0, 1, 3, 6]
 
 
@@ -37,12 +39,18 @@ def test_quick_bench_writes_csv_json_and_chart(tmp_path):
     assert len(table_rows) == len(rows) and "renderer" in table_rows[0] and "rmse_steps" in table_rows[0]
     assert (tmp_path / "bench.png").read_bytes()[:4] == b"\x89PNG"
     for model in ("lambert", "blinn-phong"):
-        frag = sorted((r for r in rows if r["model"] == model and r["precision"] == "fragment"),
-                      key=lambda r: r["detail"])
+        frag = sorted(
+            (r for r in rows if r["model"] == model and r["precision"] == "fragment"),
+            key=lambda r: r["detail"],
+        )
         assert frag[0]["rmse_steps"] > frag[-1]["rmse_steps"]  # finer tessellation, smaller error
         assert all(r["draw_ms"] > 0 and r["frame_ms"] >= r["draw_ms"] * 0.5 for r in frag)
-    assert set(data["extras"]["cel"]["draw_ms"]) == {"ramp, 4 steps", "branches, 4 steps", "ramp, 16 steps",
-                                                    "branches, 16 steps"}
+    assert set(data["extras"]["cel"]["draw_ms"]) == {
+        "ramp, 4 steps",
+        "branches, 4 steps",
+        "ramp, 16 steps",
+        "branches, 16 steps",
+    }
     assert set(data["extras"]["outlines"]["draw_ms"]) == {"none", "hull", "wireframe", "sobel", "canny"}
 
 
@@ -60,8 +68,11 @@ render: {{size: [{size}, {size}], background: [0, 0, 0, 0]}}
 @pytest.mark.parametrize("precision", ["vertex", "fragment"])
 def test_auto_detail_meets_its_tolerance(session, mesh, precision):
     for size, distance in ((128, 3.5), (512, 3.5), (512, 12)):
-        scene = resolve(scene_from_text(AUTO.format(distance=distance, size=size, precision=precision, tol=1.0,
-                                                    mesh=mesh)))
+        scene = resolve(
+            scene_from_text(
+                AUTO.format(distance=distance, size=size, precision=precision, tol=1.0, mesh=mesh)
+            )
+        )
         choice = scene.nodes[0].auto
         img = session.render(scene)
         ref = reference_image(scene)
@@ -75,18 +86,23 @@ def test_auto_detail_meets_its_tolerance(session, mesh, precision):
 def test_auto_detail_is_lower_for_smaller_objects_on_screen():
     details = []
     for distance in (3.5, 8, 20):
-        scene = resolve(scene_from_text(AUTO.format(distance=distance, size=512, precision="fragment", tol=1.0,
-                                                    mesh="icosphere")))
+        scene = resolve(
+            scene_from_text(
+                AUTO.format(distance=distance, size=512, precision="fragment", tol=1.0, mesh="icosphere")
+            )
+        )
         details.append(scene.nodes[0].auto.detail)
     assert details == sorted(details, reverse=True) and details[0] > details[-1]
-    tight = resolve(scene_from_text(AUTO.format(distance=3.5, size=512, precision="fragment", tol=0.1,
-                                                mesh="icosphere")))
+    tight = resolve(
+        scene_from_text(AUTO.format(distance=3.5, size=512, precision="fragment", tol=0.1, mesh="icosphere"))
+    )
     assert tight.nodes[0].auto.detail >= details[0]  # a tighter tolerance never picks less
 
 
 def test_explain_names_the_choice_and_what_was_not_compiled(capsys, tmp_path):
-    (tmp_path / "s.yaml").write_text(AUTO.format(distance=3.5, size=64, precision="fragment", tol=1.0,
-                                                 mesh="icosphere"))
+    (tmp_path / "s.yaml").write_text(
+        AUTO.format(distance=3.5, size=64, precision="fragment", tol=1.0, mesh="icosphere")
+    )
     try:
         main(["render", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "x.png"), "--explain"])
     except SystemExit as exc:
@@ -94,4 +110,8 @@ def test_explain_names_the_choice_and_what_was_not_compiled(capsys, tmp_path):
     out = capsys.readouterr().out
     if table() is not None:
         assert "detail auto -> " in out and "expected RMSE" in out
-    assert "programs (1):" in out and "not compiled: models lambert" in out and "light types directional, spot" in out
+    assert (
+        "programs (1):" in out
+        and "not compiled: models lambert" in out
+        and "light types directional, spot" in out
+    )

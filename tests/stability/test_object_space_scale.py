@@ -1,0 +1,78 @@
+"""Object-space lighting under non-uniform scale: the lights are moved in with M^-1, the normals are
+not moved at all, so angles are wrong; world and eye space carry the normals with the inverse
+transpose and stay exact. The guard is the warning, which names the object and the way out.
+
+Measured on llvmpipe (128x128, sphere detail 64, scale [2, 0.5, 1], Blinn-Phong, two lights), in
+8-bit steps against the exact reference: object space RMSE 29.3, max 158.3, 95% of pixels off by
+more than a step; world and eye space RMSE 0.09, max 1.7 (0.05, 0.7 before glsl/forward.vert
+normalised the vertex normal: see test_renormalize.py); world against eye at most 0.004.
+Under uniform scale 2 object space is exact again (object against world: 0.00).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from lighthouse.metrics import difference, error_stats
+from lighthouse.reference_scene import reference_image
+from lighthouse.scene import resolve, scene_from_text
+
+SCENE = """
+camera: {{position: [0.3, 0.4, 5], target: [0, 0, 0], fov: 45}}
+lights:
+  - {{type: point, position: [2, 2, 3]}}
+  - {{type: directional, direction: [1, -0.5, -1], intensity: 0.5}}
+objects:
+  - {{name: squashed, mesh: sphere, detail: 64, rotate: [10, 20, 0], scale: {scale}, material: {{color: [0.8, 0.3, 0.2], ks: 0.5, shininess: 32}}}}
+shading: {{model: blinn-phong, space: {space}}}
+render: {{size: [128, 128], background: [0, 0, 0, 0]}}
+"""
+
+
+def _render(session, scale, space):
+    scene = resolve(scene_from_text(SCENE.format(scale=scale, space=space)))
+    img = session.render(scene)
+    ref = reference_image(scene)
+    return scene, img, error_stats(img, ref.rgba, img[..., 3] > 0, ref.mask)
+
+
+@pytest.fixture(scope="module")
+def squashed(session):
+    return {space: _render(session, "[2, 0.5, 1]", space) for space in ("object", "world", "eye")}
+
+
+def test_object_space_is_wrong_under_non_uniform_scale(squashed):
+    _, _, stats = squashed["object"]
+    # Measured RMSE 29.3 steps, max 158.3, 95% of pixels over a step: not a rounding matter.
+    assert stats.rmse_steps > 15 and stats.frac_over_step > 0.5, stats
+
+
+def test_world_and_eye_space_stay_exact(squashed):
+    for space in ("world", "eye"):
+        _, _, stats = squashed[space]
+        # Tolerance 0.25 step RMSE, 2 steps max (the tessellation at detail 64); measured 0.09 / 1.7.
+        assert stats.rmse_steps < 0.25 and stats.max_steps < 2.0, (space, stats)
+    # World against eye: one change of basis apart; measured 0.004 steps, allowed 0.1.
+    assert difference(squashed["world"][1], squashed["eye"][1]).max() < 0.1
+    # And object space is far from both: measured 158 steps against world.
+    assert difference(squashed["object"][1], squashed["world"][1]).max() > 50
+
+
+def test_the_warning_names_the_object_only_for_object_space(squashed):
+    warnings = squashed["object"][0].warnings
+    assert len(warnings) == 1, warnings
+    assert "squashed" in warnings[0] and "non-uniform scale" in warnings[0], warnings[0]
+    assert "shading.space: world or eye" in warnings[0]  # it names the way out
+    line = next(i for i, t in enumerate(SCENE.splitlines(), 1) if "name: squashed" in t)
+    assert warnings[0].startswith(f"<scene>:{line}:"), warnings[0]  # located at the object
+    for space in ("world", "eye"):
+        assert not squashed[space][0].warnings, squashed[space][0].warnings
+
+
+def test_uniform_scale_is_exact_in_object_space_and_not_warned(session):
+    obj_scene, obj, obj_stats = _render(session, 2, "object")
+    _, world, _ = _render(session, 2, "world")
+    assert not obj_scene.warnings, obj_scene.warnings
+    # Measured 0.00 steps apart (attenuation sees world distances through the scale factor).
+    assert difference(obj, world).max() < 0.1
+    assert obj_stats.rmse_steps < 0.25, obj_stats
