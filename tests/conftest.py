@@ -16,5 +16,6 @@ def session():
         s.frame  # noqa: B018 - makes the context now, so a missing driver fails loudly here
     except ContextError as exc:
         pytest.fail(f"GL tests need a headless OpenGL context and none could be made: {exc}", pytrace=False)
+    s.frame.keep_coverage = True  # tests read Frame.coverage
     yield s
     s.close()

@@ -92,7 +92,9 @@ def auto_detail(measurer: Measurer) -> dict:
         ref = reference_image(scenes["auto"])
         images = {}
         for k, sc in scenes.items():
+            session.frame.keep_coverage = True
             images[k] = (session.render(sc), session.frame.coverage > 0)
+            session.frame.keep_coverage = False
         err = {
             k: error_stats(img, ref.rgba, cov, ref.mask, expected_objects=ref.object_index).rmse_steps
             for k, (img, cov) in images.items()

@@ -6,7 +6,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import click
-import numpy as np
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import set_option
@@ -31,6 +30,8 @@ def space_overrides(count: int, space: str) -> list[str]:
 @pass_app
 def command(app: App, scene: Path, spaces: bool, sets: tuple[str, ...]) -> None:
     """Check SCENE's renders for consistency (--spaces)."""
+    import numpy as np
+
     from lighthouse.output.encode import to_8bit
     from lighthouse.render import Session
     from lighthouse.scene import load_scene

@@ -7,7 +7,6 @@ import json
 from pathlib import Path
 
 import click
-import numpy as np
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import progress, set_option
@@ -180,7 +179,9 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
     }
 
 
-def _read_image(path: Path) -> np.ndarray:
+def _read_image(path: Path):
+    import numpy as np
+
     from lighthouse.output.encode import srgb_to_linear
     from lighthouse.output.images import read_exr
     from lighthouse.scene.images import read_image

@@ -11,8 +11,6 @@ from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
 from lighthouse.gpu.textures import TextureCache
 from lighthouse.render.forward import ForwardPass
-from lighthouse.render.outlines import OutlinePass
-from lighthouse.render.post import PostPass
 from lighthouse.scene.resolve import ResolvedScene
 
 
@@ -35,12 +33,31 @@ class Frame:
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
         self.passes_run: list[str] = []  # what the last render ran, in order
         self.coverage: np.ndarray | None = None  # the last render's coverage, (H, W) in [0, 1]
+        self.keep_coverage = False  # set by whoever reads coverage
         self.time_gpu = False  # the bench: time the passes with a timer query (a sync per frame)
         self.last_gpu_ns: int | None = None
         self.last_draw_s: float | None = None  # the passes, synced with finish(), no readback
         self._timer = None
-        self.outlines = OutlinePass(self.programs, self.meshes)
-        self.post = PostPass(self.ctx, self.programs)
+        self._outlines = self._post = None  # made when a scene first asks for them
+
+    @property
+    def outlines(self):
+        if self._outlines is None:
+            from lighthouse.render.outlines import OutlinePass
+
+            self._outlines = OutlinePass(self.programs, self.meshes)
+        return self._outlines
+
+    @property
+    def post(self):
+        if self._post is None:
+            from lighthouse.render.post import PostPass
+
+            self._post = PostPass(self.ctx, self.programs)
+        return self._post
+
+    def _wants_outlines(self, scene: ResolvedScene) -> bool:
+        return any(n.outline is not None for n in scene.nodes)
 
     def check_limits(self, scene: ResolvedScene) -> None:
         src, r = scene.file.source, scene.render
@@ -55,10 +72,13 @@ class Frame:
             )
 
     def _use_roots(self, scene: ResolvedScene) -> None:
+        folder = scene.file.scene.shaders
+        if self.search is not None or folder is None:
+            self.programs.search = self.search
+            return
         from lighthouse.shaders import search_path
 
-        folder = scene.file.scene.shaders
-        self.programs.search = self.search or (search_path(scene.file.base / folder) if folder else None)
+        self.programs.search = search_path(scene.file.base / folder)
 
     def prepare(self, scene: ResolvedScene) -> None:
         """Compile every program the scene needs (separately timed by the bench)."""
@@ -66,7 +86,7 @@ class Frame:
         self.gpu.use()
         self._use_roots(scene)
         self.forward.plan(scene)
-        if self.outlines.wanted(scene):
+        if self._wants_outlines(scene):
             self.outlines.plan(scene)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
@@ -79,9 +99,10 @@ class Frame:
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
         background = background_rgba(scene.render.background)
-        # Cleared with alpha 0, so that alpha is coverage while the passes run (the metrics need
-        # it); the background's own alpha is composited under it at the end.
-        target.clear((*background[:3], 0.0), scene.view.camera.far)
+        # Where coverage is wanted (the metrics), cleared with alpha 0 so that alpha is coverage, and
+        # the background's alpha composited under it at the end; otherwise the clear gives the final
+        # alpha directly (a resolved MSAA edge mixes to the same value), with no pass over the image.
+        target.clear((*background[:3], 0.0 if self.keep_coverage else background[3]), scene.view.camera.far)
         if self.time_gpu:
             if self._timer is None:
                 self._timer = self.ctx.query(time=True)
@@ -101,8 +122,11 @@ class Frame:
             image = np.empty((size[1], size[0], 4), np.float32)
             out.read_into(image, components=4, dtype="f4")
             image = image[::-1]
-        self.coverage = image[..., 3].copy()
-        image[..., 3] += background[3] * (1.0 - image[..., 3])
+        self.coverage = None
+        if self.keep_coverage:
+            alpha = image[..., 3]
+            self.coverage = alpha.copy()
+            alpha += background[3] * (1.0 - alpha)
         return image
 
     def shaders_changed(self, files) -> int:
@@ -111,17 +135,20 @@ class Frame:
         dropped = self.programs.invalidate(set(files))
         for program in dropped:
             self.meshes.drop_program(program)
-            self.post.drop_program(program)
+            if self._post is not None:
+                self._post.drop_program(program)
         if dropped:
             self.forward.forget()
-            self.outlines.forget()
+            if self._outlines is not None:
+                self._outlines.forget()
         return len(dropped)
 
     def retain(self, scene: ResolvedScene) -> None:
         """Keep the GPU state ``scene`` uses, release the rest (long watch runs must not grow)."""
         self.gpu.use()
         self.forward.forget(keep=scene)
-        self.outlines.forget(keep=scene)
+        if self._outlines is not None:
+            self._outlines.forget(keep=scene)
         self.meshes.retain([n.mesh for n in scene.nodes])
         self.textures.retain(
             [n.albedo for n in scene.nodes if n.albedo is not None],
@@ -132,7 +159,7 @@ class Frame:
         """Run the passes the scene asks for; returns the framebuffer to read, or None for the target."""
         self.forward.run(self.ctx, scene)
         self.passes_run = ["forward"]
-        if self.outlines.wanted(scene):
+        if self._wants_outlines(scene):
             target.color_only.use()
             self.outlines.run(self.ctx, scene)
             self.passes_run.append("outline")
@@ -143,7 +170,8 @@ class Frame:
 
     def release(self) -> None:
         self.gpu.use()
-        self.post.release()
+        if self._post is not None:
+            self._post.release()
         self.targets.release()
         self.textures.release()
         self.meshes.release()

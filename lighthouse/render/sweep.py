@@ -87,6 +87,7 @@ def sweep(
     first = next(iter(scenes.values()))
     result.name, result.size = first.name, tuple(first.render.size)
     start = time.perf_counter()
+    session.frame.keep_coverage = True  # the errors need each cell's coverage
     for index, scene in progress(list(scenes.items())) if progress else scenes.items():
         cell = result.cells[index]
         try:
