@@ -73,3 +73,14 @@ def assert_close(
             f"{name}: {d} (allowed rmse {rmse / STEP:.3f} steps, {frac:.4%} over); images in {where}.*.png"
         )
     return d
+
+
+def run_cli(*args: str) -> int:
+    """``lighthouse ARGS`` in this process: its exit status."""
+    from lighthouse.cli import main
+
+    try:
+        main(list(args))
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else 1
+    return 0

@@ -6,12 +6,12 @@ plan is kept, so re-rendering a scene (the bench, hot reload) only writes bytes 
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
 
 from lighthouse import maths
+from lighthouse.render.plans import Plans
 from lighthouse.render.space import light_uniforms, lighting_space
 from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
@@ -76,8 +76,7 @@ class ForwardPass:
         self.programs = programs
         self.meshes = meshes
         self.textures = textures
-        self.keep = keep
-        self._plans: OrderedDict[int, tuple[ResolvedScene, list[Draw]]] = OrderedDict()
+        self.plans = Plans(keep)
 
     def programs_for(self, scene: ResolvedScene) -> list[tuple]:
         """(node, features, program) for every node: compiles what the scene needs, once."""
@@ -88,9 +87,12 @@ class ForwardPass:
         return out
 
     def plan(self, scene: ResolvedScene) -> list[Draw]:
-        hit = self._plans.get(id(scene))
-        if hit is not None and hit[0] is scene:
-            return hit[1]
+        return self.plans.get(scene, self._build)
+
+    def forget(self, keep: ResolvedScene | None = None) -> None:
+        self.plans.forget(keep)
+
+    def _build(self, scene: ResolvedScene) -> list[Draw]:
         w, h = scene.render.size
         view, proj = scene.view.view_matrix(), scene.view.projection_matrix(w / h)
         draws = []
@@ -105,15 +107,7 @@ class ForwardPass:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
             cull = node.mesh.closed and not features.two_sided
             draws.append(Draw(gpu.vao(program), uniforms, cull, tuple(textures)))
-        self._plans[id(scene)] = (scene, draws)  # the scene is kept, so its id is not reused meanwhile
-        while len(self._plans) > self.keep:
-            self._plans.popitem(last=False)
         return draws
-
-    def forget(self, keep: ResolvedScene | None = None) -> None:
-        """Drop the plans (they hold programs and uniforms), all or all but ``keep``'s."""
-        for key in [k for k, (scene, _) in self._plans.items() if scene is not keep]:
-            del self._plans[key]
 
     def run(self, ctx, scene: ResolvedScene) -> None:
         for draw in self.plan(scene):

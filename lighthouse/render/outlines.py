@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lighthouse import maths
+from lighthouse.render.plans import Plans
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders.features import outline_features
 
@@ -38,7 +39,7 @@ class OutlinePass:
     def __init__(self, programs, meshes) -> None:
         self.programs = programs
         self.meshes = meshes
-        self._plans: dict[int, tuple[ResolvedScene, list[OutlineDraw]]] = {}
+        self.plans = Plans(keep=1)  # one scene at a time is enough here
 
     @staticmethod
     def wanted(scene: ResolvedScene) -> bool:
@@ -66,19 +67,15 @@ class OutlinePass:
         return OutlineDraw(o.method, vao, uniforms, o.width)
 
     def plan(self, scene: ResolvedScene) -> list[OutlineDraw]:
-        hit = self._plans.get(id(scene))
-        if hit is not None and hit[0] is scene:
-            return hit[1]
-        w, h = scene.render.size
-        vp = scene.view.projection_matrix(w / h) @ scene.view.view_matrix()
-        draws = [self._draw(scene, n, vp) for n in scene.nodes if n.outline is not None]
-        self._plans = {id(scene): (scene, draws)}  # one scene at a time is enough here
-        return draws
+        return self.plans.get(scene, self._build)
 
     def forget(self, keep: ResolvedScene | None = None) -> None:
-        """Drop the plans (they hold programs and uniforms), all or all but ``keep``'s."""
-        for key in [k for k, (scene, _) in self._plans.items() if scene is not keep]:
-            del self._plans[key]
+        self.plans.forget(keep)
+
+    def _build(self, scene: ResolvedScene) -> list[OutlineDraw]:
+        w, h = scene.render.size
+        vp = scene.view.projection_matrix(w / h) @ scene.view.view_matrix()
+        return [self._draw(scene, n, vp) for n in scene.nodes if n.outline is not None]
 
     def run(self, ctx, scene: ResolvedScene) -> None:
         for d in self.plan(scene):

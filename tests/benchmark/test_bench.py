@@ -115,3 +115,22 @@ def test_explain_names_the_choice_and_what_was_not_compiled(capsys, tmp_path):
         and "not compiled: models lambert" in out
         and "light types directional, spot" in out
     )
+
+
+def test_bench_over_a_scene_sweeps_its_methods(tmp_path):
+    scene = tmp_path / "s.yaml"
+    scene.write_text(
+        AUTO.format(distance=3.5, size=64, precision="fragment", tol=1.0, mesh="sphere").replace(
+            "detail: auto, ", "detail: 8, "
+        )
+    )
+    try:
+        main(["bench", str(scene), "--quick", "--frames", "1", "-o", str(tmp_path / "out")])
+    except SystemExit as exc:
+        assert exc.code == 0
+    rows = json.loads((tmp_path / "out" / "bench.json").read_text())["rows"]
+    assert {r["precision"] for r in rows} == {"face", "vertex", "fragment"}
+    assert {r["detail"] for r in rows} == {6, 12, 24, 48, 96}  # the scene's sphere, tessellated anew
+    assert all(r["model"] == "blinn-phong" and r["rmse_steps"] is not None for r in rows)
+    frag = sorted((r for r in rows if r["precision"] == "fragment"), key=lambda r: r["detail"])
+    assert frag[0]["rmse_steps"] > frag[-1]["rmse_steps"]

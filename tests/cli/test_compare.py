@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 from PIL import Image, ImageDraw
 
-from lighthouse.cli import main
 from lighthouse.cli.app import App
 from lighthouse.cli.compare import file_sheet, scene_sheet
 from lighthouse.output.encode import to_8bit
@@ -18,18 +17,11 @@ from lighthouse.output.heatmap import colormap
 from lighthouse.output.sheet import BG, FG, SIZES, draw, font, layout
 from lighthouse.reference_scene import reference_image
 from lighthouse.scene import load_scene, resolve
+from tests.helpers import run_cli
 
 ROOT = Path(__file__).parents[2]
 SPHERE = ROOT / "scenes" / "reference_sphere.yaml"
 SMALL = ["render.size=[64, 48]", "objects[0].detail=12"]
-
-
-def cli(*args: str) -> int:
-    try:
-        main(list(args))
-    except SystemExit as exc:
-        return exc.code
-    return 0
 
 
 def build(varies, reference=None, diff=False, baseline=None):
@@ -131,7 +123,7 @@ def test_reference_column_and_error_figures_match_the_reference_module(session):
 
 def test_difference_panels_are_zero_for_identical_inputs(tmp_path):
     a = tmp_path / "a.png"
-    assert cli("render", str(SPHERE), "-o", str(a), "--size", "48x48") == 0
+    assert run_cli("render", str(SPHERE), "-o", str(a), "--size", "48x48") == 0
     sheet, table = file_sheet([a, a], diff=True, baseline=None)
     for cell in sheet.grids[0].cells[0]:
         assert cell.diff is not None and cell.diff.max() == 0
@@ -146,7 +138,7 @@ def test_difference_panels_are_zero_for_identical_inputs(tmp_path):
 def test_file_mode_shows_exr_like_png_and_rejects_mismatched_sizes(tmp_path, capsys):
     png, exr, small = tmp_path / "a.png", tmp_path / "a.exr", tmp_path / "small.png"
     for out, size in ((png, "48x48"), (exr, "48x48"), (small, "32x32")):
-        assert cli("render", str(SPHERE), "-o", str(out), "--size", size) == 0
+        assert run_cli("render", str(SPHERE), "-o", str(out), "--size", size) == 0
     sheet, _ = file_sheet([png, exr], diff=True, baseline=None)
     from lighthouse.output.images import read_exr
 
@@ -154,7 +146,7 @@ def test_file_mode_shows_exr_like_png_and_rejects_mismatched_sizes(tmp_path, cap
     # Half an sRGB step is up to 1.2 linear steps near white: the PNG's rounding, nothing more.
     assert sheet.grids[0].cells[0][1].diff[unclipped].max() < 1.25
     capsys.readouterr()
-    assert cli("compare", str(png), str(small), "-o", str(tmp_path / "s.png")) == 2
+    assert run_cli("compare", str(png), str(small), "-o", str(tmp_path / "s.png")) == 2
     err = capsys.readouterr().err
     assert "small.png: 32x32, but" in err and "must be the same size" in err
     assert not (tmp_path / "s.png").exists()
@@ -162,17 +154,19 @@ def test_file_mode_shows_exr_like_png_and_rejects_mismatched_sizes(tmp_path, cap
 
 def test_bad_vary_fails_before_any_cell_renders(tmp_path, capsys):
     out = tmp_path / "sheet.png"
-    assert cli("compare", str(SPHERE), "--vary", "shading.model=phong,phongg", "-o", str(out)) == 2
+    assert run_cli("compare", str(SPHERE), "--vary", "shading.model=phong,phongg", "-o", str(out)) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: --vary shading.model: shading.model: 'phongg' is not one of")
     assert not out.exists()
-    assert cli("compare", str(SPHERE), "--vary", "shading.modle=phong", "-o", str(out)) == 2
+    assert run_cli("compare", str(SPHERE), "--vary", "shading.modle=phong", "-o", str(out)) == 2
     assert "unknown key 'modle' (did you mean 'model'?)" in capsys.readouterr().err
 
 
 def test_a_failing_cell_becomes_an_error_tile_and_the_sheet_completes(tmp_path, capsys):
     out = tmp_path / "sheet.png"
-    code = cli("compare", str(SPHERE), "--vary", "render.size=[48, 48],[40000, 48]", "-o", str(out), "--json")
+    code = run_cli(
+        "compare", str(SPHERE), "--vary", "render.size=[48, 48],[40000, 48]", "-o", str(out), "--json"
+    )
     assert code == 1 and out.exists()
     table = json.loads(out.with_suffix(".json").read_text())
     assert (
@@ -184,7 +178,7 @@ def test_a_failing_cell_becomes_an_error_tile_and_the_sheet_completes(tmp_path, 
 def test_exr_sheet_holds_the_raw_linear_cells(tmp_path):
     out = tmp_path / "sheet.exr"
     assert (
-        cli(
+        run_cli(
             "compare", str(SPHERE), "--vary", "shading.model=phong,lambert", "--size", "40x40", "-o", str(out)
         )
         == 0
@@ -196,9 +190,12 @@ def test_exr_sheet_holds_the_raw_linear_cells(tmp_path):
 
 
 def test_check_spaces_passes_for_rigid_scenes_and_explains_non_uniform_scale(capsys):
-    assert cli("check", "--spaces", str(ROOT / "scenes" / "world.yaml"), "--set", "render.size=[96, 72]") == 0
+    assert (
+        run_cli("check", "--spaces", str(ROOT / "scenes" / "world.yaml"), "--set", "render.size=[96, 72]")
+        == 0
+    )
     assert "agree within 8-bit quantisation" in capsys.readouterr().out
-    code = cli(
+    code = run_cli(
         "check",
         "--spaces",
         str(ROOT / "scenes" / "world.yaml"),

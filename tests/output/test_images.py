@@ -9,26 +9,18 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from lighthouse.cli import main
 from lighthouse.output.encode import linear_to_srgb, srgb_to_linear, to_8bit
 from lighthouse.output.images import read_exr
 from lighthouse.scene import load_scene, resolve
+from tests.helpers import run_cli
 
 SCENES = Path(__file__).parents[2] / "scenes"
-
-
-def cli(*args: str) -> int:
-    try:
-        main(list(args))
-    except SystemExit as exc:
-        return exc.code
-    return 0
 
 
 def test_exr_round_trips_the_float_render(session, tmp_path):
     scene_path = SCENES / "phong_sphere.yaml"
     out = tmp_path / "ball.exr"
-    assert cli("render", str(scene_path), "-o", str(out), "--size", "96x64") == 0
+    assert run_cli("render", str(scene_path), "-o", str(out), "--size", "96x64") == 0
     expected = session.render(resolve(load_scene(scene_path, ["render.size=[96, 64]"])))
     got = read_exr(out)
     assert got.shape == (64, 96, 4) and got.dtype == np.float32
@@ -39,7 +31,7 @@ def test_exr_round_trips_the_float_render(session, tmp_path):
 def test_png_is_reproducible_and_carries_its_settings(tmp_path):
     a, b = tmp_path / "a.png", tmp_path / "b.png"
     for out in (a, b):
-        assert cli("render", str(SCENES / "minimal.yaml"), "-o", str(out), "--size", "64x64") == 0
+        assert run_cli("render", str(SCENES / "minimal.yaml"), "-o", str(out), "--size", "64x64") == 0
     assert a.read_bytes() == b.read_bytes()
     info = Image.open(a).info
     assert info["Software"].startswith("lighthouse ")
@@ -50,7 +42,7 @@ def test_png_is_reproducible_and_carries_its_settings(tmp_path):
 def test_transparent_background_writes_rgba_and_linear_encoding_writes_raw_values(tmp_path):
     out = tmp_path / "clear.png"
     assert (
-        cli(
+        run_cli(
             "render",
             str(SCENES / "minimal.yaml"),
             "-o",
@@ -79,5 +71,5 @@ def test_srgb_encoding_is_the_exact_transfer_function():
 
 def test_format_follows_the_output_suffix(tmp_path):
     out = tmp_path / "x.exr"
-    assert cli("render", str(SCENES / "minimal.yaml"), "-o", str(out), "--size", "16x16") == 0
+    assert run_cli("render", str(SCENES / "minimal.yaml"), "-o", str(out), "--size", "16x16") == 0
     assert out.read_bytes()[:4] == b"\x76\x2f\x31\x01"  # the OpenEXR magic number
