@@ -73,7 +73,6 @@ class GpuContext:
         self.release()
 
 
-CREATED = {"count": 0}  # contexts made in this process: tests check that a batch makes one
 _CURRENT: list[GpuContext | None] = [None]  # the context last made current in this process
 
 
@@ -93,7 +92,6 @@ def create_context(backend: str | None = None) -> GpuContext:
                 f"{name}: {str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__}"
             )
             continue
-        CREATED["count"] += 1
         gpu = GpuContext(ctx, name)
         _CURRENT[0] = gpu  # a new context is current
         return gpu

@@ -3,7 +3,7 @@ and the program cache key are both derived from the result, never written out tw
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 from lighthouse.scene.model import RAMP_MODELS
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
@@ -68,9 +68,6 @@ class Features:
     @property
     def key(self) -> tuple:
         return tuple(sorted((k, v or "") for k, v in self.defines().items()))
-
-    def describe(self) -> str:
-        return ", ".join(f"{f.name}={getattr(self, f.name)}" for f in fields(self))
 
 
 def program_features(scene: ResolvedScene, node: Node) -> Features:
