@@ -45,6 +45,8 @@ def get(port: int, path: str) -> tuple[int, bytes, str]:
 def server():
     state = LiveState()
     srv = serve(state, 0)
+    # Bound to the loopback address alone (checked on the socket, not by knocking on other addresses).
+    assert srv.socket.getsockname()[0] == "127.0.0.1"
     yield state, srv.server_address[1]
     state.close()
     srv.shutdown()
@@ -52,7 +54,6 @@ def server():
 
 def test_only_the_page_script_image_and_events_are_served(server):
     state, port = server
-    assert srv_bound_to_loopback(port)
     status, body, ctype = get(port, "/")
     assert status == 200 and b"<img" in body and ctype.startswith("text/html")
     assert get(port, "/app.js")[0] == 200
@@ -63,19 +64,6 @@ def test_only_the_page_script_image_and_events_are_served(server):
     assert status == 200 and json.loads(body.decode().split("data: ", 1)[1])["version"] == 1
     for path in TRAVERSALS:
         assert get(port, path)[0] == 404, path
-
-
-def srv_bound_to_loopback(port: int) -> bool:
-    """Nothing answers on the machine's other addresses (when it has one)."""
-    try:
-        other = socket.gethostbyname(socket.gethostname())
-    except OSError:
-        return True
-    if other.startswith("127."):
-        return True
-    with socket.socket() as s:
-        s.settimeout(1)
-        return s.connect_ex((other, port)) != 0
 
 
 def test_a_taken_port_is_a_clear_error():
