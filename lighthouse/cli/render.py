@@ -43,13 +43,6 @@ def output_paths(scenes: list[Path], out: Path | None, fmt: str | None) -> list[
     return [(base / s.stem, fmt) for s in scenes]  # suffix added once the scene's format is known
 
 
-def png_text(scene, version: str) -> dict[str, str]:
-    import msgspec
-
-    settings = msgspec.json.encode(scene.file.scene, order="sorted").decode()
-    return {"Software": f"lighthouse {version}", "lighthouse:scene": settings}
-
-
 @click.command("render")
 @click.argument("scenes", nargs=-1, required=True, type=click.Path(path_type=Path, dir_okay=False))
 @click.option(
@@ -92,8 +85,7 @@ def command(
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
-    from lighthouse import __version__
-    from lighthouse.output.images import write_image
+    from lighthouse.output.scene_image import write_scene_image
     from lighthouse.render import Session
     from lighthouse.shaders import search_path
 
@@ -113,22 +105,7 @@ def command(
 
                         click.echo("\n".join(explain_lines(scene)))
                     image = session.render(scene)
-                    r = scene.render
-                    chosen = forced_fmt or r.format
-                    path = (
-                        target
-                        if target.suffix.lower() == f".{chosen}"
-                        else target.with_name(f"{target.name}.{chosen}")
-                    )
-                    alpha = len(r.background) == 4 and r.background[3] < 1.0
-                    write_image(
-                        image,
-                        path,
-                        chosen,
-                        r.encoding,
-                        alpha,
-                        png_text(scene, __version__) if chosen == "png" else {"lighthouse": __version__},
-                    )
+                    path, _ = write_scene_image(scene, image, target, forced_fmt)
                 except LighthouseError as exc:
                     if app.traceback:
                         raise

@@ -123,26 +123,22 @@ class LiveRenderer:
         return out
 
     def _write(self, scene, image: np.ndarray) -> None:
-        from lighthouse import __version__
-        from lighthouse.cli.render import png_text
         from lighthouse.output.encode import to_8bit
-        from lighthouse.output.images import write_image
+        from lighthouse.output.scene_image import has_alpha, write_scene_image
 
-        r = scene.render
-        fmt = self.out.suffix.lower().lstrip(".") if self.out.suffix.lower() in (".png", ".exr") else r.format
-        alpha = len(r.background) == 4 and r.background[3] < 1.0
-        write_image(
-            image, self.out, fmt, r.encoding, alpha, png_text(scene, __version__) if fmt == "png" else {}
-        )
+        suffix = self.out.suffix.lower().lstrip(".")
+        path, fmt = write_scene_image(scene, image, self.out, suffix if suffix in ("png", "exr") else None)
         if not self.keep_png:
             return
         if fmt == "png":
-            self.png = self.out.read_bytes()
+            self.png = path.read_bytes()
         else:  # the browser shows EXR output as PNG output would look
             from PIL import Image
 
             buf = io.BytesIO()
-            Image.fromarray(to_8bit(image, r.encoding, alpha)).save(buf, format="PNG", compress_level=1)
+            Image.fromarray(to_8bit(image, scene.render.encoding, has_alpha(scene.render))).save(
+                buf, format="PNG", compress_level=1
+            )
             self.png = buf.getvalue()
 
     def _shown(self, path: Path) -> str:
