@@ -206,3 +206,37 @@ def test_check_spaces_passes_for_rigid_scenes_and_explains_non_uniform_scale(cap
     )
     err = capsys.readouterr().err
     assert code == 1 and "non-uniform scale of banzai, head" in err
+
+
+def test_baseline_cell_diffs_are_against_that_cell_of_the_same_row(session):
+    sheet, _ = build(
+        ["shading.model=lambert,phong", "shading.precision=vertex,fragment"],
+        diff=True,
+        baseline="shading.precision=fragment",
+    )
+    for row in sheet.grids[0].cells:
+        vertex, fragment = row
+        assert fragment.diff.max() == 0  # the baseline against itself
+        assert vertex.diff.max() > 1  # Gouraud differs from per fragment by more than a step
+    assert sheet.diff_scale is not None and sheet.diff_scale >= max(
+        r[0].diff.max() for r in sheet.grids[0].cells
+    )
+
+
+def test_a_baseline_that_is_not_varied_is_refused(capsys):
+    code = run_cli(
+        "compare",
+        str(SPHERE),
+        "--vary",
+        "shading.model=lambert,phong",
+        "--diff",
+        "--baseline",
+        "shading.precision=fragment",
+        "-o",
+        "/dev/null",
+    )
+    assert code == 2
+    assert (
+        "--baseline shading.precision=fragment: shading.precision is not a varied key"
+        in capsys.readouterr().err
+    )
