@@ -16,7 +16,6 @@ from lighthouse.reference import (
     RefObject,
     render_reference,
 )
-from lighthouse.render.frame import background_rgba
 from lighthouse.scene.resolve import ResolvedScene
 
 ANALYTIC = {"sphere": "sphere", "icosphere": "sphere", "plane": "plane"}
@@ -72,6 +71,4 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
 
 def reference_image(scene: ResolvedScene) -> RefImage:
     camera, objects, lights = reference_inputs(scene)
-    return render_reference(
-        camera, objects, lights, tuple(scene.render.size), background_rgba(scene.render.background)
-    )
+    return render_reference(camera, objects, lights, tuple(scene.render.size), scene.render.background_rgba())

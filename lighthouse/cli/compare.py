@@ -235,19 +235,12 @@ def file_sheet(files: list[Path], diff: bool, baseline: str | None):
 
 
 def _write(sheet, target: Path, fmt: str) -> None:
-    from lighthouse.output.images import write_exr
+    from lighthouse import __version__
+    from lighthouse.output.images import save_png, write_exr
     from lighthouse.output.sheet import draw, float_grid, layout
 
     lay = layout(sheet)
     if fmt == "exr":
         write_exr(float_grid(sheet, lay), target)
-        return
-    from PIL import Image, PngImagePlugin
-
-    from lighthouse import __version__
-    from lighthouse.output.atomic import atomic_path
-
-    info = PngImagePlugin.PngInfo()
-    info.add_itxt("Software", f"lighthouse {__version__}")
-    with atomic_path(target) as tmp:
-        Image.fromarray(draw(sheet, lay)).save(tmp, format="PNG", pnginfo=info)
+    else:
+        save_png(draw(sheet, lay), target, {"Software": f"lighthouse {__version__}"})

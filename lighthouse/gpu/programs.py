@@ -6,7 +6,7 @@ import re
 from pathlib import Path
 
 from lighthouse.errors import ShaderError
-from lighthouse.shaders.assemble import Assembled, assemble
+from lighthouse.shaders.assemble import Assembled, assemble, defines_key
 from lighthouse.shaders.driver_log import format_compile_error
 
 _STAGE = re.compile(r"^(vertex|fragment|geometry)_shader\s*=+\s*(?P<log>.*)$", re.S | re.M)
@@ -21,9 +21,9 @@ class ProgramCache:
         self.stats = stats if stats is not None else {"programs_compiled": 0, "program_hits": 0}
         self._programs: dict[tuple, tuple[object, tuple[Assembled, ...]]] = {}
 
-    def get(self, stages: tuple[str, str], defines: dict, key: tuple):
-        """The program for ``stages`` specialised by ``defines``; ``key`` is their derived cache key."""
-        full_key = (stages, key, self.search)  # the same defines over other roots are another program
+    def get(self, stages: tuple[str, str], defines: dict):
+        """The program for ``stages`` specialised by ``defines``, cached by both (and the roots)."""
+        full_key = (stages, defines_key(defines), self.search)  # other roots: another program
         hit = self._programs.get(full_key)
         if hit is not None:
             self.stats["program_hits"] += 1

@@ -20,14 +20,20 @@ def write_png(
     alpha: bool = False,
     text: dict[str, str] | None = None,
 ) -> None:
+    save_png(to_8bit(image, encoding, alpha), path, text)
+
+
+def save_png(pixels: np.ndarray, path: Path, text: dict[str, str] | None = None) -> None:
+    """8-bit (H, W, 3 or 4) pixels to a PNG with text chunks, written atomically."""
     from PIL import Image, PngImagePlugin
 
     info = PngImagePlugin.PngInfo()
     for key, value in (text or {}).items():
         info.add_itxt(key, value)
-    pixels = to_8bit(image, encoding, alpha)
     with atomic_path(path) as tmp:
-        Image.fromarray(pixels, "RGBA" if alpha else "RGB").save(tmp, format="PNG", pnginfo=info)
+        Image.fromarray(pixels, "RGBA" if pixels.shape[-1] == 4 else "RGB").save(
+            tmp, format="PNG", pnginfo=info
+        )
 
 
 def write_exr(image: np.ndarray, path: Path, text: dict[str, str] | None = None) -> None:

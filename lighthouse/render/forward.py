@@ -83,7 +83,7 @@ class ForwardPass:
         out = []
         for node in scene.nodes:
             f = program_features(scene, node)
-            out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines(), f.key)))
+            out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines())))
         return out
 
     def plan(self, scene: ResolvedScene) -> list[Draw]:

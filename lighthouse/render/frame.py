@@ -14,11 +14,6 @@ from lighthouse.render.forward import ForwardPass
 from lighthouse.scene.resolve import ResolvedScene
 
 
-def background_rgba(background) -> tuple[float, float, float, float]:
-    bg = list(background)
-    return tuple(bg + [1.0]) if len(bg) == 3 else tuple(bg)
-
-
 class Frame:
     """GPU state shared by every render of a run: programs, mesh buffers, targets."""
 
@@ -98,7 +93,7 @@ class Frame:
         target = self.targets.get(size, samples, gbuffer=scene.post_outline is not None)
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
-        background = background_rgba(scene.render.background)
+        background = scene.render.background_rgba()
         # Where coverage is wanted (the metrics), cleared with alpha 0 so that alpha is coverage, and
         # the background's alpha composited under it at the end; otherwise the clear gives the final
         # alpha directly (a resolved MSAA edge mixes to the same value), with no pass over the image.

@@ -49,9 +49,7 @@ class OutlinePass:
         o = node.outline
         features = outline_features(node)
         stages = HULL_STAGES if o.method == "hull" else WIRE_STAGES
-        program = self.programs.get(
-            stages, features, tuple(sorted((k, v or "") for k, v in features.items()))
-        )
+        program = self.programs.get(stages, features)
         gpu = self.meshes.get(node.mesh, flat=False)
         values = {
             "u_model": maths.gl_bytes(node.matrix),

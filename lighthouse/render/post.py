@@ -68,10 +68,7 @@ class PostPass:
         self.iterations = 0  # hysteresis passes run in the last frame
 
     def _program(self, frag: str, defines: dict | None = None):
-        defines = defines or {}
-        return self.programs.get(
-            (FULLSCREEN, frag), defines, tuple(sorted((k, v or "") for k, v in defines.items()))
-        )
+        return self.programs.get((FULLSCREEN, frag), defines or {})
 
     def _draw(self, program, out: str, size, textures: dict[str, object], values: dict | None = None):
         """One full-screen pass of ``program`` into image ``out``, sampling ``textures``."""

@@ -225,6 +225,11 @@ class Render(_Struct):
     format: doc(Literal["png", "exr"], "png (8-bit) or exr (float32 linear)") = "png"
     encoding: doc(Literal["srgb", "linear"], "PNG encoding of the linear render") = "srgb"
 
+    def background_rgba(self) -> tuple[float, float, float, float]:
+        """The background with its alpha (1 where only [r, g, b] is given)."""
+        bg = tuple(float(c) for c in self.background)
+        return bg + (1.0,) if len(bg) == 3 else bg
+
 
 class Scene(_Struct, kw_only=True):
     name: doc(str | None, "title of the scene; default: the file's stem") = None

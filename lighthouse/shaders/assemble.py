@@ -75,6 +75,11 @@ def decode_line(reported: int) -> tuple[int, int]:
     return reported // LINE_BASE - 1, reported % LINE_BASE
 
 
+def defines_key(defines: dict) -> tuple:
+    """The cache key of a define block: its sorted items (None and "" alike, both a bare flag)."""
+    return tuple(sorted((k, "" if v is None else str(v)) for k, v in defines.items()))
+
+
 def define_lines(defines: dict[str, str | int | None]) -> list[str]:
     return [f"#define {k}" if v is None or v == "" else f"#define {k} {v}" for k, v in defines.items()]
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from lighthouse.scene.model import RAMP_MODELS
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
+from lighthouse.shaders.assemble import defines_key
 
 # Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
 POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
@@ -67,7 +68,7 @@ class Features:
 
     @property
     def key(self) -> tuple:
-        return tuple(sorted((k, v or "") for k, v in self.defines().items()))
+        return defines_key(self.defines())
 
 
 def program_features(scene: ResolvedScene, node: Node) -> Features:

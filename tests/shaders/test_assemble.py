@@ -75,7 +75,7 @@ def test_compile_error_names_the_original_file_and_line_through_includes(session
     cache = ProgramCache(ctx, (user, builtin_glsl_dir()))
     session.frame.gpu.use()
     with pytest.raises(ShaderError) as info:
-        cache.get(FORWARD_STAGES, FEATURES.defines(), FEATURES.key)
+        cache.get(FORWARD_STAGES, FEATURES.defines())
     message = str(info.value)
     first = message.splitlines()[0]
     assert first.startswith(f"glsl/lib/blinn_phong.glsl:{line}: ") and "fragment shader" in first
@@ -99,6 +99,6 @@ def test_every_builtin_program_compiles(session):
     ]
     session.frame.gpu.use()
     for f in combos:
-        cache.get(FORWARD_STAGES, f.defines(), f.key)
+        cache.get(FORWARD_STAGES, f.defines())
     assert cache.stats["programs_compiled"] == len({f.key for f in combos})
     cache.release()

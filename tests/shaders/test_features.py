@@ -43,6 +43,6 @@ def test_one_program_per_distinct_feature_set(session):
     assert frame.programs.stats["program_hits"] - hits == 3
     f = program_features(scene, scene.nodes[0])
     frame.gpu.use()
-    prog = frame.programs.get(("forward.vert", "forward.frag"), f.defines(), f.key)
+    prog = frame.programs.get(("forward.vert", "forward.frag"), f.defines())
     names = set(prog)
     assert "u_point_position" in names and not any(n.startswith(("u_spot", "u_dir")) for n in names)

@@ -7,11 +7,12 @@ directional lights), the largest difference from the s = 1 image in 8-bit steps:
 for every s from 1e-8 to 1e8 in four model / precision / space combinations, and for every s
 from 1e-15 to 1e14 with Blinn-Phong per fragment in world space; coverage identical.
 
-Where it breaks: ``safe_normalize`` (glsl/lib/common.glsl) treats a vector whose squared length
-is below 1e-30 (length 1e-15) as zero. In world and eye space the normal is carried by the
-inverse transpose, which shrinks it by 1/s: from s ~ 1e15 every normal is "zero" and the scene
-loses all direct light (ambient only). Below s ~ 1e-15 the vectors to the lights are "zero".
-Both are far outside any scene, and stay finite; they are asserted below as the measured limits.
+Where it broke: ``safe_normalize`` (glsl/lib/common.glsl) treats a vector whose squared length
+is below 1e-30 (length 1e-15) as zero. In world and eye space the normal was carried by the
+inverse transpose, which shrinks it by 1/s: from s ~ 1e15 every normal was "zero" and the scene
+lost all direct light (ambient only). The guard (maths.normal_matrix divides by the matrix's own
+scale) holds it at 1e16, asserted below. Below s ~ 1e-15 the vectors to the lights are still
+"zero": far outside any scene, finite, and asserted below as the measured limit.
 """
 
 from __future__ import annotations
