@@ -77,7 +77,9 @@ def is_uniform_scale(m: np.ndarray, tol: float = 1e-6) -> bool:
     a = m[:3, :3]
     g = a.T @ a
     s = np.trace(g) / 3.0
-    return bool(np.allclose(g, s * np.eye(3), atol=tol * max(s, 1e-30)))
+    # The tolerance scales with s itself: a floor on it (once 1e-30) called every map under a
+    # scale of 1e-15 uniform (tests/handderived/test_maths_by_hand.py).
+    return bool(np.allclose(g, s * np.eye(3), atol=tol * max(s, np.finfo(np.float64).tiny)))
 
 
 def uniform_scale_factor(m: np.ndarray) -> float:
