@@ -6,8 +6,9 @@ near-coincident vertices (merged by trimesh), and vertices used only by degenera
 area-weighted normal is 0: ``safe_normalize`` turns that into no light instead of NaN).
 
 Measured: with every model and precision the image is identical (0.0 difference) to the good quad
-alone. A file of degenerate triangles only renders an empty frame, without error or warning:
-README promises an error for a "faceless" mesh file, and faces of zero area pass that check.
+alone. A file of degenerate triangles only rendered an empty frame, without error or warning,
+where README promises an error for a "faceless" mesh file (faces of zero area passed that check);
+now it is that error, naming the file.
 """
 
 from __future__ import annotations

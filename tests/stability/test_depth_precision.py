@@ -60,8 +60,8 @@ def measured(session):
 
 def test_an_extreme_near_far_ratio_makes_close_surfaces_fight(measured):
     wrong, _ = measured[("1e-4", "1e4")]
-    # Measured 66%: most of the sphere shows the hidden surface.
-    assert wrong > 0.4, wrong
+    # Measured 66.0%: most of the sphere shows the hidden surface (README: 66%).
+    assert 0.64 < wrong < 0.68, wrong
 
 
 def test_the_warning_states_the_resolution_that_explains_it(measured):
@@ -77,15 +77,16 @@ def test_the_warning_states_the_resolution_that_explains_it(measured):
 
 def test_a_resolution_finer_than_the_gap_almost_stops_the_fight(measured):
     wrong, warnings = measured[("1e-3", "1e3")]
-    # Still warned (ratio 1e6), resolution 0.006 < 0.01: measured 0.81% wrong, at grazing angles.
+    # Still warned (ratio 1e6), resolution 0.006 < 0.01: measured 0.81% wrong, at grazing angles
+    # (README: 0.8%).
     assert len(warnings) == 1 and "0.006" in warnings[0], warnings
-    assert wrong < 0.03, wrong
+    assert 0.006 < wrong < 0.01, wrong
 
 
 def test_a_sane_near_far_has_no_wrong_pixels_and_no_warning(measured):
     wrong, warnings = measured[("0.1", "100")]
     assert warnings == ()
-    assert wrong < 0.001, wrong  # measured 0
+    assert wrong == 0.0, wrong  # measured 0 (README: 0%)
 
 
 @pytest.mark.parametrize(

@@ -10,7 +10,7 @@ Measured (96x96, 8-bit steps, RMSE / max against the reference):
 
     shininess | phong              | blinn-phong (x4)
     0         | 0.00 / 0.0         | 0.00 / 0.0
-    1e4       | 0.01 / 0.2 (1160 px highlight) | 0.03 / 0.4 (822 px)
+    1e4       | 0.01 / 0.2 (1160 px highlight) | 0.03 / 0.45 (822 px)
     1e6       | 0.10 / 4.8         | 0.18 / 8.3
 
 At 1e6 float32 is the limit: R.V carries a relative error of ~6e-8, so x^a is off by ~a * 6e-8
@@ -53,8 +53,8 @@ def _render(session, text):
 
 # (shininess, model) -> allowed (RMSE, max) in steps: about twice to three times what was measured.
 BOUNDS = {
-    (1e4, "phong"): (0.1, 1.0),
-    (1e4, "blinn-phong"): (0.1, 1.0),
+    (1e4, "phong"): (0.03, 0.5),
+    (1e4, "blinn-phong"): (0.06, 1.0),
     (1e6, "phong"): (0.3, 12.0),
     (1e6, "blinn-phong"): (0.5, 16.0),
 }
@@ -70,7 +70,11 @@ def test_very_high_shininess_matches_the_reference(session, a, model):
     # The highlight is really there (and really in the image): green above the diffuse by > 0.01.
     highlight = ((ref.rgba[..., 1] - DIFFUSE_GREEN) > 0.01).sum()
     assert highlight >= (100 if a == 1e4 else 4), highlight
+    if (a, model) == (1e4, "phong"):
+        assert 1150 <= highlight <= 1170, highlight  # README: a 1160-pixel highlight
     assert img[..., 1].max() > DIFFUSE_GREEN + 0.1
+    if a == 1e6:  # float32 is the limit here: the error is real (measured max 4.8 and 8.3 steps)
+        assert stats.max_steps > 2.0, stats
 
 
 @pytest.mark.parametrize("model", ["phong", "blinn-phong"])

@@ -66,7 +66,7 @@ def measured(session):
 def test_the_exact_peak_is_a_full_highlight(measured):
     # The set-up works: the reference has R.V = 1 at the mid-quad point (ks = 1 plus the diffuse).
     _, ref_peak, _ = measured[(6, "fragment")]
-    assert 1.10 < ref_peak < 1.15, ref_peak
+    assert 1.12 < ref_peak < 1.135, ref_peak  # measured 1.1261 (README: 1.13)
 
 
 def test_vertex_precision_loses_the_peak_between_vertices(measured):
@@ -79,7 +79,7 @@ def test_fragment_precision_recovers_the_peak(measured):
     """The guard: per fragment the renormalised interpolated normal passes through the exact
     bisector somewhere on the facet, so the peak is there at every detail. Tolerance 2 steps: the
     facet lies inside the sphere (other positions, hence other V and N.L beside the peak) and the
-    pixel grid samples the peak differently; measured at most 1.05 steps (detail 18)."""
+    pixel grid samples the peak differently; measured at most 1.03 steps (detail 18)."""
     for detail in DETAILS:
         peak, ref_peak, _ = measured[(detail, "fragment")]
         assert abs(peak - ref_peak) < 2 * STEP, (detail, peak, ref_peak)
@@ -95,8 +95,23 @@ def test_the_lost_highlight_shrinks_as_tessellation_rises(measured):
     assert all(a > 1.2 * b for a, b in itertools.pairwise(rmse)), rmse  # 18.5, 14.9, 7.5, 2.3
 
 
+# README ("Where methods fail"): the vertex peak at 6, 30 and 54 bands, and the vertex RMSE from 6
+# to 54 bands, as measured (the table above), asserted to their rounding and a little.
+README_PEAKS = {6: 0.15, 30: 0.60, 54: 0.92}
+README_RMSE = {6: 18.5, 54: 2.3}
+
+
+def test_the_lost_highlight_is_the_measured_size(measured):
+    for detail, peak in README_PEAKS.items():
+        got = measured[(detail, "vertex")][0]
+        assert abs(got - peak) < 0.01, (detail, got, peak)  # measured 0.1484, 0.6004, 0.9225
+    for detail, rmse in README_RMSE.items():
+        got = measured[(detail, "vertex")][2].rmse_steps
+        assert abs(got - rmse) < 0.1, (detail, got, rmse)  # measured 18.53, 2.33
+
+
 def test_vertex_error_exceeds_fragment_error_at_every_detail(measured):
     for detail in DETAILS:
         v, f = measured[(detail, "vertex")][2], measured[(detail, "fragment")][2]
-        # Measured ratios 2.7 (detail 6), 27, 38, 39.
+        # Measured ratios 2.7 (detail 6), 26, 38, 37.
         assert v.rmse_steps > 2 * f.rmse_steps, (detail, v.rmse_steps, f.rmse_steps)

@@ -84,9 +84,9 @@ def test_half_lambert_wraps_light_from_inside_exactly_as_the_reference(session, 
     )
     stats = error_stats(img, ref.rgba, img[..., 3] > 0, ref.mask)
     assert stats.rmse_steps < 0.25 and stats.max_steps < 1.0, stats
-    # Never meaningfully negative: at N.L = -1 (light at the centre) 0.5 N.L + 0.5 rounds to
-    # -1.4e-7 (measured; the serialized coefficient is not clamped). Allowed -1e-6.
-    assert img[..., :3][img[..., 3] > 0].min() > -1e-6
+    # Never negative: the serialized coefficient is clamped to [0, 1] (measured before the clamp: at
+    # N.L = -1, light at the centre, 0.5 N.L + 0.5 rounded to -1.4e-7). Measured now: 0.
+    assert img[..., :3][img[..., 3] > 0].min() >= 0.0
 
 
 # A mesh vertex of the detail-16 UV sphere (theta 90, phi 0), and a point between vertices, both
@@ -100,9 +100,9 @@ ON_SPHERE = [(0.0, 0.0, 1.0), (0.5, 0.5, math.sqrt(0.5))]
 @pytest.mark.parametrize("model", MODELS)
 def test_a_light_on_a_sphere_lights_only_the_facets_around_it(session, model, precision, light, att):
     """Measured (96x96, detail 16, edge ~0.2): lit pixels lie within 0.13 of the light per fragment
-    and 0.27 per face (whole facets), none per vertex at the vertex light (L = 0 there: no light).
-    With attenuation [0, 0, 1] the radiance near the light is huge (up to 5.6e3) but finite.
-    Allowed: within 0.3 (1.5 facet edges) of the light."""
+    and 0.22 per face (whole facets), none per vertex (at the vertex light L = 0 there: no light;
+    between vertices, N.L < 0 at every vertex). With attenuation [0, 0, 1] the radiance near the
+    light is huge (up to 2.9e3) but finite. Allowed: within 0.3 (1.5 facet edges) of the light."""
     img, ref = _render(
         session, SPHERE.format(p=light, att=att, detail=16, a=8, model=model, precision=precision)
     )
@@ -121,8 +121,8 @@ def test_a_light_on_a_sphere_lights_only_the_facets_around_it(session, model, pr
 @pytest.mark.parametrize("precision", PRECISIONS)
 @pytest.mark.parametrize("model", MODELS)
 def test_a_light_in_the_plane_of_an_untransformed_plane_lights_nothing(session, model, precision, a, light):
-    """N.L = 0 exactly (the plane's y is exactly 0 in float); measured at most 1.3e-8 above the
-    ambient. At (0, 0, 0) the light is exactly on a vertex of the detail-2 plane: the vector to
+    """N.L = 0 exactly (the plane's y is exactly 0 in float); measured at most 2.8e-8 above the
+    ambient (the float32 rounding of the ambient term itself). At (0, 0, 0) the light is exactly on a vertex of the detail-2 plane: the vector to
     it is exactly 0 there, and only ``safe_normalize``'s zero-length guard keeps the per-vertex
     result from being NaN (0 * inversesqrt(0)); checked by hand with that guard removed: 2642 of
     the plane's 3519 pixels NaN per vertex with Phong and Blinn-Phong."""
@@ -145,9 +145,9 @@ def test_a_light_in_the_plane_of_a_rotated_plane_lights_nothing(session, model, 
     noise pattern: measured in this session before the guard, 3014 of the plane's pixels at the
     full ks = 0.5 (127 steps) per fragment, 3994 per vertex, 3268 per face (and the reference, in
     float64, 420). The guard: no direct light unless N.L > TERMINATOR_EPS = 1e-5
-    (glsl/lib/common.glsl; reference.py alike). Measured now: at most 2.1e-8 above the ambient
-    for Phong and Blinn-Phong, 5.2e-6 for Lambert (continuous at N.L = 0, so harmless).
-    Allowed: 1e-5 (0.003 of a step)."""
+    (glsl/lib/common.glsl; reference.py alike). Measured now: at most 2.8e-8 above the ambient
+    for Phong and Blinn-Phong, 4.5e-7 for Lambert (continuous at N.L = 0, so harmless).
+    Allowed: 1e-5 (0.003 of a step), and 1e-7 with a specular term."""
     rotate = (30.0, 20.0, 10.0)
     text = PLANE.format(
         p=_point_on_rotated_plane(rotate), rot=list(rotate), a=a, model=model, precision=precision
@@ -155,5 +155,7 @@ def test_a_light_in_the_plane_of_a_rotated_plane_lights_nothing(session, model, 
     img, ref = _render(session, text)
     assert (img[..., 3] > 0).mean() > 0.2
     assert _above_ambient(img, model).max() < 1e-5
+    if model != "lambert":  # the specular noise itself (README: now at most 1e-7)
+        assert _above_ambient(img, model).max() < 1e-7
     ref_dev = np.abs(ref.rgba[..., :3] - AMBIENT[model]).max(axis=-1)[ref.mask]
     assert ref_dev.max() < 1e-5  # the reference has the same margin (measured 1.8e-9)

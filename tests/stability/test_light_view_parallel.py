@@ -8,8 +8,8 @@ behind with ``two_sided: false``. An orthographic camera and a directional light
 at every pixel; a perspective camera and a point light at the one pixel whose ray goes through
 the light.
 
-Measured: light at the eye, per fragment, RMSE <= 0.07 and max 0.3 steps against the reference
-(a detail-64 sphere); L + V = 0: 0.00 steps, every pixel the analytic value.
+Measured: light at the eye, per fragment, RMSE <= 0.071 and max 0.35 steps against the reference
+(a detail-64 sphere); L + V = 0: 0.00 steps, every pixel the analytic value (to 1e-5).
 """
 
 from __future__ import annotations
@@ -54,8 +54,8 @@ def _render(session, text):
 def test_a_light_at_the_eye_matches_the_reference(session, eye, model, a):
     img, ref = _render(session, AT_EYE.format(eye=eye, model=model, a=a, precision="fragment"))
     stats = error_stats(img, ref.rgba, img[..., 3] > 0, ref.mask)
-    # Tolerance 0.25 step RMSE, 1 step max (tessellation at detail 64); measured <= 0.07 / 0.3.
-    assert stats.rmse_steps < 0.25 and stats.max_steps < 1.0, stats
+    # Tolerance 0.1 step RMSE, 1 step max (tessellation at detail 64); measured <= 0.071 / 0.35.
+    assert stats.rmse_steps < 0.1 and stats.max_steps < 1.0, stats
     # The peak (R = V, H = N where N points at the eye) is where the reference has it.
     assert abs(float(img[..., 0].max()) - float(ref.rgba[..., 0].max())) < STEP
     if a <= 1:  # wide enough for a pixel to sit on it: the full ks (and kd, N.L = 1) there

@@ -4,9 +4,10 @@ transpose and stay exact. The guard is the warning, which names the object and t
 
 Measured on llvmpipe (128x128, sphere detail 64, scale [2, 0.5, 1], Blinn-Phong, two lights), in
 8-bit steps against the exact reference: object space RMSE 29.3, max 158.3, 95% of pixels off by
-more than a step; world and eye space RMSE 0.09, max 1.7 (0.05, 0.7 before glsl/forward.vert
-normalised the vertex normal: see test_renormalize.py); world against eye at most 0.004.
-Under uniform scale 2 object space is exact again (object against world: 0.00).
+more than a step; world and eye space RMSE 0.053, max 0.67 (glsl/forward.vert interpolates
+M^-T n unnormalised; normalising it per vertex first gave 0.09 / 1.7, see test_renormalize.py);
+world against eye at most 0.0037. Under uniform scale 2 object space is exact again (object
+against world: 0.0039).
 """
 
 from __future__ import annotations
@@ -43,17 +44,21 @@ def squashed(session):
 
 def test_object_space_is_wrong_under_non_uniform_scale(squashed):
     _, _, stats = squashed["object"]
-    # Measured RMSE 29.3 steps, max 158.3, 95% of pixels over a step: not a rounding matter.
-    assert stats.rmse_steps > 15 and stats.frac_over_step > 0.5, stats
+    # Measured RMSE 29.3 steps, max 158.3, 95.0% of pixels over a step: not a rounding matter.
+    # Asserted at the README's figures (RMSE 29, max 158, 95%), to their rounding and a little.
+    assert 28.0 < stats.rmse_steps < 30.5, stats
+    assert 155.0 < stats.max_steps < 161.0, stats
+    assert 0.94 < stats.frac_over_step < 0.96, stats
 
 
 def test_world_and_eye_space_stay_exact(squashed):
     for space in ("world", "eye"):
         _, _, stats = squashed[space]
-        # Tolerance 0.25 step RMSE, 2 steps max (the tessellation at detail 64); measured 0.09 / 1.7.
-        assert stats.rmse_steps < 0.25 and stats.max_steps < 2.0, (space, stats)
-    # World against eye: one change of basis apart; measured 0.004 steps, allowed 0.1.
-    assert difference(squashed["world"][1], squashed["eye"][1]).max() < 0.1
+        # Tolerance 0.08 step RMSE, 1.2 steps max (the tessellation at detail 64); measured 0.053 /
+        # 0.67. Tight enough to fail the per-vertex normalised normal (0.09 / 1.7).
+        assert stats.rmse_steps < 0.08 and stats.max_steps < 1.2, (space, stats)
+    # World against eye: one change of basis apart; measured 0.0037 steps, allowed 0.01 (README).
+    assert difference(squashed["world"][1], squashed["eye"][1]).max() < 0.01
     # And object space is far from both: measured 158 steps against world.
     assert difference(squashed["object"][1], squashed["world"][1]).max() > 50
 
@@ -73,6 +78,6 @@ def test_uniform_scale_is_exact_in_object_space_and_not_warned(session):
     obj_scene, obj, obj_stats = _render(session, 2, "object")
     _, world, _ = _render(session, 2, "world")
     assert not obj_scene.warnings, obj_scene.warnings
-    # Measured 0.00 steps apart (attenuation sees world distances through the scale factor).
-    assert difference(obj, world).max() < 0.1
+    # Measured 0.0039 steps apart (attenuation sees world distances through the scale factor).
+    assert difference(obj, world).max() < 0.01
     assert obj_stats.rmse_steps < 0.25, obj_stats

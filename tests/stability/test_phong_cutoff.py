@@ -63,12 +63,13 @@ def test_phong_cuts_the_highlight_off_inside_the_lit_area(session):
     phong_zero = lit & (phong[..., 0] <= 0.0)
     # Measured: Phong has no specular at all on 16.2% of the lit plane (R.V < 0 beyond the light),
     # Blinn-Phong on none of it (its smallest value is 0.155).
-    assert 0.10 < phong_zero[lit].mean() < 0.25, phong_zero[lit].mean()
+    # README: 16%, asserted to its rounding.
+    assert 0.155 < phong_zero[lit].mean() < 0.165, phong_zero[lit].mean()
     assert blinn[..., 0][lit].min() > 0.1, blinn[..., 0][lit].min()
     # And Phong's highlight ends in a cliff: a pixel beside the cut has 0.241 (61 steps) for
-    # shininess 1, against exactly 0 next to it.
+    # shininess 1, against exactly 0 next to it (README: a 61-step cliff; measured 61.4).
     edge = lit & ~phong_zero & binary_dilation(phong_zero)
-    assert phong[..., 0][edge].max() > 40 * STEP, phong[..., 0][edge].max()
+    assert 60 * STEP < phong[..., 0][edge].max() < 62.5 * STEP, phong[..., 0][edge].max() / STEP
 
 
 @pytest.mark.parametrize(("model", "measured"), [("phong", 0.2704), ("blinn-phong", 0.2631)])

@@ -62,7 +62,19 @@ def test_the_shortened_normal_only_ever_darkens(errors):
     covered = on[..., 3] > 0
     delta = off[..., :3][covered] - on[..., :3][covered]
     assert delta.max() < 1e-5, delta.max()
-    assert delta.min() < -0.3, delta.min()  # the highlight loses most: measured -0.49
+    assert delta.min() < -0.3, delta.min()  # the highlight loses most: measured -0.51
+
+
+# The table above (and README, "Where methods fail"): RMSE in steps by detail, renormalised or not.
+MEASURED_RMSE = {(8, "true"): 1.98, (16, "true"): 0.49, (32, "true"): 0.12}
+MEASURED_RMSE |= {(8, "false"): 10.52, (16, "false"): 6.19, (32, "false"): 1.95}
+
+
+def test_the_errors_are_the_measured_ones(errors):
+    """Each RMSE within 5% (and 0.01 step) of the table's: the size of the failure, asserted."""
+    for key, expected in MEASURED_RMSE.items():
+        got = errors[key][1].rmse_steps
+        assert abs(got - expected) <= max(0.05 * expected, 0.01), (key, got, expected)
 
 
 def test_the_added_error_falls_with_tessellation(errors):
@@ -113,9 +125,10 @@ def test_per_fragment_accuracy_under_non_uniform_scale(session, space):
     of the vertices gives exactly M^-T times the interpolated object-space normal, the best a
     per-fragment normal can be. Normalising each vertex's first weights the vertices by 1/|M^-T n|
     and bends the result. Measured (detail 32, scale [4, 0.25, 1], 128x128), RMSE / max steps:
-    0.43 / 4.7 with v_normal = N (before the change), 0.92 / 12.6 with v_normal =
-    safe_normalize(N) (now); at detail 16: 1.82 / 21.2 against 3.06 / 43.5. Bound: the former,
-    with room: RMSE 0.6, max 7."""
+    0.43 / 4.7 with v_normal = N (glsl/forward.vert now), 0.92 / 12.6 with v_normal =
+    safe_normalize(N) (as it was for a while, and as it is now only for renormalize: false); at
+    detail 16: 1.82 / 21.2 against 3.06 / 43.5. Bound: the former, with room: RMSE 0.6, max 7,
+    which the latter fails."""
     scene = resolve(scene_from_text(NON_UNIFORM.format(space=space)))
     img = session.render(scene)
     ref = reference_image(scene)

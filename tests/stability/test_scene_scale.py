@@ -3,16 +3,24 @@ light positions; object translations and scales) gives the same image, attenuati
 (no distance dependence) and directions unchanged.
 
 Measured on llvmpipe (96x96, a sphere with a child icosphere over a plane, point, spot and
-directional lights), the largest difference from the s = 1 image in 8-bit steps: at most 0.01
-for every s from 1e-8 to 1e8 in four model / precision / space combinations, and for every s
-from 1e-15 to 1e14 with Blinn-Phong per fragment in world space; coverage identical.
+directional lights), the largest difference from the s = 1 image in 8-bit steps, coverage
+identical throughout: at most 0.0055 for every power of ten from 1e-8 to 1e8 in six model /
+precision / space combinations (the four classic models, every precision and space); at most
+0.0046 from 1e-15 to 1e18 in world and eye space, and in object space from 1e-17 to 1e21.
+Asserted: 0.01 step at every power of ten in those ranges (in object space, beyond 1e-8 ... 1e8,
+only at the limits of the other two).
 
 Where it broke: ``safe_normalize`` (glsl/lib/common.glsl) treats a vector whose squared length
 is below 1e-30 (length 1e-15) as zero. In world and eye space the normal was carried by the
 inverse transpose, which shrinks it by 1/s: from s ~ 1e15 every normal was "zero" and the scene
 lost all direct light (ambient only). The guard (maths.normal_matrix divides by the matrix's own
-scale) holds it at 1e16, asserted below. Below s ~ 1e-15 the vectors to the lights are still
-"zero": far outside any scene, finite, and asserted below as the measured limit.
+scale) holds it at 1e16 (asserted below) and on to 1e18. What is left are the vectors to the
+point and spot lights, which scale with s in world and eye space: at s = 1e-16 their squared
+length is under 1e-30; above s ~ 2e18 it overflows float32 (3.4e38) to inf, first for the pixels
+farthest from a light (measured: 1025 pixels differ at 10^18.5, all but 34 at 1e19, all at 1e20);
+either way the guard makes them 0 (no light from those lights). Far outside any scene, finite,
+and asserted below at 1e-16 and 1e20 as the measured limits; object space moves the lights in with
+M^-1, back to ~1, and is immune.
 """
 
 from __future__ import annotations
@@ -68,34 +76,51 @@ def scene_at(s: float, model: str, precision: str, space: str):
     return resolve(scene_from_text(text))
 
 
-CONFIGS = [("blinn-phong", "fragment", "world"), ("phong", "vertex", "eye"), ("lambert", "face", "object")]
+CONFIGS = [
+    ("blinn-phong", "fragment", "world"),
+    ("phong", "vertex", "eye"),
+    ("lambert", "face", "object"),
+    ("half-lambert", "vertex", "world"),
+    ("blinn-phong", "face", "eye"),
+    ("phong", "fragment", "object"),
+]
+TOLERANCE = 0.01  # steps: the same numbers times a power of ten, rounded to float32 (relative
+# error ~6e-8), change no pixel by more than a hundredth of a step (measured at most 0.0055)
 
 
-@pytest.fixture(scope="module")
-def baseline(session):
-    return {c: session.render(scene_at(1.0, *c)) for c in CONFIGS}
+def _largest_difference(session, config, exponents) -> tuple[float, float]:
+    """The largest difference from the s = 1 image over s = 10^e, and the s where it is."""
+    base = session.render(scene_at(1.0, *config))
+    worst = (0.0, 1.0)
+    for e in exponents:
+        s = 10.0**e
+        img = session.render(scene_at(s, *config))
+        assert np.isfinite(img).all(), s
+        assert ((img[..., 3] > 0) == (base[..., 3] > 0)).all(), s
+        worst = max(worst, (float(difference(img, base).max()), s))
+    return worst
 
 
-@pytest.mark.parametrize("s", [1e-3, 1e-2, 1e-1, 10.0, 1e2, 1e3, 1e4])
 @pytest.mark.parametrize("config", CONFIGS)
-def test_the_image_does_not_depend_on_the_scene_scale(session, baseline, config, s):
-    """Tolerance 0.1 step: the same numbers times a power of ten, rounded to float32 (relative
-    error ~6e-8), change no pixel by more than a hundredth of a step (measured 0.01)."""
-    base = baseline[config]
-    img = session.render(scene_at(s, *config))
-    assert np.isfinite(img).all()
-    assert ((img[..., 3] > 0) == (base[..., 3] > 0)).all()
-    assert difference(img, base).max() < 0.1
+def test_the_image_does_not_depend_on_the_scene_scale(session, config):
+    """Every power of ten from 1e-8 to 1e8."""
+    worst, s = _largest_difference(session, config, [e for e in range(-8, 9) if e])
+    assert worst < TOLERANCE, (config, worst, s)
 
 
-@pytest.mark.parametrize("s", [1e-14, 1e14])
-def test_far_beyond_the_useful_range_it_still_holds(session, baseline, s):
-    config = CONFIGS[0]
-    img = session.render(scene_at(s, *config))
-    assert difference(img, baseline[config]).max() < 0.1  # measured 0.00
+@pytest.mark.parametrize("config", CONFIGS)
+def test_far_beyond_the_useful_range_it_still_holds(session, config):
+    """World and eye space every power of ten from 1e-15 to 1e18 (past that, see the limits
+    below); object space also past both limits, at 1e-17, 1e-16 and 1e19 to 1e21."""
+    if config[2] == "object":
+        exponents = [-17, -16, 19, 20, 21]
+    else:
+        exponents = [e for e in range(-15, 19) if not -8 <= e <= 8]
+    worst, s = _largest_difference(session, config, exponents)
+    assert worst < TOLERANCE, (config, worst, s)
 
 
-def test_at_1e16_the_normals_keep_their_light(session, baseline):
+def test_at_1e16_the_normals_keep_their_light(session):
     """Measured before the guard: at s = 1e16 (world space) the normal, 1e-16 long after the inverse
     transpose, fell under the zero-length guard: no direct light at all, only ka * albedo. The
     guard: the normal matrix is divided by its own scale (maths.normal_matrix), so normals stay
@@ -103,15 +128,18 @@ def test_at_1e16_the_normals_keep_their_light(session, baseline):
     config = ("blinn-phong", "fragment", "world")
     img = session.render(scene_at(1e16, *config))
     assert np.isfinite(img).all()
-    assert difference(img, baseline[config]).max() < 0.1
+    assert difference(img, session.render(scene_at(1.0, *config))).max() < TOLERANCE
 
 
-def test_below_1e_17_the_light_vectors_fall_under_the_zero_length_guard(session):
-    """Measured: at s = 1e-17 (world space) the vector to each point and spot light is ~1e-17
-    long and treated as zero (no light from them); only the directional light (its direction is
-    not scaled) remains. Object space is immune: it moves the lights in with M^-1, back to ~1."""
-    config = ("lambert", "fragment", "world")
-    img = session.render(scene_at(1e-17, *config))
+@pytest.mark.parametrize("space", ["world", "eye"])
+@pytest.mark.parametrize("s", [1e-16, 1e20])
+def test_past_the_limits_the_light_vectors_fall_under_the_zero_length_guard(session, s, space):
+    """Measured: at s = 1e-16 the vector to each point and spot light is ~1e-16 long (squared:
+    under 1e-30), at 1e20 its squared length is past float32's range; both are treated as zero (no
+    light from them), and only the directional light (its direction is not scaled) remains. In
+    between, at 1e19, 34 pixels still had some of the point and spot light."""
+    config = ("lambert", "fragment", space)
+    img = session.render(scene_at(s, *config))
     assert np.isfinite(img).all()
     assert difference(img, session.render(scene_at(1.0, *config))).max() > 10
     # What is left is exactly the directional light alone, at s = 1.
@@ -131,6 +159,6 @@ def test_below_1e_17_the_light_vectors_fall_under_the_zero_length_guard(session)
         s2=_num(3),
     )
     only_directional = resolve(
-        scene_from_text(text.format(**values, model="lambert", precision="fragment", space="world"))
+        scene_from_text(text.format(**values, model="lambert", precision="fragment", space=space))
     )
-    assert difference(img, session.render(only_directional)).max() < 0.1
+    assert difference(img, session.render(only_directional)).max() < TOLERANCE
