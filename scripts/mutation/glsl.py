@@ -207,23 +207,38 @@ def main(argv=None) -> int:
     flags = ["-x", "-q", "-p", "no:cacheprovider"]
     pytest_args = [[TESTS[0], *flags], [*TESTS[1:], *flags]]
     t0 = time.monotonic()
+    for stage in pytest_args:  # unmutated, the tests must pass, or every mutant would look killed
+        if _pytest_in_child(stage) != "survived":
+            print(f"glsl: the tests fail without any mutation: {' '.join(stage)}", file=sys.stderr)
+            return 2
     for i, m in enumerate(mutants, 1):
         run_one(m, pytest_args)
         print(
             f"[{i}/{len(mutants)}] {m.status:8} {m.file}:{m.line} {m.kind} ({m.seconds:.1f} s)",
             file=sys.stderr,
         )
+    import yaml
+
+    explained = yaml.safe_load((Path(__file__).with_name("explained.yaml")).read_text()) or []
     killed = sum(m.status != "survived" for m in mutants)
     survivors = [m for m in mutants if m.status == "survived"]
+    unexplained = [
+        m
+        for m in survivors
+        if not any(
+            e.get("file") == m.file and e["before"] == m.before and e["after"] == m.after for e in explained
+        )
+    ]
     print(
         f"glsl: {killed}/{len(mutants)} mutants killed ({killed / max(len(mutants), 1):.1%}) "
-        f"in {time.monotonic() - t0:.0f} s"
+        f"in {time.monotonic() - t0:.0f} s; {len(survivors) - len(unexplained)} survivors explained"
     )
-    for m in survivors:
+    for m in unexplained:
         print(f"  survived {m.file}:{m.line} {m.kind}\n    - {m.before}\n    + {m.after}")
+    print(f"glsl: {len(unexplained)} unexplained survivor(s)")
     if args.json:
         args.json.write_text(json.dumps([asdict(m) for m in mutants], indent=1))
-    return 0
+    return 1 if unexplained else 0
 
 
 if __name__ == "__main__":
