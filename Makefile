@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test bench lint readme-keys clean
+.PHONY: setup demo test stress mutate bench lint readme-keys clean
 
 setup: $(STAMP)
 
@@ -22,6 +22,15 @@ demo: setup
 test: setup
 	./scripts/ensure-browser
 	$(BIN)/python -m pytest -q
+
+# The live tests 20 times in a row with every core busy (scripts/stress): flakes show here.
+stress: setup
+	./scripts/ensure-browser
+	STRESS_PYTHON=$(BIN)/python ./scripts/stress
+
+# Mutation runs over the code renderer and reference share (scripts/mutate; about an hour here).
+mutate: setup
+	./scripts/mutate
 
 bench: setup
 	$(BIN)/python bench/run.py

@@ -19,3 +19,35 @@ def session():
     s.frame.keep_coverage = True  # tests read Frame.coverage
     yield s
     s.close()
+
+
+# -- no test may end skipped, xfailed or xpassed (issue #16): each becomes a failure that says so
+NO_SKIPS = "tests here never skip (tests/conftest.py): provide what it needs instead"
+NO_XFAILS = "tests here are never expected to fail (tests/conftest.py): fix the code or the test"
+
+
+def _reason(longrepr) -> str:
+    """The reason given to the skip (a skip's report holds (path, line, "Skipped: reason"))."""
+    reason = longrepr[2] if isinstance(longrepr, tuple) and len(longrepr) == 3 else str(longrepr)
+    return reason.removeprefix("Skipped: ")
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_makereport(item, call):
+    report = yield
+    wasxfail = getattr(report, "wasxfail", None)
+    if wasxfail is not None:  # xfailed (reported as skipped) or xpassed (reported as passed)
+        how = "xfailed" if report.skipped else "xpassed"
+        report.outcome, report.longrepr = "failed", f"{how} ({wasxfail or 'no reason'}); {NO_XFAILS}"
+        del report.wasxfail
+    elif report.skipped:
+        report.outcome, report.longrepr = "failed", f"skipped: {_reason(report.longrepr)}; {NO_SKIPS}"
+    return report
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_make_collect_report(collector):
+    report = yield
+    if report.skipped:  # a module-level pytest.skip() or importorskip()
+        report.outcome, report.longrepr = "failed", f"skipped: {_reason(report.longrepr)}; {NO_SKIPS}"
+    return report

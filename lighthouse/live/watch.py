@@ -3,12 +3,25 @@ handed to the renderer; the folders are re-derived after each change (an include
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 from lighthouse.live.deps import watch_roots
 
 STEP_MS = 20  # quiet time that ends a burst of events (an editor's temp file, rename, chmod)
 DEBOUNCE_MS = 400  # longest a burst is grouped
+COARSE_NS = 1_000_000_000  # allowance for file systems whose timestamps are coarser than the clock
+
+
+def _within(path: Path, roots: set[Path]) -> bool:
+    return path in roots or any(r in path.parents for r in roots)
+
+
+def _written_since(path: Path, ns: int) -> bool:
+    try:
+        return path.stat().st_mtime_ns >= ns - COARSE_NS
+    except OSError:
+        return False
 
 
 def watch(live, report, stop_event=None, ready=None) -> None:
@@ -16,10 +29,9 @@ def watch(live, report, stop_event=None, ready=None) -> None:
     ``ready()`` once the folders are being watched (edits from then on are seen)."""
     import watchfiles
 
-    while True:
-        roots = watch_roots(live.files(), live.glsl_dirs())
+    def watcher(roots: set[Path]):
         # yield_on_timeout: an empty set now and then, the first one once the watcher is running.
-        for changes in watchfiles.watch(
+        return watchfiles.watch(
             *roots,
             step=STEP_MS,
             debounce=DEBOUNCE_MS,
@@ -27,18 +39,43 @@ def watch(live, report, stop_event=None, ready=None) -> None:
             raise_interrupt=True,
             rust_timeout=100,
             yield_on_timeout=True,
-        ):
-            if not changes:
-                if ready is not None:
-                    ready()
-                    ready = None
-                continue
-            changed = {Path(p).resolve() for _, p in changes}
-            relevant = {p for p in changed if live.relevant(p)}
+        )
+
+    roots = watch_roots(live.files(), live.glsl_dirs())
+    current = watcher(roots)
+    try:
+        changes = None
+        while True:
+            if changes is None:
+                changes = next(current, None)
+                if changes is None:
+                    return  # stopped
+            if not changes and ready is not None:
+                ready()
+                ready = None
+            relevant = {p for p in (Path(c[1]).resolve() for c in changes) if live.relevant(p)}
+            changes = None
             if not relevant:
                 continue
+            start = time.time_ns()
             report(live.update(relevant))
-            if watch_roots(live.files(), live.glsl_dirs()) != roots:
-                break  # watch the new set of folders
-        else:
-            return  # stopped
+            needed = watch_roots(live.files(), live.glsl_dirs())
+            # Fewer folders (an error dropped programs) keep this watcher. A new folder needs a new
+            # watcher: it runs once it first answers, and only then does the old one stop, after
+            # handing over what it saw meanwhile, so that no edit in the old folders is lost. The
+            # files of the new folders were read before anything watched them: those written since
+            # the update began are taken as changed.
+            if not all(_within(r, roots) for r in needed):
+                new = watcher(needed)
+                first = next(new, None)
+                if first is None:
+                    return  # stopped
+                old, current = current, new
+                try:
+                    last = next(old, None) or set()
+                finally:
+                    old.close()
+                unseen = {f for f in live.files() if not _within(f, roots) and _written_since(f, start)}
+                changes, roots = first | last | {(None, str(f)) for f in unseen}, needed
+    finally:
+        current.close()

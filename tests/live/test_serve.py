@@ -14,9 +14,10 @@ import pytest
 
 from lighthouse.errors import SceneError
 from lighthouse.live.server import LiveState, serve
-from tests.live.watcher import Watcher
+from tests.live.watcher import TIMEOUT, Watcher
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+WAIT_MS = int(TIMEOUT * 1000)  # the browser's waits: only a real failure reaches them
 TRAVERSALS = [
     "/../pyproject.toml",
     "/%2e%2e/%2e%2e/etc/passwd",
@@ -32,7 +33,7 @@ TRAVERSALS = [
 
 
 def get(port: int, path: str) -> tuple[int, bytes, str]:
-    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=TIMEOUT)
     conn.putrequest("GET", path, skip_accept_encoding=True)  # the path exactly as written
     conn.endheaders()
     r = conn.getresponse()
@@ -77,40 +78,45 @@ def test_a_taken_port_is_a_clear_error():
             serve(LiveState(), port)
 
 
-@pytest.mark.skipif(
-    CHROMIUM is None, reason="Debian's chromium is not installed (make test installs it as root)"
-)
 def test_the_page_updates_live_and_shows_errors_in_a_real_browser(tmp_path):
     from playwright.sync_api import sync_playwright
 
-    w = Watcher(tmp_path, "--serve", "0")
-    address = w.wait_line(lambda s: s.startswith("serving http://127.0.0.1:")).split()[1]
-    w.rendered()
-    w.watching()
-    shader = Path(w.dir / "glsl" / "lib" / "blinn_phong.glsl")
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox", "--headless=new"])
-        try:
-            page = browser.new_page()
-            page.goto(address)
-            page.wait_for_function(
-                "document.getElementById('render').dataset.version !== undefined", timeout=20000
+    if CHROMIUM is None:
+        pytest.fail("the browser test needs Debian's chromium: run ./scripts/ensure-browser", pytrace=False)
+    with Watcher(tmp_path, "--serve", "0") as w:
+        address = w.wait_line(lambda s: s.startswith("serving http://127.0.0.1:")).split()[1]
+        w.rendered()
+        w.watching()
+        shader = Path(w.dir / "glsl" / "lib" / "blinn_phong.glsl")
+        with sync_playwright() as p:
+            browser = p.chromium.launch(
+                executable_path=CHROMIUM, args=["--no-sandbox", "--headless=new"], timeout=WAIT_MS
             )
-            page.evaluate("window.__same_page = true")  # gone if the page reloads
-            first = page.eval_on_selector("#render", "e => e.dataset.version")
-            w.edit(shader, "    vec3 H = ", "    vec3 H = 0.5 * ")
-            page.wait_for_function(
-                f"document.getElementById('render').dataset.version !== '{first}'", timeout=20000
-            )
-            assert page.evaluate("window.__same_page") is True
-            assert page.eval_on_selector("#render", "e => e.naturalWidth") == 96
-            w.edit(shader, "    vec3 H = 0.5 * ", "    vec3 H = oops ")
-            page.wait_for_selector("#error.shown", timeout=20000)
-            assert "blinn_phong.glsl" in page.inner_text("#error")
-            w.edit(shader, "    vec3 H = oops ", "    vec3 H = ")
-            page.wait_for_selector("#error.shown", state="hidden", timeout=20000)
-            for path in TRAVERSALS[:3]:
-                assert page.request.get(address.rstrip("/") + path).status == 404
-        finally:
-            browser.close()
-    assert w.stop() == 0
+            try:
+                page = browser.new_page()
+                page.set_default_timeout(WAIT_MS)
+                page.goto(address, timeout=WAIT_MS)
+                page.wait_for_function(
+                    "document.getElementById('render').dataset.version !== undefined", timeout=WAIT_MS
+                )
+                page.evaluate("window.__same_page = true")  # gone if the page reloads
+                first = page.eval_on_selector("#render", "e => e.dataset.version")
+                w.edit(shader, "    vec3 H = ", "    vec3 H = 0.5 * ")
+                # The version changes when the new image is asked for; wait for it to have loaded too.
+                page.wait_for_function(
+                    f"(e => e.dataset.version !== '{first}' && e.complete && e.naturalWidth > 0)"
+                    "(document.getElementById('render'))",
+                    timeout=WAIT_MS,
+                )
+                assert page.evaluate("window.__same_page") is True
+                assert page.eval_on_selector("#render", "e => e.naturalWidth") == 96
+                w.edit(shader, "    vec3 H = 0.5 * ", "    vec3 H = oops ")
+                page.wait_for_selector("#error.shown", timeout=WAIT_MS)
+                assert "blinn_phong.glsl" in page.inner_text("#error")
+                w.edit(shader, "    vec3 H = oops ", "    vec3 H = ")
+                page.wait_for_selector("#error.shown", state="hidden", timeout=WAIT_MS)
+                for path in TRAVERSALS[:3]:
+                    assert page.request.get(address.rstrip("/") + path, timeout=WAIT_MS).status == 404
+            finally:
+                browser.close()
+        assert w.stop() == 0

@@ -1,5 +1,9 @@
 """Drive ``lighthouse watch`` for real: a subprocess on a temporary copy of a scene and shaders,
-its output lines collected, and bounded waits (never sleeps as assertions)."""
+its output lines collected in the order it printed them, and waits on those lines (never sleeps).
+
+Every wait is bounded by TIMEOUT, which only a real failure reaches: the tests wait for the
+watcher's own signal lines ("serving", "watching", a render's "-> out.png", an error), never for
+a fixed time."""
 
 from __future__ import annotations
 
@@ -14,7 +18,15 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).parents[2]
-TIMEOUT = 30.0  # seconds any one wait may take on a loaded 2-core machine
+TIMEOUT = 120.0  # seconds any one wait may take: far above a loaded 2-core machine's worst case
+_EOF = None  # what the pump queues when the watcher's output ends
+# ``python -m lighthouse``, with Ctrl-C's handler in place whatever the test run inherited: a
+# process started with SIGINT ignored (a suite run in the background of a script, under nohup)
+# passes that on, and its watchers would then ignore the SIGINT that stops them.
+LAUNCH = (
+    "import runpy, signal; signal.signal(signal.SIGINT, signal.default_int_handler); "
+    "runpy.run_module('lighthouse', run_name='__main__', alter_sys=True)"
+)
 
 
 class Watcher:
@@ -27,14 +39,17 @@ class Watcher:
             (ROOT / "scenes" / scene).read_text().replace("size: [512, 512]", "size: [96, 96]")
         )
         self.out = tmp / "out.png"
-        self.lines: queue.Queue[str] = queue.Queue()
+        self.lines: queue.Queue[str | None] = queue.Queue()
         self.seen: list[str] = []
         env = dict(os.environ, PYTHONUNBUFFERED="1")
+        # One pipe for stdout and stderr: the lines arrive in the order the watcher printed them
+        # ("serving" and "watching" go to stderr, renders to stdout; two pipes read by two threads
+        # could swap them, and a wait would then skip the line it waits for).
         self.proc = subprocess.Popen(
             [
                 sys.executable,
-                "-m",
-                "lighthouse",
+                "-c",
+                LAUNCH,
                 "watch",
                 "s.yaml",
                 "-o",
@@ -45,45 +60,73 @@ class Watcher:
             ],
             cwd=tmp,
             stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
             text=True,
             env=env,
         )
-        for stream in (self.proc.stdout, self.proc.stderr):
-            threading.Thread(target=self._pump, args=(stream,), daemon=True).start()
+        threading.Thread(target=self._pump, args=(self.proc.stdout,), daemon=True).start()
 
     def _pump(self, stream) -> None:
         for line in stream:
             self.lines.put(line.rstrip("\n"))
+        self.lines.put(_EOF)
 
     def wait_line(self, predicate, timeout: float = TIMEOUT) -> str:
         """The next output line (from now on) that satisfies ``predicate``."""
         deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
+        while True:
             try:
-                line = self.lines.get(timeout=0.1)
+                line = self.lines.get(timeout=max(0.0, deadline - time.monotonic()))
             except queue.Empty:
-                if self.proc.poll() is not None:
-                    raise AssertionError(
-                        f"watch exited ({self.proc.returncode}); output: {self.seen}"
-                    ) from None
-                continue
+                raise AssertionError(f"no such line within {timeout:.0f} s; output: {self.seen}") from None
+            if line is _EOF:
+                self.lines.put(_EOF)  # later waits fail the same way
+                raise AssertionError(f"watch exited ({self.proc.wait()}); output: {self.seen}")
             self.seen.append(line)
             if predicate(line):
                 return line
-        raise AssertionError(f"no such line within {timeout} s; output: {self.seen}")
 
     def watching(self) -> None:
         """Wait until the watcher runs: edits before it are not guaranteed to be seen."""
         self.wait_line(lambda s: s.startswith("watching"))
 
-    def rendered(self) -> str:
-        return self.wait_line(lambda s: "-> out.png" in s)
+    def rendered(self, changed: str | None = None) -> str:
+        """The next render's line (of a change to the file named ``changed``, if given: the tests
+        watch the repository's glsl/ too, where a shader saved meanwhile makes a render of its
+        own); out.png is complete then (the line follows the write)."""
 
-    def edit(self, path: Path, old: str, new: str) -> None:
+        def wanted(line: str) -> bool:
+            if "-> out.png" not in line:
+                return False
+            names = line.split(" changed: ", 1)[0].split(", ") if " changed: " in line else []
+            return changed is None or any(n == changed or n.endswith("/" + changed) for n in names)
+
+        return self.wait_line(wanted)
+
+    def write(self, path: Path, text: str) -> None:
+        """Save as most editors do: a temporary file in the same folder renamed over the old one,
+        so that the watcher sees one change and never a half-written file. (An in-place write is
+        a truncation and a write, two changes that a loaded machine can show apart: first an
+        empty file, then another render of the same contents, racing a test that reads out.png.)"""
+        tmp = path.with_name(f".{path.name}.tmp")  # not a .glsl name: the watcher ignores it
+        tmp.write_text(text)
+        os.replace(tmp, path)
+
+    def edit(self, path: Path, old: str, new: str, in_place: bool = False) -> None:
         text = path.read_text()
         assert old in text, old
-        path.write_text(text.replace(old, new))
+        if in_place:
+            path.write_text(text.replace(old, new))
+        else:
+            self.write(path, text.replace(old, new))
+
+    def __enter__(self) -> Watcher:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.proc.poll() is None:  # a failed test: leave no watcher behind
+            self.proc.kill()
+            self.proc.wait()
 
     def stop(self) -> int:
         if self.proc.poll() is None:
