@@ -22,15 +22,12 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-TESTS = [  # the fast, sharp ones first: a mutant usually dies in the first second
+TESTS = [  # the fast, sharp ones first (a mutant usually dies in the first second), then what draws
     "tests/handderived",
     "tests/render",
-    "tests/reference",
     "tests/stability",
     "tests/shaders",
-    "tests/property",
-    "tests/cli",
-]
+]  # tests/reference never compiles a shader; tests/property and tests/cli cost minutes per survivor
 TIMEOUT_S = 300
 
 BINARY = [

@@ -14,7 +14,7 @@ from lighthouse.cli import main
 from lighthouse.metrics import error_stats
 from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
-from lighthouse.scene.auto_detail import table
+from lighthouse.scene.auto_detail import TABLE_PATH, table
 
 
 def test_pareto_front_keeps_only_unbeaten_rows():
@@ -54,6 +54,14 @@ def test_quick_bench_writes_csv_json_and_chart(tmp_path):
     assert set(data["extras"]["outlines"]["draw_ms"]) == {"none", "hull", "wireframe", "sobel", "canny"}
 
 
+def need_detail_table() -> None:
+    """detail: auto's tests need the measured table: a missing or unreadable one fails them."""
+    if table() is None:
+        pytest.fail(
+            f"no readable detail table at {TABLE_PATH}: run lighthouse bench --detail-table", pytrace=False
+        )
+
+
 AUTO = """
 camera: {{position: [0, 0, {distance}]}}
 lights: [{{type: point, position: [2, 2, 3]}}]
@@ -63,10 +71,10 @@ render: {{size: [{size}, {size}], background: [0, 0, 0, 0]}}
 """
 
 
-@pytest.mark.skipif(table() is None, reason="no detail table: run lighthouse bench --detail-table")
 @pytest.mark.parametrize("mesh", ["icosphere", "sphere"])
 @pytest.mark.parametrize("precision", ["vertex", "fragment"])
 def test_auto_detail_meets_its_tolerance(session, mesh, precision):
+    need_detail_table()
     for size, distance in ((128, 3.5), (512, 3.5), (512, 12)):
         scene = resolve(
             scene_from_text(
@@ -77,13 +85,15 @@ def test_auto_detail_meets_its_tolerance(session, mesh, precision):
         img = session.render(scene)
         ref = reference_image(scene)
         measured = error_stats(img, ref.rgba, session.frame.coverage > 0, ref.mask).rmse_steps
-        # The table's buckets are conservative (the next larger size and exponent): at most 1.0 step,
-        # and close to what the table expected.
-        assert measured <= 1.0 + 0.15 or "no tessellation" in choice.note, (size, distance, choice, measured)
+        # The table's buckets are conservative (the next larger size and exponent): within the
+        # tolerance (measured at most 0.72), and at most 1.5x what the table expected (measured 1.36x:
+        # auto_detail.MARGIN's reason).
+        assert "no tessellation" not in choice.note
+        assert measured <= 1.0 and measured <= 1.5 * choice.expected_rmse, (size, distance, choice, measured)
 
 
-@pytest.mark.skipif(table() is None, reason="no detail table: run lighthouse bench --detail-table")
 def test_auto_detail_is_lower_for_smaller_objects_on_screen():
+    need_detail_table()
     details = []
     for distance in (3.5, 8, 20):
         scene = resolve(
