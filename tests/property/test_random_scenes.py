@@ -267,13 +267,11 @@ FLAT_DETAIL = {
     "plane": st.sampled_from([16, 32]),
 }
 FLAT_MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "gooch")
-# And a highlight no narrower than a few facets: per face a highlight at shininess 91 (x b = 4) is
-# one bright face or none (measured 44 steps max, 27% of the pixels over 4 steps: the README's
-# table shows the same at detail 128), which says nothing of the shading code.
-FLAT_SHININESS = 16.0
 REF_COLOR = st.lists(floats(0.0, 1.0), min_size=3, max_size=3)
 
-DEPTH_TIE = 2e-3  # world units: 3x a detail-4 icosphere's sagitta at scale 1.2
+# World units: 1.5x the largest sagitta drawn here (icosphere detail 4: 1.1e-3 of its radius) at
+# scale 1.2; needed for coincident objects (the same translate and scale, which hypothesis draws).
+DEPTH_TIE = 2e-3
 # normal_margin: per fragment NORMAL_K x the sagitta; over 1000 examples at NORMAL_K = 1 one pixel
 # (of an icosphere at detail 5, a band edge) needed 1.03, the rest 0.
 NORMAL_K = 2.0
@@ -283,14 +281,14 @@ SPOT_STEEP = 1e-3  # a cone whose smoothstep spans less (in cos) than this is as
 
 # Tolerances, in 8-bit steps, over the compared pixels; measured on this machine (llvmpipe, 48x48)
 # over seeded runs of the strategies below besides the derandomized examples (which are milder:
-# worst RMSE 0.07 per fragment, 1.1 per vertex or face).
-# Per fragment, 4300 examples (seeds 1, 2, 3, 7, 11, 21): worst RMSE 0.23 steps, worst pixel 3.9
+# worst RMSE 0.08 steps per fragment, 1.1 per vertex or face).
+# Per fragment, 5300 examples (seeds 1, 2, 3, 7, 11, 21, 31): worst RMSE 0.23 steps, worst pixel 3.9
 # steps (a Phong highlight at shininess 128 on a detail-48 sphere), worst share of pixels over one
 # step 1.7% (of a 650-pixel object); no pixel over 4 steps.
 FRAGMENT_RMSE = 0.35 * STEP
 FRAGMENT_FRAC_OVER_STEP = 0.03
 FRAGMENT_MAX = 6 * STEP
-# Per vertex and per face (FLAT_DETAIL, FLAT_MODELS, FLAT_SHININESS, far lights), 1500 examples
+# Per vertex and per face (FLAT_DETAIL, FLAT_MODELS, far lights), 1500 examples
 # (seeds 1 to 5): worst RMSE 5.2 steps, worst pixel 44 steps, worst share over 4 steps 27%, all
 # three in one example: Phong per face at shininess 1 on a sphere of detail 96 squashed to
 # [0.4, 0.95, 1.13] (a face's normal is off by h x 2.8 there) under two lights of radiance 1.7.
@@ -299,6 +297,11 @@ FRAGMENT_MAX = 6 * STEP
 FLAT_RMSE = 8 * STEP
 FLAT_FRAC_OVER_4 = 0.4
 FLAT_MAX = 64 * STEP
+# A plane seen edge-on is a sliver thinner than a pixel: whether a pixel centre at its very edge is
+# covered is decided by the rasterizer's fixed-point snapping of the vertices (measured: one GL
+# pixel whose ray meets the plane 0.6% of its size outside its edge, where a 3x3-supersampled ray
+# cast finds nothing; 1 such pixel in 7000 examples).
+STRAY_PIXELS = 2
 MIN_PIXELS = 16  # fewer compared pixels than this prove nothing: the example is drawn again
 
 
@@ -358,7 +361,7 @@ def ref_shading(draw, precisions, models) -> dict:
 
 
 @st.composite
-def ref_objects(draw, details: dict, shading=None, most_shininess: float = 128.0) -> list:
+def ref_objects(draw, details: dict, shading=None) -> list:
     objects = []
     for i in range(draw(st.integers(1, 3))):
         mesh = draw(st.sampled_from(sorted(details)))
@@ -377,7 +380,7 @@ def ref_objects(draw, details: dict, shading=None, most_shininess: float = 128.0
                 # 0 (x^0 = 1) or from 1 up: an exponent in (0, 1) makes x^a non-Lipschitz at the
                 # cutoff R.V = 0 (N.H = 0), where a 1e-4 error in the normal is worth 1e-4^a (and
                 # below ~1e-38 float32 makes it 0, x^0 = 1, against the reference's 0^a = 0).
-                "shininess": draw(st.one_of(st.sampled_from([0.0, 1.0]), floats(1.0, most_shininess))),
+                "shininess": draw(st.one_of(st.sampled_from([0.0, 1.0]), floats(1.0, 128.0))),
             },
         }
         if i and draw(st.booleans()):
@@ -405,9 +408,7 @@ def drawn_camera(draw) -> dict:
 def ref_scene_data(draw, precisions=("fragment",), models=model.MODELS) -> dict:
     flat = precisions != ("fragment",)
     shading = ref_shading(precisions, models)
-    objects = draw(
-        ref_objects(FLAT_DETAIL, shading, FLAT_SHININESS) if flat else ref_objects(REF_DETAIL, shading)
-    )
+    objects = draw(ref_objects(FLAT_DETAIL if flat else REF_DETAIL, shading))
     centres = [o["translate"] for o in objects if "parent" not in o]
     data: dict = {
         "objects": objects,
@@ -474,6 +475,13 @@ def depth_ties(camera, objects, size, tol: float) -> np.ndarray:
     t = np.sort(np.stack(ts), axis=0)
     finite = np.isfinite(t[1])  # then t[0] is finite too
     return finite & (np.where(finite, t[1], 0.0) - np.where(finite, t[0], 0.0) < tol)
+
+
+def outline(camera, objects, scene, k: int = 3) -> np.ndarray:
+    """Pixels the exact outline crosses: some but not all of k x k rays across each hit something."""
+    w, h = scene.render.size
+    hit = render_reference(camera, objects, [], (w * k, h * k)).mask.reshape(h, k, w, k)
+    return hit.any(axis=(1, 3)) & ~hit.all(axis=(1, 3))
 
 
 def normal_margin(node) -> float:
@@ -584,10 +592,11 @@ def compare(
     tight = mask & ~jumps
     try:
         assert np.isfinite(gl).all(), f"{name}: non-finite values"
-        # Coverage: GL and the exact outline differ only in the ring along the exact silhouette.
-        ring = binary_dilation(ref.mask) & ~binary_erosion(ref.mask)
-        stray = ((gl[..., 3] > 0) != ref.mask) & ~ring
-        assert not stray.any(), (
+        # Coverage: GL and the exact outline differ only next to pixels the exact outline crosses,
+        # but for STRAY_PIXELS.
+        near = binary_dilation(outline(camera, objects, scene), np.ones((3, 3)))
+        stray = ((gl[..., 3] > 0) != ref.mask) & ~near
+        assert stray.sum() <= STRAY_PIXELS, (
             f"{name}: {stray.sum()} pixels covered by one side only: {np.argwhere(stray)[:4]}"
         )
         d = assert_close(name, gl, ref.rgba, tight, rmse=rmse, frac=frac, pixel_tol=pixel_tol)
@@ -610,13 +619,13 @@ REF_SETTINGS = settings(
 )
 
 
-@settings(REF_SETTINGS, max_examples=160)
+@settings(REF_SETTINGS, max_examples=220)
 @given(data=ref_scene_data())
 def test_random_scenes_per_fragment_match_the_exact_reference(session, data):
     compare("random-fragment", session, data, FRAGMENT_RMSE, FRAGMENT_FRAC_OVER_STEP, STEP, FRAGMENT_MAX)
 
 
-@settings(REF_SETTINGS, max_examples=50)
+@settings(REF_SETTINGS, max_examples=60)
 @given(data=ref_scene_data(("vertex", "face"), FLAT_MODELS))
 def test_random_scenes_per_vertex_and_face_match_the_exact_reference(session, data):
     compare("random-flat", session, data, FLAT_RMSE, FLAT_FRAC_OVER_4, 4 * STEP, FLAT_MAX)
@@ -630,8 +639,8 @@ def test_random_scenes_per_vertex_and_face_match_the_exact_reference(session, da
 # geometry of the ray caster, away from band edges.
 
 # Away from band edges, cel per fragment is piecewise constant in I'; the rest is radiance, which a
-# normal off by the margin moves by far less than a step. Measured over 600 examples (seeds 1, 2,
-# 3 and the derandomized ones): worst pixel 0.05 steps off the oracle.
+# normal off by the margin moves by far less than a step. Measured over 900 examples (seeds 1 to 4)
+# and the derandomized ones: worst pixel 0.04 steps off the oracle.
 ORACLE_MAX = 0.25 * STEP
 TABLE_STEP = 1 / 1024  # ramps.RAMP_SIZE: a band starts at the first table entry at or above its edge
 
@@ -712,7 +721,7 @@ def strip_dir(tmp_path_factory):
     return tmp_path_factory.mktemp("ramps")
 
 
-@settings(REF_SETTINGS, max_examples=80)
+@settings(REF_SETTINGS, max_examples=100)
 @given(drawn=ramp_scene_data())
 def test_random_cel_ramps_match_the_reference_and_their_definition(session, strip_dir, drawn):
     from PIL import Image
