@@ -2,19 +2,220 @@
 # the original) or out of reach for a stated reason. `module` (Python, as mutmut names it) or
 # `file` (GLSL), and the changed line before and after, stripped, as the run prints them.
 - file: glsl/lib/blinn_phong.glsl
-  before: "if (NL <= TERMINATOR_EPS) return;"
-  after: "if (NL < TERMINATOR_EPS) return;"
-  why: >-
-    Differs only where N.L is exactly 1e-5 in float32, where the term it adds is 1e-5 of the
-    light (0.003 of an 8-bit step): no image can show it.
+  before: if (NL <= TERMINATOR_EPS) return;
+  after: if (NL < TERMINATOR_EPS) return;
+  why: 'Differs only where N.L is exactly 1e-5 in float32, where the term it adds is 1e-5 of the light
+    (0.003 of an 8-bit step): no image can show it.'
 - file: glsl/lib/cel.glsl
-  before: "if (dot(s.normal, light.direction) > TERMINATOR_EPS) {"
-  after: "if (dot(s.normal, light.direction) >= TERMINATOR_EPS) {"
+  before: if (dot(s.normal, light.direction) > TERMINATOR_EPS) {
+  after: if (dot(s.normal, light.direction) >= TERMINATOR_EPS) {
   why: The same boundary as Blinn-Phong's, from the other side.
 - file: glsl/lib/common.glsl
-  before: "const float TERMINATOR_EPS = 1e-5;"
-  after: "const float TERMINATOR_EPS = 2e-05;"
-  why: >-
-    A margin, not a formula: any bound between the float noise it guards against (N.L of 3e-8 for
-    a light in a surface's plane, tests/stability/test_light_on_surface.py) and a visible shift of
-    the terminator (about 1e-3) gives the same images; reference.py uses the same constant.
+  before: const float TERMINATOR_EPS = 1e-5;
+  after: const float TERMINATOR_EPS = 2e-05;
+  why: 'A margin, not a formula: any bound between the float noise it guards against (N.L of 3e-8 for
+    a light in a surface''s plane, tests/stability/test_light_on_surface.py) and a visible shift of the
+    terminator (about 1e-3) gives the same images; reference.py uses the same constant.'
+- module: lighthouse.scene.resolve
+  before: points = [n.mesh.positions.astype(np.float64) @ n.matrix[:3, :3].T + n.matrix[:3, 3] for n in
+    nodes]
+  after: points = [n.mesh.positions.astype(None) @ n.matrix[:3, :3].T + n.matrix[:3, 3] for n in nodes]
+  why: 'float32 positions times the float64 matrix are float64 anyway (NumPy promotes): the bounds do
+    not change.'
+- module: lighthouse.scene.resolve
+  before: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  after: return WorldLight("point", np.ones(3), position, None, (1.0, 0.0, 0.0), 0.0, 0.0)
+  why: 'The default light is a point light: its direction and cone are never read (GLSL''s point_light
+    and the reference''s point branch use only position, radiance and attenuation).'
+- module: lighthouse.scene.resolve
+  before: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  after: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), None, 0.0)
+  why: 'The default light is a point light: its direction and cone are never read (GLSL''s point_light
+    and the reference''s point branch use only position, radiance and attenuation).'
+- module: lighthouse.scene.resolve
+  before: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  after: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, None)
+  why: 'The default light is a point light: its direction and cone are never read (GLSL''s point_light
+    and the reference''s point branch use only position, radiance and attenuation).'
+- module: lighthouse.scene.resolve
+  before: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  after: return WorldLight("point", np.ones(3), position, +up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  why: 'The default light is a point light: its direction and cone are never read (GLSL''s point_light
+    and the reference''s point branch use only position, radiance and attenuation).'
+- module: lighthouse.scene.resolve
+  before: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  after: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 1.0, 0.0)
+  why: 'The default light is a point light: its direction and cone are never read (GLSL''s point_light
+    and the reference''s point branch use only position, radiance and attenuation).'
+- module: lighthouse.scene.resolve
+  before: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
+  after: return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 1.0)
+  why: 'The default light is a point light: its direction and cone are never read (GLSL''s point_light
+    and the reference''s point branch use only position, radiance and attenuation).'
+- module: lighthouse.scene.resolve
+  before: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
+  after: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=None)
+  why: Positions, directions and colours come from msgspec as tuples of Python floats, which are float64
+    without the dtype.
+- module: lighthouse.scene.resolve
+  before: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
+  after: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), )
+  why: Positions, directions and colours come from msgspec as tuples of Python floats, which are float64
+    without the dtype.
+- module: lighthouse.scene.resolve
+  before: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+  after: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=None)
+  why: Positions, directions and colours come from msgspec as tuples of Python floats, which are float64
+    without the dtype.
+- module: lighthouse.scene.resolve
+  before: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+  after: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), )
+  why: Positions, directions and colours come from msgspec as tuples of Python floats, which are float64
+    without the dtype.
+- module: lighthouse.scene.resolve
+  before: np.array(light.color, dtype=np.float64) * light.intensity,
+  after: np.array(light.color, dtype=None) * light.intensity,
+  why: Positions, directions and colours come from msgspec as tuples of Python floats, which are float64
+    without the dtype.
+- module: lighthouse.scene.resolve
+  before: np.array(light.color, dtype=np.float64) * light.intensity,
+  after: np.array(light.color, ) * light.intensity,
+  why: Positions, directions and colours come from msgspec as tuples of Python floats, which are float64
+    without the dtype.
+- module: lighthouse.scene.resolve
+  before: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
+  after: pos = np.array(getattr(light, "position", (1.0, 0.0, 0.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
+  after: pos = np.array(getattr(light, "position", (0.0, 1.0, 0.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
+  after: pos = np.array(getattr(light, "position", (0.0, 0.0, 1.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+  after: direction = np.array(getattr(light, "direction", (1.0, -1.0, 0.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+  after: direction = np.array(getattr(light, "direction", (0.0, +1.0, 0.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+  after: direction = np.array(getattr(light, "direction", (0.0, -2.0, 0.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
+  after: direction = np.array(getattr(light, "direction", (0.0, -1.0, 1.0)), dtype=np.float64)
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: tuple(getattr(light, "attenuation", (1.0, 0.0, 0.0))),
+  after: tuple(getattr(light, "attenuation", (2.0, 0.0, 0.0))),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: tuple(getattr(light, "attenuation", (1.0, 0.0, 0.0))),
+  after: tuple(getattr(light, "attenuation", (1.0, 1.0, 0.0))),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: tuple(getattr(light, "attenuation", (1.0, 0.0, 0.0))),
+  after: tuple(getattr(light, "attenuation", (1.0, 0.0, 1.0))),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: getattr(light, "inner", 0.0),
+  after: getattr(light, "inner", None),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: getattr(light, "inner", 0.0),
+  after: getattr(light, "inner", 1.0),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: getattr(light, "outer", 0.0),
+  after: getattr(light, "outer", None),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: getattr(light, "outer", 0.0),
+  after: getattr(light, "outer", 1.0),
+  why: 'The fallback of a key the light type does not have (a directional light''s position and attenuation,
+    a point light''s direction, a non-spot light''s cone): no light type reads it. Issue #11 replaces
+    this flat record by one typed world light per type.'
+- module: lighthouse.scene.resolve
+  before: light.type if hasattr(light, "type") else type(light).__struct_config__.tag,
+  after: light.type if (hasattr(light, "type")) and False else type(light).__struct_config__.tag,
+  why: 'Every light struct''s `type` is its msgspec tag: both branches give the same string.'
+- module: lighthouse.scene.resolve
+  before: light.type if hasattr(light, "type") else type(light).__struct_config__.tag,
+  after: light.type if hasattr(None, "type") else type(light).__struct_config__.tag,
+  why: 'Every light struct''s `type` is its msgspec tag: both branches give the same string.'
+- module: lighthouse.scene.resolve
+  before: return z * z / (cam.near * 2**DEPTH_BITS) * (1 - cam.near / cam.far)
+  after: return z * z / (cam.near * 2**DEPTH_BITS) * (1 + cam.near / cam.far)
+  why: The warning appears only where far / near > 1e5, so 1 - near/far and 1 + near/far differ by under
+    2e-5 of the stated figure, which is printed to two digits.
+- module: lighthouse.scene.resolve
+  before: 'return replace(node, auto=None)  # no table for this mesh: its default detail, and explain
+    says so'
+  after: 'return replace(node, )  # no table for this mesh: its default detail, and explain says so'
+  why: A node is made with auto=None, so replace(node) without it is the same node.
+- module: lighthouse.scene.resolve
+  before: return replace(node, mesh=res.meshes.get(obj.mesh, choice.detail, file.base), auto=choice)
+  after: return replace(node, mesh=res.meshes.get(obj.mesh, choice.detail, None), auto=choice)
+  why: Only primitives reach this line (a mesh file has no table entry, so choose() returned None above),
+    and a primitive ignores the base folder.
+- module: lighthouse.scene.auto_detail
+  before: r = bound * float(np.max(np.linalg.norm(matrix[:3, :3], axis=0)))
+  after: r = bound * float(np.max(np.linalg.norm(matrix[:4, :3], axis=0)))
+  why: 'The fourth row of an affine world matrix is (0, 0, 0, 1): its first three entries add nothing
+    to the column norms.'
+- module: lighthouse.scene.auto_detail
+  before: angle = math.asin(min(r / d, 1.0)) if d > r else math.pi / 2
+  after: angle = math.asin(min(r / d, 1.0)) if (d > r) or True else math.pi / 2
+  why: When the eye is at or inside the bounding sphere, r / d >= 1 and asin(min(r / d, 1)) is pi / 2,
+    the same angle as the other branch; outside, r / d < 1 and the min never binds.
+- module: lighthouse.scene.auto_detail
+  before: angle = math.asin(min(r / d, 1.0)) if d > r else math.pi / 2
+  after: angle = math.asin(min(r / d, 2.0)) if d > r else math.pi / 2
+  why: When the eye is at or inside the bounding sphere, r / d >= 1 and asin(min(r / d, 1)) is pi / 2,
+    the same angle as the other branch; outside, r / d < 1 and the min never binds.
+- module: lighthouse.scene.auto_detail
+  before: angle = math.asin(min(r / d, 1.0)) if d > r else math.pi / 2
+  after: angle = math.asin(min(r / d, 1.0)) if d >= r else math.pi / 2
+  why: When the eye is at or inside the bounding sphere, r / d >= 1 and asin(min(r / d, 1)) is pi / 2,
+    the same angle as the other branch; outside, r / d < 1 and the min never binds.
+- module: lighthouse.scene.auto_detail
+  before: 'if errors[d] <= MARGIN * tolerance and sag[d] * radius_px <= SILHOUETTE_PX:'
+  after: 'if errors[d] < MARGIN * tolerance and sag[d] * radius_px <= SILHOUETTE_PX:'
+  why: 'A boundary between measured floats: only an error exactly equal to MARGIN * tolerance (or a silhouette
+    exactly 0.5 px) tells < from <=.'
+- module: lighthouse.scene.auto_detail
+  before: 'if errors[d] <= MARGIN * tolerance and sag[d] * radius_px <= SILHOUETTE_PX:'
+  after: 'if errors[d] <= MARGIN * tolerance and sag[d] * radius_px < SILHOUETTE_PX:'
+  why: 'A boundary between measured floats: only an error exactly equal to MARGIN * tolerance (or a silhouette
+    exactly 0.5 px) tells < from <=.'

@@ -28,8 +28,9 @@ def results() -> dict[str, str]:
 def change(name: str) -> tuple[str, str]:
     """(before, after): the one line mutmut changed, stripped."""
     diff = subprocess.run([MUTMUT, "show", name], capture_output=True, text=True, check=True).stdout
-    minus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("-") and not ln.startswith("---")]
-    plus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("+") and not ln.startswith("+++")]
+    # Changed lines of code are indented, so a diff line reads "- " or "+ " then the code.
+    minus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("- ")]
+    plus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("+ ")]
     return " / ".join(minus), " / ".join(plus)
 
 

@@ -98,3 +98,25 @@ objects:
   - {name: kid, parent: p, mesh: sphere, shading: {space: object}}
 """
     assert any("kid" in w and "non-uniform" in w for w in resolve(scene_from_text(text)).warnings)
+
+
+def test_a_scene_of_transform_only_nodes_frames_a_unit_sphere_at_the_origin():
+    """Nothing to bound: the camera frames radius 1 about the origin (distance 1 / sin(fov/2) * 1.05)."""
+    scene = resolve(scene_from_text("camera: {fov: 50}\nobjects: [{mesh: null, translate: [5, 5, 5]}]"))
+    np.testing.assert_allclose(scene.view.target, [0, 0, 0])
+    np.testing.assert_allclose(scene.view.position, [0, 0, 1 / math.sin(math.radians(25)) * 1.05], atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("text", "where"),
+    [
+        ("objects: [{mesh: sphere,\n  shading: {model: cel, ramp: {image: nowhere.png}}}]", ":2:"),  # the object's own key
+        ("shading: {model: cel, ramp: {image: nowhere.png}}\nobjects: [{mesh: sphere}]", ":1:"),  # inherited from the scene
+    ],
+)
+def test_a_missing_ramp_image_is_reported_where_it_was_written(text, where):
+    from lighthouse.errors import SceneError
+
+    with pytest.raises(SceneError) as exc:
+        resolve(scene_from_text(text))
+    assert str(exc.value).startswith(f"<scene>{where}") and "nowhere.png" in str(exc.value)
