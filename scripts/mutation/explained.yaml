@@ -219,3 +219,43 @@
   after: 'if errors[d] <= MARGIN * tolerance and sag[d] * radius_px < SILHOUETTE_PX:'
   why: 'A boundary between measured floats: only an error exactly equal to MARGIN * tolerance (or a silhouette
     exactly 0.5 px) tells < from <=.'
+- file: glsl/lib/common.glsl
+  before: 'return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);'
+  after: 'return len2 >= 1e-30 ? v * inversesqrt(len2) : vec3(0.0);'
+  why: Only a squared length of exactly 1e-30 tells them apart; normals are near unit length (normal matrices
+    have unit determinant) and a light 1e-15 from a surface is the only other way there.
+- file: glsl/lib/common.glsl
+  before: 'return len2 > 1e-30 ? v * inversesqrt(len2) : vec3(0.0);'
+  after: 'return len2 > 2e-30 ? v * inversesqrt(len2) : vec3(0.0);'
+  why: 'Any bound far below every squared length a scene makes (normals near unit length; a light within
+    1e-15 of a surface otherwise) gives the same images: it only turns a zero vector into zero instead
+    of NaN.'
+- file: glsl/lib/common.glsl
+  before: float t = clamp((x - edge0) / max(edge1 - edge0, 1e-6), 0.0, 1.0);
+  after: float t = clamp((x - edge0) / max(edge1 - edge0, 2e-06), 0.0, 1.0);
+  why: 'A cone whose cos(inner) - cos(outer) lies between 1e-6 and 2e-6 (inner and outer within about
+    0.0003 degrees) is a hard edge either way: the ramp is narrower than a pixel at any sensible size.'
+- file: glsl/lib/common.glsl
+  before: float t = clamp((x - edge0) / max(edge1 - edge0, 1e-6), 0.0, 1.0);
+  after: float t = clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+  why: Only inner == outer divides by zero here. GLSL leaves that undefined, but llvmpipe gives IEEE infinities,
+    which clamp takes to 0 or 1 exactly as the guard does (tests/render/test_lights.py's hard edge), so
+    no test on this machine can see the guard; it stays for drivers that do not.
+- file: glsl/lib/light_loop.glsl
+  before: for (int i = 0; i < NUM_POINT_LIGHTS; ++i) RE_Direct(point_light(i, s.position), s, r);
+  after: for (int i = 0; i <= NUM_POINT_LIGHTS; ++i) RE_Direct(point_light(i, s.position), s, r);
+  why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
+    access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
+    machine can see it; a driver that returns garbage would show it at once in every lit test.'
+- file: glsl/lib/light_loop.glsl
+  before: for (int i = 0; i < NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
+  after: for (int i = 0; i <= NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
+  why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
+    access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
+    machine can see it; a driver that returns garbage would show it at once in every lit test.'
+- file: glsl/lib/light_loop.glsl
+  before: for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) RE_Direct(spot_light(i, s.position), s, r);
+  after: for (int i = 0; i <= NUM_SPOT_LIGHTS; ++i) RE_Direct(spot_light(i, s.position), s, r);
+  why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
+    access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
+    machine can see it; a driver that returns garbage would show it at once in every lit test.'

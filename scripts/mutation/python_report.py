@@ -35,7 +35,11 @@ def change(name: str) -> tuple[str, str]:
 
 
 def module(name: str) -> str:
-    return name.split(".x_")[0].rsplit(".", 1)[0] if ".x_" in name else name.split("__mutmut")[0]
+    """``lighthouse.scene.resolve`` of ``lighthouse.scene.resolve.x__frame__mutmut_2`` (functions are
+    ``x_NAME``, methods ``xǁClassǁNAME``)."""
+    parts = name.split(".")
+    i = next(k for k, p in enumerate(parts) if p.startswith(("x_", "xǁ")))
+    return ".".join(parts[:i])
 
 
 def main() -> int:
@@ -55,7 +59,7 @@ def main() -> int:
             (
                 e["why"]
                 for e in explained
-                if e["module"] == mod and e["before"] == before and e["after"] == after
+                if e.get("module") == mod and e["before"] == before and e["after"] == after
             ),
             None,
         )

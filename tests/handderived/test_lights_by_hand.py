@@ -122,3 +122,43 @@ def test_gooch_with_its_default_colours_and_weights(session):
     cool = 0.4 * np.array([0, 0, 1]) + 0.2 * ALBEDO
     warm = 0.4 * np.array([1, 1, 0]) + 0.6 * ALBEDO
     np.testing.assert_allclose(img, 0.8 * ((1 - t) * cool + t * warm), **TOL)
+
+
+def test_shininess_zero_is_a_constant_specular_even_where_r_dot_v_is_negative(session):
+    """x^0 = 1 for x >= 0, so Phong with alpha = 0 adds ks * radiance wherever N.L > 1e-5, also
+    where R.V < 0 (clamped to 0): a light along the view direction puts R.V = 2 (N.V)^2 - 1 below 0
+    on the outer ring of a sphere seen head on."""
+    from lighthouse.scene import resolve, scene_from_text
+
+    text = """
+camera: {position: [0, 0, 5], target: [0, 0, 0], projection: orthographic, height: 2.5}
+lights: [{type: directional, direction: [0, 0, -1], color: [1, 0.8, 0.6], intensity: 0.9}]
+objects: [{mesh: sphere, detail: 64, material: {color: [1, 1, 1], ka: 0, kd: 0, ks: 0.5, shininess: 0}}]
+shading: {model: phong}
+render: {size: [96, 96], background: [0, 0, 0, 0]}
+"""
+    img = session.render(resolve(scene_from_text(text)))
+    h = 96
+    x = ((np.arange(h) + 0.5) / h * 2 - 1) * 1.25
+    X, Y = np.meshgrid(x, -x)
+    r2 = X**2 + Y**2
+    nv = np.sqrt(np.clip(1 - r2, 0, None))  # N.V on the exact sphere, = N.L here
+    ring = (r2 < 0.97) & (2 * nv**2 - 1 < -0.05)  # R.V < 0, clear of the silhouette
+    inner = 2 * nv**2 - 1 > 0.05
+    assert ring.sum() > 300 and inner.sum() > 300
+    expected = 0.5 * 0.9 * np.array([1, 0.8, 0.6])
+    np.testing.assert_allclose(img[..., :3][ring | inner], np.broadcast_to(expected, ((ring | inner).sum(), 3)), rtol=1e-4)
+
+
+def test_attenuation_is_at_most_1e6(session):
+    """1 / max(c + l d + q d^2, 1e-6): a light 5e-4 above a pixel's floor point with attenuation
+    [0, 0, 1] lights that point with a million times its radiance, not 1 / d^2 = 4e6."""
+    P = world_points()
+    above = P[24, 32] + [0, 5e-4, 0]
+    img = render_floor(
+        session, f"{{type: point, position: {above.tolist()}, attenuation: [0, 0, 1], intensity: 0.5}}", WHITE, "lambert"
+    )
+    L, d = point_light(above, P)
+    expected = 0.5 * ALBEDO * (np.maximum(L @ N, 0) / np.maximum(d[..., 0] ** 2, 1e-6))[..., None]
+    np.testing.assert_allclose(img, expected, rtol=2e-4, atol=2e-5)
+    np.testing.assert_allclose(img[24, 32], 0.5e6 * ALBEDO, rtol=1e-3)
