@@ -259,3 +259,13 @@
   why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
     access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
     machine can see it; a driver that returns garbage would show it at once in every lit test.'
+- file: glsl/lib/phong.glsl
+  before: if (NL <= TERMINATOR_EPS) return;
+  after: if (NL < TERMINATOR_EPS) return;
+  why: 'The terminator''s bound, as in Blinn-Phong: only N.L exactly 1e-5 tells them apart, where the
+    term is 1e-5 of the light.'
+- file: glsl/lib/ramp.glsl
+  before: for (int i = NUM_RAMP_BANDS - 1; i > 0; --i) {
+  after: for (int i = NUM_RAMP_BANDS - 1; i >= 0; --i) {
+  why: 'The loop then also tests band 0, whose edge is 0, and I'' is never below 0 (serialized_lambert
+    clamps it): it returns values[0], as the line after the loop does.'

@@ -120,3 +120,25 @@ def test_cel_specular_band_edge_is_at_its_threshold(session):
     on = keep & (spec >= threshold)
     assert on.sum() > 20 and (keep & (spec < threshold)).sum() > 20  # both sides of the edge are seen
     np.testing.assert_allclose(img[keep], expected[keep], rtol=2e-4, atol=2e-5)
+
+
+@pytest.mark.parametrize("method", ["ramp", "branches"])
+def test_i_prime_exactly_on_an_edge_takes_the_upper_band(session, method):
+    """A light in the floor's plane gives N.L = 0 exactly, I' = 0.5 exactly: the first entry of
+    the upper of two bands ("from each x up"), by either cel method."""
+    img = render_floor(
+        session, "{type: directional, direction: [1, 0, 0], intensity: 1.2, color: [1, 0.9, 0.8]}", MATERIAL, "cel",
+        f", ramp: {{steps: 2}}, cel_method: {method}",
+    )
+    np.testing.assert_allclose(img, np.broadcast_to(0.1 * ALBEDO + RADIANCE * ALBEDO, img.shape), rtol=2e-4)
+
+
+@pytest.mark.parametrize("method", ["ramp", "branches"])
+def test_i_prime_of_one_reads_the_last_entry(session, method):
+    """I' = 1 (the light straight above a pixel's floor point) is entry 1023, the table's last: a
+    stop at 1023/1024 gives that entry alone its value."""
+    above = world_points()[24, 32] + [0, 0.5, 0]
+    light = f"{{type: point, position: {above.tolist()}, intensity: 1.2, color: [1, 0.9, 0.8]}}"
+    img = render_floor(session, light, MATERIAL, "cel", f", ramp: {{stops: [[0, 0.2], [0.9990234375, 1.0]]}}, cel_method: {method}")
+    np.testing.assert_allclose(img[24, 32], 0.1 * ALBEDO + RADIANCE * ALBEDO, rtol=2e-4)
+    np.testing.assert_allclose(img[0, 0], 0.1 * ALBEDO + 0.2 * RADIANCE * ALBEDO * 1, rtol=2e-4)  # far: the first stop
