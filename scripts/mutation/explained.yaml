@@ -269,3 +269,8 @@
   after: for (int i = NUM_RAMP_BANDS - 1; i >= 0; --i) {
   why: 'The loop then also tests band 0, whose edge is 0, and I'' is never below 0 (serialized_lambert
     clamps it): it returns values[0], as the line after the loop does.'
+- file: glsl/lib/serialize.glsl
+  before: 'return dot(L, L) > 0.0 ? clamp(0.5 * dot(N, L) + 0.5, 0.0, 1.0) : 0.0;'
+  after: 'return dot(L, L) > 0.0 ? clamp(0.5 * dot(N, L) + 0.5, 0.0, 2.0) : 0.0;'
+  why: 0.5 N.L + 0.5 exceeds 1 only where N.L > 1, which two unit vectors reach by a float32 rounding
+    at most (1e-7, far below a step).

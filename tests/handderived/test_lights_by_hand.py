@@ -162,3 +162,22 @@ def test_attenuation_is_at_most_1e6(session):
     expected = 0.5 * ALBEDO * (np.maximum(L @ N, 0) / np.maximum(d[..., 0] ** 2, 1e-6))[..., None]
     np.testing.assert_allclose(img, expected, rtol=2e-4, atol=2e-5)
     np.testing.assert_allclose(img[24, 32], 0.5e6 * ALBEDO, rtol=1e-3)
+
+
+def test_a_light_exactly_at_a_vertex_is_no_light_there(session):
+    """Per vertex the lighting runs at the vertex's own position, so a light placed exactly on the
+    plane's corner (1, 0, 1) has L = 0 there: half-Lambert gives 0 (not the 0.5 of a grazing light)
+    at that corner, and 0.5 at the others, where the light lies in the plane (N.L = 0)."""
+    from lighthouse.scene import resolve, scene_from_text
+
+    text = """
+camera: {position: [0, 4, 0], target: [0, 0, 0], up: [0, 0, -1], projection: orthographic, height: 4}
+lights: [{type: point, position: [1, 0, 1]}]
+objects: [{mesh: plane, detail: 1, material: {color: [1, 1, 1]}}]
+shading: {model: half-lambert, precision: vertex}
+render: {size: [64, 48], background: [0, 0, 0, 0]}
+"""
+    img = session.render(resolve(scene_from_text(text)))[..., 0]
+    # Pixel centres nearest the corners (1, 0, 1) and (-1, 0, -1): 0.02 world units in from each.
+    near, far = img[35, 43], img[12, 20]
+    assert near < 0.05 and abs(far - 0.5) < 0.02, (near, far)
