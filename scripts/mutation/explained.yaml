@@ -274,3 +274,74 @@
   after: 'return dot(L, L) > 0.0 ? clamp(0.5 * dot(N, L) + 0.5, 0.0, 2.0) : 0.0;'
   why: 0.5 N.L + 0.5 exceeds 1 only where N.L > 1, which two unit vectors reach by a float32 rounding
     at most (1e-7, far below a step).
+- module: lighthouse.maths
+  before: np.asarray(eye, dtype=np.float64),
+  after: np.asarray(eye, dtype=None),
+  why: Only one of the three vectors loses its cast; the other two are float64 and NumPy promotes the
+    result (tests/handderived/test_maths_by_hand.py checks the float64 result).
+- module: lighthouse.maths
+  before: np.asarray(eye, dtype=np.float64),
+  after: np.asarray(eye, ),
+  why: Only one of the three vectors loses its cast; the other two are float64 and NumPy promotes the
+    result (tests/handderived/test_maths_by_hand.py checks the float64 result).
+- module: lighthouse.maths
+  before: np.asarray(target, dtype=np.float64),
+  after: np.asarray(target, dtype=None),
+  why: Only one of the three vectors loses its cast; the other two are float64 and NumPy promotes the
+    result (tests/handderived/test_maths_by_hand.py checks the float64 result).
+- module: lighthouse.maths
+  before: np.asarray(target, dtype=np.float64),
+  after: np.asarray(target, ),
+  why: Only one of the three vectors loses its cast; the other two are float64 and NumPy promotes the
+    result (tests/handderived/test_maths_by_hand.py checks the float64 result).
+- module: lighthouse.maths
+  before: return matrix44.create_perspective_projection(fov_y, aspect, near, far, dtype=np.float64).T
+  after: return matrix44.create_perspective_projection(fov_y, aspect, near, far, dtype=None).T
+  why: 'pyrr''s own default dtype is float64: the same matrix (checked as float64 in test_maths_by_hand.py).'
+- module: lighthouse.maths
+  before: return matrix44.create_perspective_projection(fov_y, aspect, near, far, dtype=np.float64).T
+  after: return matrix44.create_perspective_projection(fov_y, aspect, near, far, ).T
+  why: 'pyrr''s own default dtype is float64: the same matrix (checked as float64 in test_maths_by_hand.py).'
+- module: lighthouse.maths
+  before: return bool(np.allclose(g, s * np.eye(3), atol=tol * max(s, np.finfo(np.float64).tiny)))
+  after: return bool(np.allclose(g, s * np.eye(3), atol=tol * max(s, np.finfo(None).tiny)))
+  why: 'np.finfo(None) is float64''s finfo: the same floor.'
+- module: lighthouse.scene.ramps
+  before: row = strip[strip.shape[0] // 2, :, :3].astype(np.float64) / 255.0
+  after: row = strip[strip.shape[0] // 2, :, :3].astype(None) / 255.0
+  why: uint8 / 255.0 is float64 either way.
+- module: lighthouse.scene.ramps
+  before: 'index = np.minimum((_x() * row.shape[0]).astype(int), row.shape[0] - 1)  # nearest: no blending'
+  after: 'index = np.minimum((_x() * row.shape[0]).astype(int), row.shape[0] + 1)  # nearest: no blending'
+  why: The index is below the strip's width anyway (every entry starts below 1), so the cap never binds.
+- module: lighthouse.scene.ramps
+  before: k = np.clip(np.searchsorted(xs, _x() + 1e-12, side="right") - 1, 0, len(xs) - 1)
+  after: k = np.clip(np.searchsorted(xs, _x() + 1e-12, side="right") - 1, 0, None)
+  why: 'searchsorted''s result minus 1 is at most len(xs) - 1 already: the upper clip never binds.'
+- module: lighthouse.scene.ramps
+  before: k = np.clip(np.searchsorted(xs, _x() + 1e-12, side="right") - 1, 0, len(xs) - 1)
+  after: k = np.clip(np.searchsorted(xs, _x() + 1e-12, ) - 1, 0, len(xs) - 1)
+  why: left and right differ only for a value equal to a stop; x + 1e-12 equals one only for a stop written
+    1e-12 above an entry's start, which no ramp is.
+- module: lighthouse.scene.ramps
+  before: band = np.minimum((_x() * n).astype(int), n - 1)
+  after: band = np.minimum((_x() * n).astype(int), n + 1)
+  why: 'Every entry starts below 1, so floor(x n) is at most n - 1 already: the cap never binds.'
+- module: lighthouse.scene.resolve
+  before: return z * z / (cam.near * 2**DEPTH_BITS) * (1 - cam.near / cam.far)
+  after: return z * z / (cam.near * 2**DEPTH_BITS) / (1 - cam.near / cam.far)
+  why: 'Shown only where far / near > 1e5: multiplying or dividing by 1 - near/far changes the stated
+    figure by under 2e-5, and it is printed to two digits.'
+- module: lighthouse.scene.auto_detail
+  before: planes = np.abs(np.sum(face_normals(m.positions, m.faces) * m.positions[m.faces[:, 0]], axis=1))
+  after: planes = np.abs(np.sum(face_normals(m.positions, m.faces) * m.positions[m.faces[:, 1]], axis=1))
+  why: 'Every vertex of a face lies in its plane: the distance from the centre is the same from any of
+    the three.'
+- module: lighthouse.maths
+  before: return matrix44.create_orthogonal_projection(-w, w, -h, h, near, far, dtype=np.float64).T
+  after: return matrix44.create_orthogonal_projection(-w, w, -h, h, near, far, dtype=None).T
+  why: 'pyrr''s own default dtype is float64: the same matrix (checked as float64 in test_maths_by_hand.py).'
+- module: lighthouse.maths
+  before: return matrix44.create_orthogonal_projection(-w, w, -h, h, near, far, dtype=np.float64).T
+  after: return matrix44.create_orthogonal_projection(-w, w, -h, h, near, far, ).T
+  why: 'pyrr''s own default dtype is float64: the same matrix (checked as float64 in test_maths_by_hand.py).'

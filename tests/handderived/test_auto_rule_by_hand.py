@@ -69,6 +69,7 @@ def test_a_large_object_uses_the_largest_size_and_says_so():
     assert choice.expected_rmse == errors[str(choice.detail)]
     assert choice.note == "larger than the table's 256 px: its largest size used"
     assert ad.choose("icosphere", "fragment", 128, 100.0, 1.0).note == ""
+    assert ad.choose("icosphere", "fragment", 128, 256.0, 1.0).note == ""  # the table's own largest size
 
 
 def test_no_detail_fine_enough_gives_the_finest_and_says_so():

@@ -63,3 +63,12 @@ def test_bands_are_the_runs_of_equal_entries():
     edges, values = ramp_bands(ramp_table(Ramp(stops=[(0.0, 0.1), (0.2, 0.3), (0.5, 0.8)])))
     np.testing.assert_array_equal(edges, [0, 205 / 1024, 0.5])
     np.testing.assert_allclose(values[:, 0], [0.1, 0.3, 0.8], rtol=1e-6)
+
+
+def test_image_strip_of_five_rows_reads_row_two():
+    """The middle row of an odd strip is row h // 2: of five rows, the third (index 2)."""
+    strip = np.zeros((5, 2, 3), np.uint8)
+    strip[2] = [[0, 0, 0], [255, 255, 255]]
+    strip[1] = strip[3] = [[255, 255, 255], [0, 0, 0]]  # its neighbours, the other way round
+    t = ramp_table(Ramp(image="ramp.png"), strip)[:, 0]
+    assert t[0] == 0.0 and t[511] == 0.0 and t[512] == pytest.approx(1.0) and t[1023] == pytest.approx(1.0)

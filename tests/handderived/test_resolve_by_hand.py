@@ -73,7 +73,8 @@ objects:
 @pytest.mark.parametrize(("near", "far", "warned"), [(0.1, 100, False), (0.01, 999, False), (1e-3, 101, True), (1e-4, 1e4, True)])
 def test_the_depth_warning_starts_past_a_ratio_of_1e5_and_states_the_resolution(near, far, warned):
     """At eye distance z a 24-bit buffer resolves z^2 / (near 2^24) (1 - near / far)."""
-    text = f"camera: {{position: [0, 0, 10], target: [0, 0, 0], near: {near}, far: {far}}}\nobjects: [{{mesh: sphere}}]"
+    # The eye 10 from its target, neither at the origin: z is their distance, not a position's length.
+    text = f"camera: {{position: [3, 4, 10], target: [3, 4, 0], near: {near}, far: {far}}}\nobjects: [{{mesh: sphere}}]"
     warnings = [w for w in resolve(scene_from_text(text)).warnings if "depth buffer" in w]
     assert bool(warnings) == warned
     if warned:
