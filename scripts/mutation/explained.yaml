@@ -345,3 +345,8 @@
   before: return matrix44.create_orthogonal_projection(-w, w, -h, h, near, far, dtype=np.float64).T
   after: return matrix44.create_orthogonal_projection(-w, w, -h, h, near, far, ).T
   why: 'pyrr''s own default dtype is float64: the same matrix (checked as float64 in test_maths_by_hand.py).'
+- file: glsl/lib/common.glsl
+  before: 'return x <= 0.0 ? 0.0 : pow(x, a);'
+  after: 'return x < 0.0 ? 0.0 : pow(x, a);'
+  why: 'At x = 0 with a > 0 (a <= 0 returned above) pow(0, a) is defined and is 0, the guard''s own value:
+    equivalent.'
