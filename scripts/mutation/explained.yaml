@@ -350,3 +350,70 @@
   after: 'return x < 0.0 ? 0.0 : pow(x, a);'
   why: 'At x = 0 with a > 0 (a <= 0 returned above) pow(0, a) is defined and is 0, the guard''s own value:
     equivalent.'
+- module: lighthouse.maths
+  before: np.asarray(up, dtype=np.float64),
+  after: np.asarray(up, dtype=None),
+  why: Only one of the three vectors loses its cast; the other two are float64 and NumPy promotes the
+    result (tests/handderived/test_maths_by_hand.py checks the float64 result).
+- module: lighthouse.maths
+  before: np.asarray(up, dtype=np.float64),
+  after: np.asarray(up, ),
+  why: Only one of the three vectors loses its cast; the other two are float64 and NumPy promotes the
+    result (tests/handderived/test_maths_by_hand.py checks the float64 result).
+- module: lighthouse.maths
+  before: s = np.broadcast_to(np.asarray(s, dtype=np.float64), (3,))
+  after: s = np.broadcast_to(np.asarray(s, dtype=None), (3,))
+  why: pyrr builds the scale matrix in float64 whatever the vector's type (checked as float64 in test_maths_by_hand.py).
+- module: lighthouse.maths
+  before: s = np.broadcast_to(np.asarray(s, dtype=np.float64), (3,))
+  after: s = np.broadcast_to(np.asarray(s, ), (3,))
+  why: pyrr builds the scale matrix in float64 whatever the vector's type (checked as float64 in test_maths_by_hand.py).
+- module: lighthouse.maths
+  before: return m[:3, :3] @ np.asarray(d, dtype=np.float64)
+  after: return m[:3, :3] @ np.asarray(d, dtype=None)
+  why: The matrix is float64, so the product is float64 whatever the vector's type.
+- module: lighthouse.maths
+  before: return m[:3, :3] @ np.asarray(d, dtype=np.float64)
+  after: return m[:3, :3] @ np.asarray(d, )
+  why: The matrix is float64, so the product is float64 whatever the vector's type.
+- module: lighthouse.maths
+  before: v = m @ np.append(np.asarray(p, dtype=np.float64), 1.0)
+  after: v = m @ np.append(np.asarray(p, dtype=None), 1.0)
+  why: The matrix is float64, so the product is float64 whatever the point's type.
+- module: lighthouse.maths
+  before: v = m @ np.append(np.asarray(p, dtype=np.float64), 1.0)
+  after: v = m @ np.append(np.asarray(p, ), 1.0)
+  why: The matrix is float64, so the product is float64 whatever the point's type.
+- module: lighthouse.scene.ramps
+  before: k = np.clip(np.searchsorted(xs, _x() + 1e-12, side="right") - 1, 0, len(xs) - 1)
+  after: k = np.clip(np.searchsorted(xs, _x() + 1e-12, side="right") - 1, 0, len(xs) + 1)
+  why: 'searchsorted''s result minus 1 is at most len(xs) - 1 already: the upper clip never binds.'
+- module: lighthouse.scene.resolve
+  before: strip = None
+  after: strip = ""
+  why: 'A strip is read only for ramp.image, and ramp_table reads it only then: None and '''' are never
+    looked at.'
+- module: lighthouse.scene.resolve
+  before: target = np.array(cam.target, dtype=np.float64) if cam.target is not None else centre
+  after: target = np.array(cam.target, dtype=None) if cam.target is not None else centre
+  why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.
+- module: lighthouse.scene.resolve
+  before: target = np.array(cam.target, dtype=np.float64) if cam.target is not None else centre
+  after: target = np.array(cam.target, ) if cam.target is not None else centre
+  why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.
+- module: lighthouse.scene.resolve
+  before: np.array(cam.position, dtype=np.float64)
+  after: np.array(cam.position, dtype=None)
+  why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.
+- module: lighthouse.scene.resolve
+  before: np.array(cam.position, dtype=np.float64)
+  after: np.array(cam.position, )
+  why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.
+- module: lighthouse.scene.resolve
+  before: up = np.array(cam.up, dtype=np.float64)
+  after: up = np.array(cam.up, dtype=None)
+  why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.
+- module: lighthouse.scene.resolve
+  before: up = np.array(cam.up, dtype=np.float64)
+  after: up = np.array(cam.up, )
+  why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.

@@ -121,3 +121,42 @@ def test_a_missing_ramp_image_is_reported_where_it_was_written(text, where):
     with pytest.raises(SceneError) as exc:
         resolve(scene_from_text(text))
     assert str(exc.value).startswith(f"<scene>{where}") and "nowhere.png" in str(exc.value)
+
+
+@pytest.mark.parametrize(("translate", "scale"), [((4, 1, -2), 1.5), ((-3, 0.5, 7), 0.1)])
+def test_one_sphere_anywhere_is_framed_on_its_centre_at_its_radius(translate, scale):
+    """The bounds' centre per axis (not one number for all three), and a radius below 1 kept."""
+    text = f"camera: {{fov: 40}}\nobjects: [{{mesh: sphere, translate: {list(translate)}, scale: {scale}}}]"
+    scene = resolve(scene_from_text(text))
+    np.testing.assert_allclose(scene.view.target, translate, atol=1e-6)
+    d = scale / math.sin(math.radians(20)) * 1.05
+    np.testing.assert_allclose(scene.view.position, np.add(translate, [0, 0, d]), atol=1e-6 * max(d, 1))
+
+
+def test_framed_orthographic_height_scales_with_the_radius():
+    scene = resolve(scene_from_text("camera: {projection: orthographic}\nobjects: [{mesh: sphere, scale: 3}]\nrender: {size: [64, 64]}"))
+    assert scene.view.height == pytest.approx(2.2 * 3)
+
+
+def test_the_depth_warning_is_for_ratios_above_1e5_not_at_it():
+    text = "camera: {position: [0, 0, 10], target: [0, 0, 0], near: 1, far: 100000}\nobjects: [{mesh: sphere, scale: 2}]"
+    assert not [w for w in resolve(scene_from_text(text)).warnings if "depth buffer" in w]
+
+
+@pytest.mark.parametrize(
+    ("outline", "per_object", "post"),
+    [
+        ("", None, None),
+        ("outline: {method: none}", None, None),
+        ("outline: {method: hull}", "hull", None),
+        ("outline: {method: wireframe}", "wireframe", None),
+        ("outline: {method: sobel}", None, "sobel"),
+        ("outline: {method: canny}", None, "canny"),
+    ],
+)
+def test_each_outline_goes_to_its_own_pass(outline, per_object, post):
+    """Hull and wireframe are drawn per object; Sobel and Canny once over the frame; none is nothing."""
+    scene = resolve(scene_from_text(f"{outline}\nobjects: [{{mesh: sphere}}]"))
+    node_outline = scene.nodes[0].outline
+    assert (node_outline.method if node_outline else None) == per_object
+    assert (scene.post_outline.method if scene.post_outline else None) == post
