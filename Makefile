@@ -28,7 +28,7 @@ stress: setup
 	./scripts/ensure-browser
 	STRESS_PYTHON=$(BIN)/python ./scripts/stress
 
-# Mutation runs over the code renderer and reference share (scripts/mutate; about an hour here).
+# Mutation runs over the code renderer and reference share (scripts/mutate; about half an hour here).
 mutate: setup
 	./scripts/mutate
 
