@@ -33,6 +33,16 @@ def coverage(image: np.ndarray) -> np.ndarray:
     return image[..., 3] > 0
 
 
+def erode_mask(mask: np.ndarray, iterations: int = 1) -> np.ndarray:
+    """Binary erosion by the 4-neighbour cross, outside the image counting as empty: what
+    scipy.ndimage.binary_erosion does by default, in NumPy (scipy is not a dependency)."""
+    m = np.asarray(mask, dtype=bool)
+    for _ in range(iterations):
+        p = np.pad(m, 1, constant_values=False)
+        m = m & p[:-2, 1:-1] & p[2:, 1:-1] & p[1:-1, :-2] & p[1:-1, 2:]
+    return m
+
+
 def error_stats(
     actual: np.ndarray,
     expected: np.ndarray,
@@ -51,15 +61,13 @@ def error_stats(
     e_mask = coverage(expected) if expected_mask is None else expected_mask
     both = a_mask & e_mask
     if erode and both.any():
-        from scipy.ndimage import binary_erosion
-
         if expected_objects is not None:
             inner = np.zeros_like(both)
             for k in np.unique(expected_objects[expected_objects >= 0]):
-                inner |= binary_erosion(both & (expected_objects == k), iterations=erode)
+                inner |= erode_mask(both & (expected_objects == k), erode)
             eroded = inner
         else:
-            eroded = binary_erosion(both, iterations=erode)
+            eroded = erode_mask(both, erode)
         both = eroded if eroded.any() else both
     mismatch = float((a_mask ^ e_mask).mean())
     if not both.any():
