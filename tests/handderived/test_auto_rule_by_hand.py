@@ -15,7 +15,7 @@ import pytest
 from lighthouse.scene import auto_detail as ad
 from lighthouse.scene import resolve, scene_from_text
 from lighthouse.scene.model import Material, Shading
-from tests.handderived.test_transforms_by_hand import local
+from tests.handderived.hand import local
 
 TABLE = json.loads((Path(__file__).resolve().parents[2] / "lighthouse" / "data" / "detail_table.json").read_text())
 

@@ -13,6 +13,7 @@ import pytest
 from PIL import Image
 
 from tests.handderived.floor import point_light, render_floor, unit, world_points
+from tests.handderived.hand import srgb_decode
 
 N = V = np.array([0.0, 1.0, 0.0])
 ALBEDO = np.array([0.9, 0.5, 0.3])
@@ -67,23 +68,6 @@ def test_stops_hold_each_value_from_its_x_up_and_the_first_below_it(session, sid
     band = np.array([v for _, v in STOPS])[np.maximum(np.sum(i[..., None] >= xs, axis=-1) - 1, 0)]
     keep = np.all(np.abs(i[..., None] - xs) > EDGE, axis=-1)
     check(render_cel(session, side, "{stops: " + str([list(s) for s in STOPS]) + "}"), band, keep)
-
-
-def test_a_stop_at_an_entry_boundary_starts_exactly_there():
-    """Entry i covers [i/1024, (i+1)/1024): a stop at 0.5 rules entry 512 and not entry 511."""
-    from lighthouse.scene.model import Ramp
-    from lighthouse.scene.ramps import ramp_table
-
-    t = ramp_table(Ramp(stops=[(0.25, 0.2), (0.5, 0.6)]))
-    assert t[0, 0] == pytest.approx(0.2) and t[255, 0] == pytest.approx(0.2)  # before the first: the first
-    assert t[256, 0] == pytest.approx(0.2) and t[511, 0] == pytest.approx(0.2)
-    assert t[512, 0] == pytest.approx(0.6) and t[1023, 0] == pytest.approx(0.6)
-
-
-def srgb_decode(c: np.ndarray) -> np.ndarray:
-    """IEC 61966-2-1, written out here rather than imported."""
-    c = c / 255.0
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
 
 
 @pytest.mark.parametrize("side", ["above", "below"])

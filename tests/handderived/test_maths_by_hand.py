@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from lighthouse import maths
-from tests.handderived.test_transforms_by_hand import local, rx, ry, rz
+from tests.handderived.hand import local, rx, ry, rz
 
 F32 = np.float32
 

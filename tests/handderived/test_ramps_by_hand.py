@@ -8,6 +8,7 @@ import pytest
 
 from lighthouse.scene.model import Ramp
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands, ramp_table
+from tests.handderived.hand import srgb_decode
 
 
 def test_the_table_is_1024_float32_rgb_entries():
@@ -45,13 +46,11 @@ def test_image_strip_middle_row_nearest_srgb():
     strip[0], strip[2] = 255, 255  # the rows around the middle one must not be read
     strip[1, :, :3] = [[0, 0, 0], [188, 188, 188], [255, 128, 10]]
     t = ramp_table(Ramp(image="ramp.png"), strip)
-    mid = ((188 / 255 + 0.055) / 1.055) ** 2.4  # sRGB 188 -> linear 0.5029
+    mid = srgb_decode(np.float64(188))  # linear 0.5029
     # Three texels over 1024 entries: entry i reads texel floor(i/1024 * 3).
-    for i, want in ((0, [0, 0, 0]), (341, [0, 0, 0]), (342, [mid] * 3), (682, [mid] * 3), (683, None)):
-        if want is not None:
-            np.testing.assert_allclose(t[i], want, rtol=1e-5)
-    red = ((255 / 255 + 0.055) / 1.055) ** 2.4
-    np.testing.assert_allclose(t[1023], [red, ((128 / 255 + 0.055) / 1.055) ** 2.4, 10 / 255 / 12.92], rtol=1e-5)
+    for i, want in ((0, [0, 0, 0]), (341, [0, 0, 0]), (342, [mid] * 3), (682, [mid] * 3)):
+        np.testing.assert_allclose(t[i], want, rtol=1e-5)
+    np.testing.assert_allclose(t[1023], srgb_decode(np.array([255.0, 128.0, 10.0])), rtol=1e-5)
     assert t[683, 2] == pytest.approx(10 / 255 / 12.92, rel=1e-5)  # the last texel from 683 on
 
 

@@ -12,7 +12,7 @@ import pytest
 
 from lighthouse.scene import resolve, scene_from_text
 from tests.handderived.floor import point_light, unit, world_points
-from tests.handderived.test_transforms_by_hand import local
+from tests.handderived.hand import local
 
 CAMERA = "camera: {position: [0, 4, 0], target: [0, 0, 0], up: [0, 0, -1], projection: orthographic, height: 4}\n"
 

@@ -4,43 +4,12 @@ the image, which way a tilted plane faces, where a parented light shines from.""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 from lighthouse.scene import resolve, scene_from_text
 from tests.handderived.floor import HEIGHT, SIZE, point_light, render_floor, world_points
-
-
-def rx(a):
-    c, s = math.cos(math.radians(a)), math.sin(math.radians(a))
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def ry(a):
-    c, s = math.cos(math.radians(a)), math.sin(math.radians(a))
-    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
-
-
-def rz(a):
-    c, s = math.cos(math.radians(a)), math.sin(math.radians(a))
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
-def t(x, y, z):
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    return m
-
-
-def s(x, y, z):
-    return np.diag([x, y, z, 1.0])
-
-
-def local(translate, rotate, scale):
-    """T Rz Ry Rx S: X first, then Y, then Z, about the object's origin (docs/conventions.md)."""
-    return t(*translate) @ rz(rotate[2]) @ ry(rotate[1]) @ rx(rotate[0]) @ s(*scale)
+from tests.handderived.hand import local
 
 
 def test_rotation_order_on_one_vector():
