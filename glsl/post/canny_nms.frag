@@ -1,6 +1,10 @@
 // Canny: Sobel gradient of the blurred image, non-maximum suppression along the gradient
-// direction (quantised to 0, 45, 90, 135 degrees), then the double threshold.
-// Out: (1 strong, 0.5 weak, 0 none; magnitude; 0; 0).
+// direction, then the double threshold. Out: (1 strong, 0.5 weak, 0 none; magnitude; 0; 0).
+// The magnitudes either side are interpolated between the axis neighbour and the diagonal one
+// by the gradient's slope (as scikit-image's bilinear suppression): quantising the direction to
+// 45-degree sectors instead compares a line near a sector's border with the wrong neighbours,
+// and breaks it where lines meet. Ties keep the pixel behind the gradient, so a step exactly
+// between two pixels gives one line, not two.
 #include "image.glsl"
 #include "sobel.glsl"
 
@@ -19,15 +23,16 @@ void main() {
     ivec2 p = pixel();
     vec4 gx, gy;
     sobel(u_image, p, gx, gy);
-    float m = length(vec2(gx.r, gy.r));
-    // The neighbour pair across the edge: along the gradient, in 45-degree sectors.
-    float angle = degrees(atan(gy.r, gx.r));
-    angle = angle < 0.0 ? angle + 180.0 : angle;
-    ivec2 d = angle < 22.5 || angle >= 157.5 ? ivec2(1, 0)
-            : angle < 67.5 ? ivec2(1, 1)
-            : angle < 112.5 ? ivec2(0, 1)
-            : ivec2(-1, 1);
-    bool peak = m > magnitude(p + d) && m >= magnitude(p - d);
+    vec2 g = vec2(gx.r, gy.r);
+    float m = length(g);
+    vec2 a = abs(g);
+    ivec2 diagonal = ivec2(sign(g));
+    bool steep = a.y > a.x;
+    ivec2 axis = steep ? ivec2(0, diagonal.y) : ivec2(diagonal.x, 0);
+    float w = steep ? a.x / a.y : (a.x > 0.0 ? a.y / a.x : 0.0);
+    float ahead = mix(magnitude(p + axis), magnitude(p + diagonal), w);
+    float behind = mix(magnitude(p - axis), magnitude(p - diagonal), w);
+    bool peak = m > ahead && m >= behind;
     float state = !peak || m < u_low ? 0.0 : (m >= u_high ? 1.0 : 0.5);
     f_out = vec4(state, m, 0.0, 0.0);
 }

@@ -57,11 +57,14 @@ class Target:
         self.resolved = self.fbo
 
     def clear(self, background: tuple[float, float, float, float], far: float) -> None:
-        self.fbo.clear(*background, depth=1.0)
         if self.gbuffer_texture is not None:
             # Background in the geometry buffer: no normal, and a depth beyond everything drawn
             # (a framebuffer of its own, since a clear sets every attachment to one value).
             self.gbuffer_only.clear(0.0, 0.0, 0.0, far)
+        # Last: moderngl's clear() sets the GL write masks to the cleared framebuffer's and leaves
+        # them so. After the geometry buffer's (no depth attachment: depth mask off) the forward
+        # pass wrote no depth, so a frame with a post-process outline had no occlusion (issue #9).
+        self.fbo.clear(*background, depth=1.0)
 
     def read(self) -> np.ndarray:
         if self.resolved is not self.fbo:

@@ -87,12 +87,11 @@ def test_gpu_canny_agrees_with_scikit_image(session, source):
     inner[margin:-margin, margin:-margin] = True
     ours, theirs = ours & inner, theirs & inner
     assert theirs.sum() > 300
-    # Within one pixel: OpenCV-style quantised suppression against scikit-image's interpolated
-    # one moves a ridge by at most a pixel, diagonally at worst.
-    near_theirs = ndimage.distance_transform_edt(~theirs) <= 1.5
-    near_ours = ndimage.distance_transform_edt(~ours) <= 1.5
-    precision, recall = near_theirs[ours].mean(), near_ours[theirs].mean()
-    assert precision > 0.95 and recall > 0.9, (precision, recall)
+    # Pixel for pixel: the suppression interpolates the magnitudes across the edge as scikit-image
+    # does (float32 against float64 may flip a near tie). The 45-degree quantised suppression it
+    # replaced (issue #9) moved ridges by a pixel and agreed on 85% (luminance) and 90% (depth).
+    mismatched = (ours != theirs).sum()
+    assert mismatched <= 0.005 * theirs.sum(), (mismatched, theirs.sum())
 
 
 def test_hysteresis_stops_when_stable(session):
