@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test stress mutate bench lint readme-keys clean
+.PHONY: setup demo test stress mutate bench lint readme-keys schema clean
 
 setup: $(STAMP)
 
@@ -19,9 +19,12 @@ $(STAMP): pyproject.toml scripts/ensure-gl
 demo: setup
 	$(BIN)/lighthouse render scenes/*.yaml -o out/
 
+# pytest, then the wheel installed without extras into a fresh venv, every command run once outside
+# the checkout (scripts/smoke-install, about 30 s; not a pytest test, so mutation runs skip it).
 test: setup
 	./scripts/ensure-browser
 	$(BIN)/python -m pytest -q
+	$(BIN)/python scripts/smoke-install
 
 # The live tests 20 times in a row with every core busy (scripts/stress): flakes show here.
 stress: setup
@@ -46,6 +49,10 @@ clean:
 readme-keys: setup
 	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('README.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
 
+# The scene file's JSON Schema for editors; a test keeps the committed copy equal to the command's output.
+schema: setup
+	$(BIN)/lighthouse schema -o docs/scene.schema.json
+
 LH := $(BIN)/lighthouse
 readme-images: setup
 	$(LH) render scenes/*.yaml -o docs/images/
@@ -55,7 +62,7 @@ readme-images: setup
 		--reference analytic --size 176x176 -o docs/images/sheet_models.png
 	$(LH) compare scenes/light_point.yaml --vary 'lights[0]={type: point, position: [0.8, 1.2, 0.6], attenuation: [1, 0.2, 0.6]},{type: directional, direction: [-1, -2, -1]},{type: spot, position: [0, 3, 0], direction: [0, -1, 0]}' \
 		--size 256x192 -o docs/images/sheet_lights.png
-	$(LH) compare scenes/toon_sphere.yaml --vary shading.model=cel,gooch,cel-gooch,blinn-phong --set shading.cel_specular=null \
+	$(LH) compare scenes/toon_sphere.yaml --vary shading.model=cel,gooch,cel-gooch,blinn-phong \
 		--size 176x176 -o docs/images/sheet_npr.png
-	$(LH) compare scenes/outline_hull.yaml --vary outline.method=hull,wireframe,sobel,canny --set render.samples=1 \
+	$(LH) compare scenes/outline_hull.yaml --vary outline.method=hull,wireframe,sobel,canny \
 		--size 240x180 -o docs/images/sheet_outlines.png

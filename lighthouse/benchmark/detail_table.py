@@ -73,6 +73,8 @@ def generate(measurer, progress=None) -> dict:
 def write(table: dict, meta: dict) -> str:
     import json
 
-    TABLE_PATH.parent.mkdir(parents=True, exist_ok=True)
-    TABLE_PATH.write_text(json.dumps({**table, "measured_on": meta}, indent=1) + "\n")
+    from lighthouse.output.atomic import atomic_path
+
+    with atomic_path(TABLE_PATH) as tmp:  # creates the folder; the umask's mode, like every output
+        tmp.write_text(json.dumps({**table, "measured_on": meta}, indent=1) + "\n")
     return str(TABLE_PATH)

@@ -9,6 +9,8 @@ import os
 import platform
 from pathlib import Path
 
+from lighthouse.output.atomic import atomic_path
+
 MARKERS = {"face": "s", "vertex": "^", "fragment": "o"}
 FLOOR = 1e-3  # errors below this (in 8-bit steps) are drawn at it on the log axis
 
@@ -42,12 +44,14 @@ def write_tables(rows: list[dict], extras: dict, meta: dict, out: Path) -> list[
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / "bench.csv", out / "bench.json"]
     keys = list(dict.fromkeys(k for r in rows for k in r))
-    with open(paths[0], "w", newline="") as f:
+    # Written like every other output (lighthouse/output/atomic.py): whole files, the umask's mode.
+    with atomic_path(paths[0]) as tmp, open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=[*keys, *meta])
         w.writeheader()
         for r in rows:
             w.writerow({**r, **meta})
-    paths[1].write_text(json.dumps({"machine": meta, "rows": rows, "extras": extras}, indent=1) + "\n")
+    with atomic_path(paths[1]) as tmp:
+        tmp.write_text(json.dumps({"machine": meta, "rows": rows, "extras": extras}, indent=1) + "\n")
     return paths
 
 
@@ -113,6 +117,7 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
         fontsize=11,
     )
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)
     return path

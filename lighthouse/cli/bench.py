@@ -9,6 +9,7 @@ import click
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import progress
+from lighthouse.errors import SceneError
 
 
 def _bar(items, label: str):
@@ -44,6 +45,11 @@ def command(
     from lighthouse.benchmark.user_scenes import scene_rows
     from lighthouse.render import Session
 
+    if out.suffix.lower() in (".csv", ".json", ".png") and not out.is_dir():
+        raise SceneError(  # made as a folder, it would read as one of the files inside it
+            f"-o {out}: bench writes bench.csv, bench.json and bench.png into a folder, not a file name "
+            f"(e.g. -o {out.with_suffix('')}/)"
+        )
     with Session(app.backend) as session:
         meta = report.machine(session.frame.gpu.info())
         measurer = Measurer(session, frames)

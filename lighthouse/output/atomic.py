@@ -1,22 +1,40 @@
-"""Write to a temporary file beside the target, then rename: never a truncated or half-written image."""
+"""Write to a temporary file beside the target, then rename: never a truncated or half-written image.
+
+The temporary file is created with mode 0666 less the umask, as ``open(path, "w")`` would create a
+new file (0644 under umask 022), and the rename carries that mode to the target: ``tempfile.mkstemp``
+would make every output 0600. A file being replaced gets the same mode as a fresh one, not the mode
+the old file had: the output's mode depends only on the umask of the run that wrote it.
+"""
 
 from __future__ import annotations
 
 import os
-import tempfile
+import secrets
 from contextlib import contextmanager
 from pathlib import Path
+
+
+def _create_temporary(path: Path) -> Path:
+    """A new empty file beside ``path`` whose mode the umask decides (O_EXCL: never an existing one)."""
+    for _ in range(100):
+        tmp = path.with_name(f".{path.stem}.{secrets.token_hex(4)}{path.suffix}")
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        except FileExistsError:
+            continue
+        os.close(fd)
+        return tmp
+    raise FileExistsError(f"no free temporary name beside {path}")
 
 
 @contextmanager
 def atomic_path(path: Path):
     """Yield a temporary path in ``path``'s folder; on success it replaces ``path`` in one rename."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
+    tmp = _create_temporary(path)
     try:
-        yield Path(tmp)
+        yield tmp
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
