@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # Albedo maps: a checker texture (sRGB, mipmapped) on a plane and a sphere, sampled with the
 # primitives' UVs; with cel shading and a warm ramp strip the flat colours carry the look.
 name: Albedo maps

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # Blinn-Phong's half vector against Phong's reflection vector: with (N.H)^(4 alpha) the two
 # highlights nearly match in size; at grazing light Phong's is cut off and Blinn-Phong's stretches.
 name: Blinn-Phong vs Phong

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # The lecture's combo: the Gooch blend quantised by a cel ramp, plus outlines.
 name: Cel + Gooch
 camera: {position: [0.5, 1.6, 4.2], target: [0.1, 0.1, 0], fov: 40}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # Gooch cool-to-warm shading (the paper's b = 0.4, y = 0.4, alpha = 0.2, beta = 0.6) on a
 # teapot-like mesh file, with the lecture's re-serialized blend.
 name: Gooch teapot

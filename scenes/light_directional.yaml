@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # A directional light: the same ray everywhere, like the sun.
 name: directional light
 camera: {position: [0, 3, 6], target: [0, 0, 0], fov: 40}

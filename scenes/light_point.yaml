@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # A point light: rays from one position, falling off with distance (attenuation [c, l, q]).
 name: point light
 camera: {position: [0, 3, 6], target: [0, 0, 0], fov: 40}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # A spot (area) light: only the surface inside the cone is lit, smoothly from inner to outer.
 name: spot light
 camera: {position: [0, 3, 6], target: [0, 0, 0], fov: 40}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # The four lighting models side by side, under the same light.
 name: Lighting models
 camera: {position: [0, 0, 7.5], target: [0, 0, 0], fov: 22}

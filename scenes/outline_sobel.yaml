@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # Outline method: sobel, on the same teapot (see the README's outline sheet).
 name: Outline sobel
 camera: {position: [0.5, 1.6, 4.2], target: [0.1, 0.1, 0], fov: 40}

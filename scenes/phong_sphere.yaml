@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # The lecture's Phong reflection model: k_d N.L + k_s (V.R)^alpha + k_a, per fragment.
 name: Phong sphere
 camera: {position: [0, 0, 4], target: [0, 0, 0], fov: 40}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # Lighting precision on a low-poly sphere: per face, per vertex (Gouraud: the shading value is
 # interpolated, and the highlight between vertices is lost) and per fragment (the normal is).
 name: Lighting precision

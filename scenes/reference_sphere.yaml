@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # The reference sphere of the tests and the bench: a finely tessellated unit sphere, one point
 # light, per-fragment Blinn-Phong at 512x512.
 name: Reference sphere

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # Toon shading: the serialized Lambert coefficient through a 4-step ramp, a hard specular band,
 # and a hull outline (the second geometry pass with front faces culled).
 name: Toon sphere

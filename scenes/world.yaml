@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/scene.schema.json
 # The lecture's world scene: the eye, Banzai, the light and the #hypeplane, each relative to the
 # world; the light rides on a rig, so its world position is M_rig * M_light (forward kinematics).
 name: World scene

@@ -1,8 +1,14 @@
-"""The scene-key reference (key, type, default, meaning), generated from the model's own descriptions."""
+"""The scene-key reference (key, type, default, meaning), generated from the model's own descriptions.
+
+The rows come from a walk of the model's types from ``Scene`` (struct fields, Optional, lists, dicts,
+tagged unions), so a key added to the model is listed without touching this file.
+"""
 
 from __future__ import annotations
 
+import types
 import typing
+from collections import deque
 
 import msgspec
 
@@ -20,12 +26,14 @@ def _describe(t) -> tuple[str, str]:
     origin, args = typing.get_origin(t), typing.get_args(t)
     if origin is typing.Literal:
         return " \\| ".join(args), desc
-    if origin in (typing.Union, getattr(__import__("types"), "UnionType", None)):
+    if origin in (typing.Union, types.UnionType):
         return " or ".join(_describe(a)[0] for a in args), desc
     if origin is tuple:
         return f"[{', '.join(_describe(a)[0] for a in args)}]", desc
     if origin is list:
         return f"list of {_describe(args[0])[0]}", desc
+    if origin is dict:
+        return f"mapping of name to {_describe(args[1])[0]}", desc
     if t is type(None):
         return "null", desc
     names = {"float": "number", "int": "integer", "str": "string", "bool": "true \\| false"}
@@ -51,35 +59,96 @@ def _default(f: msgspec.structs.FieldInfo, desc: str) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
-SECTIONS = [
-    ("", model.Scene),
-    ("camera.", model.Camera),
-    ("lights[].", model.PointLight),
-    ("lights[].", model.DirectionalLight),
-    ("lights[].", model.SpotLight),
-    ("objects[].", model.Object),
-    ("objects[].material.", model.Material),
-    ("shading.", model.Shading),
-    ("render.", model.Render),
-]
+def _is_struct(t) -> bool:
+    return isinstance(t, type) and issubclass(t, msgspec.Struct)
 
 
-def key_rows() -> list[tuple[str, str, str, str]]:
-    hints_cache = {}
-    rows = []
-    for prefix, struct in SECTIONS:
-        hints = hints_cache.setdefault(struct, typing.get_type_hints(struct, include_extras=True))
-        tag = struct.__struct_config__.tag
-        if isinstance(tag, str):
-            rows.append((f"{prefix}type", tag, "required", f"a {tag} light has the keys below"))
-        for f in msgspec.structs.fields(struct):
-            type_text, desc = _describe(hints[f.name])
-            key = f"{prefix}{f.name}" + (f" ({tag})" if isinstance(tag, str) else "")
-            rows.append((key, type_text, _default(f, desc), desc))
+def _nested(t, sep: str = ".") -> tuple[str, tuple[type, ...]]:
+    """The structs a key's type holds, and how their keys follow the key ("." or "[]." for a list).
+
+    Several structs are a tagged union (msgspec allows no other union of structs)."""
+    if typing.get_origin(t) is typing.Annotated:
+        return _nested(t.__origin__, sep)
+    if _is_struct(t):
+        return sep, (t,)
+    origin, args = typing.get_origin(t), typing.get_args(t)
+    if origin in (list, set, frozenset) or (origin is tuple and len(args) == 2 and args[1] is Ellipsis):
+        return _nested(args[0], "[]" + sep)
+    if origin is dict:
+        return _nested(args[1], ".<name>" + sep)
+    if origin in (typing.Union, types.UnionType):
+        found = [_nested(a, sep) for a in args]
+        structs = tuple(s for _, group in found for s in group)
+        return next((sub for sub, group in found if group), sep), structs
+    return sep, ()
+
+
+def _fields(structs: tuple[type, ...], suffix: str):
+    """(struct, its tag or None, field index, field, annotation, mark) of every key of ``structs``, in
+    the model's order; the mark ends the key: the tags of the unions it lies in, `` (point)``."""
+    for struct in structs:
+        config = struct.__struct_config__
+        tag = config.tag if isinstance(config.tag, str) else None
+        hints = typing.get_type_hints(struct, include_extras=True)
+        for i, f in enumerate(msgspec.structs.fields(struct)):
+            yield struct, tag, i, f, hints[f.name], suffix + (f" ({tag})" if tag else "")
+
+
+Home = tuple[str, str]  # (the key path its keys follow, their mark)
+
+
+def _homes(root: type) -> dict[tuple[type, ...], Home]:
+    """Where each struct (or tagged union) of the tree has its keys listed: its shallowest key path,
+    the first in field order among equals (so ``shading.*``, not ``objects[].shading.*``)."""
+    homes: dict[tuple[type, ...], Home] = {(root,): ("", "")}
+    queue = deque([((root,), "", "")])
+    while queue:
+        structs, prefix, suffix = queue.popleft()
+        for _, _, _, f, hint, mark in _fields(structs, suffix):
+            sep, sub = _nested(hint)
+            if sub and sub not in homes:
+                homes[sub] = (prefix + f.encode_name + sep, mark)
+                queue.append((sub, *homes[sub]))
+    return homes
+
+
+def key_rows(root: type = model.Scene) -> list[tuple[str, str, str, str]]:
+    """(key, type, default, meaning) of every key reachable from ``root``, walked from its types.
+
+    A struct's keys are listed once, under their shallowest key (rows in depth-first order there);
+    a key elsewhere of the same struct has "(keys as `shading.*`)" in its type. The keys of a tagged
+    union's members carry their tag: ``lights[].color (point)``.
+    """
+    homes = _homes(root)
+    rows: list[tuple[str, str, str, str]] = []
+
+    def section(structs: tuple[type, ...], prefix: str, suffix: str) -> None:
+        later = []
+        for struct, tag, i, f, hint, mark in _fields(structs, suffix):
+            if tag and i == 0:
+                tag_field = struct.__struct_config__.tag_field
+                meaning = f"{struct.__name__}: the keys marked ({tag})"
+                rows.append((f"{prefix}{tag_field}{suffix}", tag, "required", meaning))
+            type_text, desc = _describe(hint)
+            default = _default(f, desc)
+            sep, sub = _nested(hint)
+            if sub and homes[sub] != (prefix + f.encode_name + sep, mark):
+                where = "{}*{}".format(*homes[sub])
+                type_text += f" (keys as `{where}`)"
+                default = f"see `{where}`" if default == "see below" else default
+            elif sub:
+                later.append((sub, *homes[sub]))
+            rows.append((f"{prefix}{f.encode_name}{mark}", type_text, default, desc))
+        for args in later:
+            section(*args)
+
+    section((root,), "", "")
     return rows
 
 
-def key_table() -> str:
+def key_table(root: type = model.Scene, prefix: str = "") -> str:
+    """The rows (those whose key starts with ``prefix``) as the Markdown table of the README and of
+    ``lighthouse keys``."""
     lines = ["| key | type | default | meaning |", "| --- | --- | --- | --- |"]
-    lines += [f"| `{k}` | {t} | {d} | {m} |" for k, t, d, m in key_rows()]
+    lines += [f"| `{k}` | {t} | {d} | {m} |" for k, t, d, m in key_rows(root) if k.startswith(prefix)]
     return "\n".join(lines)
