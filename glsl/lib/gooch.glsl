@@ -2,7 +2,8 @@
 //   k_cool = b * cool + alpha * albedo,  k_warm = y * warm + beta * albedo,
 //   each light adds radiance * mix(k_cool, k_warm, t), t from the serialized coefficient I':
 //   gooch: t = I'; cel-gooch: t = ramp(I') (the blend quantised); GOOCH_RESERIALIZE then takes the
-//   lecture's portion of the gradient, t = 0.5 t + 0.25.
+//   lecture's portion of the gradient, t = 0.5 t + 0.25. cel-gooch may add cel's specular band
+//   (USE_CEL_SPECULAR, lib/cel.glsl), as Gooch et al. put highlights over the blend.
 #if defined(MODEL_GOOCH) || defined(MODEL_CEL_GOOCH)
 uniform vec3 u_gooch_cool;
 uniform vec3 u_gooch_warm;
@@ -19,6 +20,9 @@ void RE_Direct(Incident light, Surface s, inout Reflected r) {
     vec3 k_cool = u_gooch_bya.x * u_gooch_cool + u_gooch_bya.z * s.albedo;
     vec3 k_warm = u_gooch_bya.y * u_gooch_warm + u_gooch_bya.w * s.albedo;
     r.diffuse += light.radiance * mix(k_cool, k_warm, t);
+#if defined(MODEL_CEL_GOOCH) && defined(USE_CEL_SPECULAR)
+    r.specular += cel_specular_band(light, s);
+#endif
 }
 
 vec3 RE_Ambient(Surface s) { return vec3(0.0); }

@@ -63,6 +63,8 @@ IMAGE_SUFFIXES = (".png", ".exr")
 @pass_app
 def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, sets) -> None:
     """Compare SCENE across --vary settings, or image files A.png B.exr ..., in one sheet."""
+    if out and fmt and out.suffix.lower() in IMAGE_SUFFIXES and out.suffix.lower() != f".{fmt}":
+        raise SceneError(f"-o {out}: the suffix {out.suffix} contradicts --format {fmt}")  # as render does
     files = [p for p in inputs if p.suffix.lower() in IMAGE_SUFFIXES]
     if files and len(files) != len(inputs):
         raise SceneError("compare takes one scene file, or image files (.png, .exr), not both")
@@ -70,7 +72,7 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
         if varies or reference or sets or size:
             raise SceneError("--vary, --reference, --set and --size need a scene, not image files")
         sheet, table = file_sheet(files, diff, baseline)
-        default = files[0].with_name(f"{files[0].stem}_compare.png")
+        default = files[0].with_name(f"{files[0].stem}_compare")  # suffix: the format's
     else:
         if len(inputs) != 1:
             raise SceneError("compare takes one scene file (vary its settings with --vary)")
@@ -79,7 +81,7 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
                 "give at least one --vary key.path=v1,v2 (e.g. --vary shading.model=lambert,phong)"
             )
         sheet, table = scene_sheet(app, inputs[0], list(varies), list(sets), size, reference, diff, baseline)
-        default = inputs[0].with_name(f"{inputs[0].stem}_sheet.png")
+        default = inputs[0].with_name(f"{inputs[0].stem}_sheet")
     target = out or default
     chosen = fmt or (target.suffix.lower().lstrip(".") if target.suffix.lower() in IMAGE_SUFFIXES else "png")
     if target.suffix.lower() != f".{chosen}":
@@ -147,6 +149,7 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
                         "failed": res.failed,
                         "render_s": res.seconds,
                         "error": res.stats.as_dict() if res.stats else None,
+                        "left_out": [{"key": o.key, "reason": o.reason} for o in res.left_out],
                     }
                 )
             if reference is not None:
@@ -172,8 +175,12 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
         f"{info['GL_RENDERER']} via {info['backend']} | {w}x{h} | {len(result.cells)} cells in "
         f"{result.seconds:.2f} s | lighthouse {__version__}"
     )
-    return Sheet(result.name, grids, footer, scale), {
+    notes = result.footnotes()
+    for w in dict.fromkeys(w for c in result.cells.values() for w in c.warnings):
+        app.warn(w)
+    return Sheet(result.name, grids, footer, scale, footnotes=tuple(notes)), {
         "scene": str(scene_path),
+        "notes": notes,
         "cells": table,
         "total_s": result.seconds,
     }

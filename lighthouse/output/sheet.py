@@ -19,6 +19,7 @@ from lighthouse.output.heatmap import colormap, heatmap
 PAD, GAP = 16, 8
 BG, FG, MUTED, ERROR_BG = (250, 250, 248), (20, 20, 24), (90, 90, 100), (120, 20, 24)
 ROW_HEADER_MAX = 180  # pixels: longer row headers wrap
+FOOTNOTE_MIN = 420  # pixels: footnotes wrap at the grids' width, or this on a narrow sheet
 SIZES = {"title": 22, "heading": 17, "header": 15, "label": 13, "note": 12, "footer": 12}
 
 
@@ -46,6 +47,7 @@ class Sheet:
     footer: str
     diff_scale: float | None = None  # the heat maps' full scale, in 8-bit steps
     encoding: str = "srgb"
+    footnotes: tuple[str, ...] = ()  # above the footer: what cells left out, their warnings
 
 
 @dataclass
@@ -89,6 +91,17 @@ def wrap(text: str, kind: str, width: int) -> list[str]:
         else:
             line = candidate
     return [*lines, line] if line else lines
+
+
+def wrap_words(text: str, kind: str, width: int) -> list[str]:
+    """Prose wrapped at spaces only, every character kept (joined by spaces it is the text again)."""
+    lines: list[str] = []
+    for word in text.split(" "):
+        if lines and text_size(f"{lines[-1]} {word}", kind)[0] <= width:
+            lines[-1] += f" {word}"
+        else:
+            lines.append(word)
+    return lines
 
 
 def _cell_size(sheet: Sheet) -> tuple[int, int]:
@@ -152,6 +165,10 @@ def layout(sheet: Sheet) -> Layout:
         label = f"{sheet.diff_scale:g} steps (|difference|, 8-bit)"
         out.texts.append(("note", label, (PAD + out.scale_bar[2] - text_size(label, "note")[0], y + 16)))
         y += 16 + text_size("Ag", "note")[1] + GAP
+    for note in sheet.footnotes:  # wrapped to the grids' width (a located warning is long)
+        for line in wrap_words(note, "footer", max(width - 2 * PAD, FOOTNOTE_MIN)):
+            out.texts.append(("footer", line, (PAD, y)))
+            y += text_size(line, "footer")[1]
     out.texts.append(("footer", sheet.footer, (PAD, y)))
     y += text_size(sheet.footer, "footer")[1] + PAD
     width = max(width, PAD * 2 + max(text_size(t, k)[0] for k, t, _ in out.texts))

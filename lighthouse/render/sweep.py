@@ -11,7 +11,8 @@ import numpy as np
 
 from lighthouse.errors import LighthouseError, SceneError
 from lighthouse.metrics import ErrorStats, difference, error_stats
-from lighthouse.scene.vary import Vary, cell_overrides, parse_vary
+from lighthouse.scene.resolve import resolve
+from lighthouse.scene.vary import LeftOut, Vary, cell_overrides, footnotes, load_cell, parse_vary
 
 TIMED_FRAMES = 3  # the time under a cell is the median of these, after a warm-up frame
 
@@ -27,6 +28,8 @@ class CellResult:
     reference: np.ndarray | None = None
     stats: ErrorStats | None = None  # against its own exact reference
     diff: np.ndarray | None = None  # in 8-bit steps, against the reference or the baseline
+    left_out: tuple[LeftOut, ...] = ()  # settings this cell cannot use, left out of it
+    warnings: tuple[str, ...] = ()  # its scene's
 
 
 @dataclass
@@ -36,6 +39,15 @@ class Sweep:
     seconds: float = 0.0
     name: str = ""
     size: tuple[int, int] = (0, 0)
+
+    def footnotes(self) -> list[str]:
+        """What some cells left out, and their scenes' warnings, each once with how many cells."""
+        warned: dict[str, int] = {}
+        for cell in self.cells.values():
+            for w in dict.fromkeys(cell.warnings):
+                warned[w] = warned.get(w, 0) + 1
+        notes = footnotes([cell.left_out for cell in self.cells.values()])
+        return notes + [f"warning ({n} cell{'s' if n != 1 else ''}): {w}" for w, n in warned.items()]
 
 
 def parse_baseline(text: str | None, varies: list[Vary]) -> tuple[int, int] | None:
@@ -78,12 +90,20 @@ def sweep(
         cell_sets = list(overrides) + [
             ("--vary", v.assignment(i)) for v, i in zip(varies, index, strict=True)
         ]
-        scenes[index] = session.load(path, cell_sets)
+        file, left_out = load_cell(Path(path), cell_sets)
+        scenes[index] = resolve(file, session.resources)
         if reference:
             reference_inputs(scenes[index])  # a mesh with no exact answer fails here, before rendering
         result.cells[index] = CellResult(
-            index, {v.key: v.texts[i] for v, i in zip(varies, index, strict=True)}
+            index,
+            {v.key: v.texts[i] for v, i in zip(varies, index, strict=True)},
+            left_out=left_out,
+            warnings=scenes[index].warnings,
         )
+    for v in varies:  # varying a key no cell can use compares nothing: as a plain render, refused
+        unused = [next((o for o in c.left_out if o.path == v.key), None) for c in result.cells.values()]
+        if all(unused):
+            raise SceneError(f"--vary {v.key}: {unused[0].reason} (in every cell)")
     first = next(iter(scenes.values()))
     result.name, result.size = first.name, tuple(first.render.size)
     start = time.perf_counter()

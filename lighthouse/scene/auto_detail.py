@@ -46,7 +46,8 @@ def effective_exponent(shading, material) -> float:
         return 0.0
     if shading.model == "phong":
         return material.shininess
-    if shading.model == "blinn-phong" or (shading.model == "cel" and shading.cel_specular is not None):
+    band = shading.model in ("cel", "cel-gooch") and shading.cel_specular is not None  # the cel band
+    if shading.model == "blinn-phong" or band:
         return material.shininess * shading.blinn_exponent
     return 0.0
 

@@ -6,7 +6,8 @@ import itertools
 
 import numpy as np
 
-from lighthouse.scene.model import POST_OUTLINES, RAMP_MODELS, DirectionalLight, Scene, SpotLight
+from lighthouse.scene import shading_models
+from lighthouse.scene.model import POST_OUTLINES, DirectionalLight, Scene, SpotLight
 from lighthouse.scene.source import Source
 
 
@@ -16,7 +17,7 @@ def _length(v) -> float:
 
 def check_scene(scene: Scene, src: Source) -> None:
     cam = scene.camera
-    if cam.near >= cam.far:
+    if cam.near is not None and cam.far is not None and cam.near >= cam.far:
         raise src.error(("camera", "far"), f"far ({cam.far:g}) must be greater than near ({cam.near:g})")
     if _length(cam.up) == 0:
         raise src.error(("camera", "up"), "must not be zero-length")
@@ -56,9 +57,12 @@ def _check_npr(scene: Scene, src: Source) -> None:
             raise src.error(path + ("ramp",), f"give one of steps, stops or image, not {' and '.join(given)}")
         if r.stops is not None and any(b[0] < a[0] for a, b in itertools.pairwise(r.stops)):
             raise src.error(path + ("ramp", "stops"), "the stops' x values must ascend")
-        written = path + ("cel_specular",) in src.values  # not merely inherited from the scene's
-        if shading.cel_specular is not None and shading.model not in RAMP_MODELS and written:
-            raise src.error(path + ("cel_specular",), f"applies to cel shading, not {shading.model}")
+        for key in shading_models.owned_shading_keys():
+            # Only keys written here: one inherited from the scene's shading is not this place's error.
+            written = [p for p in src.values if p[: len(path) + 1] == path + (key,)]
+            why = shading_models.refusal(f"shading.{key}", shading.model)
+            if written and why is not None and getattr(shading, key) is not None:  # null: none asked
+                raise src.error(min(written, key=len), why)
     o = scene.outline
     if o is not None and o.method == "canny" and o.low > o.high:
         raise src.error(("outline", "low"), f"low ({o.low:g}) must not exceed high ({o.high:g})")

@@ -240,3 +240,133 @@ def test_a_baseline_that_is_not_varied_is_refused(capsys):
         "--baseline shading.precision=fragment: shading.precision is not a varied key"
         in capsys.readouterr().err
     )
+
+
+# --- Keys a cell cannot use: left out of that cell, and the footer says so ------------------------
+
+
+def footer_lines(sheet) -> list[str]:
+    return [t for k, t, _ in layout(sheet).texts if k == "footer"]
+
+
+def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(session, capsys):
+    sets = [*SMALL, "shading.cel_specular=0.9"]
+    sheet, table = scene_sheet(App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None)
+    cel, gooch = sheet.grids[0].cells[0]
+    # Each cell is the plain render of what it kept: the cel cell with its band, gooch without it.
+    with_band = session.render(resolve(load_scene(SPHERE, [*sets, "shading.model=cel"])))
+    np.testing.assert_array_equal(cel.image, with_band)
+    plain = session.render(resolve(load_scene(SPHERE, [*SMALL, "shading.model=gooch"])))
+    np.testing.assert_array_equal(gooch.image, plain)
+    assert "cel_specular: not used by gooch (left out of 1 cell)" in footer_lines(sheet)
+    assert [c["left_out"] for c in table["cells"]] == [
+        [],
+        [{"key": "cel_specular", "reason": "not used by gooch"}],
+    ]
+    assert table["notes"] == ["cel_specular: not used by gooch (left out of 1 cell)"]
+    # A plain render of the gooch cell's settings still refuses the key.
+    assert (
+        run_cli(
+            "render",
+            str(SPHERE),
+            "--set",
+            "shading.model=gooch",
+            "--set",
+            "shading.cel_specular=0.9",
+            "-o",
+            "/dev/null",
+        )
+        == 2
+    )
+    assert "shading.cel_specular: applies to cel and cel-gooch shading, not gooch" in capsys.readouterr().err
+
+
+def test_left_out_keys_of_one_reason_share_a_footer_line(tmp_path):
+    scene = tmp_path / "toon.yaml"
+    scene.write_text(
+        "objects: [{mesh: sphere, detail: 12}]\n"
+        "shading: {model: cel, ramp: {steps: 3}, cel_specular: 0.8}\nrender: {size: [32, 32]}\n"
+    )
+    sheet, table = scene_sheet(
+        App(), scene, ["shading.model=cel,gooch,cel-gooch,blinn-phong"], [], None, None, False, None
+    )
+    note = "ramp and cel_specular: not used by gooch and blinn-phong (left out of 2 cells)"
+    assert table["notes"] == [note]
+    assert note in " ".join(footer_lines(sheet))  # wrapped to the narrow sheet's width
+
+
+def test_an_object_whose_model_reads_the_scenes_key_keeps_it_in_a_cell_that_leaves_it_out(tmp_path):
+    from lighthouse.scene.vary import load_cell
+
+    scene = tmp_path / "two.yaml"
+    scene.write_text(
+        "objects: [{name: a, mesh: sphere, shading: {model: cel}}, {name: b, mesh: sphere}]\n"
+        "shading: {model: cel, cel_specular: 0.7}\n"
+    )
+    file, left = load_cell(scene, [("--vary", "shading.model=gooch")])
+    a, b = file.scene.objects
+    assert (a.shading.model, a.shading.cel_specular) == ("cel", 0.7)  # as it would have inherited it
+    assert (b.shading.model, b.shading.cel_specular) == ("gooch", None)
+    assert [(o.key, o.by) for o in left] == [("cel_specular", "gooch")]
+    # An object's own key its own model does not read is left out of it too.
+    file, left = load_cell(
+        scene, [("--vary", "objects.a.shading.model=phong"), "objects.a.shading.ramp.steps=2"]
+    )
+    assert [(o.key, o.by) for o in left] == [("ramp", "phong")]
+    assert file.scene.objects[1].shading.cel_specular == 0.7  # b (cel) keeps the scene's
+
+
+def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(session, capsys):
+    sets = [*SMALL, "render.samples=4"]
+    sheet, table = scene_sheet(App(), SPHERE, ["outline.method=hull,sobel"], sets, None, None, False, None)
+    hull, sobel = sheet.grids[0].cells[0]
+    np.testing.assert_array_equal(
+        hull.image, session.render(resolve(load_scene(SPHERE, [*sets, "outline.method=hull"])))
+    )
+    np.testing.assert_array_equal(
+        sobel.image, session.render(resolve(load_scene(SPHERE, [*SMALL, "outline.method=sobel"])))
+    )
+    assert "samples: sobel outlines work on single-sample buffers (left out of 1 cell)" in footer_lines(sheet)
+    assert table["cells"][0]["left_out"] == []
+    assert (
+        run_cli(
+            "render",
+            str(SPHERE),
+            "--set",
+            "render.samples=4",
+            "--set",
+            "outline.method=sobel",
+            "-o",
+            "/dev/null",
+        )
+        == 2
+    )
+    assert "sobel outlines work on single-sample buffers: use samples: 1" in capsys.readouterr().err
+
+
+def test_a_cells_warning_is_on_stderr_once_and_on_the_sheet_with_its_cell_count(capsys):
+    sets = [*SMALL, "outline.method=hull"]
+    varies = ["render.background=[0, 0, 0],[1, 1, 1]", "shading.model=lambert,phong"]
+    sheet, table = scene_sheet(App(), SPHERE, varies, sets, None, None, False, None)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(
+        "warning: --set outline.method: outline.color [0, 0, 0] equals"
+    )
+    assert table["notes"] == ["warning (2 cells): " + err[0].removeprefix("warning: ")]
+    assert " ".join(footer_lines(sheet)).startswith(table["notes"][0])
+
+
+def test_varying_a_key_that_no_cell_can_use_is_refused(capsys):
+    code = run_cli(
+        "compare",
+        str(SPHERE),
+        "--vary",
+        "shading.cel_specular=0.5,0.9",
+        "--set",
+        "shading.model=gooch",
+        "-o",
+        "/dev/null",
+    )
+    assert code == 2
+    err = capsys.readouterr().err.strip()
+    assert err == "error: --vary shading.cel_specular: not used by gooch (in every cell)"

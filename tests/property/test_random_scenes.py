@@ -541,13 +541,13 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
         for li, L, radiance in _to_lights(scene, P):
             NL = np.sum(N * L, axis=1)
             here = np.zeros(len(P), dtype=bool)
-            if sh.model in ("phong", "blinn-phong") or (sh.model == "cel" and sh.cel_specular is not None):
+            if sh.model in ("phong", "blinn-phong") or (sh.model in ("cel", "cel-gooch") and sh.cel_specular is not None):
                 here |= np.abs(NL - TERMINATOR_EPS) < m
             if sh.model in model.RAMP_MODELS:
                 edges = ramp_bands(node.ramp)[0][1:]
                 if len(edges):
                     here |= np.abs((0.5 * NL + 0.5)[:, None] - edges[None, :]).min(axis=1) < m / 2
-            if sh.model == "cel" and sh.cel_specular is not None and e > 0:
+            if sh.model in ("cel", "cel-gooch") and sh.cel_specular is not None and e > 0:
                 H = L + V
                 NH = np.sum(N * H, axis=1) / np.maximum(np.linalg.norm(H, axis=1), 1e-300)
                 here |= np.abs(NH - sh.cel_specular ** (1.0 / e)) < m

@@ -1,0 +1,135 @@
+"""The shading models, one table: what each compiles, how it lights, and which scene keys it reads.
+
+Everything that depends on the model reads this table: ``scene/model.py`` (MODELS, RAMP_MODELS),
+validation (a model-owned key written where the model does not read it is an error), the program
+features, ``render --explain`` and comparisons (a cell leaves out the keys its model does not read).
+The model-dependent keys are the ones in ``KEYS``; a model's ``reads`` is derived from its parts, so
+the keys cannot drift from what the shader does (tests/scene/test_shading_models.py walks it).
+
+This module imports nothing of the scene model: model.py derives its names from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Key:
+    """A scene key some models read and others do not.
+
+    ``owned``: it belongs to a family of models, so writing it where no model reads it is an error
+    (it would be silently dropped). Shared keys describe the surface or the specular lobe for
+    whichever model lights it; a scene may set them once for objects (or comparison cells) of
+    several models, and a model that does not read one ignores it (tested: the render is the same).
+    """
+
+    path: str  # as --set writes it under an object or the scene: material.ks, shading.ramp
+    owned: bool
+    meaning: str
+
+
+KEYS: dict[str, Key] = {
+    k.path: k
+    for k in (
+        Key("material.ka", False, "ambient: k_a * albedo"),
+        Key("material.kd", False, "diffuse weight of the Phong family"),
+        Key("material.ks", False, "specular weight"),
+        Key("material.shininess", False, "specular exponent alpha"),
+        Key("shading.blinn_exponent", False, "b in (N.H)^(b alpha)"),
+        # The same image either way (tested), so it may stand in a scene whose models differ.
+        Key("shading.cel_method", False, "how the ramp is looked up"),
+        Key("shading.ramp", True, "the ramp over I'"),
+        Key("shading.cel_specular", True, "the hard-edged specular band's threshold"),
+        Key("shading.gooch", True, "the cool-to-warm colours and weights"),
+    )
+}
+
+BAND_SWITCH = "shading.cel_specular"
+
+
+@dataclass(frozen=True)
+class ShadingModel:
+    """One lighting model: its GLSL chunk (compiled under ``macro``) and the parts of its light."""
+
+    name: str
+    chunk: str  # the glsl/ file defining its RE_Direct and RE_Ambient
+    ambient: bool = False  # adds k_a * albedo
+    diffuse_kd: bool = False  # k_d * albedo * N.L (the Phong family)
+    specular: str | None = None  # "phong", "blinn" or "band" (cel's, only with shading.cel_specular)
+    ramp: bool = False  # I' re-mapped by shading.ramp
+    gooch: bool = False  # cool-to-warm, shading.gooch
+
+    @property
+    def macro(self) -> str:
+        return "MODEL_" + self.name.upper().replace("-", "_")
+
+    @property
+    def reads(self) -> frozenset[str]:
+        """Every model-dependent key (of KEYS) this model reads, some only under a condition."""
+        keys = {"material.ka"} if self.ambient else set()
+        keys |= {"material.kd"} if self.diffuse_kd else set()
+        if self.specular is not None:
+            keys |= {"material.ks", "material.shininess"}
+        if self.specular in ("blinn", "band"):
+            keys.add("shading.blinn_exponent")
+        if self.specular == "band":
+            keys.add(BAND_SWITCH)
+        if self.ramp:
+            keys |= {"shading.ramp", "shading.cel_method"}
+        if self.gooch:
+            keys.add("shading.gooch")
+        return frozenset(keys)
+
+    def condition(self, key: str) -> str | None:
+        """The key that must be set for ``key`` to be read: the band's parameters need the band."""
+        if self.specular == "band" and key in ("material.ks", "material.shininess", "shading.blinn_exponent"):
+            return BAND_SWITCH
+        return None
+
+    def has_specular(self, shading) -> bool:
+        band = self.specular == "band" and shading.cel_specular is not None
+        return self.specular in ("phong", "blinn") or band
+
+    def exponent(self, shading, material) -> float | None:
+        """The specular exponent (phong: shininess; Blinn and the band: blinn_exponent * shininess)."""
+        if not self.has_specular(shading):
+            return None
+        return material.shininess * (1.0 if self.specular == "phong" else shading.blinn_exponent)
+
+
+TABLE: dict[str, ShadingModel] = {
+    m.name: m
+    for m in (
+        ShadingModel("lambert", "lib/lambert.glsl"),
+        ShadingModel("half-lambert", "lib/half_lambert.glsl"),
+        ShadingModel("phong", "lib/phong.glsl", ambient=True, diffuse_kd=True, specular="phong"),
+        ShadingModel("blinn-phong", "lib/blinn_phong.glsl", ambient=True, diffuse_kd=True, specular="blinn"),
+        ShadingModel("cel", "lib/cel.glsl", ambient=True, specular="band", ramp=True),
+        ShadingModel("gooch", "lib/gooch.glsl", gooch=True),
+        # Gooch et al. put highlights over the cool-to-warm blend; the band is cel's hard-edged one.
+        ShadingModel("cel-gooch", "lib/gooch.glsl", specular="band", ramp=True, gooch=True),
+    )
+}
+
+
+def readers(key: str) -> tuple[str, ...]:
+    """The models that read ``key``, in the table's order."""
+    return tuple(name for name, m in TABLE.items() if key in m.reads)
+
+
+def and_list(names) -> str:
+    names = list(names)
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def owned_shading_keys() -> tuple[str, ...]:
+    """The owned keys' names under ``shading`` (ramp, cel_specular, gooch)."""
+    return tuple(k.split(".", 1)[1] for k, key in KEYS.items() if key.owned and k.startswith("shading."))
+
+
+def refusal(key: str, model: str) -> str | None:
+    """Why an owned ``key`` written for ``model`` is an error, or None where the model reads it."""
+    if not KEYS[key].owned or key in TABLE[model].reads:
+        return None
+    return f"applies to {and_list(readers(key))} shading, not {model}"
