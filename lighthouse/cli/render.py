@@ -10,7 +10,7 @@ import click
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import glsl_option, progress, set_option
-from lighthouse.errors import LighthouseError, SceneError
+from lighthouse.errors import LighthouseError, RenderError, SceneError
 
 
 def parse_size(text: str | None) -> str | None:
@@ -23,9 +23,11 @@ def parse_size(text: str | None) -> str | None:
     return f"[{m.group(1)}, {m.group(2)}]"
 
 
-def output_paths(scenes: list[Path], out: Path | None, fmt: str | None) -> list[tuple[Path, str | None]]:
-    """Where each scene is written, and its format when the command line decides it."""
-    folder = out is None or out.is_dir() or str(out).endswith(("/", "\\")) or len(scenes) > 1
+def output_paths(scenes: list[Path], text: str | None, fmt: str | None) -> list[tuple[Path, str | None]]:
+    """Where each scene is written, and its format when the command line decides it. ``text`` is -o
+    as typed: a trailing slash (which a Path would drop) asks for a folder."""
+    out = None if text is None else Path(text)
+    folder = out is None or out.is_dir() or text.endswith(("/", "\\")) or len(scenes) > 1
     if not folder:
         suffix = out.suffix.lower().lstrip(".")
         if fmt and suffix and suffix != fmt:
@@ -34,6 +36,12 @@ def output_paths(scenes: list[Path], out: Path | None, fmt: str | None) -> list[
     base = out or Path(".")
     if base.exists() and not base.is_dir():
         raise SceneError(f"-o {out}: several scenes need a folder, and this is a file")
+    if not base.exists() and base.suffix.lower() in (".png", ".exr"):
+        # Made as a folder, this would hide every image inside something named like one image.
+        raise SceneError(
+            f"-o {out}: {len(scenes)} scenes need a folder, not an image file name "
+            f"(e.g. -o {out.with_suffix('')}/)"
+        )
     stems = [s.stem for s in scenes]
     dupes = {s for s in stems if stems.count(s) > 1}
     if dupes:
@@ -49,7 +57,7 @@ def output_paths(scenes: list[Path], out: Path | None, fmt: str | None) -> list[
     "-o",
     "--output",
     "out",
-    type=click.Path(path_type=Path),
+    type=click.Path(),  # a str: a Path would drop the trailing slash that asks for a folder
     default=None,
     help="Output file for one scene, or folder for several (each <scene stem>.<format>). Default: .",
 )
@@ -70,18 +78,24 @@ def output_paths(scenes: list[Path], out: Path | None, fmt: str | None) -> list[
     "programs and passes, and what was not compiled.",
 )
 @click.option(
+    "--strict",
+    is_flag=True,
+    help="Fail a scene (exit 1, nothing written) whose image shows nothing, instead of warning.",
+)
+@click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
 @pass_app
 def command(
     app: App,
     scenes: tuple[Path, ...],
-    out: Path | None,
+    out: str | None,
     size: str | None,
     fmt: str | None,
     sets: tuple[str, ...],
     glsl_dir: Path | None,
     explain: bool,
+    strict: bool,
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
@@ -105,6 +119,11 @@ def command(
 
                         click.echo("\n".join(explain_lines(scene)))
                     image = session.render(scene)
+                    empty = session.nothing_visible(scene)
+                    if empty and strict:
+                        raise RenderError(empty)
+                    if empty:
+                        app.warn(empty)
                     path, _ = write_scene_image(scene, image, target, forced_fmt)
                 except LighthouseError as exc:
                     if app.traceback:

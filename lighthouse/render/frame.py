@@ -33,6 +33,8 @@ class Frame:
         self.last_gpu_ns: int | None = None
         self.last_draw_s: float | None = None  # the passes, synced with finish(), no readback
         self._timer = None
+        self._covered_query = None
+        self.covered: bool | None = None  # whether the last render's forward pass drew any sample
         self._outlines = self._post = None  # made when a scene first asks for them
 
     @property
@@ -97,7 +99,7 @@ class Frame:
         # Where coverage is wanted (the metrics), cleared with alpha 0 so that alpha is coverage, and
         # the background's alpha composited under it at the end; otherwise the clear gives the final
         # alpha directly (a resolved MSAA edge mixes to the same value), with no pass over the image.
-        target.clear((*background[:3], 0.0 if self.keep_coverage else background[3]), scene.view.camera.far)
+        target.clear((*background[:3], 0.0 if self.keep_coverage else background[3]), scene.view.far)
         if self.time_gpu:
             if self._timer is None:
                 self._timer = self.ctx.query(time=True)
@@ -117,6 +119,7 @@ class Frame:
             image = np.empty((size[1], size[0], 4), np.float32)
             out.read_into(image, components=4, dtype="f4")
             image = image[::-1]
+        self.covered = bool(self._covered_query.samples)
         self.coverage = None
         if self.keep_coverage:
             alpha = image[..., 3]
@@ -152,7 +155,10 @@ class Frame:
 
     def _passes(self, scene: ResolvedScene, target):
         """Run the passes the scene asks for; returns the framebuffer to read, or None for the target."""
-        self.forward.run(self.ctx, scene)
+        if self._covered_query is None:
+            self._covered_query = self.ctx.query(samples=True)
+        with self._covered_query:  # a nothing-visible image is a warning (render --strict: an error)
+            self.forward.run(self.ctx, scene)
         self.passes_run = ["forward"]
         if self._wants_outlines(scene):
             target.color_only.use()
@@ -167,6 +173,8 @@ class Frame:
         self.gpu.use()
         if self._post is not None:
             self._post.release()
+        if self._outlines is not None:
+            self._outlines.release()
         self.targets.release()
         self.textures.release()
         self.meshes.release()

@@ -38,6 +38,15 @@ class Session:
     def render(self, scene: ResolvedScene) -> np.ndarray:
         return self.frame.render(scene)
 
+    def nothing_visible(self, scene: ResolvedScene) -> str | None:
+        """After rendering ``scene``: why no object covered a pixel, in words, or None if one did."""
+        if self.frame.covered is not False:
+            return None
+        from lighthouse.scene.framing import why_nothing_visible
+
+        w, h = scene.render.size
+        return f"{scene.file.path}: nothing is visible: {why_nothing_visible(scene.nodes, scene.view, w / h)}"
+
     def close(self) -> None:
         if self._frame is not None:
             self._frame.release()

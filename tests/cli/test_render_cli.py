@@ -101,3 +101,50 @@ def test_shaders_prints_the_assembled_programs():
 def test_usage_errors_exit_two():
     assert run("render").returncode == 2
     assert run("render", "x.yaml", "--format", "jpg").returncode == 2
+
+
+def test_several_scenes_with_an_image_file_name_for_output_are_an_error(tmp_path):
+    two = [str(ROOT / "scenes" / "minimal.yaml"), str(ROOT / "scenes" / "phong_sphere.yaml")]
+    for name in ("renders.png", "renders.EXR"):
+        r = run("render", *two, "-o", str(tmp_path / name), "--size", "16x16")
+        assert r.returncode == 2, r.stderr
+        assert r.stderr.count("\n") == 1 and r.stderr.startswith(f"error: -o {tmp_path / name}: 2 scenes need a folder")
+        assert f"-o {tmp_path / 'renders'}/" in r.stderr and not r.stdout
+    assert not list(tmp_path.iterdir())  # no folder named like an image
+
+
+def test_several_scenes_go_into_an_existing_folder_even_one_named_like_an_image(tmp_path):
+    folder = tmp_path / "renders.png"
+    folder.mkdir()
+    two = [str(ROOT / "scenes" / "minimal.yaml"), str(ROOT / "scenes" / "phong_sphere.yaml")]
+    r = run("render", *two, "-o", str(folder), "--size", "16x16")
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in folder.iterdir()) == ["minimal.png", "phong_sphere.png"]
+
+
+def test_compare_applies_the_same_output_rules(tmp_path):
+    """A suffix that contradicts --format is an error before anything renders, as in render; the
+    default sheet name takes the format's suffix (not ``_sheet.png.exr``)."""
+    scene = tmp_path / "ball.yaml"
+    shutil.copy(ROOT / "scenes" / "minimal.yaml", scene)
+    r = run("compare", str(scene), "--vary", "shading.model=lambert", "--format", "png", "-o", str(tmp_path / "s.exr"))
+    assert r.returncode == 2 and r.stderr == f"error: -o {tmp_path / 's.exr'}: the suffix .exr contradicts --format png\n"
+    r = run("compare", str(scene), "--vary", "shading.model=lambert", "--format", "exr", "--size", "16x16")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == [str(tmp_path / "ball_sheet.exr")] and (tmp_path / "ball_sheet.exr").exists()
+
+
+def test_bench_output_named_like_one_of_its_files_is_an_error(tmp_path):
+    r = run("bench", "--quick", "-o", str(tmp_path / "bench.png"))
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert r.stderr.startswith(f"error: -o {tmp_path / 'bench.png'}: bench writes bench.csv") and not r.stdout
+    assert not list(tmp_path.iterdir())
+
+
+def test_one_scene_with_o_ending_in_a_slash_is_written_into_that_new_folder(tmp_path):
+    """-o newdir/ asks for a folder even when it does not exist yet (a Path would drop the slash)."""
+    scene = tmp_path / "one.yaml"
+    scene.write_text("objects: [{mesh: sphere}]\nrender: {size: [16, 16]}\n")
+    r = run("render", str(scene), "-o", f"{tmp_path / 'newdir'}/")
+    assert r.returncode == 0, r.stderr
+    assert Path(r.stdout.strip()) == tmp_path / "newdir" / "one.png" and (tmp_path / "newdir" / "one.png").is_file()

@@ -16,32 +16,43 @@ from lighthouse.scene import resolve, scene_from_text
 TABLE = Path(__file__).resolve().parents[2] / "lighthouse" / "data" / "detail_table.json"
 
 
-def test_framed_camera_is_behind_the_bounds_centre_at_the_documented_distance():
-    """Centre of the world bounding box; radius to the farthest vertex; distance r / sin(fov/2) * 1.05
-    along +Z. Two unit spheres at x = 0 and x = 4: centre (2, 0, 0), farthest vertex 3 away."""
-    scene = resolve(scene_from_text("camera: {fov: 50}\nobjects: [{mesh: sphere}, {mesh: sphere, translate: [4, 0, 0]}]"))
-    d = 3 / math.sin(math.radians(25)) * 1.05
+def test_framed_camera_leaves_the_vertices_a_ten_percent_margin():
+    """A vertex at (x, y, z) from the target projects to x / (d - z) / tan(fov/2) (square image):
+    within 0.9 when d >= z + |x| / (0.9 tan(fov/2)). Two cubes (half-size 1) at x = 0 and x = 4:
+    target (2, 0, 0), the extreme corners at x = +-3, z = 1, so d = 1 + 3 / (0.9 tan 25 deg)."""
+    scene = resolve(scene_from_text("camera: {fov: 50}\nobjects: [{mesh: cube}, {mesh: cube, translate: [4, 0, 0]}]"))
+    d = 1 + 3 / (0.9 * math.tan(math.radians(25)))
     np.testing.assert_allclose(scene.view.target, [2, 0, 0], atol=1e-9)
     np.testing.assert_allclose(scene.view.position, [2, 0, d], atol=1e-6)
 
 
-def test_framed_sphere_silhouette_has_the_radius_trigonometry_gives(session):
-    """Seen from d, a unit sphere's silhouette subtends asin(1/d); in pixels tan(asin(1/d)) /
-    tan(fov/2) * H/2, with sin(fov/2) / 1.05 for 1/d."""
+def test_a_wide_image_frames_by_its_width_and_a_tall_one_by_its_height():
+    """tan of the horizontal half-angle is aspect * tan(fov/2): a 2:1 image fits the row of cubes
+    (x extent 3) by height (y extent 1) only if 3 / 2 < 1 fails: width decides, d = 1 + 3 / (0.9 * 2 t)."""
+    text = "camera: {{fov: 50}}\nobjects: [{{mesh: cube}}, {{mesh: cube, translate: [4, 0, 0]}}]\nrender: {{size: [{w}, {h}]}}"
+    t = math.tan(math.radians(25))
+    wide = resolve(scene_from_text(text.format(w=200, h=100)))
+    assert wide.view.position[2] == pytest.approx(1 + 3 / (0.9 * 2 * t))
+    square_rows = resolve(scene_from_text(text.format(w=400, h=100)))  # 4:1: x needs 3 / 4 < 1, height decides
+    assert square_rows.view.position[2] == pytest.approx(1 + 1 / (0.9 * t))
+
+
+def test_framed_sphere_silhouette_fills_ninety_percent_of_the_frame(session):
+    """For a sphere the vertex rule is its tangent cone: the silhouette's radius is 0.9 of the
+    half-height in pixels (0.9 * 64 = 57.6 here), centred."""
     h = 128
     session.render(
         resolve(scene_from_text(f"camera: {{fov: 40}}\nobjects: [{{mesh: sphere, detail: 96}}]\nrender: {{size: [{h}, {h}]}}"))
     )
-    expected = math.tan(math.asin(math.sin(math.radians(20)) / 1.05)) / math.tan(math.radians(20)) * h / 2
     covered = session.frame.coverage > 0
-    assert abs(math.sqrt(covered.sum() / math.pi) - expected) < 0.5
+    assert abs(math.sqrt(covered.sum() / math.pi) - 0.9 * h / 2) < 0.5
     rows, cols = np.nonzero(covered)
     assert abs(rows.mean() - (h - 1) / 2) < 0.25 and abs(cols.mean() - (h - 1) / 2) < 0.25
 
 
-def test_framed_orthographic_height_is_2_2_radii_of_the_taller_side(session):
-    """height = 2.2 r * max(1, 1/aspect): a unit sphere spans 2 / 2.2 of the image's height when
-    the image is wide, and of its width when it is tall."""
+def test_framed_orthographic_height_gives_the_bounds_ninety_percent_of_the_shorter_side(session):
+    """height = 2 max(|y|, |x| / aspect) / 0.9: a unit sphere's radius is 0.9 of half the image's
+    height when the image is wide, and of half its width when it is tall."""
     for w, h in ((160, 96), (96, 160)):
         img = session.render(
             resolve(
@@ -52,7 +63,7 @@ def test_framed_orthographic_height_is_2_2_radii_of_the_taller_side(session):
         )
         assert img.shape[:2] == (h, w)
         radius_px = math.sqrt((session.frame.coverage > 0).sum() / math.pi)
-        assert abs(radius_px - min(w, h) / 2 / 1.1) < 0.5, (w, h, radius_px)
+        assert abs(radius_px - min(w, h) / 2 * 0.9) < 0.5, (w, h, radius_px)
 
 
 AUTO = """

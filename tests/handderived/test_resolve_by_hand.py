@@ -30,9 +30,17 @@ def test_the_default_light_is_above_and_left_of_the_eye(session):
 
 
 def test_a_given_target_is_kept_and_the_eye_framed_along_plus_z():
-    scene = resolve(scene_from_text("camera: {target: [1, 2, 3], fov: 60}\nobjects: [{mesh: sphere, scale: 2}]"))
+    """A cube of half-size 2 at the origin seen from target (1, 2, 3): its corner (-2, -2, 2) is
+    at (-3, -4, -1) from the target and needs d >= -1 + 4 / (0.9 tan 30 deg), the largest of the
+    eight (the corners with z = +2 are nearer the eye but 1 nearer the axis: -1 + ... beats
+    z - 3 + |y - 2| / ... for every other corner)."""
+    scene = resolve(scene_from_text("camera: {target: [1, 2, 3], fov: 60}\nobjects: [{mesh: cube, scale: 2}]"))
+    t = 0.9 * math.tan(math.radians(30))
+    corners = [(x, y, z) for x in (-2, 2) for y in (-2, 2) for z in (-2, 2)]
+    d = max(z - 3 + max(abs(x - 1), abs(y - 2)) / t for x, y, z in corners)
+    assert d == pytest.approx(-1 + 4 / t)
     np.testing.assert_allclose(scene.view.target, [1, 2, 3])
-    np.testing.assert_allclose(scene.view.position, [1, 2, 3 + 2 / math.sin(math.radians(30)) * 1.05], atol=1e-6)
+    np.testing.assert_allclose(scene.view.position, [1, 2, 3 + d], atol=1e-6)
 
 
 def test_a_given_orthographic_height_is_kept():
@@ -101,11 +109,11 @@ objects:
     assert any("kid" in w and "non-uniform" in w for w in resolve(scene_from_text(text)).warnings)
 
 
-def test_a_scene_of_transform_only_nodes_frames_a_unit_sphere_at_the_origin():
-    """Nothing to bound: the camera frames radius 1 about the origin (distance 1 / sin(fov/2) * 1.05)."""
+def test_a_scene_of_transform_only_nodes_frames_a_unit_box_at_the_origin():
+    """Nothing to bound: the camera frames the box [-1, 1]^3 about the origin (1 + 1 / (0.9 tan 25))."""
     scene = resolve(scene_from_text("camera: {fov: 50}\nobjects: [{mesh: null, translate: [5, 5, 5]}]"))
     np.testing.assert_allclose(scene.view.target, [0, 0, 0])
-    np.testing.assert_allclose(scene.view.position, [0, 0, 1 / math.sin(math.radians(25)) * 1.05], atol=1e-9)
+    np.testing.assert_allclose(scene.view.position, [0, 0, 1 + 1 / (0.9 * math.tan(math.radians(25)))], atol=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -126,16 +134,18 @@ def test_a_missing_ramp_image_is_reported_where_it_was_written(text, where):
 @pytest.mark.parametrize(("translate", "scale"), [((4, 1, -2), 1.5), ((-3, 0.5, 7), 0.1)])
 def test_one_sphere_anywhere_is_framed_on_its_centre_at_its_radius(translate, scale):
     """The bounds' centre per axis (not one number for all three), and a radius below 1 kept."""
-    text = f"camera: {{fov: 40}}\nobjects: [{{mesh: sphere, translate: {list(translate)}, scale: {scale}}}]"
+    text = f"camera: {{fov: 40}}\nobjects: [{{mesh: sphere, detail: 96, translate: {list(translate)}, scale: {scale}}}]"
     scene = resolve(scene_from_text(text))
     np.testing.assert_allclose(scene.view.target, translate, atol=1e-6)
-    d = scale / math.sin(math.radians(20)) * 1.05
-    np.testing.assert_allclose(scene.view.position, np.add(translate, [0, 0, d]), atol=1e-6 * max(d, 1))
+    # The tangent cone: max over the circle y^2 + z^2 = r^2 of z + |y| / (0.9 t) is r sqrt(1 + 1 / (0.9 t)^2);
+    # a sphere of detail 96 reaches it to 1e-3.
+    d = scale * math.sqrt(1 + 1 / (0.9 * math.tan(math.radians(20))) ** 2)
+    np.testing.assert_allclose(scene.view.position, np.add(translate, [0, 0, d]), rtol=1e-3)
 
 
 def test_framed_orthographic_height_scales_with_the_radius():
     scene = resolve(scene_from_text("camera: {projection: orthographic}\nobjects: [{mesh: sphere, scale: 3}]\nrender: {size: [64, 64]}"))
-    assert scene.view.height == pytest.approx(2.2 * 3)
+    assert scene.view.height == pytest.approx(2 * 3 / 0.9)
 
 
 def test_the_depth_warning_is_for_ratios_above_1e5_not_at_it():
