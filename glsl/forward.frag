@@ -17,6 +17,9 @@ in vec3 v_position;
 #ifdef USE_ALBEDO_MAP
 in vec2 v_uv;
 #endif
+#ifdef USE_VERTEX_COLOR
+in vec3 v_vertex_color;
+#endif
 #ifdef PRECISION_FACE
 flat in vec3 v_normal;
 #else
@@ -50,6 +53,9 @@ void main() {
     vec3 albedo = surface_albedo(v_uv);
 #else
     vec3 albedo = u_albedo;
+#endif
+#ifdef USE_VERTEX_COLOR
+    albedo = with_vertex_color(albedo, v_vertex_color);
 #endif
     vec3 color = shade(make_surface(v_position, N, albedo));
 #endif

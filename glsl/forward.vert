@@ -8,6 +8,9 @@ layout(location = NORMAL_LOC) in vec3 a_normal;
 #ifdef USE_ALBEDO_MAP
 layout(location = UV_LOC) in vec2 a_uv;
 #endif
+#ifdef USE_VERTEX_COLOR
+layout(location = COLOR_LOC) in vec3 a_color;
+#endif
 #ifdef USE_GBUFFER
 #include "lib/gbuffer_pars.glsl"
 out vec4 v_gbuffer;  // eye normal (renormalised per fragment), eye depth
@@ -27,6 +30,9 @@ out vec3 v_color_back;
 out vec3 v_position;
 #ifdef USE_ALBEDO_MAP
 out vec2 v_uv;
+#endif
+#ifdef USE_VERTEX_COLOR
+out vec3 v_vertex_color;
 #endif
 #ifdef PRECISION_FACE
 flat out vec3 v_normal;  // one normal per face: the mesh was unwelded with face normals
@@ -48,6 +54,9 @@ void main() {
 #else
     vec3 albedo = u_albedo;
 #endif
+#ifdef USE_VERTEX_COLOR
+    albedo = with_vertex_color(albedo, a_color);
+#endif
     Surface s = make_surface(P, safe_normalize(N), albedo);
     v_color = shade(s);
 #ifdef USE_TWO_SIDED
@@ -66,6 +75,9 @@ void main() {
 #endif
 #ifdef USE_ALBEDO_MAP
     v_uv = a_uv;
+#endif
+#ifdef USE_VERTEX_COLOR
+    v_vertex_color = a_color;
 #endif
 #endif
 }

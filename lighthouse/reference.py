@@ -2,10 +2,12 @@
 
 One ray per pixel centre is intersected analytically with unit spheres and unit planes carried
 by arbitrary invertible affine matrices, so hit positions are exact and normals come from the
-analytic surface (not from a tessellated mesh or interpolated vertex normals). Cameras, lights,
-lighting models and the two-sided rule follow docs/conventions.md line by line.
+analytic surface (not from a tessellated mesh or interpolated vertex normals). A mesh file's
+triangles are exact as they are: reference_mesh.py casts rays at them and interpolates their
+vertex normals and colours. Cameras, lights, lighting models and the two-sided rule follow
+docs/conventions.md line by line.
 
-The module imports only NumPy and the standard library; an adapter converts the app's scene
+The module imports only NumPy, the standard library and reference_mesh.py; an adapter converts the app's scene
 into the Ref* types below, so the reference shares no code with the renderer it checks.
 """
 
@@ -13,10 +15,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
+
+from lighthouse.reference_mesh import RefMesh, nearest_hits, surface
 
 Vec3 = tuple[float, float, float]
 # N.L at or below this is the unlit side (glsl/lib/common.glsl: float rounding of a light in the
@@ -71,6 +75,7 @@ class RefObject:
     blinn_exponent: float = 4.0
     two_sided: bool = True
     npr: RefNPR | None = None
+    mesh: RefMesh | None = None  # shape "mesh": its triangles (reference_mesh.py)
 
 
 @dataclass(frozen=True)
@@ -221,9 +226,7 @@ def shade(
             out += radiance * albedo * _serialized(NL, L)
         elif model == "cel":
             out += radiance * albedo * _ramp(npr.ramp, _serialized(NL, L))
-            if npr.cel_specular is not None:
-                spec = np.power(np.clip(_dot(N, _normalize(L + V)), 0.0, 1.0), max(blinn_exponent, 0.0) * a)
-                out += radiance * material.ks * ((NL > TERMINATOR_EPS) & (spec >= npr.cel_specular))
+            out += _cel_band(N, L, V, NL, radiance, material.ks, max(blinn_exponent, 0.0) * a, npr)
         elif model in ("gooch", "cel-gooch"):
             t = _serialized(NL, L)
             if model == "cel-gooch":
@@ -233,6 +236,8 @@ def shade(
             k_cool = npr.b * np.asarray(npr.cool) + npr.alpha * albedo
             k_warm = npr.y * np.asarray(npr.warm) + npr.beta * albedo
             out += radiance * ((1.0 - t) * k_cool + t * k_warm)
+            if model == "cel-gooch":  # Gooch's highlights over the blend: cel's band
+                out += _cel_band(N, L, V, NL, radiance, material.ks, max(blinn_exponent, 0.0) * a, npr)
         else:
             if model == "phong":
                 base, e = _dot(2.0 * NL * N - L, V), a
@@ -242,6 +247,14 @@ def shade(
             s = np.where(lit, np.power(np.maximum(base, 0.0), e), 0.0)
             out += radiance * np.where(lit, material.kd * albedo * NL + material.ks * s, 0.0)
     return out
+
+
+def _cel_band(N, L, V, NL, radiance, ks: float, e: float, npr: RefNPR) -> np.ndarray | float:
+    """cel's hard-edged specular band: k_s where (N.H)^e reaches the threshold, on the lit side."""
+    if npr.cel_specular is None:
+        return 0.0
+    spec = np.power(np.clip(_dot(N, _normalize(L + V)), 0.0, 1.0), e)
+    return radiance * ks * ((NL > TERMINATOR_EPS) & (spec >= npr.cel_specular))
 
 
 def _serialized(NL: np.ndarray, L: np.ndarray) -> np.ndarray:
@@ -277,6 +290,8 @@ def _roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
         p = o + np.nan_to_num(t)[:, None] * d
         inside = (np.abs(p[:, 0]) <= 1.0) & (np.abs(p[:, 2]) <= 1.0)
         return [np.where(inside, t, np.nan)]
+    if obj.shape == "mesh":
+        return [nearest_hits(obj.mesh, o, d)[0]]
     raise ValueError(f"unknown shape {obj.shape!r}")
 
 
@@ -314,15 +329,22 @@ def render_reference(
             continue
         t, o, d = best_t[sel, None], ro[sel], rd[sel]
         p = o + t * d
+        material = obj.material
         if obj.shape == "sphere":
             n_obj = (o @ inv[:3, :3].T + inv[:3, 3]) + t * (d @ inv[:3, :3].T)
+        elif obj.shape == "mesh":
+            n_obj, back, colors = surface(obj.mesh, o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T)
+            if colors is not None:  # a colour per point: shade broadcasts it like the uniform one
+                material = replace(material, color=np.asarray(material.color) * colors)
         else:
             n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
         n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
         if obj.shape == "plane" and obj.two_sided:
             n = np.where(_dot(n, d) > 0.0, -n, n)
+        if obj.shape == "mesh" and obj.two_sided:  # GL's gl_FrontFacing: the winding, not the normal
+            n = np.where(back[:, None], -n, n)
         v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
-        rgb[sel] = shade(obj.model, p, n, v, obj.material, lights, obj.blinn_exponent, obj.npr)
+        rgb[sel] = shade(obj.model, p, n, v, material, lights, obj.blinn_exponent, obj.npr)
         P[sel], N[sel] = p, n
     rgba = np.empty((w * h, 4))
     rgba[:] = np.asarray(background, dtype=np.float64)

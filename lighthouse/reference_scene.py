@@ -1,7 +1,8 @@
 """The exact reference of a resolved scene: its spheres and planes handed to ``reference.py``.
 
 The reference knows analytic spheres (``sphere``, ``icosphere``: both approximate the unit sphere)
-and planes; any other mesh has no exact answer and is an error.
+and planes, and a mesh file's parts as their own triangles (with their vertex colours, materials
+and matrices); any other primitive has no exact answer and is an error.
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ from lighthouse.reference import (
     RefObject,
     render_reference,
 )
+from lighthouse.reference_mesh import RefMesh
+from lighthouse.scene.meshes import is_file_mesh
 from lighthouse.scene.resolve import ResolvedScene
 
 ANALYTIC = {"sphere": "sphere", "icosphere": "sphere", "plane": "plane"}
@@ -28,29 +31,38 @@ def _npr(node) -> RefNPR:
     )
 
 
+def _triangles(node) -> RefMesh:
+    """A mesh file's triangles as they are: they are its exact surface (per face: flat normals)."""
+    flat = node.shading.precision == "face"
+    mesh = node.mesh
+    return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors)
+
+
 def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], list[RefLight]]:
     v = scene.view
     c = v.camera
     camera = RefCamera(
-        tuple(v.position), tuple(v.target), tuple(v.up), c.fov, c.near, c.far, c.projection, v.height
+        tuple(v.position), tuple(v.target), tuple(v.up), c.fov, v.near, v.far, c.projection, v.height
     )
     objects = []
     for node in scene.nodes:
         mesh = scene.file.scene.objects[node.index].mesh
-        if mesh not in ANALYTIC:
+        if mesh not in ANALYTIC and not is_file_mesh(mesh):
             raise SceneError(
-                f"{node.name}: no exact reference for mesh '{mesh}' (only {', '.join(ANALYTIC)})"
+                f"{node.name}: no exact reference for mesh '{mesh}' (only {', '.join(ANALYTIC)} "
+                "and mesh files)"
             )
         m = node.material
         objects.append(
             RefObject(
-                ANALYTIC[mesh],
+                ANALYTIC.get(mesh, "mesh"),
                 node.matrix,
                 RefMaterial(tuple(m.color), m.ka, m.kd, m.ks, m.shininess),
                 node.shading.model,
                 node.shading.blinn_exponent,
-                node.shading.two_sided,
+                node.shading.two_sided and not node.mesh.closed,
                 _npr(node),
+                None if mesh in ANALYTIC else _triangles(node),
             )
         )
     lights = [

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from lighthouse.scene.geometry import MeshData, hull_normals, unweld
-from lighthouse.shaders.features import NORMAL_LOC, POSITION_LOC, UV_LOC
+from lighthouse.shaders.features import COLOR_LOC, NORMAL_LOC, POSITION_LOC, UV_LOC
 
 
 class GpuMesh:
@@ -20,6 +20,11 @@ class GpuMesh:
         self.uvs = (
             None if mesh.uvs is None else ctx.buffer(np.ascontiguousarray(mesh.uvs, dtype="f4").tobytes())
         )
+        self.colors = (
+            None
+            if mesh.colors is None
+            else ctx.buffer(np.ascontiguousarray(mesh.colors, dtype="f4").tobytes())
+        )
         self._vaos: dict[int, object] = {}
 
     def vao(self, program):
@@ -31,6 +36,8 @@ class GpuMesh:
                 content.append((self.normals, "3f", "a_normal"))
             if "a_uv" in program and self.uvs is not None:
                 content.append((self.uvs, "2f", "a_uv"))
+            if "a_color" in program and self.colors is not None:
+                content.append((self.colors, "3f", "a_color"))
             vao = self.ctx.vertex_array(program, content, index_buffer=self.indices, index_element_size=4)
             self._vaos[id(program)] = vao
         return vao
@@ -54,12 +61,13 @@ class GpuMesh:
     def release(self) -> None:
         for vao in self._vaos.values():
             vao.release()
-        for buf in (self.positions, self.normals, self.indices, self.uvs, self.hull):
+        for buf in (self.positions, self.normals, self.indices, self.uvs, self.colors, self.hull):
             if buf is not None:
                 buf.release()
 
 
-assert (POSITION_LOC, NORMAL_LOC, UV_LOC) == (0, 1, 2)  # the shaders' layout(location) match these buffers
+# The shaders' layout(location) match these buffers.
+assert (POSITION_LOC, NORMAL_LOC, UV_LOC, COLOR_LOC) == (0, 1, 2, 3)
 
 
 class MeshBuffers:

@@ -18,8 +18,21 @@ def referenced_files(scene: Scene, base: Path) -> set[Path]:
             names.append(obj.mesh)
         if obj.material.albedo_map is not None:
             names.append(obj.material.albedo_map)
+        names += [p.material.albedo_map for p in (obj.parts or {}).values() if p.material.albedo_map]
     names += [s.ramp.image for s in shadings if s.ramp.image is not None]
-    return {(base / n).resolve() for n in names}
+    files = {(base / n).resolve() for n in names}
+    return files | {side.resolve() for f in files if is_file_mesh(f.name) for side in _sidecars(f)}
+
+
+def _sidecars(path: Path) -> list[Path]:
+    """What a mesh file names beside itself (a glTF's .bin and textures, an OBJ's .mtl and maps)."""
+    from lighthouse.errors import SceneError
+    from lighthouse.scene.mesh_checks import check_mesh_file
+
+    try:
+        return check_mesh_file(path, path.name).files if path.is_file() else []
+    except (SceneError, OSError):
+        return []  # what is missing or broken is the render's to report; the file itself is watched
 
 
 def watch_roots(files: set[Path], dirs: set[Path]) -> set[Path]:

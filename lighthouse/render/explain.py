@@ -4,19 +4,49 @@ its defines, the passes, and what was left out."""
 
 from __future__ import annotations
 
-from lighthouse.scene.model import MODELS, POST_OUTLINES
+from lighthouse.scene.model import POST_OUTLINES
 from lighthouse.scene.resolve import ResolvedScene
+from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders import program_features
 
 LIGHT_TYPES = ("point", "directional", "spot")
 
 
+def _camera_line(scene: ResolvedScene) -> str:
+    v, c = scene.view, scene.view.camera
+    fitted_near, fitted_far = v.planes_fitted
+    near = f"near {v.near:.4g}" + (" (fitted: half the nearest visible depth)" if fitted_near else "")
+    far = f"far {v.far:.4g}" + (" (fitted: twice the farthest depth)" if fitted_far else "")
+    shape = f"fov {c.fov:g}" if c.projection == "perspective" else f"height {v.height:.4g}"
+    framed = " framed to fit the objects in 90% of the frame," if c.position is None else ""
+    return f"  camera: {c.projection}, {shape},{framed} {near}, {far}"
+
+
+def _unused_file_features(scene: ResolvedScene) -> list[str]:
+    """Once for the scene: what mesh files' materials have that the lighting models cannot use,
+    so that it is said rather than dropped silently."""
+    unused: dict[str, list[str]] = {}
+    for node in scene.nodes:
+        for feature in node.unused:
+            unused.setdefault(feature, []).append(node.name)
+    if not unused:
+        return []
+    who = {f: ", ".join(names) if len(names) <= 3 else f"{len(names)} parts" for f, names in unused.items()}
+    said = "; ".join(f"{f} ({names})" for f, names in who.items())
+    return [f"  not drawn from mesh files (no lighting model uses them): {said}"]
+
+
 def explain(scene: ResolvedScene) -> list[str]:
-    lines = [f"{scene.file.path}:", "  objects:"]
+    lines = [f"{scene.file.path}:", _camera_line(scene), "  objects:"]
     for node in scene.nodes:
         obj = scene.file.scene.objects[node.index]
         s = node.shading
-        text = f"    {node.name}: {obj.mesh}, {s.model}, {s.precision} precision, "
+        m = SHADING_MODELS[s.model]
+        e = m.exponent(s, node.material)
+        lobe = "no specular" if e is None else f"specular exponent {e:g}"
+        if e is not None and m.specular == "band":
+            lobe += f", a band where it reaches {s.cel_specular:g}"
+        text = f"    {node.name}: {obj.mesh}, {s.model} ({lobe}), {s.precision} precision, "
         text += f"{node.mesh.triangles} triangles"
         if obj.detail == "auto":
             a = node.auto
@@ -31,7 +61,10 @@ def explain(scene: ResolvedScene) -> list[str]:
                 )
         else:
             text += f" (detail {obj.detail if obj.detail is not None else 'default'})"
+        if node.material_from is not None:  # a mesh file's part: whose material it wears
+            text += f"; material from {node.material_from}"
         lines.append(text)
+    lines += _unused_file_features(scene)
     programs: dict[tuple, tuple] = {}
     for node in scene.nodes:
         f = program_features(scene, node)
@@ -46,7 +79,7 @@ def explain(scene: ResolvedScene) -> list[str]:
     used_models = {n.shading.model for n in scene.nodes}
     used_lights = {light.type for light in scene.lights}
     absent = [
-        f"models {', '.join(m for m in MODELS if m not in used_models)}",
+        f"models {', '.join(m for m in SHADING_MODELS if m not in used_models)}",
         f"light types {', '.join(t for t in LIGHT_TYPES if t not in used_lights) or 'none'}",
         f"passes {', '.join(p for p in ('outline', *POST_OUTLINES) if p not in passes)}",
     ]

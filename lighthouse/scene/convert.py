@@ -36,6 +36,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "units": ("pixels", "world"),
     "source": ("depth", "normal", "color", "luminance"),
     "albedo_wrap": ("repeat", "clamp"),
+    "normals": model.NORMALS,
 }
 
 

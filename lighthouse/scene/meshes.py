@@ -1,15 +1,17 @@
-"""Mesh references (``mesh:`` of an object) to MeshData: primitives, or files read with trimesh."""
+"""Mesh references (``mesh:`` of an object): primitives as MeshData, files as their parts (mesh_files.py)."""
 
 from __future__ import annotations
 
 import difflib
 import os
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from lighthouse.errors import SceneError
-from lighthouse.scene.geometry import MeshData
+from lighthouse.scene.geometry import MeshData, creased_normals, face_normals
+from lighthouse.scene.mesh_files import MeshFile, load_mesh_file
 from lighthouse.scene.primitives import PRIMITIVES
 
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
@@ -34,50 +36,96 @@ def shown(path: Path) -> str:
     return path.as_posix() if rel.startswith("..") else rel
 
 
-def load_mesh_file(path: Path) -> MeshData:
-    """Read a mesh file as one triangle mesh; raises SceneError (without location) on failure."""
-    if not path.is_file():
-        raise SceneError(f"mesh file not found: {shown(path)}")
-    import trimesh  # heavy (about 0.4 s): only scenes with mesh files pay for it
+def _mended(mesh: MeshData, crease: float) -> MeshData:
+    """A file's normals, with any zero one or one facing away from its face (both seen in real
+    exports) replaced by the creased normal there; untouched when none is broken."""
+    n = mesh.normals.astype(np.float64)
+    unit = face_normals(mesh.positions, mesh.faces)
+    good = (np.linalg.norm(n, axis=1)[mesh.faces] > 0.5) & (np.einsum("fkc,fc->fk", n[mesh.faces], unit) > 0)
+    return mesh if good.all() else creased_normals(mesh, crease, keep_valid=True)
 
-    try:
-        loaded = trimesh.load(str(path), force="mesh", process=True)
-    except Exception as exc:  # trimesh raises many types for unreadable files
-        raise SceneError(f"cannot read mesh file {shown(path)}: {exc}") from None
-    faces = np.asarray(getattr(loaded, "faces", np.zeros((0, 3))))
-    if len(faces) == 0:
-        raise SceneError(f"mesh file {shown(path)} has no faces")
-    v = np.asarray(loaded.vertices, dtype=np.float64)[faces]
-    if not np.any(np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1) > 0):
-        raise SceneError(f"mesh file {shown(path)} has no face of non-zero area")
-    uv = getattr(getattr(loaded, "visual", None), "uv", None)
-    uvs = None if uv is None or len(uv) != len(loaded.vertices) else np.asarray(uv)
-    return MeshData.build(
-        loaded.vertices, loaded.vertex_normals, faces, uvs, closed=bool(loaded.is_watertight)
-    )
+
+class NormalsError(SceneError):
+    """``normals: file`` on a file without normals (located at the normals key, not the mesh)."""
+
+
+def with_normals(mesh: MeshData, has_normals: bool, mode: str, crease: float) -> MeshData:
+    """The shading normals ``normals:`` asks for: auto keeps a mesh's own (a file's or a
+    primitive's) and creases a file without them at ``crease`` degrees; smooth and flat recompute
+    (flat: every face its own normal; smooth: averaged across every edge); file keeps the file's."""
+    if mode == "flat":
+        return creased_normals(mesh, 0.0)
+    if mode == "smooth":
+        return creased_normals(mesh, 180.0)
+    if has_normals:
+        return _mended(mesh, crease)
+    if mode == "file":
+        raise NormalsError("has no normals of its own (normals: file); use auto, smooth or flat")
+    return creased_normals(mesh, crease)
+
+
+def _stamps(files) -> tuple:
+    out = []
+    for f in files:
+        try:
+            out.append(f.stat().st_mtime_ns)
+        except OSError:
+            out.append(None)
+    return tuple(out)
 
 
 class MeshCache:
-    """Each distinct (mesh, detail) built once per run; files re-read when their mtime changes."""
+    """Each distinct (mesh, detail, normals) built once per run; files re-read when their mtime changes."""
 
     def __init__(self) -> None:
         self._meshes: dict[tuple, MeshData] = {}
+        self._files: dict[tuple, MeshFile] = {}
+        self._sidecars: dict[Path, tuple[Path, ...]] = {}  # each file's files read, as last loaded
 
-    def get(self, name: str, detail: int | None, base: Path) -> MeshData:
-        if is_file_mesh(name):
-            path = (base / name).resolve()
+    @property
+    def files_read(self) -> tuple[Path, ...]:
+        """Every file the cached meshes were read from (mesh files, buffers, .mtl, textures)."""
+        return tuple(dict.fromkeys(f for m in self._files.values() for f in m.files))
+
+    def file(self, name: str, base: Path, normals: str = "auto", crease: float = 30.0) -> MeshFile:
+        """A mesh file's parts with the shading normals ``normals:`` asks for."""
+        path = (base / name).resolve()
+        if not path.is_file():
+            raise SceneError(f"mesh file not found: {shown(path)}")
+        # The stamp covers what the file brought in too: an edited .bin, .mtl or texture reloads it.
+        stamp = _stamps(self._sidecars.get(path, (path,)))
+        raw_key = ("file", str(path), stamp)
+        if raw_key not in self._files:
+            loaded = load_mesh_file(path, shown(path))
+            # One version per file: an edited file replaces its old parts (long watch runs).
+            for old in [k for k in self._files if k[1] == raw_key[1]]:
+                del self._files[old]
+            self._sidecars[path] = loaded.files
+            raw_key = ("file", str(path), _stamps(loaded.files))
+            self._files[raw_key] = loaded
+        key = (*raw_key, normals, crease)
+        if key not in self._files:
+            loaded = self._files[raw_key]
+            done: dict[int, MeshData] = {}  # parts that share a mesh keep sharing it
             try:
-                stamp = path.stat().st_mtime_ns
-            except OSError:
-                stamp = None
-            key = ("file", str(path), stamp)
-            if key not in self._meshes:
-                mesh = load_mesh_file(path)
-                # One version per file: an edited file replaces its old mesh (long watch runs).
-                for old in [k for k in self._meshes if k[:2] == key[:2]]:
-                    del self._meshes[old]
-                self._meshes[key] = mesh
-            return self._meshes[key]
+                for p in loaded.parts:
+                    if id(p.mesh) not in done:
+                        done[id(p.mesh)] = with_normals(p.mesh, p.has_normals, normals, crease)
+                parts = tuple(replace(p, mesh=done[id(p.mesh)]) for p in loaded.parts)
+            except NormalsError as exc:
+                raise NormalsError(f"mesh file {shown(path)} {exc}") from None
+            self._files[key] = replace(loaded, parts=parts)
+        return self._files[key]
+
+    def get(self, name: str, detail: int | None, base: Path, normals: str = "auto") -> MeshData:
+        """A primitive; ``normals`` flat or smooth recompute its normals, auto and file keep its own."""
+        if is_file_mesh(name):
+            return self.file(name, base, normals).parts[0].mesh
+        if "." in name.lstrip("."):
+            suffix = name[name.rindex(".") :]
+            raise SceneError(
+                f"unsupported mesh format '{suffix}' (mesh files: {', '.join(s[1:] for s in MESH_SUFFIXES)})"
+            )
         prim = PRIMITIVES.get(name)
         if prim is None:
             raise SceneError(unknown_mesh_message(name))
@@ -86,7 +134,9 @@ class MeshCache:
             raise SceneError(
                 f"detail {d} is too fine for {name} (at most {prim.max_detail}: {prim.detail_means})"
             )
-        key = ("primitive", name, d)
+        key = ("primitive", name, d, normals)
         if key not in self._meshes:
-            self._meshes[key] = prim.make(d)
+            built = prim.make(d)
+            keep = normals in ("auto", "file")
+            self._meshes[key] = built if keep else with_normals(built, True, normals, 0.0)
         return self._meshes[key]

@@ -12,6 +12,8 @@ from typing import Annotated, Literal, Union
 import msgspec
 from msgspec import Meta
 
+from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
+
 Num = Annotated[float, Meta(description="number")]
 Pos = Annotated[float, Meta(gt=0)]
 NonNeg = Annotated[float, Meta(ge=0)]
@@ -32,8 +34,13 @@ class Camera(_Struct):
     target: doc(Vec3 | None, "point looked at; default: the centre of the objects") = None
     up: doc(Vec3, "up direction") = (0.0, 1.0, 0.0)
     fov: doc(Annotated[float, Meta(gt=0, lt=180)], "vertical field of view, degrees, in (0, 180)") = 45.0
-    near: doc(Pos, "near clip distance, > 0") = 0.1
-    far: doc(Pos, "far clip distance, > near") = 100.0
+    near: doc(
+        Pos | None,
+        "near clip distance, > 0; default: fitted to the scene (half the nearest vertex's depth)",
+    ) = None
+    far: doc(
+        Pos | None, "far clip distance, > near; default: fitted to the scene (twice the farthest depth)"
+    ) = None
     projection: doc(Literal["perspective", "orthographic"], "perspective or orthographic") = "perspective"
     height: doc(Pos | None, "orthographic view height in world units; default: framed") = None
     parent: doc(str | None, "object whose world matrix carries the camera") = None
@@ -71,9 +78,11 @@ LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": Spo
 
 class Material(_Struct):
     color: doc(Color, "surface (albedo) colour, linear RGB") = (0.8, 0.8, 0.8)
-    ka: doc(NonNeg, "ambient coefficient (phong, blinn-phong)") = 0.1
-    kd: doc(NonNeg, "diffuse coefficient (phong, blinn-phong)") = 0.7
-    ks: doc(NonNeg, "specular coefficient (phong, blinn-phong)") = 0.5
+    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel)") = 0.1
+    kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong)") = 0.7
+    ks: doc(
+        NonNeg, "specular coefficient (read by phong, blinn-phong, cel, cel-gooch; cel: the band's height)"
+    ) = 0.5
     shininess: doc(NonNeg, "specular exponent alpha") = 32.0
     albedo_map: doc(
         str | None,
@@ -83,8 +92,9 @@ class Material(_Struct):
     albedo_wrap: doc(Literal["repeat", "clamp"], "how UVs outside [0, 1] sample the albedo map") = "repeat"
 
 
-MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
-RAMP_MODELS = ("cel", "cel-gooch")
+# The shading models and what each reads: lighthouse/scene/shading_models.py, the one table.
+MODELS = tuple(SHADING_MODELS)
+RAMP_MODELS = tuple(name for name, m in SHADING_MODELS.items() if m.ramp)
 PRECISIONS = ("face", "vertex", "fragment")
 SPACES = ("object", "world", "eye")
 Unit = Annotated[float, Meta(ge=0, le=1)]
@@ -136,7 +146,7 @@ class Shading(_Struct):
     ) = "ramp"
     cel_specular: doc(
         Annotated[float, Meta(gt=0, lt=1)] | None,
-        "cel: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
+        "cel and cel-gooch: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
     ) = None
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
 
@@ -179,6 +189,15 @@ class Outline(_Struct):
     ) = 256
 
 
+NORMALS = ("auto", "smooth", "flat", "file")
+
+
+class Part(_Struct):
+    """One part of a mesh file, addressed by its name in the file (``objects[i].parts.<name>``)."""
+
+    material: doc(Material, "this part's material keys, over the object's and the file's") = Material()
+
+
 # Positivity is checked in validate.py: msgspec 0.23 corrupts memory on a union of constrained floats
 # with a tuple of them.
 Scale = Union[float, tuple[float, float, float]]
@@ -189,7 +208,8 @@ class Object(_Struct):
     mesh: doc(
         str | None,
         "primitive (sphere, icosphere, cube, plane, torus, cylinder, cone), a mesh file "
-        "(obj, ply, stl, off, glb) relative to the scene, or null for a transform-only node",
+        "(obj, ply, stl, off, glb, gltf) relative to the scene, drawn part by part in the file's own "
+        "materials, or null for a transform-only node",
     ) = "sphere"
     detail: doc(
         Annotated[int, Meta(ge=0, le=512)] | Literal["auto"] | None,
@@ -203,10 +223,27 @@ class Object(_Struct):
     translate: doc(Vec3, "translation") = (0.0, 0.0, 0.0)
     rotate: doc(Vec3, "rotation about X, then Y, then Z, degrees") = (0.0, 0.0, 0.0)
     scale: doc(Scale, "uniform scale or [x, y, z], each > 0") = 1.0
-    material: doc(Material, "surface material") = Material()
+    material: doc(
+        Material,
+        "surface material; for a mesh file, each key written here wins over the file's own material",
+    ) = Material()
     shading: doc(Shading, "any key of the scene's shading, overridden for this object") = Shading()
     outline: doc(
         Outline | None, "hull or wireframe outline of this object, over the scene's; null for none"
+    ) = None
+    normals: doc(
+        Literal[NORMALS],
+        "shading normals: auto (a file's own, else smooth within crease_angle; a primitive's own), "
+        "smooth, flat, or file (the file's, an error if it has none)",
+    ) = "auto"
+    crease_angle: doc(
+        Annotated[float, Meta(ge=0, le=180)],
+        "normals: auto on a file without normals: faces meeting at more than this many degrees "
+        "keep a hard edge (0 to 180)",
+    ) = 30.0
+    parts: doc(
+        dict[str, Part] | None,
+        "a mesh file's parts by name (glTF node, OBJ group): {name: {material: {...}}}, over the object's",
     ) = None
 
 

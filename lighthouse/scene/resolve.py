@@ -3,18 +3,20 @@ parent hierarchy (forward kinematics), camera framed and lights placed in world 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from lighthouse import maths
 from lighthouse.errors import SceneError
+from lighthouse.scene import framing
 from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.images import ImageCache
 from lighthouse.scene.load import SceneFile
-from lighthouse.scene.meshes import MeshCache
+from lighthouse.scene.meshes import MeshCache, is_file_mesh
 from lighthouse.scene.model import POST_OUTLINES, RAMP_MODELS, Camera, Material, Outline, Render, Shading
+from lighthouse.scene.outline_visibility import invisible_outlines
+from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
 
 
@@ -32,6 +34,9 @@ class Node:
     albedo: np.ndarray | None = None  # (H, W, 4) uint8 sRGB albedo map, row 0 at the top
     outline: Outline | None = None  # hull or wireframe
     auto: object | None = None  # the AutoChoice behind detail: auto
+    part: str | None = None  # the mesh file's part this node draws (index stays the scene object's)
+    material_from: str | None = None  # a file part's material source: scene, file, default or a mix
+    unused: tuple[str, ...] = ()  # the file material's features the lighting models cannot use
 
 
 class Resources:
@@ -49,6 +54,8 @@ class View:
     up: np.ndarray
     camera: Camera
     height: float  # orthographic height (framed when not given)
+    near: float = 0.1  # clip planes: the camera's, or fitted to the scene (framing.fitted_planes)
+    far: float = 100.0
 
     def view_matrix(self) -> np.ndarray:
         return maths.look_at(self.position, self.target, self.up)
@@ -56,8 +63,13 @@ class View:
     def projection_matrix(self, aspect: float) -> np.ndarray:
         c = self.camera
         if c.projection == "orthographic":
-            return maths.orthographic(self.height, aspect, c.near, c.far)
-        return maths.perspective(c.fov, aspect, c.near, c.far)
+            return maths.orthographic(self.height, aspect, self.near, self.far)
+        return maths.perspective(c.fov, aspect, self.near, self.far)
+
+    @property
+    def planes_fitted(self) -> tuple[bool, bool]:
+        """(near, far): whether each plane was fitted rather than set by the scene."""
+        return self.camera.near is None, self.camera.far is None
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,33 +116,23 @@ def _world_matrices(scene, names: dict[str, int]) -> list[np.ndarray]:
     return [resolve(i) for i in range(len(scene.objects))]
 
 
-def _frame(nodes: list[Node]) -> tuple[np.ndarray, float]:
-    """Centre (of the world bounding box) and radius (to the farthest vertex) holding every node."""
-    if not nodes:
-        return np.zeros(3), 1.0
-    points = [n.mesh.positions.astype(np.float64) @ n.matrix[:3, :3].T + n.matrix[:3, 3] for n in nodes]
-    lo = np.min([p.min(axis=0) for p in points], axis=0)
-    hi = np.max([p.max(axis=0) for p in points], axis=0)
-    centre = (lo + hi) / 2
-    radius = max(float(np.linalg.norm(p - centre, axis=1).max()) for p in points)
-    return centre, max(radius, 1e-6)
-
-
 def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | None) -> View:
-    centre, radius = _frame(nodes)
-    distance = radius / math.sin(math.radians(cam.fov) / 2) * 1.05
-    target = np.array(cam.target, dtype=np.float64) if cam.target is not None else centre
-    position = (
-        np.array(cam.position, dtype=np.float64)
-        if cam.position is not None
-        else target + np.array([0.0, 0.0, distance])
-    )
+    """The camera in world space; where the scene leaves them out, position, orthographic height
+    and clip planes are fitted to the nodes (lighthouse/scene/framing.py says how)."""
+    points = framing.world_points(nodes)
+    target = framing.bounds_centre(points) if cam.target is None else np.array(cam.target, dtype=np.float64)
+    if cam.position is not None:
+        position = np.array(cam.position, dtype=np.float64)
+    else:
+        position = target + np.array([0.0, 0.0, framing.framed_distance(points, target, cam.fov, aspect)])
+    height = cam.height if cam.height is not None else framing.framed_height(points, target, aspect)
     up = np.array(cam.up, dtype=np.float64)
     if parent is not None:
         position, target = maths.transform_point(parent, position), maths.transform_point(parent, target)
         up = maths.transform_direction(parent, up)
-    height = cam.height if cam.height is not None else 2.2 * radius * max(1.0, 1.0 / aspect)
-    return View(position, target, up, cam, height)
+    view = View(position, target, up, cam, height)
+    near, far = framing.fit_planes(nodes, view, aspect)
+    return View(position, target, up, cam, height, near, far)
 
 
 def _default_light(view: View) -> WorldLight:
@@ -162,10 +164,10 @@ DEPTH_RATIO_WARNING = 1e5
 DEPTH_BITS = 24
 
 
-def view_depth_resolution(view: View, cam) -> float:
+def view_depth_resolution(view: View) -> float:
     """The smallest depth step a 24-bit buffer tells apart at the camera's target distance."""
     z = float(np.linalg.norm(view.target - view.position))
-    return z * z / (cam.near * 2**DEPTH_BITS) * (1 - cam.near / cam.far)
+    return z * z / (view.near * 2**DEPTH_BITS) * (1 - view.near / view.far)
 
 
 def _own_or_scene(src, obj_path: tuple, scene_path: tuple) -> tuple:
@@ -173,14 +175,9 @@ def _own_or_scene(src, obj_path: tuple, scene_path: tuple) -> tuple:
     return obj_path if obj_path in src.values else scene_path
 
 
-def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> Node:
+def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[Node]:
+    """The nodes of object ``i``: one for a primitive, one per part for a mesh file."""
     obj, src = file.scene.objects[i], file.source
-    try:
-        # detail: auto needs the view, which needs the meshes' bounds: the default detail stands in
-        # (a primitive's bounds do not depend on its detail) until _auto_details picks.
-        mesh = res.meshes.get(obj.mesh, None if obj.detail == "auto" else obj.detail, file.base)
-    except SceneError as exc:
-        raise src.error(("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)) from None
     name = obj.name or f"objects[{i}]"
     ramp = None
     if obj.shading.model in RAMP_MODELS:
@@ -194,6 +191,27 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> Node:
             except SceneError as exc:
                 raise src.error(where, str(exc)) from None
         ramp = ramp_table(obj.shading.ramp, strip)
+    outline = (
+        obj.outline
+        if obj.outline is not None and obj.outline.method not in ("none", *POST_OUTLINES)
+        else None
+    )
+    if is_file_mesh(obj.mesh):
+        parts = file_parts(file, i, res, name)
+        return [
+            Node(
+                i, name if len(parts) == 1 else f"{name}/{part.name}", part.mesh, matrix @ part.matrix,
+                pm.material, obj.shading, ramp, image, outline, None, part.name, pm.source, pm.unused,
+            )
+            for part, pm, image in parts
+        ]
+    try:
+        # detail: auto needs the view, which needs the meshes' bounds: the default detail stands in
+        # (a primitive's bounds do not depend on its detail) until _auto_details picks.
+        detail = None if obj.detail == "auto" else obj.detail
+        mesh = res.meshes.get(obj.mesh, detail, file.base, obj.normals)
+    except SceneError as exc:
+        raise src.error(("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)) from None
     albedo = None
     if obj.material.albedo_map is not None:
         where = ("objects", i, "material", "albedo_map")
@@ -203,12 +221,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> Node:
             albedo = res.images.get(obj.material.albedo_map, file.base)
         except SceneError as exc:
             raise src.error(where, str(exc)) from None
-    outline = (
-        obj.outline
-        if obj.outline is not None and obj.outline.method not in ("none", *POST_OUTLINES)
-        else None
-    )
-    return Node(i, name, mesh, matrix, obj.material, obj.shading, ramp, albedo, outline)
+    return [Node(i, name, mesh, matrix, obj.material, obj.shading, ramp, albedo, outline)]
 
 
 def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Node:
@@ -222,7 +235,7 @@ def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Nod
     choice = choose(obj.mesh, obj.shading.precision, exponent, radius, obj.auto_tolerance)
     if choice is None:
         return replace(node, auto=None)  # no table for this mesh: its default detail, and explain says so
-    return replace(node, mesh=res.meshes.get(obj.mesh, choice.detail, file.base), auto=choice)
+    return replace(node, mesh=res.meshes.get(obj.mesh, choice.detail, file.base, obj.normals), auto=choice)
 
 
 def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScene:
@@ -234,14 +247,14 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     for i, obj in enumerate(scene.objects):
         if obj.mesh is None:
             continue
-        node = _node(file, i, matrices[i], res)
-        if obj.shading.space == "object" and not maths.is_uniform_scale(matrices[i]):
+        parts = _node(file, i, matrices[i], res)
+        if obj.shading.space == "object" and not all(maths.is_uniform_scale(n.matrix) for n in parts):
             warnings.append(
-                f"{src.where(('objects', i))}: {node.name}: object-space lighting under non-uniform scale "
-                "distorts normals and angles (lights are moved in, the normals are not); "
+                f"{src.where(('objects', i))}: {obj.name or f'objects[{i}]'}: object-space lighting under "
+                "non-uniform scale distorts normals and angles (lights are moved in, the normals are not); "
                 "use shading.space: world or eye"
             )
-        nodes.append(node)
+        nodes.extend(parts)
     w, h = scene.render.size
     cam_parent = matrices[names[scene.camera.parent]] if scene.camera.parent else None
     view = _view(scene.camera, nodes, w / h, cam_parent)
@@ -255,15 +268,17 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
             _world_light(light, matrices[names[light.parent]] if light.parent else None)
             for light in scene.lights
         )
-    cam = scene.camera
-    if cam.far / cam.near > DEPTH_RATIO_WARNING:
+    ratio = view.far / view.near
+    if ratio > DEPTH_RATIO_WARNING and not all(view.planes_fitted):
         # 24-bit depth: resolution at distance z is about z^2 / (near * 2^24); measured in
-        # tests/stability/test_depth_precision.py.
+        # tests/stability/test_depth_precision.py. Fitted planes stay within the ratio.
+        key = "near" if scene.camera.near is not None else "far"
         warnings.append(
-            f"{src.where(('camera', 'near'))}: camera.far / camera.near = {cam.far / cam.near:.0e}: "
-            f"the depth buffer resolves about {view_depth_resolution(view, cam):.2g} world units at the "
+            f"{src.where(('camera', key))}: camera.far / camera.near = {ratio:.0e}: "
+            f"the depth buffer resolves about {view_depth_resolution(view):.2g} world units at the "
             "target, so surfaces closer than that fight; raise near or lower far"
         )
+    warnings += invisible_outlines(scene, src, nodes)
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
     return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post)
 

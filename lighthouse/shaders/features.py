@@ -5,13 +5,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from lighthouse.scene.model import RAMP_MODELS
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
+from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders.assemble import defines_key
 
 # Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
 POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
+COLOR_LOC = 3  # a mesh file's vertex colours (USE_VERTEX_COLOR)
 
 
 def _macro(value: str) -> str:
@@ -31,6 +32,7 @@ class Features:
     two_sided: bool
     orthographic: bool
     albedo_map: bool = False
+    vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
@@ -40,7 +42,7 @@ class Features:
 
     def defines(self) -> dict[str, str | None]:
         d: dict[str, str | None] = {
-            f"MODEL_{_macro(self.model)}": None,
+            SHADING_MODELS[self.model].macro: None,
             f"PRECISION_{_macro(self.precision)}": None,
             f"SPACE_{_macro(self.space)}": None,
             "NUM_POINT_LIGHTS": str(self.num_point_lights),
@@ -50,6 +52,8 @@ class Features:
             "NORMAL_LOC": str(NORMAL_LOC),
             "UV_LOC": str(UV_LOC),
         }
+        if self.vertex_color:  # only then: every other program keeps its define block (and key)
+            d["COLOR_LOC"] = str(COLOR_LOC)
         if self.cel_method == "ramp":
             d.update({"USE_RAMP_TEXTURE": None, "RAMP_SIZE": str(RAMP_SIZE)})
         elif self.cel_method == "branches":
@@ -58,6 +62,7 @@ class Features:
             "USE_TWO_SIDED": self.two_sided,
             "PROJECTION_ORTHOGRAPHIC": self.orthographic,
             "USE_ALBEDO_MAP": self.albedo_map,
+            "USE_VERTEX_COLOR": self.vertex_color,
             "USE_CEL_SPECULAR": self.cel_specular,
             "GOOCH_RESERIALIZE": self.gooch_reserialize,
             "USE_GBUFFER": self.gbuffer,
@@ -76,6 +81,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         t: sum(1 for light in scene.lights if light.type == t) for t in ("point", "directional", "spot")
     }
     s = node.shading
+    m = SHADING_MODELS[s.model]
     return Features(
         model=s.model,
         precision=s.precision,
@@ -87,12 +93,11 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         two_sided=s.two_sided and not node.mesh.closed,
         orthographic=scene.view.camera.projection == "orthographic",
         albedo_map=node.albedo is not None,
-        cel_method=s.cel_method if s.model in RAMP_MODELS else None,
-        ramp_bands=len(ramp_bands(node.ramp)[0])
-        if s.model in RAMP_MODELS and s.cel_method == "branches"
-        else 0,
-        cel_specular=s.model == "cel" and s.cel_specular is not None,
-        gooch_reserialize=s.model in ("gooch", "cel-gooch") and s.gooch.reserialize,
+        vertex_color=node.mesh.colors is not None,
+        cel_method=s.cel_method if m.ramp else None,
+        ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
+        cel_specular=m.specular == "band" and s.cel_specular is not None,
+        gooch_reserialize=m.gooch and s.gooch.reserialize,
         gbuffer=scene.post_outline is not None,
         skip_renormalize=not s.renormalize and s.precision == "fragment",
     )

@@ -1,0 +1,185 @@
+"""What a mesh file names and how it is cut, checked before trimesh reads it, so that every failure
+is a sentence about the file (a truncated GLB, a glTF without its .bin, an OBJ's missing .mtl or
+texture) rather than the loader's own text (``Expecting ',' delimiter``, a bare ``TestScene.bin``).
+
+Also reads what trimesh does not keep of a glTF: its samplers' wrap modes, exact base colour
+factors and the material features the lighting models cannot use.
+"""
+
+from __future__ import annotations
+
+import json
+import struct
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import unquote
+
+from lighthouse.errors import SceneError
+
+REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
+
+
+@dataclass(frozen=True)
+class GltfMaterial:
+    """One glTF material as the file wrote it (trimesh rounds factors to 8 bits, drops samplers)."""
+
+    factor: tuple[float, float, float] | None
+    wrap: str  # repeat or clamp
+    unused: tuple[str, ...]
+
+
+@dataclass
+class FileFacts:
+    """What the checks learnt: the files read beside the mesh, and glTF materials by name."""
+
+    shown: str  # the mesh file as messages name it
+    files: list[Path] = field(default_factory=list)
+    materials: dict[str, GltfMaterial] = field(default_factory=dict)
+    node_order: list[str] = field(default_factory=list)  # glTF node names, in the file's order
+    textures: dict[str, Path] = field(default_factory=dict)  # OBJ: map_Kd by material (trimesh
+    # reads no map options such as -s, and drops such a texture)
+
+
+def _truncated(shown: str, have: int, want: int) -> SceneError:
+    return SceneError(f"mesh file {shown} is truncated: {have} of its {want} bytes")
+
+
+def _glb_json(data: bytes, shown: str) -> dict:
+    if len(data) < 20 or data[:4] != b"glTF":
+        raise SceneError(f"mesh file {shown} is not a GLB file (no binary glTF header)")
+    length = struct.unpack_from("<I", data, 8)[0]
+    if len(data) < length:
+        raise _truncated(shown, len(data), length)
+    chunk, kind = struct.unpack_from("<I4s", data, 12)
+    if kind != b"JSON" or 20 + chunk > len(data):
+        raise SceneError(f"mesh file {shown} is corrupt: its first GLB chunk is not the glTF JSON")
+    return _json(data[20 : 20 + chunk].decode("utf-8", "replace"), shown)
+
+
+def _json(text: str, shown: str) -> dict:
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as exc:
+        # Cut short: the parser ran into the end, or into it inside a string that never closes.
+        if exc.pos >= len(text.rstrip(" \t\r\n\x00")) or exc.msg.startswith("Unterminated string"):
+            raise SceneError(f"mesh file {shown} is truncated: its glTF JSON ends early") from None
+        raise SceneError(
+            f"mesh file {shown} is corrupt: malformed glTF JSON at line {exc.lineno}, column {exc.colno}"
+        ) from None
+    if not isinstance(doc, dict) or "asset" not in doc:
+        raise SceneError(f"mesh file {shown} is not glTF (its JSON has no 'asset')")
+    return doc
+
+
+def _gltf_material(m: dict, doc: dict) -> GltfMaterial:
+    pbr = m.get("pbrMetallicRoughness", {})
+    unused = []
+    if "metallicFactor" in pbr or "roughnessFactor" in pbr or "metallicRoughnessTexture" in pbr:
+        unused.append("metallic-roughness")
+    if any(m.get("emissiveFactor", [0, 0, 0])) or "emissiveTexture" in m:
+        unused.append("emissive")
+    unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
+    if m.get("alphaMode", "OPAQUE") != "OPAQUE":
+        unused.append("transparency")
+    wrap = "repeat"
+    tex = pbr.get("baseColorTexture")
+    if tex is not None:
+        sampler = (doc.get("textures") or [{}])[tex.get("index", 0)].get("sampler")
+        s = (doc.get("samplers") or [])[sampler] if sampler is not None else {}
+        modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+        wrap = "clamp" if CLAMP_TO_EDGE in modes else "repeat"
+        if MIRRORED_REPEAT in modes:
+            unused.append("mirrored-repeat wrap (drawn as repeat)")
+    factor = pbr.get("baseColorFactor")
+    return GltfMaterial(None if factor is None else tuple(float(c) for c in factor[:3]), wrap, tuple(unused))
+
+
+def _check_gltf(doc: dict, base: Path, shown: str, facts: FileFacts) -> None:
+    for kind, items in (("buffer", doc.get("buffers") or []), ("texture", doc.get("images") or [])):
+        for item in items:
+            uri = item.get("uri")
+            if uri is None or uri.startswith("data:"):
+                continue  # in the GLB's binary chunk, or embedded
+            path = base / unquote(uri)
+            if not path.is_file():
+                raise SceneError(f"mesh file {shown}: the {kind} '{unquote(uri)}' it names is missing")
+            facts.files.append(path)
+            want = item.get("byteLength", 0)
+            if kind == "buffer" and path.stat().st_size < want:
+                raise SceneError(
+                    f"mesh file {shown}: its buffer '{unquote(uri)}' is truncated: "
+                    f"{path.stat().st_size} of its {want} bytes"
+                )
+    for m in doc.get("materials") or []:
+        if "name" in m:
+            facts.materials[m["name"]] = _gltf_material(m, doc)
+    facts.node_order = [n.get("name", "") for n in doc.get("nodes") or []]
+
+
+def _obj_names(line: str, keyword: str) -> list[str]:
+    """The file names after an OBJ/MTL keyword: the whole rest of the line (names may hold spaces),
+    less map options such as ``-s 1 1 1``."""
+    rest = line[len(keyword) :].strip()
+    while rest.startswith("-"):
+        parts = rest.split()
+        arity = {"-bm": 1, "-blendu": 1, "-blendv": 1, "-clamp": 1, "-mm": 2, "-o": 3, "-s": 3, "-t": 3}
+        rest = " ".join(parts[1 + arity.get(parts[0], 1) :])
+    return [rest] if rest else []
+
+
+def _check_obj(path: Path, shown: str, facts: FileFacts) -> None:
+    text = path.read_text(encoding="utf-8", errors="replace")
+    for line in text.splitlines():
+        if not line.startswith("mtllib"):
+            continue
+        names = _obj_names(line, "mtllib")
+        pieces = names[0].split() if names else []
+        here = [(path.parent / n).is_file() for n in pieces]
+        if names and not (path.parent / names[0]).is_file() and any(here):
+            names = pieces  # several libraries on one line (else one name with spaces)
+        for name in names:
+            lib = path.parent / name
+            if not lib.is_file():
+                raise SceneError(f"mesh file {shown}: the material library '{name}' it names is missing")
+            facts.files.append(lib)
+            material = ""
+            for mline in lib.read_text(encoding="utf-8", errors="replace").splitlines():
+                if mline.strip().startswith("newmtl"):
+                    material = mline.strip()[len("newmtl") :].strip()
+                if mline.strip().startswith("map_Kd"):
+                    for tex in _obj_names(mline.strip(), "map_Kd"):
+                        tpath = lib.parent / tex.replace("\\", "/")
+                        if not tpath.is_file():
+                            raise SceneError(
+                                f"mesh file {shown}: the texture '{tex}' (map_Kd in {name}) is missing"
+                            )
+                        facts.files.append(tpath)
+                        facts.textures[material] = tpath
+
+
+def _check_stl(data: bytes, shown: str) -> None:
+    head = data[:1024].lstrip()
+    if head.startswith(b"solid") and b"facet" in data[:4096]:
+        return  # ASCII STL
+    if len(data) < 84:
+        raise SceneError(f"mesh file {shown} is truncated: {len(data)} bytes, shorter than an STL header")
+    count = struct.unpack_from("<I", data, 80)[0]
+    if len(data) < 84 + 50 * count:
+        raise _truncated(shown, len(data), 84 + 50 * count)
+
+
+def check_mesh_file(path: Path, shown: str) -> FileFacts:
+    """Raise SceneError (without location) for what would make trimesh fail or drop data silently."""
+    facts = FileFacts(shown)
+    suffix = path.suffix.lower()
+    if suffix == ".glb":
+        doc = _glb_json(path.read_bytes(), shown)
+        _check_gltf(doc, path.parent, shown, facts)
+    elif suffix == ".gltf":
+        doc = _json(path.read_text(encoding="utf-8", errors="replace"), shown)
+        _check_gltf(doc, path.parent, shown, facts)
+    elif suffix == ".obj":
+        _check_obj(path, shown, facts)
+    elif suffix == ".stl":
+        _check_stl(path.read_bytes(), shown)
+    return facts

@@ -1,0 +1,198 @@
+"""A mesh file read with trimesh as its parts: each node's triangles, its transform within the
+file, and the material the file gives it (colour, texture, vertex colours).
+
+Colour spaces follow each format's own rule: glTF's base colour factor and COLOR_0 are linear (the
+glTF spec); an OBJ's ``Kd`` and the 8-bit vertex colours of PLY and OBJ are display (sRGB) values
+and are decoded, as three.js's MTLLoader and PLYLoader do. Textures stay sRGB images (the GPU and
+the albedo path decode them).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse.errors import SceneError
+from lighthouse.scene.geometry import MeshData, face_normals, is_closed, normalize_rows
+from lighthouse.scene.mesh_checks import FileFacts, check_mesh_file
+
+
+@dataclass(frozen=True, eq=False)
+class FileMaterial:
+    """What the file says a part's surface is; None where it says nothing."""
+
+    name: str | None
+    color: tuple[float, float, float] | None  # linear RGB
+    image: np.ndarray | None  # (H, W, 4) uint8 sRGB, row 0 at the top
+    wrap: str  # repeat or clamp
+    unused: tuple[str, ...] = ()  # features the lighting models cannot use (metallic-roughness, ...)
+
+
+@dataclass(frozen=True, eq=False)
+class FilePart:
+    name: str
+    mesh: MeshData  # the file's normals where it has them (has_normals), else face-averaged
+    has_normals: bool
+    matrix: np.ndarray  # 4x4, the part's place in the file (node transforms composed)
+    material: FileMaterial | None
+
+
+@dataclass(frozen=True, eq=False)
+class MeshFile:
+    path: Path
+    parts: tuple[FilePart, ...]
+    files: tuple[Path, ...]  # every file read: the mesh, buffers, material libraries, textures
+
+
+def srgb_decode(c: np.ndarray) -> np.ndarray:
+    """sRGB-encoded values in [0, 1] to linear (IEC 61966-2-1)."""
+    c = np.asarray(c, dtype=np.float64)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+@contextlib.contextmanager
+def _quiet():
+    """trimesh logs warnings and tracebacks (a missing optional package, an unreadable texture)
+    through ``logging``; a successful load must print nothing, and failures are ours to word."""
+    names = ["trimesh"] + [n for n in logging.Logger.manager.loggerDict if n.startswith("trimesh.")]
+    loggers = [logging.getLogger(n) for n in names]  # a disabled parent does not stop its children
+    old = [log.disabled for log in loggers]
+    for log in loggers:
+        log.disabled = True
+    try:
+        yield
+    finally:
+        for log, was in zip(loggers, old, strict=True):
+            log.disabled = was
+
+
+def _rgba(image) -> np.ndarray:
+    a = np.ascontiguousarray(np.asarray(image.convert("RGBA"), dtype=np.uint8))
+    a.setflags(write=False)
+    return a
+
+
+def _material(visual, facts: FileFacts, gltf: bool) -> FileMaterial | None:
+    m = getattr(visual, "material", None)
+    if m is None:
+        return None
+    name = getattr(m, "name", None)
+    if hasattr(m, "baseColorFactor"):  # PBRMaterial (glTF)
+        known = facts.materials.get(name)
+        factor = getattr(m, "baseColorFactor", None)
+        color = known.factor if known is not None else None
+        if color is None and factor is not None:
+            color = tuple(float(c) / 255 for c in np.asarray(factor)[:3])
+        color = color or (1.0, 1.0, 1.0)  # glTF's default factor: the texture (or white) as it is
+        tex = getattr(m, "baseColorTexture", None)
+        unused = known.unused if known is not None else ()
+        wrap = known.wrap if known is not None else "repeat"
+        return FileMaterial(name, color, None if tex is None else _rgba(tex), wrap, unused)
+    diffuse = getattr(m, "diffuse", None)  # SimpleMaterial (OBJ's Kd, 8-bit)
+    color = None if diffuse is None else tuple(srgb_decode(np.asarray(diffuse)[:3] / 255).tolist())
+    image = getattr(m, "image", None)
+    if image is None and name in facts.textures:
+        from PIL import Image
+
+        try:
+            with Image.open(facts.textures[name]) as im:
+                return FileMaterial(name, color, _rgba(im), "repeat")
+        except OSError:
+            raise SceneError(
+                f"mesh file {facts.shown}: the texture '{facts.textures[name].name}' (material '{name}') "
+                "is not a readable image"
+            ) from None
+    return FileMaterial(name, color, None if image is None else _rgba(image), "repeat")
+
+
+def _part(name: str, geom, matrix: np.ndarray, facts: FileFacts, gltf: bool) -> FilePart | None:
+    faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+    if len(faces) == 0:
+        return None
+    positions = np.asarray(geom.vertices, dtype=np.float64)
+    visual = getattr(geom, "visual", None)
+    kind = getattr(visual, "kind", None)
+    uv = getattr(visual, "uv", None)
+    uvs = None if uv is None or len(uv) != len(positions) else np.asarray(uv, dtype=np.float64)
+    colors = None
+    if kind == "vertex":
+        colors = np.asarray(visual.vertex_colors, dtype=np.float64)[:, :3] / 255
+    elif kind == "face":  # one colour per face: every corner its own vertex
+        colors = np.repeat(np.asarray(visual.face_colors, dtype=np.float64)[:, :3] / 255, 3, axis=0)
+        positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1, 2)
+        faces = np.arange(faces.size).reshape(-1, 3)
+    if colors is not None and not gltf:
+        colors = srgb_decode(colors)
+    # trimesh keeps the normals a file gave in its cache; reading vertex_normals otherwise computes them.
+    has_normals = "vertex_normals" in geom._cache and kind != "face"
+    normals = np.asarray(geom.vertex_normals, dtype=np.float64) if has_normals else None
+    if normals is None:
+        normals = np.zeros_like(positions)
+        np.add.at(normals, faces, face_normals(positions, faces)[:, None, :])
+        normals = normalize_rows(normals)  # a stand-in: normals: auto creases them (meshes.py)
+    mesh = MeshData.build(positions, normals, faces, uvs, is_closed(positions, faces), colors)
+    material = _material(visual, facts, gltf) if kind not in ("vertex", "face") else None
+    return FilePart(name, mesh, has_normals, np.asarray(matrix, dtype=np.float64), material)
+
+
+def _file_index(node: str, order: list[str]) -> int:
+    """The glTF node index behind a trimesh node name: its name, or for an unnamed node trimesh's
+    ``<index>`` (``<index>_<k>`` for each primitive of a mesh with several)."""
+    base = node if node in order else node.rsplit("_", 1)[0]
+    if base in order:
+        return order.index(base)
+    return int(base) if base.isdigit() else len(order)
+
+
+def _named(found: list[tuple[str, FilePart]], order: list[str], path: Path, gltf: bool) -> list[FilePart]:
+    """Parts named for --set and explain: a glTF node's name; an unnamed node's mesh name (trimesh's
+    geometry name), numbered where it repeats; the one part of an OBJ, PLY or STL the file's stem."""
+    if not gltf and len(found) == 1:
+        return [replace(found[0][1], name=path.stem)]
+    named = {n for n in order if n}
+    out, seen = [], set()
+    for geom, part in found:
+        name = part.name if part.name in named or part.name.rsplit("_", 1)[0] in named else geom
+        unique, k = name, 2
+        while unique in seen:
+            unique, k = f"{name}_{k}", k + 1
+        seen.add(unique)
+        out.append(replace(part, name=unique))
+    return out
+
+
+def load_mesh_file(path: Path, shown: str) -> MeshFile:
+    """Read a mesh file's parts; raises SceneError (without location) on failure."""
+    facts = check_mesh_file(path, shown)
+    import trimesh  # heavy (about 0.4 s): only scenes with mesh files pay for it
+
+    gltf = path.suffix.lower() in (".glb", ".gltf")
+    fmt = path.suffix[1:].upper()
+    with _quiet():
+        try:
+            scene = trimesh.load_scene(str(path), process=False)
+        except Exception:  # trimesh raises many types for unreadable files; none of it is for the user
+            raise SceneError(
+                f"mesh file {shown} is not a readable {fmt} file (truncated or corrupt)"
+            ) from None
+        found, built = [], {}
+        for node in scene.graph.nodes_geometry:
+            matrix, geom_name = scene.graph[node]
+            if geom_name not in built:  # nodes sharing a mesh share its arrays (and GPU buffers)
+                built[geom_name] = _part(node, scene.geometry[geom_name], np.eye(4), facts, gltf)
+            if built[geom_name] is not None:
+                part = replace(built[geom_name], name=node, matrix=np.asarray(matrix, dtype=np.float64))
+                found.append((_file_index(node, facts.node_order), geom_name, part))
+    if not found:
+        raise SceneError(f"mesh file {shown} has no faces")
+    # Parts in the file's node order (trimesh's graph has its own), so explain and --set read as the file.
+    found.sort(key=lambda f: f[0])
+    parts = _named([(geom, part) for _, geom, part in found], facts.node_order, path, gltf)
+    areas = [np.linalg.norm(face_normals(p.mesh.positions, p.mesh.faces), axis=1) for p in parts]
+    if not any(np.any(a > 0) for a in areas):
+        raise SceneError(f"mesh file {shown} has no face of non-zero area")
+    return MeshFile(path, tuple(parts), (path, *facts.files))
