@@ -66,3 +66,7 @@ readme-images: setup
 		--size 176x176 -o docs/images/sheet_npr.png
 	$(LH) compare scenes/outline_hull.yaml --vary outline.method=hull,wireframe,sobel,canny \
 		--size 240x180 -o docs/images/sheet_outlines.png
+	$(LH) compare scenes/truck.yaml --vary shading.model=lambert,half-lambert,phong,blinn-phong,cel,gooch,cel-gooch \
+		--size 240x180 -o docs/images/sheet_truck_models.png
+	$(LH) compare scenes/truck.yaml --vary outline.method=hull,wireframe,sobel,canny --set shading.model=cel \
+		--size 240x180 -o docs/images/sheet_truck_outlines.png

@@ -8,4 +8,4 @@ objects:
   - {name: floor, mesh: plane, scale: 2.5, translate: [0, -0.8, 0], material: {color: [1, 1, 1], ks: 0.1, albedo_map: textures/checker.png}}
   - {name: ball, mesh: sphere, detail: 48, scale: 0.8, material: {color: [1, 1, 1], albedo_map: textures/checker.png},
      shading: {model: cel, ramp: {image: ramps/warm.png}}, outline: {method: hull, width: 3}}
-render: {size: [480, 360], samples: 4}
+render: {size: [480, 360], samples: 4, background: [0.16, 0.17, 0.22]}

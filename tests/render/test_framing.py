@@ -36,13 +36,13 @@ def test_a_unit_scene_uses_the_fitted_planes_documented(session):
 @pytest.mark.parametrize("scale", [1e-4, 0.04, 305.0, 1e6])
 def test_the_same_sphere_at_any_scale_renders_the_same_image(session, scale):
     """The framed camera, its planes and the default light all scale with the scene: the image of a
-    sphere 1e-4 or 1e6 across is the unit sphere's, to a step (today's defaults 0.1/100 clipped both)."""
+    sphere 1e-4 or 1e6 across is the unit sphere's, to 0.05 of a step (fixed 0.1/100 planes clipped both)."""
     unit = session.render(resolve(scene_from_text(sphere_scene(1))))
     scaled_scene = resolve(scene_from_text(sphere_scene(scale, translate=(3 * scale, -scale, 0))))
     assert not scaled_scene.warnings
     scaled = session.render(scaled_scene)
     assert session.frame.covered
-    assert np.abs(scaled - unit).max() < 1.5 / 255, np.abs(scaled - unit).max()
+    assert np.abs(scaled - unit).max() < 0.05 / 255, np.abs(scaled - unit).max()  # measured 0.004 steps
 
 
 def test_the_bounds_fill_at_most_ninety_percent_of_a_wide_frame(session):
