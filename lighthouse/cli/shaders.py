@@ -21,7 +21,7 @@ from lighthouse.cli.options import glsl_option, set_option
 def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None, only_list: bool) -> None:
     """Print the assembled vertex and fragment sources of each distinct program SCENE compiles."""
     from lighthouse.scene import load_scene, resolve
-    from lighthouse.shaders import FORWARD_STAGES, assemble, program_features, search_path
+    from lighthouse.shaders import FORWARD_STAGES, assemble, program_features, scene_glsl_dir, search_path
 
     resolved = resolve(load_scene(scene, sets))
     programs: dict[tuple, tuple] = {}
@@ -34,9 +34,7 @@ def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None,
         if only_list:
             continue
         for stage in FORWARD_STAGES:
-            folder = glsl_dir or (
-                resolved.file.base / resolved.file.scene.shaders if resolved.file.scene.shaders else None
-            )
+            folder = glsl_dir or scene_glsl_dir(resolved.file)  # checked like a render's roots
             src = assemble(stage, f.defines(), search_path(folder))
             click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
             click.echo(src.source)

@@ -1,5 +1,6 @@
 """What a scene depends on: the scene file, the files it references, and the GLSL files of its
-programs (from the include graph the assembler recorded)."""
+programs (from the include graph the assembler recorded); and the folders that watching them
+takes."""
 
 from __future__ import annotations
 
@@ -35,9 +36,24 @@ def _sidecars(path: Path) -> list[Path]:
         return []  # what is missing or broken is the render's to report; the file itself is watched
 
 
-def watch_roots(files: set[Path], dirs: set[Path]) -> set[Path]:
-    """The folders to watch: each file's folder (so a file deleted and written again, as editors
-    save, is still seen) and the GLSL folders, minus any inside another."""
-    roots = {f.parent for f in files} | set(dirs)
-    roots = {r for r in roots if r.exists()}
-    return {r for r in roots if not any(o != r and o in r.parents for o in roots)}
+def watch_folders(files: set[Path], user_dirs: set[Path]) -> set[Path]:
+    """The folders to watch, each one alone (never recursively): each file's folder (so that a file
+    deleted and written again, as editors save, is still seen), each user GLSL folder, and in it
+    the folder where a new override of a GLSL file in use would appear (or, while that does not
+    exist, the nearest one above it that does, where the missing folder's creation shows). A
+    huge folder tree named as ``shaders:`` costs as many watches as the scene uses files."""
+    from lighthouse.shaders import builtin_glsl_dir
+
+    folders = {f.parent for f in files} | set(user_dirs)
+    roots = (*user_dirs, builtin_glsl_dir())
+    for f in files:
+        for root in roots:
+            if root not in f.parents:
+                continue
+            rel = f.parent.relative_to(root)
+            for user in user_dirs:
+                folder = user / rel
+                while folder != user and not folder.is_dir():
+                    folder = folder.parent
+                folders.add(folder)
+    return {d for d in folders if d.is_dir()}

@@ -1,10 +1,22 @@
 """The live page: a small HTTP server on 127.0.0.1 serving one page, its script, the current image
-and a server-sent event stream; nothing else of the disk is reachable (exact paths only)."""
+and a server-sent event stream; nothing else of the disk is reachable (exact paths only).
+
+Loopback in fact, not only in its address: a request whose Host is not this server's loopback
+name and port is refused, so that a web page whose name was re-bound to 127.0.0.1 (DNS
+rebinding) reads nothing. The image carries pixels alone (the scene text a PNG written by render
+keeps is stripped). Every connection has a timeout and a thread, and both their number and the
+event streams' are bounded; a client that goes away is a debug line, never a traceback."""
 
 from __future__ import annotations
 
+import errno
 import json
+import logging
+import socket
+import struct
+import sys
 import threading
+import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 
@@ -14,6 +26,34 @@ STATIC = {
     "/": ("index.html", "text/html; charset=utf-8"),
     "/app.js": ("app.js", "text/javascript; charset=utf-8"),
 }
+CLIENT_TIMEOUT_S = 5.0  # a client silent (or not reading) this long is dropped
+MAX_EVENT_CLIENTS = 32  # open event streams (one per open page); more get a 503
+MAX_CONNECTIONS = 64  # connections at once, each a thread; more get a 503 from the accept loop
+BACKLOG = 1024  # connections the kernel queues before accept (capped by net.core.somaxconn)
+KEEPALIVE_S = 10.0  # an event stream's comment line when nothing changed, so a dead peer shows
+ACCEPT_BACKOFF_S = (0.05, 1.0)  # out of file descriptors: the accept loop's first and longest pause
+HOSTS = ("127.0.0.1", "localhost", "[::1]")
+TEXT_CHUNKS = {b"tEXt", b"iTXt", b"zTXt"}
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+log = logging.getLogger(__name__)
+
+
+def pixels_only(png: bytes) -> bytes:
+    """``png`` without its text chunks (render embeds the scene in one): the page needs pixels.
+    Bytes that are not a PNG pass unchanged; a truncated chunk ends the image there."""
+    if not png.startswith(PNG_SIGNATURE):
+        return png
+    out, at = [PNG_SIGNATURE], len(PNG_SIGNATURE)
+    while at + 8 <= len(png):
+        (length,) = struct.unpack(">I", png[at : at + 4])
+        end = at + 12 + length
+        if end > len(png):
+            break
+        if png[at + 4 : at + 8] not in TEXT_CHUNKS:
+            out.append(png[at:end])
+        at = end
+    return b"".join(out)
 
 
 class LiveState:
@@ -28,6 +68,7 @@ class LiveState:
         self.closed = False
 
     def publish(self, version: int, png: bytes | None, error: str | None, line: str) -> None:
+        png = pixels_only(png) if png is not None else None  # once per image, not per request
         with self.cond:
             self.version, self.error, self.line = version, error, line
             if png is not None:
@@ -50,25 +91,40 @@ def _static(name: str) -> bytes:
 class Handler(BaseHTTPRequestHandler):
     state: LiveState  # set on the class made per server
     server_version = "lighthouse"
+    timeout = CLIENT_TIMEOUT_S  # set on the socket before the request is read: reads and writes
 
     def log_message(self, fmt, *args) -> None:  # quiet: the watcher prints its own lines
-        pass
+        log.debug("live page %s: " + fmt, self.client_address[1], *args)
 
     def _send(self, code: int, body: bytes, ctype: str, extra: dict | None = None) -> None:
         self.send_response(code)
         self.send_header("Content-Type", ctype)
         self.send_header("Content-Length", str(len(body)))
         self.send_header("Cache-Control", "no-store")
+        self.send_header("X-Content-Type-Options", "nosniff")
         for k, v in (extra or {}).items():
             self.send_header(k, v)
         self.end_headers()
         self.wfile.write(body)
 
+    def _host_ok(self) -> bool:
+        """Whether the request names this server as the page did: a loopback name and our port."""
+        hosts = self.headers.get_all("Host") or []
+        port = self.server.server_address[1]
+        names = {f"{h}:{port}" for h in HOSTS} | (set(HOSTS) if port == 80 else set())  # 80: no port
+        return len(hosts) == 1 and hosts[0].strip().lower() in names
+
     def do_GET(self) -> None:
+        if not self._host_ok():
+            port = self.server.server_address[1]
+            body = f"misdirected request: this server answers to 127.0.0.1:{port} and localhost:{port}\n"
+            self._send(421, body.encode(), "text/plain; charset=utf-8")
+            return
         path = self.path.split("?", 1)[0]
         if path in STATIC:
             name, ctype = STATIC[path]
-            self._send(200, _static(name), ctype)
+            # No other site may frame the page (nor click through it).
+            self._send(200, _static(name), ctype, {"Content-Security-Policy": "frame-ancestors 'none'"})
         elif path == "/image.png":
             with self.state.cond:
                 png = self.state.png
@@ -77,7 +133,14 @@ class Handler(BaseHTTPRequestHandler):
             else:
                 self._send(200, png, "image/png")
         elif path == "/events":
-            self._events()
+            if not self.server.event_slots.acquire(blocking=False):
+                body = f"too many live pages open ({MAX_EVENT_CLIENTS} at most): close one and reload\n"
+                self._send(503, body.encode(), "text/plain; charset=utf-8", {"Retry-After": "5"})
+                return
+            try:
+                self._events()
+            finally:
+                self.server.event_slots.release()
         else:
             self._send(404, b"not found\n", "text/plain")
 
@@ -87,33 +150,93 @@ class Handler(BaseHTTPRequestHandler):
         self.send_header("Cache-Control", "no-store")
         self.end_headers()
         seen = -1
+        while True:
+            with self.state.cond:
+                if self.state.version == seen and not self.state.closed:
+                    self.state.cond.wait(timeout=KEEPALIVE_S)
+                if self.state.closed:
+                    return
+                version, message = self.state.version, self.state.message()
+            if version != seen:
+                self.wfile.write(f"data: {message}\n\n".encode())
+                seen = version
+            else:
+                self.wfile.write(b": keep-alive\n\n")
+            self.wfile.flush()
+
+
+class LiveServer(ThreadingHTTPServer):
+    """The threading server with its limits: a larger backlog, a bounded number of connections
+    and event streams, an accept loop that pauses when out of file descriptors, and clients that
+    go away logged at debug level instead of printed as tracebacks."""
+
+    request_queue_size = BACKLOG
+    daemon_threads = True
+
+    def __init__(self, address, handler) -> None:
+        self.connections = threading.BoundedSemaphore(MAX_CONNECTIONS)
+        self.event_slots = threading.BoundedSemaphore(MAX_EVENT_CLIENTS)
+        self._pause = 0.0
+        super().__init__(address, handler)
+
+    def get_request(self):
         try:
-            while True:
-                with self.state.cond:
-                    if self.state.version == seen and not self.state.closed:
-                        self.state.cond.wait(timeout=10)
-                    if self.state.closed:
-                        return
-                    version, message = self.state.version, self.state.message()
-                if version != seen:
-                    self.wfile.write(f"data: {message}\n\n".encode())
-                    seen = version
-                else:
-                    self.wfile.write(b": keep-alive\n\n")
-                self.wfile.flush()
-        except (BrokenPipeError, ConnectionResetError):
+            request = super().get_request()
+        except OSError as exc:
+            # The listening socket stays readable while the connection waits in the backlog: without
+            # a pause the serve loop would retry at once, forever, at full CPU.
+            if exc.errno in (errno.EMFILE, errno.ENFILE, errno.ENOBUFS, errno.ENOMEM):
+                self._pause = min(max(self._pause * 2, ACCEPT_BACKOFF_S[0]), ACCEPT_BACKOFF_S[1])
+                log.debug("live page: accept: %s; pausing %.2f s", exc.strerror, self._pause)
+                time.sleep(self._pause)
+            raise
+        self._pause = 0.0
+        return request
+
+    def process_request(self, request, client_address) -> None:
+        if not self.connections.acquire(blocking=False):
+            _refuse_busy(request)
+            self.shutdown_request(request)
             return
+        try:
+            super().process_request(request, client_address)
+        except BaseException:
+            self.connections.release()  # no thread started to release it
+            raise
+
+    def process_request_thread(self, request, client_address) -> None:
+        try:
+            super().process_request_thread(request, client_address)
+        finally:
+            self.connections.release()
+
+    def handle_error(self, request, client_address) -> None:
+        exc = sys.exc_info()[1]
+        if isinstance(exc, OSError):  # reset, broken pipe, timed out: the client went away
+            log.debug("live page client %s went away: %s", client_address[1], exc)
+        else:  # a fault of ours: one line, not the request's traceback in the watch terminal
+            log.error("live page: %s: %s", type(exc).__name__, exc)
+
+
+def _refuse_busy(request: socket.socket) -> None:
+    """A 503 written without waiting (the accept loop must not block on a client)."""
+    body = f"too many connections ({MAX_CONNECTIONS} at most)\n".encode()
+    head = f"HTTP/1.0 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: {len(body)}\r\n"
+    try:
+        request.setblocking(False)
+        request.send(head.encode() + b"Retry-After: 5\r\n\r\n" + body)
+    except OSError:
+        pass
 
 
 def serve(state: LiveState, port: int) -> ThreadingHTTPServer:
     """Start the server on 127.0.0.1:port (0: a free port) in a daemon thread."""
     handler = type("LiveHandler", (Handler,), {"state": state})
     try:
-        server = ThreadingHTTPServer(("127.0.0.1", port), handler)
+        server = LiveServer(("127.0.0.1", port), handler)
     except OSError as exc:
         raise SceneError(
             f"--serve {port}: cannot listen on 127.0.0.1:{port} ({exc.strerror}); --serve 0 picks a free port"
         ) from None
-    server.daemon_threads = True
     threading.Thread(target=server.serve_forever, name="lighthouse-serve", daemon=True).start()
     return server

@@ -1,20 +1,18 @@
-"""The watch loop: watchfiles on the folders of every dependency, debounced, relevant changes
-handed to the renderer; the folders are re-derived after each change (an include may be new)."""
+"""The watch loop: watchfiles on the folders of every dependency, each folder alone (never a
+recursive tree: a scene's ``shaders:`` folder may hold anything), debounced, relevant changes
+handed to the renderer; the folders are re-derived after each change (an include may be new, a
+folder where an override will appear may have been made)."""
 
 from __future__ import annotations
 
 import time
 from pathlib import Path
 
-from lighthouse.live.deps import watch_roots
+from lighthouse.live.deps import watch_folders
 
 STEP_MS = 20  # quiet time that ends a burst of events (an editor's temp file, rename, chmod)
 DEBOUNCE_MS = 400  # longest a burst is grouped
 COARSE_NS = 1_000_000_000  # allowance for file systems whose timestamps are coarser than the clock
-
-
-def _within(path: Path, roots: set[Path]) -> bool:
-    return path in roots or any(r in path.parents for r in roots)
 
 
 def _written_since(path: Path, ns: int) -> bool:
@@ -24,25 +22,38 @@ def _written_since(path: Path, ns: int) -> bool:
         return False
 
 
+def _unseen(live, folders: set[Path], since_ns: int) -> set[Path]:
+    """Relevant files in newly watched ``folders`` written since ``since_ns``: they were read (or
+    not yet there) before anything watched them."""
+    found = {f for f in live.files() if f.parent in folders}
+    for folder in folders:
+        try:
+            found |= {f.resolve() for f in folder.iterdir() if live.relevant(f.resolve())}
+        except OSError:
+            continue
+    return {f for f in found if _written_since(f, since_ns)}
+
+
 def watch(live, report, stop_event=None, ready=None) -> None:
     """Call ``report(outcome)`` after every relevant change, until ``stop_event`` or Ctrl-C;
     ``ready()`` once the folders are being watched (edits from then on are seen)."""
     import watchfiles
 
-    def watcher(roots: set[Path]):
+    def watcher(folders: set[Path]):
         # yield_on_timeout: an empty set now and then, the first one once the watcher is running.
         return watchfiles.watch(
-            *roots,
+            *sorted(folders),
             step=STEP_MS,
             debounce=DEBOUNCE_MS,
             stop_event=stop_event,
             raise_interrupt=True,
             rust_timeout=100,
             yield_on_timeout=True,
+            recursive=False,
         )
 
-    roots = watch_roots(live.files(), live.glsl_dirs())
-    current = watcher(roots)
+    folders = watch_folders(live.files(), live.glsl_dirs())
+    current = watcher(folders)
     try:
         changes = None
         while True:
@@ -53,29 +64,32 @@ def watch(live, report, stop_event=None, ready=None) -> None:
             if not changes and ready is not None:
                 ready()
                 ready = None
+            if not changes:
+                changes = None
+                continue
             relevant = {p for p in (Path(c[1]).resolve() for c in changes) if live.relevant(p)}
             changes = None
-            if not relevant:
-                continue
             start = time.time_ns()
-            report(live.update(relevant))
-            needed = watch_roots(live.files(), live.glsl_dirs())
+            if relevant:
+                report(live.update(relevant))
+            needed = watch_folders(live.files(), live.glsl_dirs())
             # Fewer folders (an error dropped programs) keep this watcher. A new folder needs a new
             # watcher: it runs once it first answers, and only then does the old one stop, after
             # handing over what it saw meanwhile, so that no edit in the old folders is lost. The
             # files of the new folders were read before anything watched them: those written since
             # the update began are taken as changed.
-            if not all(_within(r, roots) for r in needed):
-                new = watcher(needed)
-                first = next(new, None)
-                if first is None:
-                    return  # stopped
-                old, current = current, new
-                try:
-                    last = next(old, None) or set()
-                finally:
-                    old.close()
-                unseen = {f for f in live.files() if not _within(f, roots) and _written_since(f, start)}
-                changes, roots = first | last | {(None, str(f)) for f in unseen}, needed
+            if needed <= folders:
+                continue
+            new = watcher(needed)
+            first = next(new, None)
+            if first is None:
+                return  # stopped
+            old, current = current, new
+            try:
+                last = next(old, None) or set()
+            finally:
+                old.close()
+            unseen = _unseen(live, needed - folders, start)
+            changes, folders = first | last | {(None, str(f)) for f in unseen}, needed
     finally:
         current.close()

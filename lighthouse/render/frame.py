@@ -69,13 +69,12 @@ class Frame:
             )
 
     def _use_roots(self, scene: ResolvedScene) -> None:
-        folder = scene.file.scene.shaders
-        if self.search is not None or folder is None:
+        from lighthouse.shaders import scene_glsl_dir, search_path
+
+        if self.search is not None or scene.file.scene.shaders is None:  # --glsl wins over shaders:
             self.programs.search = self.search
             return
-        from lighthouse.shaders import search_path
-
-        self.programs.search = search_path(scene.file.base / folder)
+        self.programs.search = search_path(scene_glsl_dir(scene.file))
 
     def prepare(self, scene: ResolvedScene) -> None:
         """Compile every program the scene needs (separately timed by the bench)."""

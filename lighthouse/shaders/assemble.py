@@ -4,10 +4,16 @@
 An include resolves relative to the including file, then in each search directory in order (a
 user directory first, then the built-in ``glsl/``). Each file is included once; a cycle is an
 error naming its chain. The result lists every file used, for the watcher.
+
+The search directories are a sandbox: an include that would leave them (an absolute path, a
+``..`` that climbs out, a symlink pointing elsewhere) is an error naming the include, decided on
+the resolved path before anything is read, so no file outside them reaches an error message.
 """
 
 from __future__ import annotations
 
+import errno
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,17 +59,56 @@ def display_path(path: Path, roots: tuple[Path, ...] = ()) -> str:
     return str(path)
 
 
+class EscapeError(ValueError):
+    """An include naming a file outside the GLSL roots (the reason, in words)."""
+
+
+def inside(path: Path, roots: tuple[Path, ...]) -> bool:
+    """Whether ``path`` lies within one of ``roots`` (compared as given: resolve both first to
+    follow symlinks, or normalise both to compare the names alone)."""
+    return any(path == r or r in path.parents for r in roots)
+
+
 def find_file(name: str, search: tuple[Path, ...], from_dir: str = "") -> tuple[Path, str] | None:
     """(file, logical name) of an include: relative to the including file's folder, then to each
     root; the roots are layered (a user folder over the built-in glsl/), so a chunk is overridden
-    by name even when a built-in file includes it."""
-    logical = [f"{from_dir}/{name}" if from_dir else name, name]
-    for rel in dict.fromkeys(logical):
+    by name even when a built-in file includes it. Raises EscapeError for a name that would leave
+    the roots, decided on the names and the resolved paths before any candidate is opened."""
+    if Path(name).is_absolute() or Path(name).drive:
+        raise EscapeError("an absolute path")
+    if "\0" in name:
+        return None  # no file has such a name (and the OS refuses to look one up)
+    real_roots = tuple(r.resolve() for r in search)
+    climbed = looked = False
+    for rel in dict.fromkeys([f"{from_dir}/{name}" if from_dir else name, name]):
         for root in search:
             candidate = root / rel
-            if candidate.is_file():
-                return candidate.resolve(), Path(rel).as_posix()
+            if not inside(Path(os.path.normpath(candidate)), (Path(os.path.normpath(root)),)):
+                climbed = True  # '..' out of this root: never a candidate
+                continue
+            looked = True
+            try:
+                real = candidate.resolve()
+                is_file = real.is_file()
+            except RuntimeError:  # Python < 3.13 reports a symlink loop so
+                raise EscapeError("a symlink loop") from None
+            except OSError as exc:  # a name too long: no such file here
+                if exc.errno == errno.ELOOP:
+                    raise EscapeError("a symlink loop") from None
+                continue
+            if not inside(real, real_roots):
+                raise EscapeError("a symlink to a file elsewhere")
+            if is_file:
+                return real, Path(rel).as_posix()
+    if climbed and not looked:  # a '..' that some root holds is only missing
+        raise EscapeError("its '..' climbs out of them")
     return None
+
+
+def shown_name(name: str, limit: int = 80) -> str:
+    """An include's name as a message quotes it: printable, and cut at ``limit`` characters."""
+    name = name.encode("unicode_escape").decode("ascii") if not name.isprintable() else name
+    return name if len(name) <= limit else f"{name[: limit - 1]}… ({len(name)} characters)"
 
 
 def line_directive(file_id: int, line: int) -> str:
@@ -87,7 +132,10 @@ def define_lines(defines: dict[str, str | int | None]) -> list[str]:
 def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = None) -> Assembled:
     """The complete source for ``stage_file`` (found in ``search``) specialised by ``defines``."""
     search = search or (builtin_glsl_dir(),)
-    found = find_file(stage_file, search)
+    try:
+        found = find_file(stage_file, search)
+    except EscapeError as exc:
+        raise ShaderError(f"shader file {stage_file!r} is outside the GLSL folders: {exc}") from None
     if found is None:
         raise ShaderError(f"shader file not found: {stage_file} (searched {', '.join(map(str, search))})")
     files: list[Path] = []
@@ -117,9 +165,14 @@ def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = N
                 continue
             here = f"{display_path(path, search)}:{number}"
             parent = Path(logical).parent.as_posix()
-            target = find_file(m.group(1), search, "" if parent == "." else parent)
+            try:
+                target = find_file(m.group(1), search, "" if parent == "." else parent)
+            except EscapeError as exc:
+                folders = ", ".join(f"{r.name}/" for r in search)
+                what = f'#include "{shown_name(m.group(1))}"'
+                raise ShaderError(f"{here}: {what} is outside the GLSL folders ({folders}): {exc}") from None
             if target is None:
-                raise ShaderError(f'{here}: #include "{m.group(1)}" not found')
+                raise ShaderError(f'{here}: #include "{shown_name(m.group(1))}" not found')
             include(*target, (*stack, path), here)
             out.append(line_directive(file_id, number + 1))
 
