@@ -19,7 +19,8 @@ from lighthouse.cli.options import glsl_option, set_option
     "out",
     type=click.Path(path_type=Path, dir_okay=False),
     default=None,
-    help="The image kept up to date (default <scene stem>.png here).",
+    help="The image kept up to date: a .png or .exr file, or a name the scene's format's suffix is "
+    "added to (default <scene stem>.png here).",
 )
 @glsl_option
 @set_option
@@ -40,8 +41,13 @@ def command(
     """Watch SCENE and everything it uses; re-render on every change until Ctrl-C."""
     from lighthouse.live.renderer import LiveRenderer
     from lighthouse.live.watch import watch
+    from lighthouse.output.targets import file_target
 
-    live = LiveRenderer(scene, out or Path(f"{scene.stem}.png"), glsl_dir, app.backend, sets)
+    # -o as render reads it (its suffix names the format, or the scene's format adds one), checked
+    # before the first render; LiveRenderer writes through the same rule.
+    target = file_target(out, None).path if out else Path(f"{scene.stem}.png")
+    live = LiveRenderer(scene, target, glsl_dir, app.backend, sets)
+    live.traceback = app.traceback
     state = server = None
     if port is not None:
         from lighthouse.live.server import LiveState, serve

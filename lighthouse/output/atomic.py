@@ -13,6 +13,8 @@ import secrets
 from contextlib import contextmanager
 from pathlib import Path
 
+from lighthouse.signals import held
+
 
 def _create_temporary(path: Path) -> Path:
     """A new empty file beside ``path`` whose mode the umask decides (O_EXCL: never an existing one)."""
@@ -29,12 +31,17 @@ def _create_temporary(path: Path) -> Path:
 
 @contextmanager
 def atomic_path(path: Path):
-    """Yield a temporary path in ``path``'s folder; on success it replaces ``path`` in one rename."""
+    """Yield a temporary path in ``path``'s folder; on success it replaces ``path`` in one rename.
+
+    On any exception the temporary file is removed. SIGINT and SIGTERM are held off from its
+    creation to the rename (lighthouse.signals), so a signal finds either no file or a complete one.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _create_temporary(path)
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+    with held():
+        tmp = _create_temporary(path)
+        try:
+            yield tmp
+            os.replace(tmp, path)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise

@@ -9,8 +9,7 @@ import numpy as np
 from lighthouse.errors import RenderError
 from lighthouse.output.atomic import atomic_path
 from lighthouse.output.encode import to_8bit
-
-FORMATS = ("png", "exr")
+from lighthouse.output.formats import NAMES
 
 
 def write_png(
@@ -74,4 +73,4 @@ def write_image(
     elif fmt == "exr":
         write_exr(image, path, text)
     else:
-        raise RenderError(f"unknown format '{fmt}': not one of {', '.join(FORMATS)}")
+        raise RenderError(f"unknown format '{fmt}': not one of {', '.join(NAMES)}")

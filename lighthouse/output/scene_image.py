@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.output.images import write_image
+from lighthouse.output.targets import Target, file_target
 
 
 def has_alpha(render) -> bool:
@@ -24,14 +25,17 @@ def settings_text(scene) -> dict[str, str]:
     return {"Software": f"lighthouse {__version__}", "lighthouse:scene": settings}
 
 
-def write_scene_image(scene, image: np.ndarray, target: Path, fmt: str | None = None) -> tuple[Path, str]:
-    """Write ``image`` of ``scene`` to ``target`` (its suffix added if it has none of the format's);
-    returns the path written and the format."""
+def write_scene_image(
+    scene, image: np.ndarray, target: Target | Path, fmt: str | None = None
+) -> tuple[Path, str]:
+    """Write ``image`` of ``scene`` to ``target`` (a Path is read as ``-o FILE`` with ``fmt`` as
+    --format: lighthouse.output.targets); returns the path written and the format."""
     from lighthouse import __version__
 
     r = scene.render
-    chosen = fmt or r.format
-    path = target if target.suffix.lower() == f".{chosen}" else target.with_name(f"{target.name}.{chosen}")
+    if isinstance(target, Path):
+        target = file_target(target, fmt, option=None)
+    path, chosen = target.final(r.format)
     text = settings_text(scene) if chosen == "png" else {"lighthouse": __version__}
     write_image(image, path, chosen, r.encoding, has_alpha(r), text)
     return path, chosen
