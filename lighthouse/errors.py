@@ -25,3 +25,24 @@ class ContextError(LighthouseError):
 
 class RenderError(LighthouseError):
     """A render failed after the scene was accepted."""
+
+
+def internal_error(exc: BaseException, where: object | None = None) -> str:
+    """The one line of a failure no stage expected (a bug), naming the scene it happened in."""
+    from lighthouse.limits import cut
+
+    text = " ".join(str(exc).split())  # one line, whatever the exception held
+    place = f" in {where}" if where is not None else ""
+    return f"internal error{place}: {type(exc).__name__}: {cut(text, 300)} (run with --traceback for details)"
+
+
+def written_error(exc: OSError) -> str:
+    """An output OSError in words: its reason and the file it names."""
+    import errno
+
+    name = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+    if exc.errno in (errno.EEXIST, errno.ENOTDIR):  # mkdir or open through a file
+        return f"a file is where a folder must be{name}"
+    if exc.errno == errno.EISDIR:
+        return f"a folder is where the file must be{name}"
+    return f"{exc.strerror or exc}{name}"

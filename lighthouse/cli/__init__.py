@@ -43,6 +43,24 @@ _register()
 
 
 def main(argv: list[str] | None = None) -> None:
+    """Run one command. SIGTERM and SIGINT stop it through every cleanup (no temporary or partial
+    file is left: lighthouse.signals) and exit 128 + the signal's number: 143 and 130."""
+    import signal
+
+    from lighthouse.signals import Terminated, raised
+
+    with raised():
+        try:
+            _run(argv)
+        except Terminated:
+            click.echo("terminated", err=True)
+            sys.exit(128 + signal.SIGTERM)
+        except KeyboardInterrupt:  # one click did not see (inside it, click makes it Abort: _run)
+            click.echo("interrupted", err=True)
+            sys.exit(128 + signal.SIGINT)
+
+
+def _run(argv: list[str] | None) -> None:
     try:
         cli.main(args=argv, prog_name="lighthouse", standalone_mode=False)
     except click.exceptions.Abort:
@@ -61,8 +79,8 @@ def main(argv: list[str] | None = None) -> None:
     except Exception as exc:
         if App.current and App.current.traceback:
             raise
-        click.echo(
-            f"internal error: {type(exc).__name__}: {exc} (run with --traceback for details)", err=True
-        )
+        from lighthouse.errors import internal_error
+
+        click.echo(internal_error(exc), err=True)
         sys.exit(1)
     sys.exit(App.current.exit_code if App.current else 0)

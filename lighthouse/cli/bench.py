@@ -29,7 +29,11 @@ def _bar(items, label: str):
 )
 @click.option("--quick", is_flag=True, help="A small subset of the built-in suite (a minute, not several).")
 @click.option(
-    "--frames", type=int, default=7, show_default=True, help="Timed frames per configuration (median)."
+    "--frames",
+    type=click.IntRange(min=1),
+    default=7,
+    show_default=True,
+    help="Timed frames per configuration (median).",
 )
 @click.option(
     "--detail-table", is_flag=True, help="Measure the detail: auto table and write it into the package."

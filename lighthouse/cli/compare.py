@@ -11,8 +11,7 @@ import click
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import progress, set_option
 from lighthouse.errors import SceneError
-
-IMAGE_SUFFIXES = (".png", ".exr")
+from lighthouse.output.formats import NAMES, format_of_suffix
 
 
 @click.command("compare")
@@ -51,7 +50,7 @@ IMAGE_SUFFIXES = (".png", ".exr")
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(["png", "exr"]),
+    type=click.Choice(NAMES),
     default=None,
     help="png (labelled; default) or exr (the raw linear grid, no text).",
 )
@@ -63,16 +62,17 @@ IMAGE_SUFFIXES = (".png", ".exr")
 @pass_app
 def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, sets) -> None:
     """Compare SCENE across --vary settings, or image files A.png B.exr ..., in one sheet."""
-    if out and fmt and out.suffix.lower() in IMAGE_SUFFIXES and out.suffix.lower() != f".{fmt}":
-        raise SceneError(f"-o {out}: the suffix {out.suffix} contradicts --format {fmt}")  # as render does
-    files = [p for p in inputs if p.suffix.lower() in IMAGE_SUFFIXES]
+    from lighthouse.output.atomic import atomic_path
+    from lighthouse.output.targets import Target, check_replaceable, file_target
+    from lighthouse.signals import held
+
+    files = [p for p in inputs if format_of_suffix(p.suffix)]
     if files and len(files) != len(inputs):
         raise SceneError("compare takes one scene file, or image files (.png, .exr), not both")
     if files:
         if varies or reference or sets or size:
             raise SceneError("--vary, --reference, --set and --size need a scene, not image files")
-        sheet, table = file_sheet(files, diff, baseline)
-        default = files[0].with_name(f"{files[0].stem}_compare")  # suffix: the format's
+        default = files[0].with_name(f"{files[0].stem}_compare")
     else:
         if len(inputs) != 1:
             raise SceneError("compare takes one scene file (vary its settings with --vary)")
@@ -80,26 +80,29 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
             raise SceneError(
                 "give at least one --vary key.path=v1,v2 (e.g. --vary shading.model=lambert,phong)"
             )
-        sheet, table = scene_sheet(app, inputs[0], list(varies), list(sets), size, reference, diff, baseline)
         default = inputs[0].with_name(f"{inputs[0].stem}_sheet")
-    target = out or default
-    chosen = fmt or (target.suffix.lower().lstrip(".") if target.suffix.lower() in IMAGE_SUFFIXES else "png")
-    if target.suffix.lower() != f".{chosen}":
-        target = target.with_name(target.name + f".{chosen}")
-    _write(sheet, target, chosen)
-    click.echo(str(target))
-    if as_json:
-        from lighthouse.output.atomic import atomic_path
-
-        path = target.with_suffix(".json")
-        with atomic_path(path) as tmp:
-            tmp.write_text(json.dumps(table, indent=2) + "\n")
-        click.echo(str(path))
+    # Where the sheet (and its table) go is settled before anything renders, as in render.
+    target = file_target(out, fmt) if out else Target(default, fmt, append=True)  # default: the suffix added
+    sheet_path, chosen = target.final("png")
+    json_path = sheet_path.with_suffix(".json") if as_json else None
+    if json_path is not None:
+        check_replaceable(json_path)
+    if files:
+        sheet, table = file_sheet(files, diff, baseline)
+    else:
+        sheet, table = scene_sheet(app, inputs[0], list(varies), list(sets), size, reference, diff, baseline)
+    with held():  # a signal once the sheet is written waits for its table too
+        _write(sheet, sheet_path, chosen)
+        click.echo(str(sheet_path))
+        if json_path is not None:
+            with atomic_path(json_path) as tmp:
+                tmp.write_text(json.dumps(table, indent=2) + "\n")
+            click.echo(str(json_path))
     failed = [c for c in table["cells"] if c.get("failed")]
     for c in failed:
         app.error(f"cell {c['label']}: {c['failed']}")
     if failed:
-        app.fail(1)
+        app.fail(1)  # the sheet was written, with an error tile per failed cell (its status in the JSON)
 
 
 def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff, baseline):
@@ -117,7 +120,10 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
             with progress(items, "cells") as bar:
                 yield from bar
 
-        result = sweep(session, scene_path, varies, overrides, reference is not None, diff, baseline, cells)
+        result = sweep(
+            session, scene_path, varies, overrides, reference is not None, diff, baseline, cells,
+            app.traceback,
+        )
         info = session._gpu.info() if session._gpu else {"GL_RENDERER": "?", "backend": "?"}
     v = result.varies
     rows_v, cols_v = (v[0], v[1]) if len(v) > 1 else (None, v[0])
@@ -147,6 +153,7 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
                         "label": ", ".join(f"{k}={val}" for k, val in res.settings.items()),
                         "settings": res.settings,
                         "failed": res.failed,
+                        "exit_code": res.exit_code,
                         "render_s": res.seconds,
                         "error": res.stats.as_dict() if res.stats else None,
                         "left_out": [{"key": o.key, "reason": o.reason} for o in res.left_out],
@@ -186,16 +193,33 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
     }
 
 
+def _read_exr_within_budget(path: Path):
+    """An EXR file's pixels, its header's size checked against the pixel budget before decoding."""
+    import OpenEXR
+
+    from lighthouse import limits
+    from lighthouse.output.images import read_exr
+
+    limits.check_regular_file(path, "image", limits.MAX_MESH_FILE_BYTES)
+    with OpenEXR.File(str(path), header_only=True) as f:
+        lo, hi = f.header()["dataWindow"]
+    problem = limits.pixels_problem(int(hi[0] - lo[0] + 1), int(hi[1] - lo[1] + 1))
+    if problem is not None:
+        raise SceneError(f"cannot read image {path}: {problem}")
+    return read_exr(path)
+
+
 def _read_image(path: Path):
     import numpy as np
 
     from lighthouse.output.encode import srgb_to_linear
-    from lighthouse.output.images import read_exr
     from lighthouse.scene.images import read_image
 
     if path.suffix.lower() == ".exr":
         try:
-            image = read_exr(path)
+            image = _read_exr_within_budget(path)
+        except SceneError:
+            raise
         except Exception as exc:  # OpenEXR raises plain Exceptions for unreadable files
             raise SceneError(f"cannot read image {path}: {exc}") from None
         if image.shape[-1] == 3:
@@ -211,11 +235,19 @@ def file_sheet(files: list[Path], diff: bool, baseline: str | None):
     from lighthouse.output.heatmap import nice_scale
     from lighthouse.output.sheet import Cell, Grid, Sheet
 
-    images = [_read_image(p) for p in files]
-    base_path = Path(baseline) if baseline else files[0]
+    images, failures = [], {}
+    for p in files:  # an unreadable file is its own error tile; the others are still compared
+        try:
+            images.append(_read_image(p))
+        except SceneError as exc:
+            images.append(None)
+            failures[p] = str(exc)
+    base_path = Path(baseline) if baseline else next((p for p in files if p not in failures), files[0])
     base = images[files.index(base_path)] if base_path in files else _read_image(base_path)
+    if base is None:
+        raise SceneError(failures[base_path])  # nothing to compare against
     for p, img in zip(files, images, strict=True):
-        if img.shape[:2] != base.shape[:2]:
+        if img is not None and img.shape[:2] != base.shape[:2]:
             raise SceneError(
                 f"{p}: {img.shape[1]}x{img.shape[0]}, but {base_path} is "
                 f"{base.shape[1]}x{base.shape[0]}: images must be the same size (lighthouse does not "
@@ -223,6 +255,11 @@ def file_sheet(files: list[Path], diff: bool, baseline: str | None):
             )
     cells, table = [], []
     for p, img in zip(files, images, strict=True):
+        if img is None:
+            cells.append(Cell(None, p.name, (), failures[p], None))
+            failed = {"failed": failures[p], "exit_code": 2, "error": None}
+            table.append({"label": p.name, "file": str(p), **failed})
+            continue
         stats = error_stats(img, base, erode=0) if (diff or baseline) else None
         notes = (f"vs {base_path.name}: {stats.short()} steps",) if stats and p != base_path else ()
         cells.append(Cell(img, p.name, notes, None, difference(img, base) if diff else None))
@@ -243,11 +280,15 @@ def file_sheet(files: list[Path], diff: bool, baseline: str | None):
 
 def _write(sheet, target: Path, fmt: str) -> None:
     from lighthouse import __version__
+    from lighthouse.errors import RenderError, written_error
     from lighthouse.output.images import save_png, write_exr
     from lighthouse.output.sheet import draw, float_grid, layout
 
     lay = layout(sheet)
-    if fmt == "exr":
-        write_exr(float_grid(sheet, lay), target)
-    else:
-        save_png(draw(sheet, lay), target, {"Software": f"lighthouse {__version__}"})
+    try:
+        if fmt == "exr":
+            write_exr(float_grid(sheet, lay), target)
+        else:
+            save_png(draw(sheet, lay), target, {"Software": f"lighthouse {__version__}"})
+    except OSError as exc:  # a read-only folder, a file where a folder must be, ...
+        raise RenderError(f"cannot write the sheet {target}: {written_error(exc)}") from None

@@ -4,13 +4,17 @@ from __future__ import annotations
 
 import re
 import time
+from collections import Counter
 from pathlib import Path
 
 import click
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import glsl_option, progress, set_option
-from lighthouse.errors import LighthouseError, RenderError, SceneError
+from lighthouse.errors import LighthouseError, RenderError, SceneError, internal_error, written_error
+from lighthouse.output.formats import NAMES
+from lighthouse.output.targets import Target, output_targets
+from lighthouse.signals import held
 
 
 def parse_size(text: str | None) -> str | None:
@@ -23,32 +27,46 @@ def parse_size(text: str | None) -> str | None:
     return f"[{m.group(1)}, {m.group(2)}]"
 
 
-def output_paths(scenes: list[Path], text: str | None, fmt: str | None) -> list[tuple[Path, str | None]]:
-    """Where each scene is written, and its format when the command line decides it. ``text`` is -o
-    as typed: a trailing slash (which a Path would drop) asks for a folder."""
-    out = None if text is None else Path(text)
-    folder = out is None or out.is_dir() or text.endswith(("/", "\\")) or len(scenes) > 1
-    if not folder:
-        suffix = out.suffix.lower().lstrip(".")
-        if fmt and suffix and suffix != fmt:
-            raise SceneError(f"-o {out}: the suffix .{suffix} contradicts --format {fmt}")
-        return [(out, fmt or (suffix if suffix in ("png", "exr") else None))]
-    base = out or Path(".")
-    if base.exists() and not base.is_dir():
-        raise SceneError(f"-o {out}: several scenes need a folder, and this is a file")
-    if not base.exists() and base.suffix.lower() in (".png", ".exr"):
-        # Made as a folder, this would hide every image inside something named like one image.
+def output_paths(
+    scenes: list[Path], text: str | None, fmt: str | None, overrides=()
+) -> list[tuple[Target, str | None]]:
+    """Where each scene is written (lighthouse.output.targets), and its format where it is decided
+    before rendering. ``text`` is -o as typed. Two scenes that would write the same file are an
+    error here, before anything renders: in a folder only scenes of one stem can collide, so only
+    those are loaded now, for their render.format, which then holds for their render."""
+    targets = output_targets(text, [s.stem for s in scenes], fmt)
+    stems = Counter(t.path for t in targets)
+    targets = [
+        t.decided(_scene_format(s, overrides)) if t.fmt is None and stems[t.path] > 1 else t
+        for s, t in zip(scenes, targets, strict=True)
+    ]
+    writers: dict[Path, tuple[Path, list[Path]]] = {}  # resolved -> (as shown, scenes)
+    for s, t in zip(scenes, targets, strict=True):
+        if t.fmt is not None:  # undecided: a stem of its own, or a scene that fails to load
+            path = t.final_path(t.fmt)  # whether a file can go there is each write's to say
+            writers.setdefault(path.resolve(), (path, []))[1].append(s)
+    clashes = [
+        f"{', '.join(map(str, group[:-1]))} and {group[-1]} would {'both' if len(group) == 2 else 'all'} "
+        f"write {path}"
+        for path, group in writers.values()
+        if len(group) > 1
+    ]
+    if clashes:
         raise SceneError(
-            f"-o {out}: {len(scenes)} scenes need a folder, not an image file name "
-            f"(e.g. -o {out.with_suffix('')}/)"
+            f"{'; '.join(clashes)}: nothing was rendered (rename one, or render them to separate folders)"
         )
-    stems = [s.stem for s in scenes]
-    dupes = {s for s in stems if stems.count(s) > 1}
-    if dupes:
-        raise SceneError(
-            f"scenes share the name {', '.join(sorted(dupes))}: they would overwrite each other in {base}"
-        )
-    return [(base / s.stem, fmt) for s in scenes]  # suffix added once the scene's format is known
+    return [(t, t.fmt) for t in targets]
+
+
+def _scene_format(path: Path, overrides) -> str | None:
+    """The scene's render.format (after --set), or None when it does not load: the render loop
+    loads it again and reports why, as for any scene."""
+    from lighthouse.scene import load_scene
+
+    try:
+        return load_scene(path, overrides).scene.render.format
+    except Exception:  # whatever it is, it is that scene's failure, reported in its turn
+        return None
 
 
 @click.command("render")
@@ -59,13 +77,15 @@ def output_paths(scenes: list[Path], text: str | None, fmt: str | None) -> list[
     "out",
     type=click.Path(),  # a str: a Path would drop the trailing slash that asks for a folder
     default=None,
-    help="Output file for one scene, or folder for several (each <scene stem>.<format>). Default: .",
+    help="Output file for one scene (a .png or .exr suffix names the format; none: the format's is "
+    "added), or folder for several (each <scene stem>.<format>; two scenes may not write one file). "
+    "Default: .",
 )
 @click.option("--size", default=None, metavar="WxH", help="Override render.size, e.g. 1024x768.")
 @click.option(
     "--format",
     "fmt",
-    type=click.Choice(["png", "exr"]),
+    type=click.Choice(NAMES),
     default=None,
     help="Override render.format (default: the -o suffix, else the scene's).",
 )
@@ -104,7 +124,7 @@ def command(
     from lighthouse.shaders import search_path
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
-    targets = output_paths(list(scenes), out, fmt)
+    targets = output_paths(list(scenes), out, fmt, overrides)
     start = time.perf_counter()
     with Session(app.backend, search_path(glsl_dir) if glsl_dir else None) as session:
         items = list(zip(scenes, targets, strict=True))
@@ -124,14 +144,25 @@ def command(
                         raise RenderError(empty)
                     if empty:
                         app.warn(empty)
-                    path, _ = write_scene_image(scene, image, target, forced_fmt)
+                    with held():  # the image and its line on stdout together: a signal waits for both
+                        try:
+                            path, _ = write_scene_image(scene, image, target, forced_fmt)
+                        except OSError as exc:  # a read-only folder, a file where a folder must be, ...
+                            why = written_error(exc)
+                            raise RenderError(f"{scene_path}: cannot write the image: {why}") from None
+                        click.echo(str(path))
                 except LighthouseError as exc:
                     if app.traceback:
                         raise
                     app.error(str(exc))
                     app.fail(exc.exit_code)
                     continue
-                click.echo(str(path))
+                except Exception as exc:  # a bug: this scene's, reported as such; the batch goes on
+                    if app.traceback:
+                        raise
+                    click.echo(internal_error(exc, scene_path), err=True)
+                    app.fail(1)
+                    continue
         if verbose:
             s = session.stats
             backend = session._gpu.backend if session._gpu else "none"

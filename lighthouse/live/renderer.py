@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lighthouse.errors import LighthouseError
+from lighthouse.errors import LighthouseError, internal_error, written_error
 from lighthouse.live.deps import referenced_files
 from lighthouse.render import Session
 from lighthouse.shaders import search_path
@@ -41,6 +41,7 @@ class LiveRenderer:
         self.error: str | None = None
         self.last_line = ""
         self.keep_png = False  # the browser page wants the image too
+        self.traceback = False  # --traceback: an unexpected failure raises instead of being shown
 
     # -- what to watch
     def files(self) -> set[Path]:
@@ -95,8 +96,12 @@ class LiveRenderer:
             image = frame.render(scene)
             t_render = time.perf_counter() - t1
             self._write(scene, image)
-        except LighthouseError as exc:
-            self.error = str(exc)
+        except Exception as exc:  # any failure keeps the last good image and watching goes on
+            if not isinstance(exc, LighthouseError) and self.traceback:
+                raise
+            if isinstance(exc, OSError):
+                exc = LighthouseError(f"{self.out}: cannot write the image: {written_error(exc)}")
+            self.error = str(exc) if isinstance(exc, LighthouseError) else internal_error(exc, self.scene_arg)
             self.version += 1
             self.last_line = f"{what}: error, keeping the last good image"
             return Outcome(False, self.last_line, self.error)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lighthouse.errors import LighthouseError, SceneError
+from lighthouse.errors import LighthouseError, SceneError, internal_error
 from lighthouse.metrics import ErrorStats, difference, error_stats
 from lighthouse.scene.resolve import resolve
 from lighthouse.scene.vary import LeftOut, Vary, cell_overrides, footnotes, load_cell, parse_vary
@@ -24,6 +24,7 @@ class CellResult:
     image: np.ndarray | None = None
     coverage: np.ndarray | None = None  # (H, W) bool
     failed: str | None = None
+    exit_code: int = 0  # of its failure: 2 bad input (a file it reads), 1 a failed render
     seconds: float | None = None
     reference: np.ndarray | None = None
     stats: ErrorStats | None = None  # against its own exact reference
@@ -50,6 +51,17 @@ class Sweep:
         return notes + [f"warning ({n} cell{'s' if n != 1 else ''}): {w}" for w, n in warned.items()]
 
 
+def _fail(cell: CellResult, exc: Exception, traceback: bool) -> None:
+    """A cell's failure as its tile shows it; anything unexpected is a bug, named as one (raised
+    under --traceback)."""
+    if isinstance(exc, LighthouseError):
+        cell.failed, cell.exit_code = str(exc).splitlines()[0], exc.exit_code
+    elif traceback:
+        raise exc
+    else:
+        cell.failed, cell.exit_code = internal_error(exc), 1
+
+
 def parse_baseline(text: str | None, varies: list[Vary]) -> tuple[int, int] | None:
     """``key=value`` of a varied key: (which key, which value)."""
     if text is None:
@@ -74,6 +86,7 @@ def sweep(
     diff: bool,
     baseline: str | None,
     progress=None,
+    traceback: bool = False,
 ) -> Sweep:
     """Validate every cell first (bad input stops everything), then render them all."""
     from lighthouse.reference_scene import reference_image, reference_inputs
@@ -85,27 +98,30 @@ def sweep(
     if diff and base is None and not reference:
         raise SceneError("--diff needs --reference analytic or --baseline key=value")
     result = Sweep(varies)
-    scenes = {}
+    scenes, files = {}, []
     for index in cell_overrides(varies):
         cell_sets = list(overrides) + [
             ("--vary", v.assignment(i)) for v, i in zip(varies, index, strict=True)
         ]
         file, left_out = load_cell(Path(path), cell_sets)
-        scenes[index] = resolve(file, session.resources)
-        if reference:
-            reference_inputs(scenes[index])  # a mesh with no exact answer fails here, before rendering
-        result.cells[index] = CellResult(
-            index,
-            {v.key: v.texts[i] for v, i in zip(varies, index, strict=True)},
-            left_out=left_out,
-            warnings=scenes[index].warnings,
+        files.append(file)
+        cell = result.cells[index] = CellResult(
+            index, {v.key: v.texts[i] for v, i in zip(varies, index, strict=True)}, left_out=left_out
         )
+        try:  # what the cell reads (meshes, images) and builds fails that cell alone: an error tile
+            scenes[index] = resolve(file, session.resources)
+            if reference:
+                reference_inputs(scenes[index])  # a mesh with no exact answer fails here, before rendering
+        except Exception as exc:
+            _fail(cell, exc, traceback)
+            scenes.pop(index, None)
+            continue
+        cell.warnings = scenes[index].warnings
     for v in varies:  # varying a key no cell can use compares nothing: as a plain render, refused
         unused = [next((o for o in c.left_out if o.path == v.key), None) for c in result.cells.values()]
         if all(unused):
             raise SceneError(f"--vary {v.key}: {unused[0].reason} (in every cell)")
-    first = next(iter(scenes.values()))
-    result.name, result.size = first.name, tuple(first.render.size)
+    result.name, result.size = files[0].name, tuple(files[0].scene.render.size)
     start = time.perf_counter()
     session.frame.keep_coverage = True  # the errors need each cell's coverage
     for index, scene in progress(list(scenes.items())) if progress else scenes.items():
@@ -120,15 +136,15 @@ def sweep(
                 session.render(scene)
                 times.append(time.perf_counter() - t)
             cell.seconds = float(np.median(times))
-        except LighthouseError as exc:
-            cell.failed = str(exc).splitlines()[0]
+            if reference:
+                ref = reference_image(scene)
+                cell.reference = ref.rgba
+                cell.stats = error_stats(
+                    cell.image, ref.rgba, cell.coverage, ref.mask, expected_objects=ref.object_index
+                )
+        except Exception as exc:
+            _fail(cell, exc, traceback)
             continue
-        if reference:
-            ref = reference_image(scene)
-            cell.reference = ref.rgba
-            cell.stats = error_stats(
-                cell.image, ref.rgba, cell.coverage, ref.mask, expected_objects=ref.object_index
-            )
     result.seconds = time.perf_counter() - start
     for index, cell in result.cells.items():
         if not diff or cell.image is None:

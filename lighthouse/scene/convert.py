@@ -8,6 +8,7 @@ from typing import Any
 
 import msgspec
 
+from lighthouse.limits import cut
 from lighthouse.scene import model
 from lighthouse.scene.source import KeyPath, Source
 
@@ -60,14 +61,14 @@ def _lookup(data: Any, path: KeyPath) -> Any:
 
 def _show(value: Any) -> str:
     if isinstance(value, str):
-        return repr(value)
+        return cut(repr(value))  # a hostile value may be megabytes long
     if isinstance(value, bool):
         return "true" if value else "false"
     if value is None:
         return "null"
     if isinstance(value, dict):
         return "a mapping"
-    return str(value)
+    return cut(str(value))
 
 
 def _fields_at(path: KeyPath, root_type: type, data: Any) -> list[str]:
@@ -118,7 +119,7 @@ def _rewrite(msg: str, path: KeyPath, data: Any, root_type: type) -> tuple[KeyPa
             if hint
             else (f"; valid keys: {', '.join(valid)}" if valid else "")
         )
-        return path + (key,), f"unknown key '{key}'{tail}", True
+        return path + (key,), f"unknown key '{cut(key)}'{tail}", True
     m = re.match(r"Object missing required field `(.+)`", msg)
     if m:
         return path, f"missing required key '{m.group(1)}'", False

@@ -2,25 +2,55 @@
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 
 import numpy as np
 
+from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.scene.meshes import shown
 
 
-def read_image(path: Path) -> np.ndarray:
-    """(H, W, 4) uint8 RGBA, row 0 at the top; SceneError (without location) when unreadable."""
+@contextlib.contextmanager
+def open_image(path: Path, name: str):
+    """Pillow's image, opened (its header read, nothing decoded) and checked against the pixel
+    budget of limits.py before the caller decodes it; SceneError (without location) on failure."""
+    import warnings
+
     from PIL import Image, UnidentifiedImageError
 
-    if not path.is_file():
-        raise SceneError(f"image not found: {shown(path)}")
     try:
-        with Image.open(path) as im:
+        with warnings.catch_warnings():
+            # Pillow's own guard warns (and errors past twice its limit); ours below is the stricter.
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            im = Image.open(path)
+    except Image.DecompressionBombError:
+        raise SceneError(
+            f"cannot read image {name}: over the limit of {limits.MAX_IMAGE_PIXELS} pixels"
+        ) from None
+    except (OSError, UnidentifiedImageError, ValueError, SyntaxError) as exc:
+        raise SceneError(f"cannot read image {name}: {limits.cut(str(exc), 200)}") from None
+    with im:
+        problem = limits.pixels_problem(*im.size)
+        if problem is not None:
+            raise SceneError(f"cannot read image {name}: {problem}")
+        yield im
+
+
+def read_image(path: Path) -> np.ndarray:
+    """(H, W, 4) uint8 RGBA, row 0 at the top; SceneError (without location) when unreadable."""
+    try:
+        regular = path.is_file()
+    except (OSError, ValueError):  # a NUL, a name too long, a symlink loop
+        regular = False
+    if not regular:
+        raise SceneError(f"image not found: {shown(path)}")
+    with open_image(path, shown(path)) as im:
+        try:
             return np.asarray(im.convert("RGBA"))
-    except (OSError, UnidentifiedImageError, ValueError) as exc:
-        raise SceneError(f"cannot read image {shown(path)}: {exc}") from None
+        except (OSError, ValueError, SyntaxError) as exc:  # a truncated or corrupt file, found decoding
+            raise SceneError(f"cannot read image {shown(path)}: {limits.cut(str(exc), 200)}") from None
 
 
 class ImageCache:
@@ -30,11 +60,11 @@ class ImageCache:
         self._images: dict[tuple[str, int | None], np.ndarray] = {}
 
     def get(self, name: str, base: Path) -> np.ndarray:
-        path = (base / name).resolve()
         try:
+            path = (base / name).resolve()
             stamp = path.stat().st_mtime_ns
-        except OSError:
-            stamp = None
+        except (OSError, RuntimeError, ValueError):  # RuntimeError: a symlink loop (Python < 3.13)
+            path, stamp = base / name, None
         key = (str(path), stamp)
         if key not in self._images:
             image = read_image(path)

@@ -96,11 +96,18 @@ def _material(visual, facts: FileFacts, gltf: bool) -> FileMaterial | None:
     color = None if diffuse is None else tuple(srgb_decode(np.asarray(diffuse)[:3] / 255).tolist())
     image = getattr(m, "image", None)
     if image is None and name in facts.textures:
-        from PIL import Image
+        from lighthouse.scene.images import open_image
 
         try:
-            with Image.open(facts.textures[name]) as im:
+            with open_image(facts.textures[name], facts.textures[name].name) as im:
                 return FileMaterial(name, color, _rgba(im), "repeat")
+        except SceneError as exc:
+            if "over the limit" in str(exc):
+                raise SceneError(f"mesh file {facts.shown}: {exc}") from None
+            raise SceneError(
+                f"mesh file {facts.shown}: the texture '{facts.textures[name].name}' (material '{name}') "
+                "is not a readable image"
+            ) from None
         except OSError:
             raise SceneError(
                 f"mesh file {facts.shown}: the texture '{facts.textures[name].name}' (material '{name}') "
@@ -167,6 +174,9 @@ def _named(found: list[tuple[str, FilePart]], order: list[str], path: Path, gltf
 
 def load_mesh_file(path: Path, shown: str) -> MeshFile:
     """Read a mesh file's parts; raises SceneError (without location) on failure."""
+    from lighthouse import limits
+
+    limits.check_regular_file(path, "mesh file", limits.MAX_MESH_FILE_BYTES)
     facts = check_mesh_file(path, shown)
     import trimesh  # heavy (about 0.4 s): only scenes with mesh files pay for it
 
@@ -192,6 +202,9 @@ def load_mesh_file(path: Path, shown: str) -> MeshFile:
     # Parts in the file's node order (trimesh's graph has its own), so explain and --set read as the file.
     found.sort(key=lambda f: f[0])
     parts = _named([(geom, part) for _, geom, part in found], facts.node_order, path, gltf)
+    for p in parts:  # the GPU reads them as float32: beyond its range they would draw as nothing
+        if not np.all(np.abs(p.mesh.positions) <= limits.FLOAT32_MAX):
+            raise SceneError(f"mesh file {shown} has vertex coordinates beyond float32's finite range")
     areas = [np.linalg.norm(face_normals(p.mesh.positions, p.mesh.faces), axis=1) for p in parts]
     if not any(np.any(a > 0) for a in areas):
         raise SceneError(f"mesh file {shown} has no face of non-zero area")

@@ -89,8 +89,12 @@ class MeshCache:
 
     def file(self, name: str, base: Path, normals: str = "auto", crease: float = 30.0) -> MeshFile:
         """A mesh file's parts with the shading normals ``normals:`` asks for."""
-        path = (base / name).resolve()
-        if not path.is_file():
+        try:
+            path = (base / name).resolve()
+            found = path.is_file()
+        except (OSError, RuntimeError, ValueError):  # RuntimeError: a symlink loop (Python < 3.13)
+            path, found = base / name, False
+        if not found:
             raise SceneError(f"mesh file not found: {shown(path)}")
         # The stamp covers what the file brought in too: an edited .bin, .mtl or texture reloads it.
         stamp = _stamps(self._sidecars.get(path, (path,)))

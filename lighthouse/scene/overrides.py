@@ -10,6 +10,7 @@ import re
 from typing import Any
 
 from lighthouse.errors import SceneError
+from lighthouse.limits import cut
 from lighthouse.scene.source import KeyPath, Source, format_path, parse_yaml
 
 _SEGMENT = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
@@ -18,7 +19,8 @@ _SEGMENT = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
 def parse_key_path(text: str) -> tuple:
     """'objects[0].material.ks' -> ('objects', 0, 'material', 'ks'); digits alone are indices."""
     if not text or not re.fullmatch(r"[^.\[\]]+(\.[^.\[\]]+|\[\d+\])*", text):
-        raise SceneError(f"--set {text}: expected a key path like shading.model or objects[0].material.ks")
+        example = "shading.model or objects[0].material.ks"
+        raise SceneError(f"--set {cut(text)}: expected a key path like {example}")
     parts: list = []
     for m in _SEGMENT.finditer(text):
         name, index = m.groups()
@@ -29,7 +31,7 @@ def parse_key_path(text: str) -> tuple:
 def split_assignment(text: str) -> tuple[str, str]:
     key, sep, value = text.partition("=")
     if not sep:
-        raise SceneError(f"--set {text}: expected key.path=value")
+        raise SceneError(f"--set {cut(text)}: expected key.path=value")
     return key.strip(), value
 
 
@@ -46,7 +48,7 @@ def _resolve_names(data: Any, path: tuple, label: str) -> KeyPath:
                     None,
                 )
                 if idx is None:
-                    raise SceneError(f"{label}: {format_path(tuple(out))} has no item named '{part}'")
+                    raise SceneError(f"{label}: {format_path(tuple(out))} has no item named '{cut(part)}'")
                 part = idx
             elif not 0 <= part < len(node):
                 raise SceneError(f"{label}: {format_path(tuple(out))} has {len(node)} items, no [{part}]")

@@ -103,17 +103,49 @@ class ResolvedScene:
         return self.file.name
 
 
-def _world_matrices(scene, names: dict[str, int]) -> list[np.ndarray]:
+def _world_matrices(scene, names: dict[str, int], src) -> list[np.ndarray]:
+    """Each object's world matrix through its parents, iteratively (a chain may be 100 000 long),
+    checked to be invertible and finite in float32, where the GPU will use it."""
     local = [maths.local_matrix(o.translate, o.rotate, o.scale) for o in scene.objects]
-    world: dict[int, np.ndarray] = {}
+    world: list[np.ndarray | None] = [None] * len(local)
+    for i in range(len(local)):
+        chain, j = [], i
+        while world[j] is None:  # up to a resolved ancestor (validation refused cycles)
+            chain.append(j)
+            parent = scene.objects[j].parent
+            if parent is None:
+                break
+            j = names[parent]
+        for k in reversed(chain):
+            parent = scene.objects[k].parent
+            world[k] = local[k] if parent is None else world[names[parent]] @ local[k]
+    if world:
+        _check_matrices(np.stack(world), scene, names, src)
+    return world
 
-    def resolve(i: int) -> np.ndarray:
-        if i not in world:
-            parent = scene.objects[i].parent
-            world[i] = local[i] if parent is None else resolve(names[parent]) @ local[i]
-        return world[i]
 
-    return [resolve(i) for i in range(len(scene.objects))]
+def _check_matrices(m: np.ndarray, scene, names: dict[str, int], src) -> None:
+    """(N, 4, 4) world matrices: the first that float32 cannot hold (whose parent can: the cause)."""
+    from lighthouse import limits
+
+    with np.errstate(all="ignore"):
+        huge = ~np.all(np.abs(m) <= limits.FLOAT32_MAX, axis=(1, 2))  # NaN counts as huge
+        axes = np.abs(m[:, :3, :3]).max(axis=1)  # each axis's largest component
+        tiny = ~np.all(axes >= limits.MIN_WORLD_AXIS, axis=1) & ~huge
+    bad = huge | tiny
+    if not bad.any():
+        return
+    parent = [names.get(o.parent) for o in scene.objects]
+    i = next(int(k) for k in np.flatnonzero(bad) if parent[k] is None or not bad[parent[k]])
+    obj = scene.objects[i]
+    name = obj.name or f"objects[{i}]"
+    through = " through its parents" if obj.parent is not None else ""
+    scaled = f" (its axes scaled by {axes[i].min():.3g})" if tiny[i] else ""
+    raise src.error(
+        ("objects", i, "scale" if tiny[i] else "translate"),
+        f"{name}'s world matrix{through} is beyond float32{scaled}: it cannot be drawn or inverted; "
+        "use scales and offsets nearer 1",
+    )
 
 
 def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | None) -> View:
@@ -200,8 +232,19 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
         parts = file_parts(file, i, res, name)
         return [
             Node(
-                i, name if len(parts) == 1 else f"{name}/{part.name}", part.mesh, matrix @ part.matrix,
-                pm.material, obj.shading, ramp, image, outline, None, part.name, pm.source, pm.unused,
+                i,
+                name if len(parts) == 1 else f"{name}/{part.name}",
+                part.mesh,
+                matrix @ part.matrix,
+                pm.material,
+                obj.shading,
+                ramp,
+                image,
+                outline,
+                None,
+                part.name,
+                pm.source,
+                pm.unused,
             )
             for part, pm, image in parts
         ]
@@ -242,7 +285,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     scene, src = file.scene, file.source
     res = resources or Resources()
     names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
-    matrices = _world_matrices(scene, names)
+    matrices = _world_matrices(scene, names, src)
     nodes, warnings = [], []
     for i, obj in enumerate(scene.objects):
         if obj.mesh is None:

@@ -14,6 +14,7 @@ from typing import Any
 
 import yaml
 
+from lighthouse import limits
 from lighthouse.errors import SceneError
 
 KeyPath = tuple  # of str | int
@@ -52,7 +53,32 @@ class Source:
 
 
 class _Loader(yaml.SafeLoader):
-    pass
+    """Composes with bounds (limits.py): nesting depth, node count and alias references are counted
+    as the document is composed, so a hostile one fails at its mark instead of exhausting the stack."""
+
+    def __init__(self, stream) -> None:
+        super().__init__(stream)
+        self._depth = self._nodes = self._aliases = 0
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            self._aliases += 1
+            if self._aliases > limits.MAX_YAML_ALIASES:
+                raise self._limit(f"more than {limits.MAX_YAML_ALIASES} alias references (the limit)")
+        else:
+            self._nodes += 1
+            if self._nodes > limits.MAX_YAML_NODES:
+                raise self._limit(f"more than {limits.MAX_YAML_NODES} values (the limit)")
+        self._depth += 1
+        try:
+            if self._depth > limits.MAX_YAML_DEPTH:
+                raise self._limit(f"nested deeper than {limits.MAX_YAML_DEPTH} levels (the limit)")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def _limit(self, problem: str) -> yaml.MarkedYAMLError:
+        return yaml.composer.ComposerError(None, None, problem, self.peek_event().start_mark)
 
 
 # PyYAML resolves plain scalars by YAML 1.1, where 1e-4 (no dot) is a string; scene files mean the
@@ -71,8 +97,34 @@ def _mark(node: yaml.Node) -> tuple[int, int]:
 _PLAIN_TAGS = {"tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
 
 
-def _walk(loader: _Loader, node: yaml.Node, path: KeyPath, src: Source) -> Any:
-    src.values[path] = _mark(node)
+class _Budget:
+    """Nodes left to walk: aliases are expanded here, so an alias bomb spends it (limits.py)."""
+
+    def __init__(self) -> None:
+        self.left = limits.MAX_YAML_NODES
+
+    def spend(self, node: yaml.Node) -> None:
+        self.left -= 1
+        if self.left < 0:
+            raise yaml.composer.ComposerError(
+                None,
+                None,
+                f"more than {limits.MAX_YAML_NODES} values once aliases are expanded (the limit)",
+                node.start_mark,
+            )
+
+
+def _walk(loader: _Loader, node: yaml.Node, path: KeyPath, src: Source, budget: _Budget) -> Any:
+    budget.spend(node)
+    if (
+        not path
+        or not isinstance(path[-1], int)
+        or path[-1] < limits.MARKED_LIST_ITEMS
+        or not isinstance(node, yaml.ScalarNode)
+    ):
+        # Past the first items, a list's scalars share their list's mark (a mark per item of a
+        # huge list was most of its memory); errors about such an item point at its list.
+        src.values[path] = _mark(node)
     if isinstance(node, (yaml.MappingNode, yaml.SequenceNode)) and node.tag not in _PLAIN_TAGS:
         raise src.error(path, f"unsupported YAML tag {node.tag} (only plain mappings, lists and scalars)")
     if isinstance(node, yaml.MappingNode):
@@ -80,45 +132,62 @@ def _walk(loader: _Loader, node: yaml.Node, path: KeyPath, src: Source) -> Any:
         for key_node, value_node in node.value:
             key = loader.construct_object(key_node, deep=True)
             if not isinstance(key, str):
-                raise src.error(path, f"keys must be strings, got {key!r}")
+                raise src.error(path, f"keys must be strings, got {limits.cut(repr(key))}")
             if key in out:
                 raise SceneError(
                     f"{src.name}:{_mark(key_node)[0]}:{_mark(key_node)[1]}: "
                     f"{format_path(path + (key,))}: duplicate key"
                 )
             src.keys[path + (key,)] = _mark(key_node)
-            out[key] = _walk(loader, value_node, path + (key,), src)
+            out[key] = _walk(loader, value_node, path + (key,), src, budget)
         return out
     if isinstance(node, yaml.SequenceNode):
-        return [_walk(loader, n, path + (i,), src) for i, n in enumerate(node.value)]
+        return [_walk(loader, n, path + (i,), src, budget) for i, n in enumerate(node.value)]
     value = loader.construct_object(node, deep=True)
     if isinstance(value, float) and not math.isfinite(value):
-        raise src.error(path, f"expected a finite number, got {node.value}")
+        raise src.error(path, f"expected a finite number, got {limits.cut(node.value)}")
     return value
 
 
 def parse_yaml(text: str, name: str, src: Source | None = None, root: KeyPath = ()) -> tuple[Any, Source]:
     """Parse YAML text (safe tags only) into plain data and its marks, under ``root``."""
     src = src or Source(name)
-    loader = _Loader(text)
+    loader = None
     try:
+        loader = _Loader(text)  # the reader checks every character here: inside the try
         node = loader.get_single_node()
         if node is None:
             return None, src
-        return _walk(loader, node, root, src), src
+        return _walk(loader, node, root, src, _Budget()), src
+    except yaml.reader.ReaderError as exc:
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        raise SceneError(
+            f"{name}:{line}:{col}: invalid YAML: control character #x{exc.character:04x} is not allowed"
+        ) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{name}:{mark.line + 1}:{mark.column + 1}" if mark else name
-        raise SceneError(f"{where}: invalid YAML: {exc.problem or exc.context}") from None
+        raise SceneError(
+            f"{where}: invalid YAML: {limits.cut(str(exc.problem or exc.context), 200)}"
+        ) from None
     except yaml.YAMLError as exc:
-        raise SceneError(f"{name}: invalid YAML: {exc}") from None
+        raise SceneError(f"{name}: invalid YAML: {limits.cut(str(exc).splitlines()[0], 200)}") from None
+    except RecursionError:  # not reached within MAX_YAML_DEPTH; a last guard for the constructor
+        raise SceneError(f"{name}: invalid YAML: nested too deep") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def read_yaml(path: Path) -> tuple[Any, Source]:
+    limits.check_regular_file(path)  # before opening: a FIFO would block, /dev/zero never end
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as f:
+            data = f.read(limits.MAX_SCENE_BYTES + 1)  # the file may have grown since the check
+        if len(data) > limits.MAX_SCENE_BYTES:
+            raise SceneError(f"{path}: cannot read scene: over the limit of {limits.MAX_SCENE_BYTES} bytes")
+        text = data.decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(f"{path}: cannot read scene: {getattr(exc, 'strerror', None) or exc}") from None
     return parse_yaml(text, str(path))

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import itertools
 
+import msgspec
 import numpy as np
 
+from lighthouse import limits
 from lighthouse.scene import shading_models
 from lighthouse.scene.model import POST_OUTLINES, DirectionalLight, Scene, SpotLight
 from lighthouse.scene.source import Source
@@ -15,7 +17,48 @@ def _length(v) -> float:
     return float(np.linalg.norm(np.asarray(v, dtype=np.float64)))
 
 
+def _values(value, path: tuple):
+    """(path, value) of every number and string in a model value, depth first (the model's types
+    nest a few levels, so the recursion is bounded whatever the YAML was)."""
+    if isinstance(value, msgspec.Struct):
+        for name in value.__struct_fields__:
+            yield from _values(getattr(value, name), path + (name,))
+    elif isinstance(value, (tuple, list)):
+        for i, item in enumerate(value):
+            yield from _values(item, path + (i,))
+    elif isinstance(value, dict):
+        for key, item in value.items():
+            yield from _values(item, path + (key,))
+    elif isinstance(value, (float, str)):
+        yield path, value
+
+
+def _check_values(scene: Scene, src: Source) -> None:
+    """Every number within float32's finite range and every string usable as a name or a path:
+    checked here, at its key, rather than found as an all-black image or a failed open later."""
+    for path, value in _values(scene, ()):
+        problem = limits.string_problem(value) if isinstance(value, str) else limits.float_problem(value)
+        if problem is not None:
+            raise src.error(path, problem)
+    for i, light in enumerate(scene.lights or ()):
+        radiance = np.asarray(light.color, dtype=np.float64) * light.intensity
+        if not np.all(np.abs(radiance) <= limits.FLOAT32_MAX):
+            raise src.error(
+                ("lights", i, "intensity"), "colour times intensity is beyond float32's finite range"
+            )
+    fov = np.radians(scene.camera.fov) / 2
+    if np.tan(fov) == 0 or 1 / np.tan(fov) > limits.FLOAT32_MAX:  # the projection's scale, 1 / tan
+        raise src.error(("camera", "fov"), f"{scene.camera.fov:g} is too narrow for float32's range")
+    r = scene.render
+    if r.samples & (r.samples - 1):
+        raise src.error(("render", "samples"), f"{r.samples} is not a power of two (1, 2, 4, 8, ...)")
+    problem = limits.render_problem(r.size[0], r.size[1], r.samples)
+    if problem is not None:
+        raise src.error(("render", "size"), problem)
+
+
 def check_scene(scene: Scene, src: Source) -> None:
+    _check_values(scene, src)
     cam = scene.camera
     if cam.near is not None and cam.far is not None and cam.near >= cam.far:
         raise src.error(("camera", "far"), f"far ({cam.far:g}) must be greater than near ({cam.near:g})")
@@ -50,6 +93,15 @@ def _check_npr(scene: Scene, src: Source) -> None:
     places = [(("shading",), scene.shading)] + [
         (("objects", i, "shading"), o.shading) for i, o in enumerate(scene.objects)
     ]
+    # The first shortest written path under each place's key, found in one pass over the marks
+    # (a scan of every mark per object and key was quadratic: 2000 objects took 10 s).
+    written_at: dict[tuple, tuple] = {}
+    lengths = {len(path) + 1 for path, _ in places}
+    for p in src.values:
+        for length in lengths:
+            q = p[:length]
+            if len(p) >= length and (q not in written_at or len(p) < len(written_at[q])):
+                written_at[q] = p
     for path, shading in places:
         r = shading.ramp
         given = [k for k in ("steps", "stops", "image") if getattr(r, k) is not None]
@@ -59,10 +111,10 @@ def _check_npr(scene: Scene, src: Source) -> None:
             raise src.error(path + ("ramp", "stops"), "the stops' x values must ascend")
         for key in shading_models.owned_shading_keys():
             # Only keys written here: one inherited from the scene's shading is not this place's error.
-            written = [p for p in src.values if p[: len(path) + 1] == path + (key,)]
+            written = written_at.get(path + (key,))
             why = shading_models.refusal(f"shading.{key}", shading.model)
             if written and why is not None and getattr(shading, key) is not None:  # null: none asked
-                raise src.error(min(written, key=len), why)
+                raise src.error(written, why)
     o = scene.outline
     if o is not None and o.method == "canny" and o.low > o.high:
         raise src.error(("outline", "low"), f"low ({o.low:g}) must not exceed high ({o.high:g})")
@@ -101,11 +153,20 @@ def _check_objects(scene: Scene, src: Source, names: dict) -> None:
             raise src.error(("objects", i, "scale"), f"every scale must be > 0, got {shown}")
         if obj.parent is not None and obj.parent not in names:
             raise src.error(("objects", i, "parent"), _unknown_parent(obj.parent, names))
+    # Each object is walked up to a parent already known to be acyclic, once: linear in the objects
+    # (a chain of 100 000 parents takes a fraction of a second; tests/hostile/test_limits.py).
+    done = [False] * len(scene.objects)
     for i in range(len(scene.objects)):
-        chain, j = [i], i
-        while scene.objects[j].parent is not None:
-            j = names[scene.objects[j].parent]
-            if j in chain:
-                loop = " -> ".join(scene.objects[k].name for k in chain[chain.index(j) :] + [j])
-                raise src.error(("objects", i, "parent"), f"parents form a cycle: {loop}")
+        chain, on_chain, j = [], {}, i
+        while not done[j]:
+            if j in on_chain:
+                loop = " -> ".join(scene.objects[k].name for k in chain[on_chain[j] :] + [j])
+                raise src.error(("objects", i, "parent"), f"parents form a cycle: {limits.cut(loop, 200)}")
+            on_chain[j] = len(chain)
             chain.append(j)
+            parent = scene.objects[j].parent
+            if parent is None:
+                break
+            j = names[parent]
+        for k in chain:
+            done[k] = True

@@ -15,11 +15,12 @@ from pathlib import Path
 import yaml
 
 from lighthouse.errors import SceneError
+from lighthouse.limits import cut
 from lighthouse.scene import shading_models
 from lighthouse.scene.load import SceneFile, build_scene
 from lighthouse.scene.model import POST_OUTLINES, Shading
 from lighthouse.scene.overrides import apply_overrides, parse_key_path, split_assignment
-from lighthouse.scene.source import Source, format_path, read_yaml
+from lighthouse.scene.source import Source, format_path, parse_yaml, read_yaml
 
 
 @dataclass(frozen=True)
@@ -40,11 +41,11 @@ def parse_vary(option: str) -> Vary:
     key, raw = split_assignment(option)
     parse_key_path(key)
     try:
-        values = yaml.safe_load(f"[{raw}]")
-    except yaml.YAMLError as exc:
-        raise SceneError(
-            f"--vary {key}: cannot read the values {raw!r}: {getattr(exc, 'problem', exc)}"
-        ) from None
+        # Read as scene files are, under the same bounds (limits.py): depth, values, aliases.
+        values, _ = parse_yaml(f"[{raw}]", "")
+    except SceneError as exc:
+        why = str(exc).split("invalid YAML: ", 1)[-1]
+        raise SceneError(f"--vary {key}: cannot read the values {cut(repr(raw))}: {why}") from None
     if not values:
         raise SceneError(f"--vary {key}: give at least one value, e.g. --vary {key}=a,b")
     if len(set(map(_text, values))) != len(values):

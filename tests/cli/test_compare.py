@@ -223,7 +223,7 @@ def test_baseline_cell_diffs_are_against_that_cell_of_the_same_row(session):
     )
 
 
-def test_a_baseline_that_is_not_varied_is_refused(capsys):
+def test_a_baseline_that_is_not_varied_is_refused(capsys, tmp_path):
     code = run_cli(
         "compare",
         str(SPHERE),
@@ -233,7 +233,7 @@ def test_a_baseline_that_is_not_varied_is_refused(capsys):
         "--baseline",
         "shading.precision=fragment",
         "-o",
-        "/dev/null",
+        str(tmp_path / "never.png"),  # refused before anything is written
     )
     assert code == 2
     assert (
@@ -249,7 +249,7 @@ def footer_lines(sheet) -> list[str]:
     return [t for k, t, _ in layout(sheet).texts if k == "footer"]
 
 
-def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(session, capsys):
+def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(session, capsys, tmp_path):
     sets = [*SMALL, "shading.cel_specular=0.9"]
     sheet, table = scene_sheet(App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None)
     cel, gooch = sheet.grids[0].cells[0]
@@ -274,7 +274,7 @@ def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(sessi
             "--set",
             "shading.cel_specular=0.9",
             "-o",
-            "/dev/null",
+            str(tmp_path / "never.png"),  # refused before anything is written
         )
         == 2
     )
@@ -316,7 +316,7 @@ def test_an_object_whose_model_reads_the_scenes_key_keeps_it_in_a_cell_that_leav
     assert file.scene.objects[1].shading.cel_specular == 0.7  # b (cel) keeps the scene's
 
 
-def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(session, capsys):
+def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(session, capsys, tmp_path):
     sets = [*SMALL, "render.samples=4"]
     sheet, table = scene_sheet(App(), SPHERE, ["outline.method=hull,sobel"], sets, None, None, False, None)
     hull, sobel = sheet.grids[0].cells[0]
@@ -337,7 +337,7 @@ def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(sessio
             "--set",
             "outline.method=sobel",
             "-o",
-            "/dev/null",
+            str(tmp_path / "never.png"),  # refused before anything is written
         )
         == 2
     )
@@ -356,7 +356,7 @@ def test_a_cells_warning_is_on_stderr_once_and_on_the_sheet_with_its_cell_count(
     assert " ".join(footer_lines(sheet)).startswith(table["notes"][0])
 
 
-def test_varying_a_key_that_no_cell_can_use_is_refused(capsys):
+def test_varying_a_key_that_no_cell_can_use_is_refused(capsys, tmp_path):
     code = run_cli(
         "compare",
         str(SPHERE),
@@ -365,7 +365,7 @@ def test_varying_a_key_that_no_cell_can_use_is_refused(capsys):
         "--set",
         "shading.model=gooch",
         "-o",
-        "/dev/null",
+        str(tmp_path / "never.png"),  # refused before anything is written
     )
     assert code == 2
     err = capsys.readouterr().err.strip()

@@ -3,7 +3,6 @@ line, ``# error: ...``), exit status 2, no traceback, and no output file written
 
 from __future__ import annotations
 
-import os
 import sys
 from pathlib import Path
 
@@ -52,13 +51,13 @@ def test_an_existing_output_is_not_overwritten_by_a_bad_scene(capsys, tmp_path, 
     assert [p.name for p in tmp_path.iterdir()] == ["keep.png"]  # no temporary file left behind
 
 
-def test_traceback_flag_shows_the_traceback(capsys, monkeypatch):
+def test_traceback_flag_shows_the_traceback(capsys, monkeypatch, tmp_path):
     case = Path(__file__).parent / "invalid" / "bad_model.yaml"
     monkeypatch.chdir(case.parent)
     from lighthouse.errors import SceneError
 
     with pytest.raises(SceneError):
-        main(["--traceback", "render", case.name, "-o", os.devnull])
+        main(["--traceback", "render", case.name, "-o", str(tmp_path / "x.png")])
 
 
 def test_bad_set_override_is_located_at_the_option(capsys, tmp_path):

@@ -1,0 +1,115 @@
+"""Every bound lighthouse puts on outside input, in one place, each checked before the work it guards.
+
+A scene file, a --set or --vary value and the files a scene names are outside input: without these
+bounds a hostile or broken one can hang a run (a FIFO, a YAML alias bomb), exhaust memory (a
+decompression bomb, a ten-million-item list) or crash it (nesting deep enough to overflow the stack).
+The README's Reliability section lists each number and the test in tests/hostile/ that proves it.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse.errors import SceneError
+
+MAX_SCENE_BYTES = 16 * 2**20  # a scene file; real ones are a few KiB
+MAX_MESH_FILE_BYTES = 2**30  # a mesh file (1 GiB); what it names beside it is read by its loader
+MAX_YAML_DEPTH = 64  # nested mappings and lists; the model itself nests under 10 deep
+MAX_YAML_NODES = 100_000  # values (keys too) after expanding aliases: bounds alias bombs, huge lists
+MAX_YAML_ALIASES = 10_000  # *alias references in one document
+MARKED_LIST_ITEMS = 64  # a list's scalars with a location of their own; later ones share the list's
+MAX_PATH_CHARS = 4096  # any string of a scene (PATH_MAX on Linux; names are far shorter)
+FLOAT32_MAX = float(np.finfo(np.float32).max)  # about 3.4e38: the GPU computes in float32
+FLOAT32_TINY = float(np.finfo(np.float32).tiny)  # about 1.2e-38, the smallest normal float32
+# A world matrix axis shorter than this (about 1.1e-19) cannot be drawn: its normal matrix (the
+# inverse) and its squared lengths leave float32. Scenes are tested down to scale 1e-17.
+MIN_WORLD_AXIS = FLOAT32_TINY**0.5
+MAX_IMAGE_PIXELS = 8192 * 8192  # an albedo map, a ramp strip, a texture, an image compared
+MAX_RENDER_BYTES = 4 * 2**30  # framebuffers of one render, estimated before any is made
+MAX_MESSAGE_VALUE = 80  # characters of a value quoted in an error message
+
+# A render's buffers per pixel: each sample holds RGBA float32 colour and a 32-bit depth; the
+# resolved target holds one more of each, and the read-back image is RGBA float32.
+BYTES_PER_SAMPLE = 16 + 4
+BYTES_PER_PIXEL_FIXED = 16 + 4 + 16
+
+
+def cut(text: str, limit: int = MAX_MESSAGE_VALUE) -> str:
+    """A value as an error message quotes it: at most ``limit`` characters, the cut marked."""
+    return text if len(text) <= limit else f"{text[: limit - 1]}… ({len(text)} characters)"
+
+
+def check_regular_file(path: Path, what: str = "scene", limit: int = MAX_SCENE_BYTES) -> int:
+    """Refuse, before opening it, anything that is not a regular file of at most ``limit`` bytes
+    (a FIFO blocks the read forever, /dev/zero never ends); returns the size."""
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError) as exc:  # ValueError: a NUL in the path
+        raise SceneError(
+            f"{cut(str(path))}: cannot read {what}: {getattr(exc, 'strerror', None) or exc}"
+        ) from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = (
+            "a directory"
+            if stat.S_ISDIR(st.st_mode)
+            else "a FIFO"
+            if stat.S_ISFIFO(st.st_mode)
+            else "a device"
+            if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode)
+            else "a socket"
+            if stat.S_ISSOCK(st.st_mode)
+            else "not a regular file"
+        )
+        raise SceneError(f"{cut(str(path))}: cannot read {what}: it is {kind}, not a regular file")
+    if st.st_size > limit:
+        raise SceneError(
+            f"{cut(str(path))}: cannot read {what}: {st.st_size} bytes, over the limit of "
+            f"{limit} ({limit // 2**20} MiB)"
+        )
+    return st.st_size
+
+
+def string_problem(text: str) -> str | None:
+    """Why a scene's string (a name, a file path) cannot be used, or None."""
+    if "\0" in text:
+        return "must not contain a NUL character"
+    if len(text) > MAX_PATH_CHARS:
+        return f"{len(text)} characters, over the limit of {MAX_PATH_CHARS}"
+    return None
+
+
+def float_problem(value: float) -> str | None:
+    """Why a scene's number cannot reach the GPU's float32, or None. (Tiny values are fine: they
+    round to 0; where 0 is degenerate, as a scale or a field of view, the check is that key's.)"""
+    if not np.isfinite(value) or abs(value) > FLOAT32_MAX:
+        return f"{value:g} is beyond float32's finite range (±{FLOAT32_MAX:.3g})"
+    return None
+
+
+def pixels_problem(width: int, height: int) -> str | None:
+    """Why an image of this size is not read (checked from its header, before decoding)."""
+    if width * height > MAX_IMAGE_PIXELS:
+        return (
+            f"{width}x{height} is {width * height} pixels, over the limit of {MAX_IMAGE_PIXELS} "
+            f"({int(MAX_IMAGE_PIXELS**0.5)}x{int(MAX_IMAGE_PIXELS**0.5)})"
+        )
+    return None
+
+
+def render_bytes(width: int, height: int, samples: int) -> int:
+    """The estimated framebuffer memory of one render."""
+    return width * height * (samples * BYTES_PER_SAMPLE + BYTES_PER_PIXEL_FIXED)
+
+
+def render_problem(width: int, height: int, samples: int) -> str | None:
+    need = render_bytes(width, height, samples)
+    if need > MAX_RENDER_BYTES:
+        return (
+            f"{width}x{height} at {samples} sample(s) needs about {need / 2**30:.1f} GiB of framebuffers, "
+            f"over the limit of {MAX_RENDER_BYTES / 2**30:.0f} GiB"
+        )
+    return None

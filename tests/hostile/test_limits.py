@@ -1,0 +1,163 @@
+"""Each bound of lighthouse/limits.py at its value and just past it."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import pytest
+
+from lighthouse import limits
+from lighthouse.errors import SceneError
+from lighthouse.scene import scene_from_text
+from lighthouse.scene.source import parse_yaml, read_yaml
+from tests.hostile.test_files import png_header
+
+SPHERE = "objects: [{mesh: sphere}]\n"
+
+
+def nested(depth: int) -> str:
+    return "x: " + "[" * (depth - 1) + "]" * (depth - 1)  # the mapping is the first level
+
+
+def test_nesting_depth_at_and_past_the_limit():
+    parse_yaml(nested(limits.MAX_YAML_DEPTH), "s")
+    with pytest.raises(SceneError, match="nested deeper than 64 levels"):
+        parse_yaml(nested(limits.MAX_YAML_DEPTH + 1), "s")
+
+
+def test_value_count_at_and_past_the_limit():
+    items = limits.MAX_YAML_NODES - 3  # the mapping, its key and the list are values too
+    parse_yaml("x: [" + ",".join("0" * items) + "]", "s")
+    with pytest.raises(SceneError, match="more than 100000 values"):
+        parse_yaml("x: [" + ",".join("0" * (items + 1)) + "]", "s")
+
+
+def test_alias_references_at_and_past_the_limit():
+    def doc(n: int) -> str:
+        return "a: &a 1\nx: [" + ",".join(["*a"] * n) + "]"
+
+    parse_yaml(doc(limits.MAX_YAML_ALIASES), "s")
+    with pytest.raises(SceneError, match="more than 10000 alias references"):
+        parse_yaml(doc(limits.MAX_YAML_ALIASES + 1), "s")
+
+
+def test_expanded_aliases_are_counted():
+    # 9 references to a list of 20 000: few aliases, but 180 000 values once expanded
+    text = "a: &a [" + ",".join("0" * 20_000) + "]\nx: [" + ",".join(["*a"] * 9) + "]"
+    with pytest.raises(SceneError, match="once aliases are expanded"):
+        parse_yaml(text, "s")
+
+
+def test_scene_file_size_at_and_past_the_limit(tmp_path):
+    at = tmp_path / "at.yaml"
+    at.write_bytes(b"x: 1\n" + b" " * (limits.MAX_SCENE_BYTES - 6) + b"\n")
+    assert os.path.getsize(at) == limits.MAX_SCENE_BYTES
+    read_yaml(at)
+    past = tmp_path / "past.yaml"
+    past.write_bytes(at.read_bytes() + b" ")
+    with pytest.raises(SceneError, match="over the limit of 16777216"):
+        read_yaml(past)
+
+
+def test_string_length_at_and_past_the_limit():
+    scene_from_text("objects: [{mesh: sphere, name: " + "n" * limits.MAX_PATH_CHARS + "}]")
+    with pytest.raises(SceneError, match=r"objects\[0\].name: 4097 characters, over the limit of 4096"):
+        scene_from_text("objects: [{mesh: sphere, name: " + "n" * (limits.MAX_PATH_CHARS + 1) + "}]")
+
+
+def test_float32_range_at_and_past_the_limit():
+    scene_from_text(f"objects: [{{mesh: sphere, translate: [{limits.FLOAT32_MAX!r}, 0, 0]}}]")
+    with pytest.raises(SceneError, match=r"translate\[0\]: .* beyond float32"):
+        scene_from_text(f"objects: [{{mesh: sphere, translate: [{limits.FLOAT32_MAX * 1.0001!r}, 0, 0]}}]")
+
+
+def test_image_pixel_budget_at_and_past_the_limit(tmp_path):
+    from lighthouse.scene.images import open_image
+
+    side = int(limits.MAX_IMAGE_PIXELS**0.5)
+    png_header(tmp_path / "at.png", side, side)
+    with open_image(tmp_path / "at.png", "at.png") as im:  # opened: its pixels would be decoded next
+        assert im.size == (side, side)
+    png_header(tmp_path / "past.png", side, side + 1)
+    with (
+        pytest.raises(SceneError, match="over the limit of 67108864"),
+        open_image(tmp_path / "past.png", "p"),
+    ):
+        pass
+
+
+def test_render_memory_at_and_past_the_budget():
+    # 4 samples: 116 bytes a pixel; the largest square under 4 GiB, and one pixel wider
+    side = int((limits.MAX_RENDER_BYTES / limits.render_bytes(1, 1, 4)) ** 0.5)
+    scene_from_text(f"render: {{size: [{side}, {side}], samples: 4}}\n" + SPHERE)
+    with pytest.raises(SceneError, match=r"render\.size: .* over the limit of 4 GiB"):
+        scene_from_text(f"render: {{size: [{side + 200}, {side}], samples: 4}}\n" + SPHERE)
+
+
+def test_samples_must_be_a_power_of_two():
+    scene_from_text("render: {samples: 4}\n" + SPHERE)
+    with pytest.raises(SceneError, match=r"render\.samples: 3 is not a power of two"):
+        scene_from_text("render: {samples: 3}\n" + SPHERE)
+
+
+def test_a_parent_chain_of_100000_is_checked_in_linear_time():
+    """Before: 2000 parents took 19 s (a cubic cycle check) and the world matrices recursed."""
+    from lighthouse.scene.model import Object, Scene
+    from lighthouse.scene.resolve import _world_matrices
+    from lighthouse.scene.source import Source
+    from lighthouse.scene.validate import _check_objects
+
+    n = 100_000
+    objects = [Object(name="o0")] + [Object(name=f"o{i}", parent=f"o{i - 1}") for i in range(1, n)]
+    scene, names = Scene(objects=objects), {f"o{i}": i for i in range(n)}
+    start = time.perf_counter()
+    _check_objects(scene, Source("s"), names)
+    checked = time.perf_counter() - start  # measured 0.12 s on a loaded 2-core machine
+    start = time.perf_counter()
+    matrices = _world_matrices(scene, names, Source("s"))
+    composed = time.perf_counter() - start
+    assert len(matrices) == n and checked < 1.0 and composed < 10.0, (checked, composed)
+
+
+def test_a_cycle_in_a_long_chain_is_still_named():
+    from lighthouse.scene.model import Object, Scene
+    from lighthouse.scene.source import Source
+    from lighthouse.scene.validate import check_scene
+
+    objects = [Object(name="o0", parent="o2")] + [Object(name=f"o{i}", parent=f"o{i - 1}") for i in (1, 2)]
+    with pytest.raises(SceneError, match="parents form a cycle: o0 -> o2 -> o1 -> o0"):
+        check_scene(Scene(objects=objects), Source("s"))
+
+
+def test_mesh_file_size_at_and_past_the_limit(tmp_path):
+    sparse = tmp_path / "big.obj"  # sparse: no disk is used
+    with open(sparse, "wb") as f:
+        f.truncate(limits.MAX_MESH_FILE_BYTES)
+    assert (
+        limits.check_regular_file(sparse, "mesh file", limits.MAX_MESH_FILE_BYTES)
+        == limits.MAX_MESH_FILE_BYTES
+    )
+    with open(sparse, "wb") as f:
+        f.truncate(limits.MAX_MESH_FILE_BYTES + 1)
+    with pytest.raises(SceneError, match="over the limit of 1073741824"):
+        limits.check_regular_file(sparse, "mesh file", limits.MAX_MESH_FILE_BYTES)
+
+
+def test_a_long_value_is_cut_in_its_message():
+    with pytest.raises(SceneError) as info:
+        scene_from_text('objects: [{mesh: sphere, scale: "' + "k" * 100_000 + '"}]')
+    assert len(str(info.value)) < 300 and "… (100002 characters)" in str(info.value)  # its repr, quoted
+
+
+def test_world_matrix_axis_at_and_past_the_limit():
+    from lighthouse.scene import resolve
+
+    at = limits.MIN_WORLD_AXIS * 1.001
+    resolve(scene_from_text(f"objects: [{{mesh: sphere, name: a, scale: {at!r}}}]"))
+    with pytest.raises(SceneError, match=r"objects\[1\]\.scale: .* through its parents is beyond float32"):
+        resolve(
+            scene_from_text(
+                f"objects: [{{mesh: sphere, name: a, scale: {at!r}}}, {{mesh: sphere, parent: a, scale: 0.5}}]"
+            )
+        )

@@ -1,0 +1,46 @@
+"""Hostile saves of the scene under ``lighthouse watch``: each is one located error line, the last
+good image stays, and watching goes on (the next good save renders). Event-driven: every wait is
+for the watcher's own line."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from tests.hostile.harness import ROOT
+from tests.live.watcher import Watcher
+
+ALIAS_BOMB = "a: &a [1,1,1,1,1,1,1,1,1]\n" + "".join(
+    f"{n}: &{n} [{','.join([f'*{p}'] * 9)}]\n" for p, n in zip("abcdefgh", "bcdefghi", strict=True)
+)
+HOSTILE = {
+    "nesting": ("x: " + "[" * 1000 + "]" * 1000 + "\n", "invalid YAML: nested deeper than 64 levels"),
+    "control character": ("x: \x01\n", "control character #x0001 is not allowed"),
+    "alias bomb": (ALIAS_BOMB, "once aliases are expanded"),
+    "float32": (None, "objects[0].translate[0]: 1e+300 is beyond float32's finite range"),
+}
+
+
+@pytest.fixture
+def watcher(tmp_path, monkeypatch):
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
+    with Watcher(tmp_path) as w:
+        w.rendered()
+        w.watching()
+        yield w
+        assert w.stop() == 0
+
+
+def test_hostile_saves_keep_the_last_image_and_the_watch(watcher):
+    good_text, good_png = watcher.scene.read_text(), watcher.out.read_bytes()
+    for name, (extra, fragment) in HOSTILE.items():
+        hostile = good_text + extra if extra else good_text.replace("detail: 64", "translate: [1e300, 0, 0]")
+        watcher.write(watcher.scene, hostile)
+        error = watcher.wait_line(lambda s: s.startswith(("error: ", "internal error")))
+        assert error.startswith("error: s.yaml:") and fragment in error, (name, error)
+        watcher.wait_line(lambda s: "keeping the last good image" in s)
+        assert watcher.out.read_bytes() == good_png, name
+    watcher.write(watcher.scene, good_text.replace("ka: 0.1", "ka: 0.4"))
+    watcher.rendered("s.yaml")
+    assert watcher.proc.poll() is None
