@@ -30,6 +30,10 @@ FLOAT32_TINY = float(np.finfo(np.float32).tiny)  # about 1.2e-38, the smallest n
 MIN_WORLD_AXIS = FLOAT32_TINY**0.5
 MAX_IMAGE_PIXELS = 8192 * 8192  # an albedo map, a ramp strip, a texture, an image compared
 MAX_RENDER_BYTES = 4 * 2**30  # framebuffers of one render, estimated before any is made
+# A comparison keeps every cell until the sheet is drawn: its float image and coverage (20 bytes a
+# pixel), a difference map (4) and the reference (20) where asked, and its place on the 8-bit sheet (3).
+MAX_SHEET_BYTES = 4 * 2**30
+SHEET_BYTES_PER_PIXEL, DIFF_BYTES_PER_PIXEL, REFERENCE_BYTES_PER_PIXEL = 23, 4, 20
 MAX_MESSAGE_VALUE = 80  # characters of a value quoted in an error message
 
 # A render's buffers per pixel: each sample holds RGBA float32 colour and a 32-bit depth; the
@@ -111,5 +115,22 @@ def render_problem(width: int, height: int, samples: int) -> str | None:
         return (
             f"{width}x{height} at {samples} sample(s) needs about {need / 2**30:.1f} GiB of framebuffers, "
             f"over the limit of {MAX_RENDER_BYTES / 2**30:.0f} GiB"
+        )
+    return None
+
+
+def sheet_bytes(sizes, reference: bool, diff: bool) -> int:
+    """The estimated memory of a comparison's cells, each (width, height), kept for the sheet."""
+    per = SHEET_BYTES_PER_PIXEL + (DIFF_BYTES_PER_PIXEL if diff else 0)
+    per += REFERENCE_BYTES_PER_PIXEL if reference else 0
+    return sum(w * h for w, h in sizes) * per
+
+
+def sheet_problem(sizes, reference: bool, diff: bool) -> str | None:
+    need = sheet_bytes(sizes, reference, diff)
+    if need > MAX_SHEET_BYTES:
+        return (
+            f"{len(sizes)} cells need about {need / 2**30:.1f} GiB kept for the sheet, over the limit of "
+            f"{MAX_SHEET_BYTES / 2**30:.0f} GiB: give fewer values or a smaller --size"
         )
     return None

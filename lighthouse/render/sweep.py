@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from lighthouse import limits
 from lighthouse.errors import LighthouseError, SceneError, internal_error
 from lighthouse.metrics import ErrorStats, difference, error_stats
 from lighthouse.scene.resolve import resolve
@@ -117,6 +118,9 @@ def sweep(
             scenes.pop(index, None)
             continue
         cell.warnings = scenes[index].warnings
+    too_much = limits.sheet_problem([tuple(f.scene.render.size) for f in files], reference, diff)
+    if too_much:  # before any cell renders: every cell is kept until the sheet is drawn
+        raise SceneError(f"--vary: {too_much}")
     for v in varies:  # varying a key no cell can use compares nothing: as a plain render, refused
         unused = [next((o for o in c.left_out if o.path == v.key), None) for c in result.cells.values()]
         if all(unused):

@@ -84,6 +84,11 @@ def apply_overrides(data: Any, assignments, src: Source) -> Any:
         src.values.update(dict.fromkeys(marks.values, label))
         src.keys.update(dict.fromkeys(marks.keys, label))
         src.keys[path] = label
+        # Keys of mappings the override creates are the option's too (values stay as written:
+        # what counts as written in the scene is read from them).
+        for k in range(1, len(path)):
+            if path[:k] not in src.values and path[:k] not in src.keys:
+                src.keys[path[:k]] = label
         node = data
         for part in path[:-1]:
             if isinstance(node, dict) and node.get(part) is None:

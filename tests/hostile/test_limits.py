@@ -95,6 +95,28 @@ def test_render_memory_at_and_past_the_budget():
         scene_from_text(f"render: {{size: [{side + 200}, {side}], samples: 4}}\n" + SPHERE)
 
 
+def test_a_comparison_keeps_its_cells_within_the_sheet_budget(tmp_path, session):
+    """Every cell is kept until the sheet is drawn: 23 bytes a pixel (float image, coverage, its 8-bit
+    place), 4 more with --diff, 20 more with the reference. Worked out here: 4 GiB / 23 bytes is
+    186 737 381 pixels, so 2849 cells of 256x256 fit and 2850 do not; past it, compare refuses
+    before any cell renders (a 900-cell grid of 512x512 took 6.4 GB)."""
+    from lighthouse.render.sweep import sweep
+
+    per_cell = 256 * 256
+    fit = (4 * 2**30) // (23 * per_cell)
+    assert fit == 2849
+    assert limits.sheet_problem([(256, 256)] * fit, False, False) is None
+    assert "over the limit of 4 GiB" in limits.sheet_problem([(256, 256)] * (fit + 1), False, False)
+    assert limits.sheet_problem([(256, 256)] * (4 * 2**30 // (47 * per_cell) + 1), True, True)
+    scene = tmp_path / "s.yaml"
+    scene.write_text("objects: [{mesh: sphere}]\nrender: {size: [4096, 4096]}\n")
+    values = ",".join(str(round(0.1 + k / 100, 2)) for k in range(12))  # 12 cells of 16.8 Mpx: 4.3 GiB
+    start = time.perf_counter()
+    with pytest.raises(SceneError, match=r"^--vary: 12 cells need about 4\.3 GiB kept for the sheet"):
+        sweep(session, scene, [f"objects[0].material.ks={values}"], [], False, False, None)
+    assert time.perf_counter() - start < 10  # refused from the loaded scenes, nothing rendered
+
+
 def test_samples_must_be_a_power_of_two():
     scene_from_text("render: {samples: 4}\n" + SPHERE)
     with pytest.raises(SceneError, match=r"render\.samples: 3 is not a power of two"):

@@ -1,0 +1,30 @@
+"""An error in a key that only a --set wrote is located at the option, not at a line of the file."""
+
+from __future__ import annotations
+
+import pytest
+
+from lighthouse.errors import SceneError
+from lighthouse.scene import scene_from_text
+
+TEXT = "camera: {fov: 40}\nobjects: [{mesh: sphere}]\n"
+
+
+@pytest.mark.parametrize(
+    ("assignment", "expected"),
+    [
+        ("foo.bar=1", "--set foo.bar: foo: unknown key 'foo'"),  # a mapping the option created
+        ("shading.gooch.bb=1", "--set shading.gooch.bb: shading.gooch.bb: unknown key 'bb' (did you mean 'b'?)"),
+        ("camera.fovv=1", "--set camera.fovv: camera.fovv: unknown key 'fovv' (did you mean 'fov'?)"),
+    ],
+)
+def test_an_unknown_key_from_set_names_the_option(assignment, expected):
+    with pytest.raises(SceneError) as exc:
+        scene_from_text(TEXT, "s.yaml", [assignment])
+    assert str(exc.value).startswith(expected), str(exc.value)
+
+
+def test_a_key_of_the_file_under_a_set_still_points_at_the_file():
+    with pytest.raises(SceneError) as exc:
+        scene_from_text("camera: {fovv: 40}\nobjects: [{mesh: sphere}]\n", "s.yaml", ["camera.up=[0, 1, 0]"])
+    assert str(exc.value).startswith("s.yaml:1:10: camera.fovv: unknown key 'fovv'"), str(exc.value)
