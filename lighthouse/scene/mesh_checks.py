@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import unquote
 
+from lighthouse import limits
 from lighthouse.errors import SceneError
 
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
@@ -56,6 +57,16 @@ def _glb_json(data: bytes, shown: str) -> dict:
     return _json(data[20 : 20 + chunk].decode("utf-8", "replace"), shown)
 
 
+def _glb_binary(data: bytes) -> bytes | None:
+    """The GLB's second chunk (BIN), or None where it has none."""
+    (json_length,) = struct.unpack_from("<I", data, 12)
+    at = 20 + json_length
+    if len(data) < at + 8:
+        return None
+    length, kind = struct.unpack_from("<I4s", data, at)
+    return data[at + 8 : at + 8 + length] if kind == b"BIN\x00" else None
+
+
 def _json(text: str, shown: str) -> dict:
     try:
         doc = json.loads(text)
@@ -94,7 +105,53 @@ def _gltf_material(m: dict, doc: dict) -> GltfMaterial:
     return GltfMaterial(None if factor is None else tuple(float(c) for c in factor[:3]), wrap, tuple(unused))
 
 
-def _check_gltf(doc: dict, base: Path, shown: str, facts: FileFacts) -> None:
+def _image_bytes(item: dict, doc: dict, binary: bytes | None, base: Path) -> bytes | None:
+    """A glTF image's encoded bytes: from the GLB's binary chunk, a data: URI, or a file beside it."""
+    if "bufferView" in item and binary is not None:
+        views = doc.get("bufferViews") or []
+        view = views[item["bufferView"]] if 0 <= item["bufferView"] < len(views) else {}
+        start = view.get("byteOffset", 0)
+        return binary[start : start + view.get("byteLength", 0)]
+    uri = item.get("uri") or ""
+    if uri.startswith("data:") and "," in uri:
+        import base64
+        import binascii
+
+        try:
+            return base64.b64decode(uri.split(",", 1)[1], validate=False)
+        except (binascii.Error, ValueError):
+            return None
+    path = base / unquote(uri) if uri else None
+    return path.read_bytes()[:65536] if path is not None and path.is_file() else None  # the header
+
+
+def _check_textures(doc: dict, binary: bytes | None, base: Path, shown: str) -> None:
+    """Each texture's size from its header, against the pixel budget, before anything decodes it
+    (trimesh decodes every image of the file while loading)."""
+    import io
+
+    from PIL import Image, UnidentifiedImageError
+
+    for k, item in enumerate(doc.get("images") or []):
+        data = _image_bytes(item, doc, binary, base)
+        if not data:
+            continue
+        try:
+            with Image.open(io.BytesIO(data)) as im:
+                size = im.size
+        except Image.DecompressionBombError:  # past twice Pillow's own bound: it will not say the size
+            size, problem = None, f"over the limit of {limits.MAX_IMAGE_PIXELS} pixels"
+        except (UnidentifiedImageError, OSError, ValueError):
+            size, problem = None, None  # not an image Pillow knows: trimesh's loader words that failure
+        else:
+            problem = limits.pixels_problem(*size)
+        if problem:
+            name = item.get("name") or unquote(item.get("uri", "")) or f"images[{k}]"
+            raise SceneError(f"mesh file {shown}: its texture '{limits.cut(name)}' is {problem}")
+
+
+def _check_gltf(doc: dict, base: Path, shown: str, facts: FileFacts, binary: bytes | None = None) -> None:
+    _check_textures(doc, binary, base, shown)
     for kind, items in (("buffer", doc.get("buffers") or []), ("texture", doc.get("images") or [])):
         for item in items:
             uri = item.get("uri")
@@ -173,8 +230,9 @@ def check_mesh_file(path: Path, shown: str) -> FileFacts:
     facts = FileFacts(shown)
     suffix = path.suffix.lower()
     if suffix == ".glb":
-        doc = _glb_json(path.read_bytes(), shown)
-        _check_gltf(doc, path.parent, shown, facts)
+        data = path.read_bytes()
+        doc = _glb_json(data, shown)
+        _check_gltf(doc, path.parent, shown, facts, _glb_binary(data))
     elif suffix == ".gltf":
         doc = _json(path.read_text(encoding="utf-8", errors="replace"), shown)
         _check_gltf(doc, path.parent, shown, facts)
