@@ -44,3 +44,29 @@ def test_hostile_saves_keep_the_last_image_and_the_watch(watcher):
     watcher.write(watcher.scene, good_text.replace("ka: 0.1", "ka: 0.4"))
     watcher.rendered("s.yaml")
     assert watcher.proc.poll() is None
+
+
+def test_hostile_files_a_save_names_keep_the_last_image_and_the_watch(watcher):
+    """Files the scene comes to name: an image claiming 100 000 x 100 000 pixels in a few bytes, a
+    mesh beyond float32, a FIFO as the mesh. Each is one located error; the next good save renders."""
+    from tests.hostile.test_files import png_header
+
+    png_header(watcher.dir / "bomb.png", 100_000, 100_000)
+    (watcher.dir / "far.obj").write_text("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n")
+    os.mkfifo(watcher.dir / "pipe.obj")
+    good_text, good_png = watcher.scene.read_text(), watcher.out.read_bytes()
+    sphere = "mesh: sphere, detail: 64, material: {"
+    cases = {
+        "bomb image": (sphere + "albedo_map: bomb.png, ", "objects[0].material.albedo_map"),
+        "mesh beyond float32": ("mesh: far.obj, material: {", "objects[0].mesh"),
+        "fifo mesh": ("mesh: pipe.obj, material: {", "objects[0].mesh"),
+    }
+    for name, (replacement, where) in cases.items():
+        watcher.write(watcher.scene, good_text.replace(sphere, replacement))
+        error = watcher.wait_line(lambda s: s.startswith(("error: ", "internal error")))
+        assert error.startswith("error: s.yaml:") and f" {where}: " in error, (name, error)
+        watcher.wait_line(lambda s: "keeping the last good image" in s)
+        assert watcher.out.read_bytes() == good_png, name
+    watcher.write(watcher.scene, good_text.replace("ka: 0.1", "ka: 0.4"))
+    watcher.rendered("s.yaml")
+    assert watcher.proc.poll() is None
