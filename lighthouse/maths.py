@@ -36,6 +36,24 @@ def local_matrix(translate, rotate, scale) -> np.ndarray:
     return translation(translate) @ rotation_xyz(rotate) @ scaling(scale)
 
 
+def local_matrices(translates, rotates, scales) -> np.ndarray:
+    """local_matrix of N objects at once, (N, 4, 4): the same T @ Rz @ Ry @ Rx @ S, written out
+    for column vectors (a 100 000-object scene would spend seconds in pyrr one matrix at a time)."""
+    t = np.asarray(translates, dtype=np.float64).reshape(-1, 3)
+    rx, ry, rz = np.radians(np.asarray(rotates, dtype=np.float64).reshape(-1, 3)).T
+    s = np.broadcast_to(np.asarray(scales, dtype=np.float64).reshape(len(t), -1), (len(t), 3))
+    cx, sx, cy, sy, cz, sz = np.cos(rx), np.sin(rx), np.cos(ry), np.sin(ry), np.cos(rz), np.sin(rz)
+    r = np.empty((len(t), 3, 3))
+    r[:, 0] = np.stack([cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx], axis=1)
+    r[:, 1] = np.stack([sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx], axis=1)
+    r[:, 2] = np.stack([-sy, cy * sx, cy * cx], axis=1)
+    m = np.zeros((len(t), 4, 4))
+    m[:, :3, :3] = r * s[:, None, :]  # R @ diag(s): column j scaled by s_j
+    m[:, :3, 3] = t
+    m[:, 3, 3] = 1.0
+    return m
+
+
 def look_at(eye, target, up) -> np.ndarray:
     return matrix44.create_look_at(
         np.asarray(eye, dtype=np.float64),

@@ -106,7 +106,9 @@ class ResolvedScene:
 def _world_matrices(scene, names: dict[str, int], src) -> list[np.ndarray]:
     """Each object's world matrix through its parents, iteratively (a chain may be 100 000 long),
     checked to be invertible and finite in float32, where the GPU will use it."""
-    local = [maths.local_matrix(o.translate, o.rotate, o.scale) for o in scene.objects]
+    objs = scene.objects
+    scales = [o.scale if isinstance(o.scale, tuple) else (o.scale,) * 3 for o in objs]
+    local = list(maths.local_matrices([o.translate for o in objs], [o.rotate for o in objs], scales))
     world: list[np.ndarray | None] = [None] * len(local)
     for i in range(len(local)):
         chain, j = [], i

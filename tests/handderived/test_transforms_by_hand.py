@@ -124,3 +124,18 @@ def test_render_floor_helper_matches_an_unrotated_light(session):
     row, col = np.unravel_index(np.argmax(img[..., 0]), img.shape[:2])
     c, r = to_pixel(np.array([1, 0, -0.5]), SIZE[0], SIZE[1])
     assert abs(col - c) <= 0.5 and abs(row - r) <= 0.5
+
+
+def test_many_local_matrices_at_once_are_the_hand_written_product():
+    """maths.local_matrices (a scene of 100 000 objects builds them in one go) against T Rz Ry Rx S
+    written out in hand.py, for random transforms, uniform and per-axis scales."""
+    from lighthouse import maths
+
+    rng = np.random.default_rng(7)
+    translates = rng.normal(size=(64, 3)) * 10
+    rotates = rng.uniform(-400, 400, size=(64, 3))
+    scales = np.where(rng.random((64, 1)) < 0.5, rng.uniform(0.1, 4, (64, 1)), rng.uniform(0.1, 4, (64, 3)))
+    got = maths.local_matrices(translates, rotates, scales)
+    for k in range(64):
+        want = local(tuple(translates[k]), tuple(rotates[k]), tuple(np.broadcast_to(scales[k], 3)))
+        np.testing.assert_allclose(got[k], want, atol=1e-12)

@@ -131,7 +131,10 @@ def test_a_parent_chain_of_100000_is_checked_in_linear_time():
     from lighthouse.scene.validate import _check_objects
 
     n = 100_000
-    objects = [Object(name="o0")] + [Object(name=f"o{i}", parent=f"o{i - 1}") for i in range(1, n)]
+    objects = [Object(name="o0")] + [
+        Object(name=f"o{i}", parent=f"o{i - 1}", translate=(1e-6 * i, 0.0, 0.0), rotate=(0.0, 1e-3 * i, 0.0))
+        for i in range(1, n)
+    ]  # every link its own transform: nothing shared
     scene, names = Scene(objects=objects), {f"o{i}": i for i in range(n)}
     start = time.perf_counter()
     _check_objects(scene, Source("s"), names)
@@ -139,7 +142,8 @@ def test_a_parent_chain_of_100000_is_checked_in_linear_time():
     start = time.perf_counter()
     matrices = _world_matrices(scene, names, Source("s"))
     composed = time.perf_counter() - start
-    assert len(matrices) == n and checked < 1.0 and composed < 10.0, (checked, composed)
+    # composed: measured 0.4 s (the local matrices built at once in NumPy; one by one, 4.4 s)
+    assert len(matrices) == n and checked < 1.0 and composed < 2.0, (checked, composed)
 
 
 def test_a_cycle_in_a_long_chain_is_still_named():
