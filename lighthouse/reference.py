@@ -26,6 +26,10 @@ Vec3 = tuple[float, float, float]
 # N.L at or below this is the unlit side (glsl/lib/common.glsl: float rounding of a light in the
 # surface's plane must not switch a specular term on).
 TERMINATOR_EPS = 1e-5
+# Points x lights shaded at once. Runs of lights spare small images the per-light overhead of NumPy
+# calls; kept small so that a run's arrays stay in the cache (4096 lights on 96x72 pixels: 3.2 s
+# one light at a time, 3.2 s at 2^14, 3.7 s at 2^16, 6.7 s at 2^21; the arithmetic is the cost).
+RUN_VALUES = 2**14
 MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
 
 
@@ -88,6 +92,7 @@ class RefLight:
     attenuation: Vec3 = (1.0, 0.0, 0.0)
     inner: float = 15.0
     outer: float = 25.0
+    range: float | None = None  # point and spot: the window's zero (docs/conventions.md); None: unbounded
 
 
 @dataclass(frozen=True, eq=False)
@@ -172,25 +177,55 @@ def camera_rays(camera: RefCamera, size: tuple[int, int]) -> tuple[np.ndarray, n
     raise ValueError(f"unknown projection {camera.projection!r}")
 
 
-def _light(light: RefLight, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit vector L toward the light and the radiance arriving at P, both (..., 3)."""
-    color = np.asarray(light.color, dtype=np.float64) * light.intensity
-    if light.type == "directional":
-        L = np.broadcast_to(-_normalize(light.direction), P.shape)
-        return L, np.broadcast_to(color, P.shape)
-    if light.type not in ("point", "spot"):
-        raise ValueError(f"unknown light type {light.type!r}")
-    delta = np.asarray(light.position, dtype=np.float64) - P
+def _window(d: np.ndarray, light_range: np.ndarray) -> np.ndarray:
+    """The range window clamp(1 - (d/range)^4, 0, 1)^2, 1 for an unbounded light (range inf)."""
+    return np.clip(1.0 - (d / light_range) ** 4, 0.0, 1.0) ** 2
+
+
+def _lights(lights: Sequence[RefLight], P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unit vectors L toward k lights of one type and the radiance arriving at P, both (k, ..., 3)."""
+    lead = (len(lights),) + (1,) * (P.ndim - 1)
+
+    def each(values) -> np.ndarray:  # one row per light, broadcasting against P
+        a = np.asarray(values, dtype=np.float64)
+        return a.reshape(lead + a.shape[1:])
+
+    kind = lights[0].type
+    color = each([np.asarray(li.color, dtype=np.float64) * li.intensity for li in lights])
+    shape = (len(lights),) + P.shape
+    if kind == "directional":
+        L = -_normalize(each([li.direction for li in lights]))
+        return np.broadcast_to(L, shape), np.broadcast_to(color, shape)
+    if kind not in ("point", "spot"):
+        raise ValueError(f"unknown light type {kind!r}")
+    delta = each([li.position for li in lights]) - P
     d = np.linalg.norm(delta, axis=-1, keepdims=True)
     L = _normalize(delta)
-    c, lin, q = (float(a) for a in light.attenuation)
+    c, lin, q = (each([li.attenuation[j] for li in lights])[..., None] for j in range(3))
     radiance = color / np.maximum(c + lin * d + q * d * d, 1e-6)
-    if light.type == "spot":
-        ci, co = math.cos(math.radians(light.inner)), math.cos(math.radians(light.outer))
-        x = _dot(-L, _normalize(light.direction))
-        t = np.clip((x - co) / max(ci - co, 1e-6), 0.0, 1.0)
+    reach = each([math.inf if li.range is None else li.range for li in lights])[..., None]
+    radiance = radiance * _window(d, reach)
+    if kind == "spot":
+        ci = each([math.cos(math.radians(li.inner)) for li in lights])[..., None]
+        co = each([math.cos(math.radians(li.outer)) for li in lights])[..., None]
+        x = _dot(-L, _normalize(each([li.direction for li in lights])))
+        t = np.clip((x - co) / np.maximum(ci - co, 1e-6), 0.0, 1.0)
         radiance = radiance * (t * t * (3.0 - 2.0 * t))
     return L, radiance
+
+
+def _batches(lights: Sequence[RefLight], points: int):
+    """The lights in runs of one type, each at most as long as keeps a run's arrays near 2^21 values:
+    thousands of lights are shaded a run at a time, not one by one."""
+    most = max(1, RUN_VALUES // max(points, 1))
+    run: list[RefLight] = []
+    for light in lights:
+        if run and (light.type != run[0].type or len(run) == most):
+            yield run
+            run = []
+        run.append(light)
+    if run:
+        yield run
 
 
 def shade(
@@ -217,36 +252,43 @@ def shade(
     npr = npr or RefNPR()
     # A negative exponent would make 0^a infinite; conventions only define a >= 0.
     a = max(float(material.shininess), 0.0)
-    for light in lights:
-        L, radiance = _light(light, P)
+    points = math.prod(shape[:-1])
+    for run in _batches(lights, points):
+        L, radiance = _lights(run, P)  # (k, ..., 3): the sums below add over the run's axis 0
         NL = _dot(N, L)
-        if model == "lambert":
-            out += radiance * albedo * np.maximum(NL, 0.0)
-        elif model == "half-lambert":
-            out += radiance * albedo * _serialized(NL, L)
-        elif model == "cel":
-            out += radiance * albedo * _ramp(npr.ramp, _serialized(NL, L))
-            out += _cel_band(N, L, V, NL, radiance, material.ks, max(blinn_exponent, 0.0) * a, npr)
-        elif model in ("gooch", "cel-gooch"):
-            t = _serialized(NL, L)
-            if model == "cel-gooch":
-                t = _ramp(npr.ramp, t)[..., :1]
-            if npr.reserialize:
-                t = 0.5 * t + 0.25
-            k_cool = npr.b * np.asarray(npr.cool) + npr.alpha * albedo
-            k_warm = npr.y * np.asarray(npr.warm) + npr.beta * albedo
-            out += radiance * ((1.0 - t) * k_cool + t * k_warm)
-            if model == "cel-gooch":  # Gooch's highlights over the blend: cel's band
-                out += _cel_band(N, L, V, NL, radiance, material.ks, max(blinn_exponent, 0.0) * a, npr)
-        else:
-            if model == "phong":
-                base, e = _dot(2.0 * NL * N - L, V), a
-            else:
-                base, e = _dot(N, _normalize(L + V)), max(float(blinn_exponent), 0.0) * a
-            lit = NL > TERMINATOR_EPS
-            s = np.where(lit, np.power(np.maximum(base, 0.0), e), 0.0)
-            out += radiance * np.where(lit, material.kd * albedo * NL + material.ks * s, 0.0)
+        out += _direct(model, N, V, L, NL, radiance, albedo, material, a, blinn_exponent, npr).sum(axis=0)
     return out
+
+
+def _direct(model, N, V, L, NL, radiance, albedo, material: RefMaterial, a, blinn_exponent, npr: RefNPR):
+    """Each light's reflection, (k, ..., 3), for the lights of a run."""
+    if model == "lambert":
+        return radiance * albedo * np.maximum(NL, 0.0)
+    if model == "half-lambert":
+        return radiance * albedo * _serialized(NL, L)
+    if model == "cel":
+        return radiance * albedo * _ramp(npr.ramp, _serialized(NL, L)) + _cel_band(
+            N, L, V, NL, radiance, material.ks, max(blinn_exponent, 0.0) * a, npr
+        )
+    if model in ("gooch", "cel-gooch"):
+        t = _serialized(NL, L)
+        if model == "cel-gooch":
+            t = _ramp(npr.ramp, t)[..., :1]
+        if npr.reserialize:
+            t = 0.5 * t + 0.25
+        k_cool = npr.b * np.asarray(npr.cool) + npr.alpha * albedo
+        k_warm = npr.y * np.asarray(npr.warm) + npr.beta * albedo
+        out = radiance * ((1.0 - t) * k_cool + t * k_warm)
+        if model == "cel-gooch":  # Gooch's highlights over the blend: cel's band
+            out = out + _cel_band(N, L, V, NL, radiance, material.ks, max(blinn_exponent, 0.0) * a, npr)
+        return out
+    if model == "phong":
+        base, e = _dot(2.0 * NL * N - L, V), a
+    else:
+        base, e = _dot(N, _normalize(L + V)), max(float(blinn_exponent), 0.0) * a
+    lit = NL > TERMINATOR_EPS
+    s = np.where(lit, np.power(np.maximum(base, 0.0), e), 0.0)
+    return radiance * np.where(lit, material.kd * albedo * NL + material.ks * s, 0.0)
 
 
 def _cel_band(N, L, V, NL, radiance, ks: float, e: float, npr: RefNPR) -> np.ndarray | float:

@@ -75,6 +75,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
             li.attenuation,
             li.inner,
             li.outer,
+            li.range,
         )
         for li in scene.lights
     ]

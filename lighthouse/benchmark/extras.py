@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 import statistics
 
 from lighthouse.benchmark.measure import Measurer
@@ -120,3 +121,43 @@ def auto_detail(measurer: Measurer) -> dict:
             "auto_vs_fixed_rmse_steps": between.rmse_steps,
         }
     return out
+
+
+LIGHT_COUNTS = (1, 16, 64, 256, 1024, 4096)
+
+
+def light_scene(count: int, size: int = 512) -> str:
+    """The issue's scene: ``count`` point lights of range 0.6 over a floor and 25 spheres, the lights
+    on a golden-angle spiral (deterministic, spread evenly), their total power constant."""
+    golden = 2.399963229728653  # pi (3 - sqrt 5)
+    lights = []
+    for i in range(count):
+        r, a = 4.5 * ((i + 0.5) / count) ** 0.5, i * golden
+        x, z, y = r * math.cos(a), r * math.sin(a), 0.15 + 0.5 * ((i * 0.618034) % 1.0)
+        lights.append(f"{{type: point, position: [{x:.4f}, {y:.4f}, {z:.4f}], intensity: 2, range: 0.6}}")
+    spheres = "\n".join(
+        f"  - {{mesh: icosphere, detail: 3, scale: 0.35, translate: [{1.6 * i - 3.2:.1f}, 0.35, {z:.1f}]}}"
+        for i in range(5)
+        for z in (-3.2, -1.6, 0.0, 1.6, 3.2)
+    )
+    return f"""
+camera: {{position: [0, 6, 7.5], target: [0, 0, 0]}}
+lights: [{", ".join(lights)}]
+objects:
+  - {{mesh: plane, scale: 5, material: {{color: [0.7, 0.7, 0.7]}}}}
+{spheres}
+shading: {{model: blinn-phong, precision: fragment}}
+render: {{size: [{size}, {size}]}}
+"""
+
+
+def light_counts(measurer: Measurer, size: int = 512, counts: tuple[int, ...] = LIGHT_COUNTS) -> dict:
+    """Forward shading's frame time against the number of point lights (the light texture). At most
+    3 timed frames each: 4096 lights take seconds a frame on llvmpipe, and the spread is small."""
+    texts = {str(n): light_scene(n, size) for n in counts}
+    few = Measurer(measurer.session, min(measurer.frames, 3))
+    return {"size": size, "draw_ms": _interleaved(few, texts)}
+
+
+def light_counts_line(result: dict) -> str:
+    return "lights: " + ", ".join(f"{k} {v:.1f} ms" for k, v in result["draw_ms"].items())

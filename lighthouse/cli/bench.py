@@ -73,6 +73,7 @@ def command(
         more = {
             "cel": extras.cel_methods(measurer, 256 if quick else 512),
             "outlines": extras.outline_methods(measurer, 256 if quick else 512),
+            "lights": extras.light_counts(measurer, *((256, (1, 16, 256)) if quick else ())),
         }
         if not quick:
             more["auto"] = extras.auto_detail(measurer)
@@ -83,6 +84,7 @@ def command(
     cel, outl = more["cel"]["draw_ms"], more["outlines"]["draw_ms"]
     click.echo("cel: " + ", ".join(f"{k} {v:.2f} ms" for k, v in cel.items()), err=True)
     click.echo("outlines: " + ", ".join(f"{k} {v:.2f} ms" for k, v in outl.items()), err=True)
+    click.echo(extras.light_counts_line(more["lights"]), err=True)
     for name, a in more.get("auto", {}).items():
         click.echo(
             f"detail auto, {name}: {a['speedup']:.1f}x faster than detail {extras.FIXED_HIGH} "

@@ -6,6 +6,7 @@ import time
 
 import numpy as np
 
+from lighthouse.gpu import lights
 from lighthouse.gpu.meshes import MeshBuffers
 from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
@@ -66,6 +67,14 @@ class Frame:
         if r.samples > max(1, self.ctx.max_samples):
             raise src.error(
                 ("render", "samples"), f"{r.samples} exceeds this context's {self.ctx.max_samples}"
+            )
+        counts = {t: sum(1 for li in scene.lights if li.type == t) for t in lights.TEXELS}
+        need, room = lights.texels_needed(counts), lights.capacity(self.ctx)
+        if need > room:  # the light texture: WIDTH texels a row, GL_MAX_TEXTURE_SIZE rows
+            raise src.error(
+                ("lights",),
+                f"{len(scene.lights)} lights need {need} texels of the light texture, more than this "
+                f"context's {room} ({lights.WIDTH} x GL_MAX_TEXTURE_SIZE {room // lights.WIDTH})",
             )
 
     def _use_roots(self, scene: ResolvedScene) -> None:

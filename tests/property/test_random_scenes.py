@@ -322,6 +322,8 @@ def ref_light(draw, centres: list, far: bool = False, kinds=("point", "direction
             st.tuples(floats(0.25, 1.5), floats(0.0, 0.5), floats(0.0, 0.3)).map(list)
             | st.just([1.0, 0.0, 0.0])
         )
+        if draw(st.integers(0, 2)) == 0:  # a range (the window to 0), often cutting the light off mid-image
+            out["range"] = draw(floats(0.5, 8.0))
     if kind == "directional":
         out["direction"] = draw(DIRECTION)
     if kind == "spot":
@@ -502,7 +504,7 @@ def normal_margin(node) -> float:
 
 def _to_lights(scene, P: np.ndarray):
     """Per light: the unit vector toward it at the exact points P and an upper bound of its radiance
-    there (colour x intensity x attenuation; a spot's cone is at most 1)."""
+    there (colour x intensity x attenuation x the range's window; a spot's cone is at most 1)."""
     for li in scene.lights:
         if li.type == "directional":
             yield li, np.broadcast_to(-li.direction, P.shape), np.broadcast_to(li.radiance, P.shape)
@@ -510,7 +512,8 @@ def _to_lights(scene, P: np.ndarray):
         delta = li.position - P
         d = np.linalg.norm(delta, axis=1, keepdims=True)
         c, lin, q = li.attenuation
-        yield li, delta / np.maximum(d, 1e-300), li.radiance / np.maximum(c + lin * d + q * d * d, 1e-6)
+        window = 1.0 if li.range is None else np.clip(1 - (d / li.range) ** 4, 0, 1) ** 2
+        yield li, delta / np.maximum(d, 1e-300), li.radiance * window / np.maximum(c + lin * d + q * d * d, 1e-6)
 
 
 def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:

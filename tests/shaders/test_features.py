@@ -45,4 +45,8 @@ def test_one_program_per_distinct_feature_set(session):
     frame.gpu.use()
     prog = frame.programs.get(("forward.vert", "forward.frag"), f.defines())
     names = set(prog)
-    assert "u_point_position" in names and not any(n.startswith(("u_spot", "u_dir")) for n in names)
+    assert "u_lights" in names  # the light texture, read by the point lights' code
+    from dataclasses import replace
+
+    dark = frame.programs.get(("forward.vert", "forward.frag"), replace(f, num_point_lights=0).defines())
+    assert "u_lights" not in set(dark)  # no lights: no light code, no sampler
