@@ -165,7 +165,7 @@ def command(
                     continue
         if verbose:
             s = session.stats
-            backend = session._gpu.backend if session._gpu else "none"
+            backend = session.backend_name
             click.echo(
                 f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s; 1 context ({backend}); "
                 f"{s['programs_compiled']} program(s) compiled, {s['program_hits']} reused",

@@ -11,7 +11,6 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.errors import LighthouseError, internal_error, written_error
-from lighthouse.live.deps import referenced_files
 from lighthouse.render import Session
 from lighthouse.shaders import search_path
 
@@ -45,9 +44,10 @@ class LiveRenderer:
 
     # -- what to watch
     def files(self) -> set[Path]:
-        files = {self.scene_path}
+        # What the last resolve asked the caches for, found or not: after a failed one, the file it
+        # missed is watched, so creating it renders.
+        files = {self.scene_path} | set(self.session.resources.read)
         if self.scene is not None:
-            files |= referenced_files(self.scene.file.scene, self.scene.file.base)
             files |= self.session.frame.programs.files()
         return files
 
@@ -55,9 +55,15 @@ class LiveRenderer:
         """--glsl, else the scene's shaders: folder."""
         if self.glsl_dir is not None:
             return self.glsl_dir
-        if self.scene is not None and self.scene.file.scene.shaders:
-            return (self.scene.file.base / self.scene.file.scene.shaders).resolve()
-        return None
+        if self.scene is None:
+            return None
+        from lighthouse.errors import SceneError
+        from lighthouse.shaders import scene_glsl_dir  # the one rule, as a render uses it
+
+        try:
+            return scene_glsl_dir(self.scene.file)
+        except SceneError:
+            return None  # the render reports it; nothing to watch there
 
     def glsl_dirs(self) -> set[Path]:
         user = self.user_glsl()

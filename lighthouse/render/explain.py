@@ -4,12 +4,11 @@ its defines, the passes, and what was left out."""
 
 from __future__ import annotations
 
+from lighthouse.scene import model
 from lighthouse.scene.model import POST_OUTLINES
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders import program_features
-
-LIGHT_TYPES = ("point", "directional", "spot")
 
 
 def _camera_line(scene: ResolvedScene) -> str:
@@ -80,7 +79,7 @@ def explain(scene: ResolvedScene) -> list[str]:
     used_lights = {light.type for light in scene.lights}
     absent = [
         f"models {', '.join(m for m in SHADING_MODELS if m not in used_models)}",
-        f"light types {', '.join(t for t in LIGHT_TYPES if t not in used_lights) or 'none'}",
+        f"light types {', '.join(t for t in model.LIGHT_TYPES if t not in used_lights) or 'none'}",
         f"passes {', '.join(p for p in ('outline', *POST_OUTLINES) if p not in passes)}",
     ]
     lines.append(f"  not compiled: {'; '.join(absent)}")

@@ -6,18 +6,20 @@ plan is kept, so re-rendering a scene (the bench, hot reload) only writes bytes 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from lighthouse import maths
+from lighthouse.gpu.lights import light_texture, pack_lights
 from lighthouse.render.plans import Plans
-from lighthouse.render.space import light_uniforms, lighting_space
+from lighthouse.render.space import lighting_space
+from lighthouse.render.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import FORWARD_STAGES, program_features
 
-RAMP_UNIT, ALBEDO_UNIT = 0, 1
+RAMP_UNIT, ALBEDO_UNIT, LIGHTS_UNIT = 0, 1, 2
 
 
 @dataclass(frozen=True, eq=False)
@@ -26,6 +28,7 @@ class Draw:
     uniforms: tuple[tuple[object, bytes], ...]  # (uniform, packed value) for what the program uses
     cull: bool
     textures: tuple[tuple[object, int], ...] = ()  # (texture, unit)
+    owned: tuple[object, ...] = ()  # GPU objects of this plan alone (light textures): released with it
 
 
 def _floats(value) -> bytes:
@@ -52,7 +55,6 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
         "u_shininess": _floats(m.shininess),
         "u_blinn_exponent": _floats(node.shading.blinn_exponent),
     }
-    values.update({name: _floats(v) for name, v in light_uniforms(scene, space).items()})
     s = node.shading
     g = s.gooch
     values.update(
@@ -63,6 +65,7 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
             "u_gooch_bya": _floats((g.b, g.y, g.alpha, g.beta)),
             "u_ramp": np.int32(RAMP_UNIT).tobytes(),
             "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes(),
+            "u_lights": np.int32(LIGHTS_UNIT).tobytes(),
         }
     )
     if node.ramp is not None:
@@ -71,12 +74,25 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
     return values
 
 
+def _release(plan: list[Draw]) -> None:
+    for draw in plan:
+        for obj in draw.owned:
+            obj.release()
+
+
+def supplied_uniforms(scene: ResolvedScene, node) -> dict[str, bytes]:
+    """Every uniform value the forward pass supplies for ``node``'s draw (tests/shaders/
+    test_uniform_handshake.py checks them against each program variant's active uniforms)."""
+    w, h = scene.render.size
+    return _uniform_values(scene, node, scene.view.view_matrix(), scene.view.projection_matrix(w / h))
+
+
 class ForwardPass:
     def __init__(self, programs, meshes, textures, keep: int = 16) -> None:
         self.programs = programs
         self.meshes = meshes
         self.textures = textures
-        self.plans = Plans(keep)
+        self.plans = Plans(keep, release=_release)
 
     def programs_for(self, scene: ResolvedScene) -> list[tuple]:
         """(node, features, program) for every node: compiles what the scene needs, once."""
@@ -96,17 +112,27 @@ class ForwardPass:
         w, h = scene.render.size
         view, proj = scene.view.view_matrix(), scene.view.projection_matrix(w / h)
         draws = []
+        light_textures: dict[bytes, object] = {}  # one per lighting space (world, eye: one for all)
         for node, features, program in self.programs_for(scene):
             values = _uniform_values(scene, node, view, proj)
-            uniforms = tuple((program[name], data) for name, data in values.items() if name in program)
+            to_space = lighting_space(scene, node, view).world_to_space
+            key = np.asarray(to_space, np.float64).tobytes()
+            if key not in light_textures and scene.lights:
+                light_textures[key] = light_texture(self.programs.ctx, pack_lights(scene.lights, to_space))
+            stages = " + ".join(FORWARD_STAGES)
+            uniforms = tuple(bind(program, values, FORWARD_OPTIONAL, stages, overridden(self.programs)))
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
             textures = []
             if features.cel_method == "ramp":
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
+            if "u_lights" in program:
+                textures.append((light_textures[key], LIGHTS_UNIT))
             cull = node.mesh.closed and not features.two_sided
             draws.append(Draw(gpu.vao(program), uniforms, cull, tuple(textures)))
+        if draws and light_textures:
+            draws[0] = replace(draws[0], owned=tuple(light_textures.values()))
         return draws
 
     def run(self, ctx, scene: ResolvedScene) -> None:

@@ -18,6 +18,7 @@ import numpy as np
 
 from lighthouse import maths
 from lighthouse.render.plans import Plans
+from lighthouse.render.uniforms import OUTLINE_OPTIONAL, bind, overridden
 from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders.features import outline_features
@@ -85,6 +86,23 @@ def _viewer(scene: ResolvedScene, node: Node) -> np.ndarray:
     return np.linalg.inv(node.matrix) @ world
 
 
+def outline_uniforms(scene: ResolvedScene, node: Node, view: np.ndarray, proj: np.ndarray) -> dict:
+    """Every uniform value a node's outline program may read (both stages share the names)."""
+    o = node.outline
+    model_view = view @ node.matrix
+    return {
+        "u_model": maths.gl_bytes(node.matrix),
+        "u_normal_matrix": maths.gl_bytes(maths.normal_matrix(node.matrix)),
+        "u_view_projection": maths.gl_bytes(proj @ view),
+        "u_model_view": maths.gl_bytes(model_view),
+        "u_normal_to_eye": maths.gl_bytes(maths.normal_matrix(model_view)),
+        "u_projection": maths.gl_bytes(proj),
+        "u_width": _f32(o.width),
+        "u_viewport": _f32(scene.render.size),
+        "u_color": _f32(o.color),
+    }
+
+
 def _release(plan: list[OutlineDraw]) -> None:
     for d in plan:
         for obj in d.owned:
@@ -105,21 +123,11 @@ class OutlinePass:
 
     def _draw(self, scene: ResolvedScene, node: Node, view: np.ndarray, proj: np.ndarray) -> OutlineDraw:
         o = node.outline
-        features = outline_features(node)
-        program = self.programs.get(HULL_STAGES if o.method == "hull" else WIRE_STAGES, features)
-        model_view = view @ node.matrix
-        values = {
-            "u_model": maths.gl_bytes(node.matrix),
-            "u_normal_matrix": maths.gl_bytes(maths.normal_matrix(node.matrix)),
-            "u_view_projection": maths.gl_bytes(proj @ view),
-            "u_model_view": maths.gl_bytes(model_view),
-            "u_normal_to_eye": maths.gl_bytes(maths.normal_matrix(model_view)),
-            "u_projection": maths.gl_bytes(proj),
-            "u_width": _f32(o.width),
-            "u_viewport": _f32(scene.render.size),
-            "u_color": _f32(o.color),
-        }
-        uniforms = tuple((program[k], v) for k, v in values.items() if k in program)
+        stages = HULL_STAGES if o.method == "hull" else WIRE_STAGES
+        program = self.programs.get(stages, outline_features(node))
+        values = outline_uniforms(scene, node, view, proj)
+        what = " + ".join(stages)
+        uniforms = tuple(bind(program, values, OUTLINE_OPTIONAL, what, overridden(self.programs)))
         if o.method == "hull":
             vao = self.meshes.get(node.mesh, flat=False).hull_vao(program)
             return OutlineDraw(o.method, vao, uniforms, o.width)

@@ -15,7 +15,8 @@ import math
 
 import numpy as np
 
-from lighthouse.scene.model import Outline
+from lighthouse.render.uniforms import POST_OPTIONAL, bind, overridden
+from lighthouse.scene.model import CannyOutline, SobelOutline
 from lighthouse.scene.resolve import ResolvedScene
 
 FULLSCREEN = "fullscreen.vert"
@@ -66,6 +67,8 @@ class PostPass:
         self.kept: dict[str, np.ndarray] = {}
         self.keep: set[str] = set()
         self.iterations = 0  # hysteresis passes run in the last frame
+        # id(program) -> (program, every uniform name supplied to it): the handshake test reads it.
+        self.supplied: dict[int, tuple[object, set[str]]] = {}
 
     def _program(self, frag: str, defines: dict | None = None):
         return self.programs.get((FULLSCREEN, frag), defines or {})
@@ -77,13 +80,15 @@ class PostPass:
         vao = self._vao.get(id(program))
         if vao is None:
             vao = self._vao[id(program)] = self.ctx.vertex_array(program, [])
-        for unit, (name, tex) in enumerate(textures.items()):
+        samplers = {name: unit for unit, name in enumerate(textures)}
+        supplied = {**samplers, **(values or {})}
+        self.supplied.setdefault(id(program), (program, set()))[1].update(supplied)
+        what = f"{FULLSCREEN} + post pass {out}"
+        for uniform, value in bind(program, supplied, POST_OPTIONAL, what, overridden(self.programs)):
+            uniform.value = value
+        for name, tex in textures.items():
             if name in program:  # a source the defines left out is dropped by the compiler
-                tex.use(unit)
-                program[name].value = unit
-        for name, value in (values or {}).items():
-            if name in program:
-                program[name].value = value
+                tex.use(samplers[name])
         tex, fbo = self.images.get(out, size)
         fbo.use()
         self.ctx.disable(self.ctx.DEPTH_TEST | self.ctx.CULL_FACE | self.ctx.BLEND)
@@ -99,7 +104,7 @@ class PostPass:
 
     def run(self, scene: ResolvedScene, target) -> object:
         """Edges of ``target`` (colour and geometry buffer) composited: returns the framebuffer to read."""
-        o: Outline = scene.post_outline
+        o: SobelOutline | CannyOutline = scene.post_outline
         size = tuple(scene.render.size)
         if "gbuffer" in self.keep:
             w, h = size
@@ -136,7 +141,7 @@ class PostPass:
         )
         return self.images.get("out", size)[1]
 
-    def _canny(self, o: Outline, size, target):
+    def _canny(self, o: CannyOutline, size, target):
         source = f"CANNY_SOURCE_{o.source.upper()}"
         src = self._draw(
             self._program("post/canny_source.frag", {source: None}),
@@ -146,7 +151,8 @@ class PostPass:
         )
         w = gaussian_weights(o.sigma)
         blur = self._program("post/blur.frag", {"KERNEL_RADIUS": str(len(w) - 1)})
-        blur["u_weights"].write(w.tobytes())
+        blur["u_weights"].write(w.tobytes())  # indexed: a missing name raises
+        self.supplied.setdefault(id(blur), (blur, set()))[1].add("u_weights")
         half = self._draw(blur, "blur_x", size, {"u_image": src}, {"u_step": (1, 0)})
         smooth = self._draw(blur, "canny_blurred", size, {"u_image": half}, {"u_step": (0, 1)})
         state = self._draw(
@@ -179,6 +185,7 @@ class PostPass:
         return current
 
     def drop_program(self, program) -> None:
+        self.supplied.pop(id(program), None)
         vao = (self._vao or {}).pop(id(program), None)
         if vao is not None:
             vao.release()

@@ -29,6 +29,15 @@ class Session:
         return self._frame
 
     @property
+    def backend_name(self) -> str:
+        """The context's backend (egl, osmesa), or "none" where nothing has been drawn yet."""
+        return self._gpu.backend if self._gpu else "none"
+
+    def gpu_info(self) -> dict:
+        """The renderer's description, or placeholders where no context was made."""
+        return self._gpu.info() if self._gpu else {"GL_RENDERER": "?", "backend": "?"}
+
+    @property
     def stats(self) -> dict:
         return self._gpu.stats if self._gpu else {"programs_compiled": 0, "program_hits": 0}
 

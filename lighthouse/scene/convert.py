@@ -71,8 +71,8 @@ def _show(value: Any) -> str:
     return cut(str(value))
 
 
-def _fields_at(path: KeyPath, root_type: type, data: Any) -> list[str]:
-    """The valid keys of the struct at ``path`` (for suggestions); [] where unknown."""
+def _struct_at(path: KeyPath, root_type: type, data: Any):
+    """The msgspec StructType at ``path`` (a tagged union's member picked by the data's tag), or None."""
     import msgspec.inspect as mi  # only on the error path
 
     def unwrap(t: Any, here: Any) -> Any:
@@ -83,9 +83,10 @@ def _fields_at(path: KeyPath, root_type: type, data: Any) -> list[str]:
                 return t
             elif isinstance(t, mi.UnionType):
                 structs = [u for u in t.types if isinstance(u, mi.StructType)]
-                tag = here.get("type") if isinstance(here, dict) else None
+                # Each member names its own tag field (lights: type, outlines: method).
+                tagged = isinstance(here, dict)
                 match = (
-                    [u for u in structs if u.tag == tag]
+                    [u for u in structs if tagged and u.tag_field and here.get(u.tag_field) == u.tag]
                     or structs
                     or [u for u in t.types if not isinstance(u, mi.NoneType)]
                 )
@@ -103,8 +104,21 @@ def _fields_at(path: KeyPath, root_type: type, data: Any) -> list[str]:
         elif isinstance(t, mi.StructType):
             t = unwrap(next((f.type for f in t.fields if f.name == part), None), data)
         else:
-            return []
-    return [f.name for f in t.fields] if isinstance(t, mi.StructType) else []
+            return None
+    return t if isinstance(t, mi.StructType) else None
+
+
+def _unknown_tail(key: str, path: KeyPath, root_type: type, data: Any) -> str:
+    """What follows "unknown key 'x'": a close match, else a tagged member's keys, else the valid keys."""
+    t = _struct_at(path, root_type, data)
+    valid = [f.name for f in t.fields] if t is not None else []
+    hint = difflib.get_close_matches(key, valid, n=1)
+    if hint:
+        return f" (did you mean '{hint[0]}'?)"
+    if t is not None and t.tag_field == "method":  # an outline: its keys depend on its method
+        have = f"have: {', '.join(valid)}" if valid else "have no keys"
+        return f" ({t.tag} outlines {have})"
+    return f"; valid keys: {', '.join(valid)}" if valid else ""
 
 
 def _rewrite(msg: str, path: KeyPath, data: Any, root_type: type) -> tuple[KeyPath, str, bool]:
@@ -112,14 +126,7 @@ def _rewrite(msg: str, path: KeyPath, data: Any, root_type: type) -> tuple[KeyPa
     m = re.match(r"Object contains unknown field `(.+)`", msg)
     if m:
         key = m.group(1)
-        valid = _fields_at(path, root_type, data)
-        hint = difflib.get_close_matches(key, valid, n=1)
-        tail = (
-            f" (did you mean '{hint[0]}'?)"
-            if hint
-            else (f"; valid keys: {', '.join(valid)}" if valid else "")
-        )
-        return path + (key,), f"unknown key '{cut(key)}'{tail}", True
+        return path + (key,), f"unknown key '{cut(key)}'{_unknown_tail(key, path, root_type, data)}", True
     m = re.match(r"Object missing required field `(.+)`", msg)
     if m:
         return path, f"missing required key '{m.group(1)}'", False

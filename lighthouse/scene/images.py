@@ -56,8 +56,9 @@ def read_image(path: Path) -> np.ndarray:
 class ImageCache:
     """Each image file read once per run, and again when its modification time changes."""
 
-    def __init__(self) -> None:
+    def __init__(self, read: set[Path] | None = None) -> None:
         self._images: dict[tuple[str, int | None], np.ndarray] = {}
+        self.read = read if read is not None else set()  # every file asked for, found or not (watch)
 
     def get(self, name: str, base: Path) -> np.ndarray:
         try:
@@ -65,6 +66,7 @@ class ImageCache:
             stamp = path.stat().st_mtime_ns
         except (OSError, RuntimeError, ValueError):  # RuntimeError: a symlink loop (Python < 3.13)
             path, stamp = base / name, None
+        self.read.add(path)
         key = (str(path), stamp)
         if key not in self._images:
             image = read_image(path)

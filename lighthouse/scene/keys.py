@@ -124,11 +124,20 @@ def key_rows(root: type = model.Scene) -> list[tuple[str, str, str, str]]:
 
     def section(structs: tuple[type, ...], prefix: str, suffix: str) -> None:
         later = []
-        for struct, tag, i, f, hint, mark in _fields(structs, suffix):
-            if tag and i == 0:
+        for struct in structs:
+            tag = struct.__struct_config__.tag
+            if isinstance(tag, str):  # a tagged union's member, even one without keys (outline: none)
                 tag_field = struct.__struct_config__.tag_field
-                meaning = f"{struct.__name__}: the keys marked ({tag})"
-                rows.append((f"{prefix}{tag_field}{suffix}", tag, "required", meaning))
+                keys = f"the keys marked ({tag})" if struct.__struct_fields__ else "no keys"
+                # A union may name the member a mapping without the tag is (outlines: hull).
+                default = "when omitted" if getattr(struct, "tag_default", None) == tag else "required"
+                rows.append((f"{prefix}{tag_field}{suffix}", tag, default, f"{struct.__name__}: {keys}"))
+            section_fields(struct, prefix, suffix, later)
+        for args in later:
+            section(*args)
+
+    def section_fields(struct: type, prefix: str, suffix: str, later: list) -> None:
+        for _, _, _, f, hint, mark in _fields((struct,), suffix):
             type_text, desc = _describe(hint)
             default = _default(f, desc)
             sep, sub = _nested(hint)
@@ -139,8 +148,6 @@ def key_rows(root: type = model.Scene) -> list[tuple[str, str, str, str]]:
             elif sub:
                 later.append((sub, *homes[sub]))
             rows.append((f"{prefix}{f.encode_name}{mark}", type_text, default, desc))
-        for args in later:
-            section(*args)
 
     section((root,), "", "")
     return rows

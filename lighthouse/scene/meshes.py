@@ -77,10 +77,11 @@ def _stamps(files) -> tuple:
 class MeshCache:
     """Each distinct (mesh, detail, normals) built once per run; files re-read when their mtime changes."""
 
-    def __init__(self) -> None:
+    def __init__(self, read: set[Path] | None = None) -> None:
         self._meshes: dict[tuple, MeshData] = {}
         self._files: dict[tuple, MeshFile] = {}
         self._sidecars: dict[Path, tuple[Path, ...]] = {}  # each file's files read, as last loaded
+        self.read = read if read is not None else set()  # every file asked for, found or not (watch)
 
     @property
     def files_read(self) -> tuple[Path, ...]:
@@ -94,6 +95,7 @@ class MeshCache:
             found = path.is_file()
         except (OSError, RuntimeError, ValueError):  # RuntimeError: a symlink loop (Python < 3.13)
             path, found = base / name, False
+        self.read.add(path)  # a missing file too: watch sees it appear
         if not found:
             raise SceneError(f"mesh file not found: {shown(path)}")
         # The stamp covers what the file brought in too: an edited .bin, .mtl or texture reloads it.
@@ -107,6 +109,7 @@ class MeshCache:
             self._sidecars[path] = loaded.files
             raw_key = ("file", str(path), _stamps(loaded.files))
             self._files[raw_key] = loaded
+        self.read.update(self._sidecars.get(path, ()))  # its .bin, .mtl and textures
         key = (*raw_key, normals, crease)
         if key not in self._files:
             loaded = self._files[raw_key]

@@ -7,7 +7,7 @@ descriptions here (``lighthouse keys``), so they are the one place a key is docu
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, ClassVar, Literal, Union
 
 import msgspec
 from msgspec import Meta
@@ -53,11 +53,17 @@ class _Light(_Struct, tag_field="type"):
 
 
 Attenuation = doc(tuple[NonNeg, NonNeg, NonNeg], "[constant, linear, quadratic]: 1 / (c + l d + q d^2)")
+Range = doc(
+    Pos | None,
+    "world distance beyond which the light adds nothing: the attenuation times the window "
+    "clamp(1 - (d/range)^4, 0, 1)^2; none: unbounded",
+)
 
 
 class PointLight(_Light, tag="point"):
     position: doc(Vec3, "light position") = (2.0, 2.0, 3.0)
     attenuation: Attenuation = (1.0, 0.0, 0.0)
+    range: Range = None
 
 
 class DirectionalLight(_Light, tag="directional"):
@@ -70,6 +76,7 @@ class SpotLight(_Light, tag="spot"):
     inner: doc(Annotated[float, Meta(ge=0, lt=90)], "half-angle of full light, degrees, <= outer") = 15.0
     outer: doc(Annotated[float, Meta(gt=0, lt=90)], "half-angle where the light reaches 0, degrees") = 25.0
     attenuation: Attenuation = (1.0, 0.0, 0.0)
+    range: Range = None
 
 
 Light = Union[PointLight, DirectionalLight, SpotLight]
@@ -151,42 +158,80 @@ class Shading(_Struct):
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
 
 
+OutlineColor = doc(Color, "outline colour, linear RGB")
+
+
+class _Outline(_Struct, tag_field="method"):
+    """Toon outlines, one struct per ``method`` (each with only its keys): a second geometry pass
+    (hull, wireframe) per object, or post-processing edges of the whole frame (sobel, canny)."""
+
+    # The method a YAML outline without ``method`` gets (load.py inserts it before conversion: a
+    # msgspec tagged union needs its tag); keys.py and schema.py read it from here.
+    tag_default: ClassVar[str] = "hull"
+
+    @property
+    def method(self) -> str:
+        """The tag (msgspec keeps it on the class, not as a field)."""
+        return self.__struct_config__.tag
+
+
+class HullOutline(_Outline, tag="hull"):
+    color: OutlineColor = (0.0, 0.0, 0.0)
+    width: doc(
+        Annotated[float, Meta(gt=0, le=64)],
+        "rim width: pixels (constant on screen), or world units with units: world",
+    ) = 2.0
+    units: doc(Literal["pixels", "world"], "width constant on screen (pixels) or in the scene") = "pixels"
+
+
+class WireframeOutline(_Outline, tag="wireframe"):
+    color: OutlineColor = (0.0, 0.0, 0.0)
+    width: doc(Annotated[float, Meta(gt=0, le=64)], "line width, pixels") = 2.0
+
+
+PostWidth = doc(Annotated[float, Meta(gt=0, le=64)], "line width, pixels (the edges are dilated to it)")
+
+
+class SobelOutline(_Outline, tag="sobel"):
+    color: OutlineColor = (0.0, 0.0, 0.0)
+    width: PostWidth = 2.0
+    depth_threshold: doc(Pos, "a depth step, relative to the depth, that is an edge") = 0.1
+    normal_threshold: doc(Pos, "a Sobel magnitude of the normals that is an edge") = 2.0
+
+
+class CannyOutline(_Outline, tag="canny"):
+    color: OutlineColor = (0.0, 0.0, 0.0)
+    width: PostWidth = 2.0
+    source: doc(Literal["depth", "normal", "color", "luminance"], "the image edges are found in") = (
+        "luminance"
+    )
+    sigma: doc(Annotated[float, Meta(gt=0, le=8)], "standard deviation of the Gaussian blur, pixels") = 1.0
+    low: doc(NonNeg, "weak-edge threshold on the gradient magnitude (<= high)") = 0.05
+    high: doc(Pos, "strong-edge threshold (>= low)") = 0.15
+    iterations: doc(
+        Annotated[int, Meta(ge=1, le=4096)], "hysteresis passes at most (it stops when stable)"
+    ) = 256
+
+
+class NoOutline(_Outline, tag="none"):
+    """No outline (over an inherited one: ``outline: {method: none}`` on an object)."""
+
+
+OUTLINE_TYPES: dict[str, type[_Outline]] = {
+    "hull": HullOutline,
+    "wireframe": WireframeOutline,
+    "sobel": SobelOutline,
+    "canny": CannyOutline,
+    "none": NoOutline,
+}
+Outline = Union[HullOutline, WireframeOutline, SobelOutline, CannyOutline, NoOutline]
 OUTLINE_METHODS = ("none", "hull", "wireframe", "sobel", "canny")
 POST_OUTLINES = ("sobel", "canny")
 
 
-class Outline(_Struct):
-    """Toon outlines: a second geometry pass (hull, wireframe) or post-processing edges (sobel, canny)."""
-
-    method: doc(
-        Literal[OUTLINE_METHODS], "hull, wireframe (per object), sobel or canny (whole frame), none"
-    ) = "hull"
-    color: doc(Color, "outline colour, linear RGB") = (0.0, 0.0, 0.0)
-    width: doc(
-        Annotated[float, Meta(gt=0, le=64)],
-        "line width: pixels (hull, sobel and canny dilate to it; "
-        "wireframe lines), or world units for a hull with units: world",
-    ) = 2.0
-    units: doc(Literal["pixels", "world"], "hull: width constant on screen (pixels) or in the scene") = (
-        "pixels"
-    )
-    depth_threshold: doc(
-        Annotated[float, Meta(gt=0)], "sobel: a depth step, relative to the depth, that is an edge"
-    ) = 0.1
-    normal_threshold: doc(
-        Annotated[float, Meta(gt=0)], "sobel: a Sobel magnitude of the normals that is an edge"
-    ) = 2.0
-    source: doc(Literal["depth", "normal", "color", "luminance"], "canny: the image edges are found in") = (
-        "luminance"
-    )
-    sigma: doc(
-        Annotated[float, Meta(gt=0, le=8)], "canny: standard deviation of the Gaussian blur, pixels"
-    ) = 1.0
-    low: doc(Annotated[float, Meta(ge=0)], "canny: weak-edge threshold on the gradient magnitude") = 0.05
-    high: doc(Annotated[float, Meta(gt=0)], "canny: strong-edge threshold (>= low)") = 0.15
-    iterations: doc(
-        Annotated[int, Meta(ge=1, le=4096)], "canny: hysteresis passes at most (it stops when stable)"
-    ) = 256
+def outline_keys(method: str) -> tuple[str, ...]:
+    """The keys an outline of ``method`` has (besides ``method``), in the model's order."""
+    return OUTLINE_TYPES[method].__struct_fields__
 
 
 NORMALS = ("auto", "smooth", "flat", "file")

@@ -4,6 +4,7 @@ parent hierarchy (forward kinematics), camera framed and lights placed in world 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -14,7 +15,18 @@ from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.images import ImageCache
 from lighthouse.scene.load import SceneFile
 from lighthouse.scene.meshes import MeshCache, is_file_mesh
-from lighthouse.scene.model import POST_OUTLINES, RAMP_MODELS, Camera, Material, Outline, Render, Shading
+from lighthouse.scene.model import (
+    POST_OUTLINES,
+    RAMP_MODELS,
+    Camera,
+    CannyOutline,
+    HullOutline,
+    Material,
+    Render,
+    Shading,
+    SobelOutline,
+    WireframeOutline,
+)
 from lighthouse.scene.outline_visibility import invisible_outlines
 from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
@@ -32,7 +44,7 @@ class Node:
     shading: Shading
     ramp: np.ndarray | None = None  # (RAMP_SIZE, 3) baked cel ramp, for the ramp models
     albedo: np.ndarray | None = None  # (H, W, 4) uint8 sRGB albedo map, row 0 at the top
-    outline: Outline | None = None  # hull or wireframe
+    outline: HullOutline | WireframeOutline | None = None
     auto: object | None = None  # the AutoChoice behind detail: auto
     part: str | None = None  # the mesh file's part this node draws (index stays the scene object's)
     material_from: str | None = None  # a file part's material source: scene, file, default or a mix
@@ -40,11 +52,14 @@ class Node:
 
 
 class Resources:
-    """The CPU-side caches of a run: meshes and images, each read once."""
+    """The CPU-side caches of a run: meshes and images, each read once. ``read`` is what the last
+    resolve asked them for (mesh files and what they bring in, images; missing ones too): what
+    the caches read is what a scene depends on, so watch watches exactly that."""
 
     def __init__(self) -> None:
-        self.meshes = MeshCache()
-        self.images = ImageCache()
+        self.read: set[Path] = set()
+        self.meshes = MeshCache(self.read)
+        self.images = ImageCache(self.read)
 
 
 @dataclass(frozen=True, eq=False)
@@ -83,6 +98,7 @@ class WorldLight:
     attenuation: tuple[float, float, float]
     inner: float
     outer: float
+    range: float | None = None  # world distance where the window reaches 0; None: unbounded
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,7 +108,8 @@ class ResolvedScene:
     view: View
     lights: tuple[WorldLight, ...]
     warnings: tuple[str, ...]
-    post_outline: Outline | None = None  # sobel or canny over the whole frame
+    post_outline: SobelOutline | CannyOutline | None = None  # over the whole frame
+    files: frozenset = frozenset()  # every file resolving it read (Resources.read)
 
     @property
     def render(self) -> Render:
@@ -191,6 +208,7 @@ def _world_light(light, parent: np.ndarray | None) -> WorldLight:
         tuple(getattr(light, "attenuation", (1.0, 0.0, 0.0))),
         getattr(light, "inner", 0.0),
         getattr(light, "outer", 0.0),
+        getattr(light, "range", None),
     )
 
 
@@ -286,6 +304,7 @@ def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Nod
 def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScene:
     scene, src = file.scene, file.source
     res = resources or Resources()
+    res.read.clear()  # this resolve's files only (a failed one leaves what it tried, for watch)
     names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
     matrices = _world_matrices(scene, names, src)
     nodes, warnings = [], []
@@ -325,7 +344,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         )
     warnings += invisible_outlines(scene, src, nodes)
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
-    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post)
+    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post, frozenset(res.read))
 
 
 __all__ = ["Node", "ResolvedScene", "Resources", "View", "WorldLight", "resolve"]

@@ -6,9 +6,10 @@ the rest is post-processing, each step for a reason:
 - the Scene definition becomes the root, with ``$schema`` (draft 2020-12), ``$id`` and a title, so the
   file stands alone;
 - a default made by a ``default_factory`` (msgspec leaves it out) is added from the factory;
-- a light's ``type`` gets a description (msgspec gives the tag field an enum only), and the OpenAPI
-  ``discriminator`` is dropped: it is no JSON Schema keyword, and each branch's ``type`` enum
-  already tells the branches apart;
+- the tag of a union's default member (an outline's ``method``, hull) is optional, with its default;
+- a light's ``type`` (an outline's ``method``) gets a description (msgspec gives the tag field an
+  enum only), and the OpenAPI ``discriminator`` is dropped: it is no JSON Schema keyword, and each
+  branch's tag enum already tells the branches apart;
 - fixed-length tuples lose ``items: false``. Editors whose validator reads schemas as draft-07 (the
   YAML extension of VS Code, among others) ignore ``prefixItems`` and read ``items: false`` as "no
   item allowed", which would mark every vector an error. A tuple whose items share one schema
@@ -43,6 +44,7 @@ def scene_schema() -> dict[str, Any]:
     defs: dict[str, Any] = raw["$defs"]
     _add_factory_defaults(defs)
     _describe_tags(defs)
+    _optional_default_tags(defs)
     for node in defs.values():
         _simplify_tuples(node)
     root_name = raw["$ref"].rsplit("/", 1)[1]
@@ -113,6 +115,18 @@ def _describe_tags(defs: dict[str, Any]) -> None:
         for ref in disc["mapping"].values():
             tag = defs[ref.rsplit("/", 1)[1]]["properties"][disc["propertyName"]]
             tag.setdefault("description", text)
+
+
+def _optional_default_tags(defs: dict[str, Any]) -> None:
+    """The member a union names its default (an outline without ``method`` is a hull: load.py inserts
+    it) does not require its tag; every other member still does, so the branches stay apart."""
+    for name, struct in _structs(mi.type_info(model.Scene), {}).items():
+        if struct.tag is not None and getattr(struct.cls, "tag_default", None) == struct.tag:
+            node = defs[name]
+            node["required"] = [k for k in node.get("required", ()) if k != struct.tag_field]
+            if not node["required"]:
+                del node["required"]
+            node["properties"][struct.tag_field]["default"] = struct.tag
 
 
 def _simplify_tuples(node: Any) -> None:

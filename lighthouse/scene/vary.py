@@ -2,7 +2,8 @@
 
 Values are one YAML flow list without its brackets (``lambert,phong``, ``[256, 256],[512, 512]``).
 Every combination is validated before anything renders, with errors located at the option; a key
-that one cell's settings cannot use (cel_specular in a gooch cell) is left out of that cell.
+that one cell's settings cannot use (cel_specular in a gooch cell, sigma in a hull outline's cell) is
+left out of that cell.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from lighthouse.errors import SceneError
 from lighthouse.limits import cut
 from lighthouse.scene import shading_models
 from lighthouse.scene.load import SceneFile, build_scene
-from lighthouse.scene.model import POST_OUTLINES, Shading
+from lighthouse.scene.model import OUTLINE_TYPES, POST_OUTLINES, Shading, outline_keys
 from lighthouse.scene.overrides import apply_overrides, parse_key_path, split_assignment
 from lighthouse.scene.source import Source, format_path, parse_yaml, read_yaml
 
@@ -74,6 +75,8 @@ class LeftOut:
 def _reason(key: str, by: list[str]) -> str:
     if key == "samples":
         return f"{shading_models.and_list(by)} outlines work on single-sample buffers"
+    if all(b in OUTLINE_TYPES for b in by):  # no shading model is named as an outline method
+        return f"not used by {shading_models.and_list(by)} outlines"
     return f"not used by {shading_models.and_list(by)}"
 
 
@@ -147,6 +150,7 @@ def _leave_out(data: dict, src: Source) -> tuple[LeftOut, ...]:
             if isinstance(sh, dict) and sh.get(key) is not None and m and shading_models.refusal(full, m):
                 _drop(sh, key, src, ("objects", i, "shading", key))
                 left.append(LeftOut(key, m, format_path(("objects", i, "shading", key))))
+    left += _leave_out_outline_keys(data, src, own)
     outline, render = data.get("outline"), data.get("render")
     method = outline.get("method", "hull") if isinstance(outline, dict) else None
     samples = render.get("samples") if isinstance(render, dict) else None
@@ -154,3 +158,23 @@ def _leave_out(data: dict, src: Source) -> tuple[LeftOut, ...]:
         _drop(render, "samples", src, ("render", "samples"))
         left.append(LeftOut("samples", method, "render.samples"))
     return tuple(dict.fromkeys(left))
+
+
+def _leave_out_outline_keys(data: dict, src: Source, own: list) -> list[LeftOut]:
+    """Keys an outline's method has not (sigma in a hull cell of --vary outline.method=...)."""
+    left = []
+    places = [(("outline",), data.get("outline"))]
+    places += [(("objects", i, "outline"), data["objects"][i].get("outline")) for i, _, _ in own]
+    for path, outline in places:
+        if not isinstance(outline, dict):
+            continue
+        method = outline.get("method", OUTLINE_TYPES["hull"].tag_default)
+        if not isinstance(method, str) or method not in OUTLINE_TYPES:
+            continue  # the conversion reports it
+        keys = outline_keys(method)
+        # Only another method's keys: one no method has (a misspelling) stays the conversion's error.
+        others = {k for m in OUTLINE_TYPES for k in outline_keys(m)} - set(keys)
+        for key in [k for k in outline if k in others]:
+            _drop(outline, key, src, path + (key,))
+            left.append(LeftOut(key, method, format_path(path + (key,))))
+    return left

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from lighthouse.scene.model import LIGHT_TYPES
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -13,6 +14,9 @@ from lighthouse.shaders.assemble import defines_key
 # Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
 POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
 COLOR_LOC = 3  # a mesh file's vertex colours (USE_VERTEX_COLOR)
+# Texels a row of the light texture (lib/lights_pars.glsl; written by gpu/lights.py): the GL 3.3
+# minimum of GL_MAX_TEXTURE_SIZE, so any driver takes it.
+LIGHT_TEXTURE_WIDTH = 1024
 
 
 def _macro(value: str) -> str:
@@ -48,6 +52,7 @@ class Features:
             "NUM_POINT_LIGHTS": str(self.num_point_lights),
             "NUM_DIR_LIGHTS": str(self.num_dir_lights),
             "NUM_SPOT_LIGHTS": str(self.num_spot_lights),
+            "LIGHT_TEXTURE_WIDTH": str(LIGHT_TEXTURE_WIDTH),
             "POSITION_LOC": str(POSITION_LOC),
             "NORMAL_LOC": str(NORMAL_LOC),
             "UV_LOC": str(UV_LOC),
@@ -78,7 +83,7 @@ class Features:
 
 def program_features(scene: ResolvedScene, node: Node) -> Features:
     counts = {
-        t: sum(1 for light in scene.lights if light.type == t) for t in ("point", "directional", "spot")
+        t: sum(1 for light in scene.lights if light.type == t) for t in LIGHT_TYPES
     }
     s = node.shading
     m = SHADING_MODELS[s.model]

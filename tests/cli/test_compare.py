@@ -11,11 +11,12 @@ import pytest
 from PIL import Image, ImageDraw
 
 from lighthouse.cli.app import App
-from lighthouse.cli.compare import file_sheet, scene_sheet
+from lighthouse.cli.compare import scene_sheet
 from lighthouse.output.encode import to_8bit
 from lighthouse.output.heatmap import colormap
 from lighthouse.output.sheet import BG, FG, SIZES, draw, font, layout
 from lighthouse.reference_scene import reference_image
+from lighthouse.render.comparison import file_sheet
 from lighthouse.scene import load_scene, resolve
 from tests.helpers import run_cli
 

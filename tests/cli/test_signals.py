@@ -98,15 +98,15 @@ def test_a_signal_during_the_sheets_cells_leaves_no_sheet(tmp_path, monkeypatch,
 
 
 def test_a_signal_while_the_sheet_is_written_waits_for_the_sheet_and_its_table(tmp_path, monkeypatch, capsys):
-    from lighthouse.cli import compare
+    from lighthouse.output import sheet_file
 
-    write = compare._write
+    write = sheet_file.write_sheet
 
     def write_with_signal(sheet, target, fmt):
         os.kill(os.getpid(), signal.SIGINT)  # held: raised once the table is written too
         write(sheet, target, fmt)
 
-    monkeypatch.setattr(compare, "_write", write_with_signal)
+    monkeypatch.setattr(sheet_file, "write_sheet", write_with_signal)
     monkeypatch.chdir(tmp_path)
     shutil.copy(SCENE, tmp_path / "x.yaml")
     code = run_cli("compare", "x.yaml", "--vary", "shading.model=lambert", "--size", "16x16", "--json")

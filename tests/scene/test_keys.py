@@ -98,8 +98,10 @@ def test_every_key_of_the_scene_model_has_a_row():
     # The keys a hand-kept list once missed, each listed or reached through its row.
     by_key = {k: (t, d, m) for k, t, d, m in rows}
     for path in (
-        "outline.sigma",
+        "outline.sigma (canny)",  # per method, as lights' keys are per type
+        "outline.units (hull)",
         "objects[].outline.method",
+        "objects[].outline.width (wireframe)",
         "shading.ramp.stops",
         "shading.gooch.b",
         "objects[].shading.gooch.warm",
@@ -108,6 +110,10 @@ def test_every_key_of_the_scene_model_has_a_row():
     ):
         assert documented(path, by_key), path
     assert keys.index("shading.gooch.b") > keys.index("shading.gooch") > keys.index("shading")
+    assert "outline.sigma" not in by_key and "outline.sigma (hull)" not in by_key
+    methods = [(t, d) for k, t, d, _ in rows if k == "outline.method"]
+    assert methods == [("hull", "when omitted"), ("wireframe", "required"), ("sobel", "required"),
+                       ("canny", "required"), ("none", "required")]
 
 
 def test_every_row_has_a_meaning_and_a_readable_markdown_cell():
@@ -172,7 +178,7 @@ def test_a_key_the_walk_does_not_list_is_caught():
     """The check itself fails on a key without a row, and on a row without a key."""
     rows = key_rows()
     with pytest.raises(AssertionError, match="keys missing"):
-        check_rows(model.Scene, [r for r in rows if r[0] != "outline.sigma"])
+        check_rows(model.Scene, [r for r in rows if r[0] != "outline.sigma (canny)"])
     with pytest.raises(AssertionError, match="keys missing"):  # objects[].outline.* no longer reached
         check_rows(model.Scene, [(k, t.split(" (keys as")[0], d, m) for k, t, d, m in rows])
     with pytest.raises(AssertionError, match="the model does not have"):

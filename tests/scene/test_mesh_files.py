@@ -163,15 +163,15 @@ def test_a_successful_load_logs_nothing(tmp_path, capsys, caplog):
 def test_what_a_file_brings_in_is_watched_and_an_edit_to_it_reloads(tmp_path):
     import os
 
-    from lighthouse.live.deps import referenced_files
     from lighthouse.scene.resolve import Resources
 
     write_gltf(tmp_path / "m.gltf", [quad(1.0)], [{"name": "q", "mesh": 0}], bin_name="m.bin")
     (tmp_path / "s.yaml").write_text("objects: [{mesh: m.gltf}]\n")
     file = load_scene(tmp_path / "s.yaml")
-    assert {p.name for p in referenced_files(file.scene, tmp_path)} == {"m.gltf", "m.bin"}
     res = Resources()
-    assert resolve(file, res).nodes[0].mesh.positions.max() == 0.5
+    resolved = resolve(file, res)
+    assert {p.name for p in resolved.files} == {"m.gltf", "m.bin"}  # recorded by the mesh cache
+    assert resolved.nodes[0].mesh.positions.max() == 0.5
     stamp = (tmp_path / "m.gltf").stat().st_mtime_ns
     # Only the buffer changes (a quad twice the size, same layout); the .gltf keeps its time.
     json_text = (tmp_path / "m.gltf").read_text()

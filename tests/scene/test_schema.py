@@ -47,6 +47,9 @@ REJECTED = {
     "not_a_mapping": "type: object",
     "short_vector": "minItems",
     "unknown_key": "additionalProperties: false",
+    "hull_outline_with_sigma": "additionalProperties: false (of the hull branch, the tagless one)",
+    "hull_outline_low_above_high": "additionalProperties: false (low and high are canny's alone)",
+    "wireframe_outline_with_units": "additionalProperties: false (of the wireframe branch)",
     "unknown_top_key": "additionalProperties: false",
     "wrong_type": "type: number",
     "bad_normals": "enum",
@@ -101,10 +104,11 @@ name: every key
 camera: {position: [0, 1, 6], target: [0, 0, 0], up: [0, 1, 0], fov: 40, near: 0.5, far: 50,
          projection: orthographic, height: 4, parent: rig}
 lights:
-  - {type: point, color: [1, 0.9, 0.8], intensity: 2, parent: rig, position: [2, 2, 3], attenuation: [1, 0.1, 0.01]}
+  - {type: point, color: [1, 0.9, 0.8], intensity: 2, parent: rig, position: [2, 2, 3], attenuation: [1, 0.1, 0.01],
+     range: 8}
   - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1]}
   - {type: spot, color: [1, 1, 1], intensity: 1, parent: ball, position: [0, 3, 0], direction: [0, -1, 0], inner: 10, outer: 20,
-     attenuation: [1, 0, 0]}
+     attenuation: [1, 0, 0], range: 5}
 objects:
   - {name: rig, mesh: null, rotate: [0, 30, 0]}
   - name: ball
@@ -127,6 +131,8 @@ objects:
     scale: 0.5
     parts: {spout: {material: {color: [0.2, 0.2, 0.8]}}}
     shading: {model: cel, ramp: {image: ramps/warm.png}}
+    outline: {method: wireframe, color: [0.1, 0.1, 0.1], width: 1}
+  - {name: plain, mesh: cube, outline: {method: none}}
 shading:
   model: cel-gooch
   precision: vertex
@@ -138,10 +144,15 @@ shading:
   cel_method: branches
   cel_specular: 0.9
   gooch: {cool: [0, 0, 0.6], warm: [0.6, 0.6, 0], b: 0.3, y: 0.5, alpha: 0.1, beta: 0.5, reserialize: false}
-outline: {method: canny, width: 2, depth_threshold: 0.2, normal_threshold: 1.5, source: depth, sigma: 1.5,
-          low: 0.1, high: 0.2, iterations: 64}
+outline: {method: canny, color: [0, 0, 0], width: 2, source: depth, sigma: 1.5, low: 0.1, high: 0.2,
+          iterations: 64}
 render: {size: [64, 48], samples: 1, background: [0.1, 0.1, 0.1, 0.5], format: exr, encoding: linear}
 shaders: glsl_overrides
+"""
+# One scene has one frame outline: the other post-process method's keys, in a scene of their own.
+FULL_SOBEL = """
+objects: [{mesh: sphere}]
+outline: {method: sobel, color: [1, 1, 1], width: 3, depth_threshold: 0.2, normal_threshold: 1.5}
 """
 
 
@@ -255,13 +266,22 @@ def _covered(data: Any, node: dict, where: str, seen: set[tuple[str, str]]) -> N
 
 
 def test_a_scene_with_a_value_for_every_key_is_valid(monkeypatch):
-    data = parse_yaml(FULL, "full.yaml")[0]
-    assert errors(data) == [[], []]
     seen: set[tuple[str, str]] = set()
-    _covered(data, SCHEMA, "", seen)
-    assert sorted({(w, k) for w, k, _, _ in _properties()} - seen) == [], "give FULL a value of these keys"
     monkeypatch.chdir(ROOT / "scenes")  # the loader agrees: the schema is not stricter than the model
-    scene_from_text(FULL, "full.yaml")
+    for text in (FULL, FULL_SOBEL):
+        data = parse_yaml(text, "full.yaml")[0]
+        assert errors(data) == [[], []]
+        _covered(data, SCHEMA, "", seen)
+        scene_from_text(text, "full.yaml")
+    assert sorted({(w, k) for w, k, _, _ in _properties()} - seen) == [], "give FULL a value of these keys"
+
+
+def test_an_outline_without_method_is_a_hull_to_the_schema_too():
+    """The loader inserts method: hull; the schema's hull branch alone takes a tagless outline."""
+    tagless = {"objects": [{}], "outline": {"width": 3, "units": "world"}}
+    assert errors(tagless) == [[], []]
+    for outline in ({"sigma": 2}, {"method": "hull", "sigma": 2}, {"method": "sobel", "units": "world"}):
+        assert all(found for found in errors({"objects": [{}], "outline": outline})), outline
 
 
 def test_every_invalid_case_is_classified():

@@ -1,0 +1,194 @@
+"""Uniforms are a checked handshake between Python and GLSL, over every built-in program variant:
+each uniform a compiled program keeps is supplied by its pass (else it would silently stay 0), and
+each supplied name the program lacks is one the pass's optional set allows, with its reason
+(lighthouse/render/uniforms.py). The names come from the passes themselves (forward.supplied_uniforms,
+outlines.outline_uniforms, what PostPass recorded), so the test follows whatever they supply."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import pytest
+
+from lighthouse.errors import ShaderError
+from lighthouse.render import forward
+from lighthouse.render.outlines import HULL_STAGES, WIRE_STAGES, outline_uniforms
+from lighthouse.render.uniforms import (
+    FORWARD_OPTIONAL,
+    OUTLINE_OPTIONAL,
+    POST_OPTIONAL,
+    active_uniforms,
+    bind,
+    missing,
+)
+from lighthouse.scene import resolve, scene_from_text
+from lighthouse.scene.model import MODELS
+from lighthouse.shaders.features import outline_features
+from tests.render.test_mesh_materials import car
+
+ROOT = Path(__file__).parents[2]
+LIGHTS = {"point": "{type: point}", "directional": "{type: directional}", "spot": "{type: spot}"}
+MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot",), ()]
+
+
+def scene(model="blinn-phong", precision="fragment", space="world", lights=MIXES[0], shading="", extra=""):
+    text = (
+        f"lights: [{', '.join(LIGHTS[t] for t in lights)}]\n"
+        f"shading: {{model: {model}, precision: {precision}, space: {space}{shading}}}\n"
+        "render: {size: [16, 16]}\n"
+        f"{extra}"
+    )
+    if "objects:" not in extra:
+        text += "objects: [{mesh: sphere, detail: 4}]\n"
+    return resolve(scene_from_text(text, "s.yaml"))
+
+
+def handshake(active: set[str], supplied: set[str], optional: dict[str, str]) -> list[str]:
+    """What is wrong between one program and its pass: uniforms nobody supplies, supplied names the
+    program lacks that may not be missing."""
+    wrong = [f"{name}: declared by the program, supplied by nobody" for name in sorted(active - supplied)]
+    wrong += [
+        f"{name}: supplied, not in the program, not optional"
+        for name in sorted(supplied - active)
+        if name not in optional
+    ]
+    return wrong
+
+
+def forward_variants(tmp_path: Path):
+    """Scenes covering every model x precision x space, every light-type mix, and each flag."""
+    for model, precision, space in itertools.product(
+        MODELS, ("face", "vertex", "fragment"), ("object", "world", "eye")
+    ):
+        yield scene(model, precision, space)
+    for model, lights in itertools.product(MODELS, MIXES[1:]):
+        yield scene(model, lights=lights)
+    ramp_models = [m for m in MODELS if m.startswith("cel")]
+    for model in MODELS:
+        yield scene(model, extra="camera: {projection: orthographic}\n")  # u_view_dir, not u_eye
+        yield scene(model, precision="vertex", extra="outline: {method: sobel}\n")  # USE_GBUFFER
+        yield scene(model, shading=", renormalize: false")  # SKIP_RENORMALIZE
+        yield scene(model, extra="objects: [{mesh: plane}]\n")  # USE_TWO_SIDED (an open mesh)
+        yield scene(
+            model,
+            extra="objects: [{mesh: sphere, detail: 4, material: {albedo_map: textures/checker.png}}]\n",
+        )
+        for precision in ("face", "vertex", "fragment"):
+            yield car(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
+    for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
+        shading = f", cel_method: {method}" + (", cel_specular: 0.9" if band else "")
+        yield scene(model, shading=shading)
+        yield scene(model, shading=shading, extra="camera: {projection: orthographic}\n")
+    for model in ("gooch", "cel-gooch"):
+        yield scene(model, shading=", gooch: {reserialize: false}")
+
+
+def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT / "scenes")  # the albedo map's path
+    frame = session.frame
+    frame.gpu.use()
+    seen: dict[tuple, tuple[set[str], set[str]]] = {}
+    for sc in forward_variants(tmp_path):
+        for node, features, program in frame.forward.programs_for(sc):
+            supplied = set(forward.supplied_uniforms(sc, node))
+            active = active_uniforms(program)
+            assert handshake(active, supplied, FORWARD_OPTIONAL) == [], features
+            seen[features.key] = (active, supplied)
+    keys = [dict(k) if isinstance(k, tuple) else k for k in seen]
+    assert len(seen) > 150, "the sweep compiled fewer variants than it means to"
+    flags = {
+        "USE_ALBEDO_MAP",
+        "USE_VERTEX_COLOR",
+        "USE_GBUFFER",
+        "USE_CEL_SPECULAR",
+        "USE_RAMP_BRANCHES",
+        "USE_RAMP_TEXTURE",
+        "PROJECTION_ORTHOGRAPHIC",
+        "USE_TWO_SIDED",
+        "SKIP_RENORMALIZE",
+        "GOOCH_RESERIALIZE",
+    }
+    defined = {name for k in seen for name, _ in k}
+    assert flags <= defined, f"flags no variant set: {flags - defined}; keys: {keys[:1]}"
+    # The optional set is no larger than the variants need: each name in it is missing from some
+    # program (else it need not be optional) and kept by another (else nobody reads it).
+    absent = set().union(*(s - a for a, s in seen.values()))
+    kept = set().union(*(a for a, _ in seen.values()))
+    assert sorted(set(FORWARD_OPTIONAL) - absent) == [], "optional, yet no variant lacks it"
+    supplied_ever = set().union(*(s for _, s in seen.values()))
+    assert sorted(supplied_ever - kept) == [], "supplied, yet no variant reads it"
+
+
+@pytest.mark.parametrize("projection", ["perspective", "orthographic"])
+def test_every_outline_variant_shakes_hands(session, projection):
+    frame = session.frame
+    frame.gpu.use()
+    absent: set[str] = set()
+    for outline in ("{method: hull}", "{method: hull, units: world, width: 0.05}", "{method: wireframe}"):
+        sc = scene(extra=f"camera: {{projection: {projection}}}\noutline: {outline}\n")
+        w, h = sc.render.size
+        view, proj = sc.view.view_matrix(), sc.view.projection_matrix(w / h)
+        for node in sc.nodes:
+            stages = HULL_STAGES if node.outline.method == "hull" else WIRE_STAGES
+            program = frame.programs.get(stages, outline_features(node))
+            supplied = set(outline_uniforms(sc, node, view, proj))
+            active = active_uniforms(program)
+            assert handshake(active, supplied, OUTLINE_OPTIONAL) == [], outline
+            absent |= supplied - active
+        frame.render(sc)  # and the pass binds them without an error
+    assert absent == set(OUTLINE_OPTIONAL)  # each optional name is missing from some variant
+
+
+def test_every_post_pass_shakes_hands(session):
+    frame = session.frame
+    outlines = ["{method: sobel}"] + [
+        f"{{method: canny, source: {s}}}" for s in ("depth", "normal", "color", "luminance")
+    ]
+    for outline in outlines:
+        frame.render(scene(extra=f"outline: {outline}\n"))
+    recorded = list(frame.post.supplied.values())
+    assert len(recorded) >= 10  # sobel, dilate, composite, 4 canny sources, blur, nms, hysteresis, changed
+    absent: set[str] = set()
+    for program, supplied in recorded:
+        active = active_uniforms(program)
+        assert handshake(active, supplied, POST_OPTIONAL) == [], sorted(supplied)
+        absent |= supplied - active
+    assert absent == set(POST_OPTIONAL)
+
+
+def test_the_handshake_fails_where_it_should(session):
+    """Both directions can fail: a declared uniform nobody supplies, a supplied name the program lacks."""
+    ctx = session.frame.ctx
+    session.frame.gpu.use()
+    program = ctx.program(
+        vertex_shader="#version 330 core\nuniform vec2 u_offset;\nvoid main() { gl_Position = vec4(u_offset, 0, 1); }",
+        fragment_shader="#version 330 core\nuniform vec3 u_tint;\nout vec4 c;\nvoid main() { c = vec4(u_tint, 1); }",
+    )
+    try:
+        assert active_uniforms(program) == {"u_offset", "u_tint"}
+        assert handshake(active_uniforms(program), {"u_offset"}, {}) == [
+            "u_tint: declared by the program, supplied by nobody"
+        ]
+        assert handshake(active_uniforms(program), {"u_offset", "u_tint", "u_ks"}, {}) == [
+            "u_ks: supplied, not in the program, not optional"
+        ]
+        assert handshake(active_uniforms(program), {"u_offset", "u_tint", "u_ks"}, FORWARD_OPTIONAL) == []
+        # The passes' binder applies the same rule at draw time.
+        assert missing(program, {"u_tint": 1, "u_mvp": 2}, FORWARD_OPTIONAL) == ["u_mvp"]
+        with pytest.raises(ShaderError, match="declares no uniform u_mvp that the renderer supplies"):
+            bind(program, {"u_tint": b"", "u_mvp": b""}, FORWARD_OPTIONAL, "test.vert + test.frag")
+        # A user's GLSL may read fewer uniforms than ours: there a missing name is no error.
+        assert [
+            u.name for u, _ in bind(program, {"u_tint": b"", "u_mvp": b""}, {}, "t", overridden=True)
+        ] == ["u_tint"]
+        assert [u.name for u, _ in bind(program, {"u_tint": b"", "u_ks": b""}, FORWARD_OPTIONAL, "t")] == [
+            "u_tint"
+        ]
+    finally:
+        program.release()
+
+
+def test_every_optional_name_says_why():
+    for table in (FORWARD_OPTIONAL, OUTLINE_OPTIONAL, POST_OPTIONAL):
+        assert all(name.startswith("u_") and len(reason) > 20 for name, reason in table.items())
