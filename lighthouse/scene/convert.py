@@ -23,22 +23,59 @@ _TYPE_WORDS = {
     "bool": "true or false",
     "null": "null",
 }
-# Choices of every enumerated key, by key name: the names mean the same wherever they appear.
-CHOICES: dict[str, tuple[str, ...]] = {
-    "type": tuple(model.LIGHT_TYPES),
-    "model": model.MODELS,
-    "precision": model.PRECISIONS,
-    "space": model.SPACES,
-    "projection": ("perspective", "orthographic"),
-    "format": ("png", "exr"),
-    "encoding": ("srgb", "linear"),
-    "method": model.OUTLINE_METHODS,
-    "cel_method": ("ramp", "branches"),
-    "units": ("pixels", "world"),
-    "source": ("depth", "normal", "color", "luminance"),
-    "albedo_wrap": ("repeat", "clamp"),
-    "normals": model.NORMALS,
-}
+def _model_choices() -> dict[str, tuple[str, ...]]:
+    """Choices of every enumerated key, by key name, walked from the model's own types: each
+    ``Literal`` field and each tagged union's tag (a light's ``type``, an outline's ``method``).
+    The names mean the same wherever they appear; nothing here re-lists a vocabulary."""
+    import types
+    import typing
+
+    out: dict[str, tuple[str, ...]] = {}
+    seen: set[type] = set()
+
+    def add(name: str, values) -> None:
+        out[name] = tuple(dict.fromkeys(out.get(name, ()) + tuple(values)))
+
+    def walk(name: str, t) -> None:
+        origin, args = typing.get_origin(t), typing.get_args(t)
+        if origin is typing.Annotated:
+            walk(name, args[0])
+        elif origin is typing.Literal:
+            add(name, args)
+        elif isinstance(t, type) and issubclass(t, msgspec.Struct):
+            visit(t)
+        elif origin in (typing.Union, types.UnionType):
+            members = [a for a in args if a is not type(None)]
+            plain = [a for a in members if typing.get_origin(_bare(a)) is not typing.Literal]
+            for a in plain if len(plain) < len(members) else members:
+                walk(name, a)  # a Literal beside other types (detail: int or auto) is no enum
+        elif origin in (list, tuple, dict):
+            for a in args:
+                walk(name, a)
+
+    def visit(struct: type) -> None:
+        if struct in seen:
+            return
+        seen.add(struct)
+        config = struct.__struct_config__
+        if isinstance(config.tag, str):
+            add(config.tag_field, (config.tag,))
+        for field, hint in typing.get_type_hints(struct, include_extras=True).items():
+            walk(field, hint)
+
+    visit(model.Scene)
+    return out
+
+
+def _bare(t):
+    import typing
+
+    while typing.get_origin(t) is typing.Annotated:
+        t = typing.get_args(t)[0]
+    return t
+
+
+CHOICES: dict[str, tuple[str, ...]] = _model_choices()
 
 
 EXPECTED = {"detail": "an integer from 0 to 512, or auto"}

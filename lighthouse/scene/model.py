@@ -225,7 +225,7 @@ OUTLINE_TYPES: dict[str, type[_Outline]] = {
     "none": NoOutline,
 }
 Outline = Union[HullOutline, WireframeOutline, SobelOutline, CannyOutline, NoOutline]
-OUTLINE_METHODS = ("none", "hull", "wireframe", "sobel", "canny")
+OUTLINE_METHODS = tuple(OUTLINE_TYPES)  # one table: hull (the default) first
 POST_OUTLINES = ("sobel", "canny")
 
 

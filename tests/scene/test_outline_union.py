@@ -77,7 +77,7 @@ def test_suggestions_and_choices_follow_the_method():
         "unknown key 'color' (none outlines have no keys)"
     )
     assert error("objects: [{}]\noutline: {method: cany}\n").endswith(
-        "outline.method: 'cany' is not one of none, hull, wireframe, sobel, canny (did you mean 'canny'?)"
+        "outline.method: 'cany' is not one of hull, wireframe, sobel, canny, none (did you mean 'canny'?)"
     )
     # Lights keep their valid-keys list, picked by their own tag field (type).
     assert error("objects: [{}]\nlights: [{type: directional, positon: [0, 1, 0]}]\n").endswith(

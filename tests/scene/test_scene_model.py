@@ -73,3 +73,22 @@ def test_set_overrides_edit_by_path_and_by_name():
 def test_set_with_an_unknown_name_is_an_error():
     with pytest.raises(SceneError, match=r"--set objects.ghost.scale: objects has no item named 'ghost'"):
         scene_from_text("objects: [{name: ball}]", overrides=["objects.ghost.scale=2"])
+
+
+def test_every_enumerated_key_lists_the_models_own_values_in_its_error():
+    """convert.CHOICES is walked from the model (no vocabulary re-listed there): for each Literal
+    key of the scene model, a wrong value's error lists exactly the Literal's values."""
+    import typing
+
+    from lighthouse.scene import model
+    from lighthouse.scene.convert import CHOICES
+
+    found: dict[str, tuple] = {}
+    for struct in (model.Camera, model.Material, model.Shading, model.Render, model.Object, model.Ramp):
+        for name, hint in typing.get_type_hints(struct, include_extras=True).items():
+            t = hint.__origin__ if typing.get_origin(hint) is typing.Annotated else hint
+            if typing.get_origin(t) is typing.Literal:
+                found[name] = typing.get_args(t)
+    assert found and all(CHOICES[k] == v for k, v in found.items()), (found, CHOICES)
+    assert CHOICES["type"] == tuple(model.LIGHT_TYPES) and CHOICES["method"] == model.OUTLINE_METHODS
+    assert "detail" not in CHOICES  # an int or auto: no enum
