@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.errors import SceneError
+from lighthouse.output.encode import srgb_to_linear
 from lighthouse.scene.geometry import MeshData, face_normals, is_closed, normalize_rows
 from lighthouse.scene.mesh_checks import FileFacts, check_mesh_file
 
@@ -46,12 +47,6 @@ class MeshFile:
     path: Path
     parts: tuple[FilePart, ...]
     files: tuple[Path, ...]  # every file read: the mesh, buffers, material libraries, textures
-
-
-def srgb_decode(c: np.ndarray) -> np.ndarray:
-    """sRGB-encoded values in [0, 1] to linear (IEC 61966-2-1)."""
-    c = np.asarray(c, dtype=np.float64)
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
 
 
 @contextlib.contextmanager
@@ -93,7 +88,7 @@ def _material(visual, facts: FileFacts, gltf: bool) -> FileMaterial | None:
         wrap = known.wrap if known is not None else "repeat"
         return FileMaterial(name, color, None if tex is None else _rgba(tex), wrap, unused)
     diffuse = getattr(m, "diffuse", None)  # SimpleMaterial (OBJ's Kd, 8-bit)
-    color = None if diffuse is None else tuple(srgb_decode(np.asarray(diffuse)[:3] / 255).tolist())
+    color = None if diffuse is None else tuple(srgb_to_linear(np.asarray(diffuse)[:3] / 255).tolist())
     image = getattr(m, "image", None)
     if image is None and name in facts.textures:
         from lighthouse.scene.images import open_image
@@ -133,7 +128,7 @@ def _part(name: str, geom, matrix: np.ndarray, facts: FileFacts, gltf: bool) -> 
         positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1, 2)
         faces = np.arange(faces.size).reshape(-1, 3)
     if colors is not None and not gltf:
-        colors = srgb_decode(colors)
+        colors = srgb_to_linear(colors)
     # trimesh keeps the normals a file gave in its cache; reading vertex_normals otherwise computes them.
     has_normals = "vertex_normals" in geom._cache and kind != "face"
     normals = np.asarray(geom.vertex_normals, dtype=np.float64) if has_normals else None

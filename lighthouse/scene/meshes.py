@@ -83,11 +83,6 @@ class MeshCache:
         self._sidecars: dict[Path, tuple[Path, ...]] = {}  # each file's files read, as last loaded
         self.read = read if read is not None else set()  # every file asked for, found or not (watch)
 
-    @property
-    def files_read(self) -> tuple[Path, ...]:
-        """Every file the cached meshes were read from (mesh files, buffers, .mtl, textures)."""
-        return tuple(dict.fromkeys(f for m in self._files.values() for f in m.files))
-
     def file(self, name: str, base: Path, normals: str = "auto", crease: float = 30.0) -> MeshFile:
         """A mesh file's parts with the shading normals ``normals:`` asks for."""
         try:

@@ -250,6 +250,13 @@ def footer_lines(sheet) -> list[str]:
     return [t for k, t, _ in layout(sheet).texts if k == "footer"]
 
 
+def plain_render_refuses(tmp_path, *sets: str) -> bool:
+    """A plain render of the sphere with these settings exits 2, before anything is written."""
+    args = [a for kv in sets for a in ("--set", kv)]
+    code = run_cli("render", str(SPHERE), *args, "-o", str(tmp_path / "never.png"))
+    return code == 2 and not (tmp_path / "never.png").exists()
+
+
 def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(session, capsys, tmp_path):
     sets = [*SMALL, "shading.cel_specular=0.9"]
     sheet, table = scene_sheet(App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None)
@@ -266,19 +273,7 @@ def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(sessi
     ]
     assert table["notes"] == ["cel_specular: not used by gooch (left out of 1 cell)"]
     # A plain render of the gooch cell's settings still refuses the key.
-    assert (
-        run_cli(
-            "render",
-            str(SPHERE),
-            "--set",
-            "shading.model=gooch",
-            "--set",
-            "shading.cel_specular=0.9",
-            "-o",
-            str(tmp_path / "never.png"),  # refused before anything is written
-        )
-        == 2
-    )
+    assert plain_render_refuses(tmp_path, "shading.model=gooch", "shading.cel_specular=0.9")
     assert "shading.cel_specular: applies to cel and cel-gooch shading, not gooch" in capsys.readouterr().err
 
 
@@ -329,19 +324,7 @@ def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(sessio
     )
     assert "samples: sobel outlines work on single-sample buffers (left out of 1 cell)" in footer_lines(sheet)
     assert table["cells"][0]["left_out"] == []
-    assert (
-        run_cli(
-            "render",
-            str(SPHERE),
-            "--set",
-            "render.samples=4",
-            "--set",
-            "outline.method=sobel",
-            "-o",
-            str(tmp_path / "never.png"),  # refused before anything is written
-        )
-        == 2
-    )
+    assert plain_render_refuses(tmp_path, "render.samples=4", "outline.method=sobel")
     assert "sobel outlines work on single-sample buffers: use samples: 1" in capsys.readouterr().err
 
 

@@ -16,6 +16,7 @@ from PIL import Image
 
 from lighthouse.metrics import erode_mask
 from lighthouse.scene import resolve, scene_from_text
+from tests.handderived.hand import srgb_decode
 
 FILES = Path(__file__).parent / "files"
 MESHES = [
@@ -101,10 +102,6 @@ def lit(session, name: str, extra: str = "", size=(200, 150)) -> tuple[np.ndarra
     return img, session.frame.coverage > 0.999
 
 
-def srgb_decode(c: np.ndarray) -> np.ndarray:
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
-
-
 def glb_chunks(path: Path) -> tuple[dict, bytes]:
     """A GLB's JSON and binary chunks (12-byte header; each chunk: length, type, data), read here by hand."""
     data = path.read_bytes()
@@ -125,7 +122,7 @@ def test_a_textured_glb_shows_its_texture_on_the_face_that_maps_all_of_it(sessio
     view = gltf["bufferViews"][gltf["images"][0]["bufferView"]]
     start = view.get("byteOffset", 0)
     png = Image.open(io.BytesIO(binary[start : start + view["byteLength"]])).convert("RGB")
-    expected = srgb_decode(np.asarray(png) / 255.0)
+    expected = srgb_decode(np.asarray(png, dtype=np.float64))  # 8-bit codes in, linear out
     img, covered = lit(session, "BoxTextured.glb", size=(240, 240))
     face = erode_mask(covered, 3)
     np.testing.assert_allclose(img[face].mean(axis=0), expected.reshape(-1, 3).mean(axis=0), atol=0.02)
