@@ -16,7 +16,8 @@ def session():
         s.frame  # noqa: B018 - makes the context now, so a missing driver fails loudly here
     except ContextError as exc:
         pytest.fail(f"GL tests need a headless OpenGL context and none could be made: {exc}", pytrace=False)
-    s.frame.keep_coverage = True  # tests read Frame.coverage
+    # Tests read the last render's coverage (Frame.coverage): each render asks for it.
+    s.render = lambda scene: s.draw(scene, coverage=True).image
     yield s
     s.close()
 

@@ -3,23 +3,51 @@
 // Contract: a model chunk (models.glsl picks one by MODEL_*) defines
 //   void RE_Direct(Incident light, Surface s, inout Reflected r)  -- adds one light's reflection
 //   vec3 RE_Ambient(Surface s)                                   -- light not from any light
-// and the loop sums RE_Direct over every light of the scene, then adds RE_Ambient. A light whose
+// and the loop sums RE_Direct over every light of the scene (in screen space, over the point and
+// spot lights listed for the pixel's tile), then adds RE_Ambient. A light whose
 // radiance is zero here (beyond its range, outside its cone) adds nothing and is skipped.
 
 void add_direct(Incident light, Surface s, inout Reflected r) {
     if (light.radiance != vec3(0.0)) RE_Direct(light, s, r);
 }
 
+#if defined(USE_LIGHT_TILES) && NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS > 0
+#include "light_tiles.glsl"
+#define LOOP_TILES
+#endif
+
+#ifdef LOOP_TILES
+// Light k of the lists: the point lights' indices first, then the spot lights'.
+void add_listed(int k, Surface s, inout Reflected r) {
+#if NUM_POINT_LIGHTS > 0 && NUM_SPOT_LIGHTS > 0
+    if (k < NUM_POINT_LIGHTS) add_direct(point_light(k, s.position), s, r);
+    else add_direct(spot_light(k - NUM_POINT_LIGHTS, s.position), s, r);
+#elif NUM_POINT_LIGHTS > 0
+    add_direct(point_light(k, s.position), s, r);
+#else
+    add_direct(spot_light(k, s.position), s, r);
+#endif
+}
+#endif
+
 vec3 shade(Surface s) {
     Reflected r = Reflected(vec3(0.0), vec3(0.0));
+#ifdef LOOP_TILES
+    // Screen space: the lights with no range, then those listed for this pixel's tile.
+    int unbounded = tile_texel(0);
+    for (int j = 1; j <= unbounded; ++j) add_listed(tile_texel(j), s, r);
+    ivec2 listed = tile_lights(1 + unbounded);
+    for (int j = listed.x; j < listed.y; ++j) add_listed(tile_texel(j), s, r);
+#else
 #if NUM_POINT_LIGHTS > 0
     for (int i = 0; i < NUM_POINT_LIGHTS; ++i) add_direct(point_light(i, s.position), s, r);
 #endif
-#if NUM_DIR_LIGHTS > 0
-    for (int i = 0; i < NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
-#endif
 #if NUM_SPOT_LIGHTS > 0
     for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) add_direct(spot_light(i, s.position), s, r);
+#endif
+#endif
+#if NUM_DIR_LIGHTS > 0
+    for (int i = 0; i < NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
 #endif
     return r.diffuse + r.specular + RE_Ambient(s);
 }

@@ -93,9 +93,8 @@ def auto_detail(measurer: Measurer) -> dict:
         ref = reference_image(scenes["auto"])
         images = {}
         for k, sc in scenes.items():
-            session.frame.keep_coverage = True
-            images[k] = (session.render(sc), session.frame.coverage > 0)
-            session.frame.keep_coverage = False
+            drawn = session.draw(sc, coverage=True)
+            images[k] = (drawn.image, drawn.coverage > 0)
         err = {
             k: error_stats(img, ref.rgba, cov, ref.mask, expected_objects=ref.object_index).rmse_steps
             for k, (img, cov) in images.items()
@@ -152,12 +151,19 @@ render: {{size: [{size}, {size}]}}
 
 
 def light_counts(measurer: Measurer, size: int = 512, counts: tuple[int, ...] = LIGHT_COUNTS) -> dict:
-    """Forward shading's frame time against the number of point lights (the light texture). At most
-    3 timed frames each: 4096 lights take seconds a frame on llvmpipe, and the spread is small."""
-    texts = {str(n): light_scene(n, size) for n in counts}
+    """Frame time against the number of point lights, forward (the light texture, every light at
+    every fragment) and screen space (the lights listed for the pixel's tile). At most 3 timed
+    frames each: 4096 lights take seconds a frame forward on llvmpipe, and the spread is small."""
+    text = lambda n, space: light_scene(n, size).replace(  # noqa: E731
+        "precision: fragment", f"precision: fragment, space: {space}"
+    )
     few = Measurer(measurer.session, min(measurer.frames, 3))
-    return {"size": size, "draw_ms": _interleaved(few, texts)}
+    forward = _interleaved(few, {str(n): text(n, "eye") for n in counts})
+    screen = _interleaved(few, {str(n): text(n, "screen") for n in counts})
+    return {"size": size, "draw_ms": forward, "screen_draw_ms": screen}
 
 
 def light_counts_line(result: dict) -> str:
-    return "lights: " + ", ".join(f"{k} {v:.1f} ms" for k, v in result["draw_ms"].items())
+    forward = ", ".join(f"{k} {v:.1f} ms" for k, v in result["draw_ms"].items())
+    screen = ", ".join(f"{k} {v:.1f} ms" for k, v in result["screen_draw_ms"].items())
+    return f"lights: forward {forward}; screen space {screen}"

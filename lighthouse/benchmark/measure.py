@@ -53,23 +53,17 @@ class Measurer:
         compile_ms = (
             (time.perf_counter() - t) * 1000 if frame.programs.stats["programs_compiled"] > before else 0.0
         )
-        frame.keep_coverage = True  # for the error, from a warm-up frame: the timed ones copy nothing
-        image = frame.render(scene)
-        coverage = frame.coverage > 0
-        frame.keep_coverage = False
-        frame.time_gpu = True
-        try:
-            for _ in range(WARMUP - 1):
-                frame.render(scene)
-            draw, whole, gpu = [], [], []
-            for _ in range(self.frames):
-                t = time.perf_counter()
-                frame.render(scene)
-                whole.append(time.perf_counter() - t)
-                draw.append(frame.last_draw_s)
-                gpu.append(frame.last_gpu_ns / 1e9)
-        finally:
-            frame.time_gpu = False
+        drawn = frame.draw(scene, coverage=True)  # for the error, from a warm-up frame
+        image, coverage = drawn.image, drawn.coverage > 0
+        for _ in range(WARMUP - 1):
+            frame.draw(scene, timing=True)
+        draw, whole, gpu = [], [], []
+        for _ in range(self.frames):
+            t = time.perf_counter()
+            timed = frame.draw(scene, timing=True)
+            whole.append(time.perf_counter() - t)
+            draw.append(timed.draw_s)
+            gpu.append(timed.gpu_ns / 1e9)
         ms = lambda xs, q=50: float(np.percentile(xs, q) * 1000)  # noqa: E731
         m = Measurement(
             sum(n.mesh.triangles for n in scene.nodes),

@@ -1,5 +1,5 @@
 """``lighthouse check``: consistency checks of a scene's renders; ``--spaces`` renders it with the
-lighting in object, world and eye space and reports how far they disagree (the work is
+lighting in object, world, eye and screen space and reports how far they disagree (the work is
 lighthouse/render/space_check.py; this module only prints)."""
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ from lighthouse.errors import RenderError, SceneError
 @click.option(
     "--spaces",
     is_flag=True,
-    help="Render in object, world and eye space; fail where they disagree beyond 8-bit quantisation.",
+    help="Render in object, world, eye and screen space; fail where they disagree beyond 8-bit "
+    "quantisation.",
 )
 @set_option
 @pass_app
@@ -32,9 +33,12 @@ def command(app: App, scene: Path, spaces: bool, sets: tuple[str, ...]) -> None:
     with Session(app.backend) as session:
         report = compare_spaces(session, scene, sets)
     for p in report.pairs:
+        if p.largest < 0:
+            click.echo(f"{p.a} vs {p.b}: {p.note}")
+            continue
         click.echo(
             f"{p.a} vs {p.b}: largest difference {p.largest} steps (8-bit), "
-            f"{p.beyond_one:.3%} of pixels beyond 1 step"
+            f"{p.beyond_one:.3%} of pixels beyond 1 step" + (f" ({p.note})" if p.note else "")
         )
     if report.worst > 1:
         reason = (
@@ -44,4 +48,4 @@ def command(app: App, scene: Path, spaces: bool, sets: tuple[str, ...]) -> None:
             else ""
         )
         raise RenderError(f"{scene}: the lighting spaces disagree by up to {report.worst} steps{reason}")
-    click.echo("the three lighting spaces agree within 8-bit quantisation")
+    click.echo(f"the {report.spaces} lighting spaces agree within 8-bit quantisation")

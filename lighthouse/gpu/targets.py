@@ -13,17 +13,22 @@ class Target:
     stride: every frame gets its own array).
 
     samples > 1: multisampled renderbuffers, resolved into a plain one before reading.
-    gbuffer: colour and geometry buffer (eye normal, eye depth) as textures, for post-processing;
-    ``color_only`` draws to the colour alone, for passes that do not write the geometry buffer.
+    layout (a scene/gbuffer_layouts.Layout): colour and geometry buffer as textures in the layout's
+    formats, for post-processing and screen-space lighting; ``color_only`` draws to the colour
+    alone, for passes that do not write the geometry buffer. deferred: also the (albedo, object)
+    attachment, with ``geometry`` (the geometry pass's framebuffer) and ``lighting`` (colour, no
+    depth: the lighting pass samples the depth buffer of the depth-buffer layouts).
     """
 
-    def __init__(self, ctx, size: tuple[int, int], samples: int = 1, gbuffer: bool = False) -> None:
+    def __init__(
+        self, ctx, size: tuple[int, int], samples: int = 1, layout=None, deferred: bool = False
+    ) -> None:
         self.ctx, self.size, self.samples = ctx, size, samples
         self._objects: list = []
-        self.color_texture = self.gbuffer_texture = None
+        self.color_texture = self.gbuffer_texture = self.albedo_texture = self.depth_texture = None
         try:
-            if gbuffer:
-                self._textured()
+            if layout is not None:
+                self._textured(layout, deferred)
             else:
                 # samples=0, not 1: a 1-sample renderbuffer is multisampled and cannot be read.
                 self.fbo = self._framebuffer(samples if samples > 1 else 0)
@@ -44,27 +49,47 @@ class Target:
         depth = self._keep(self.ctx.depth_renderbuffer(self.size, samples=samples))
         return self._keep(self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth))
 
-    def _textured(self) -> None:
-        self.color_texture = self._keep(self.ctx.texture(self.size, 4, dtype="f4"))
-        self.gbuffer_texture = self._keep(self.ctx.texture(self.size, 4, dtype="f4"))
-        for tex in (self.color_texture, self.gbuffer_texture):
-            tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
-            tex.repeat_x = tex.repeat_y = False
-        depth = self._keep(self.ctx.depth_renderbuffer(self.size))
-        self.fbo = self._keep(self.ctx.framebuffer([self.color_texture, self.gbuffer_texture], depth))
-        self.color_only = self._keep(self.ctx.framebuffer([self.color_texture], depth))
-        self.gbuffer_only = self._keep(self.ctx.framebuffer([self.gbuffer_texture]))
+    def _texture(self, components: int, dtype: str):
+        tex = self._keep(self.ctx.texture(self.size, components, dtype=dtype))
+        tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+        tex.repeat_x = tex.repeat_y = False
+        return tex
+
+    def _textured(self, layout, deferred: bool) -> None:
+        self.color_texture = self._texture(4, "f4")
+        self.gbuffer_texture = self._texture(*layout.normal)
+        if layout.depth_buffer:
+            depth = self.depth_texture = self._keep(self.ctx.depth_texture(self.size))
+            depth.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+            depth.repeat_x = depth.repeat_y = False
+        else:
+            depth = self._keep(self.ctx.depth_renderbuffer(self.size))
+        fb = self.ctx.framebuffer
+        self.fbo = self._keep(fb([self.color_texture, self.gbuffer_texture], depth))
+        self.color_only = self._keep(fb([self.color_texture], depth))
+        self.gbuffer_only = self._keep(fb([self.gbuffer_texture]))
+        self.albedo_only = None
+        if deferred:
+            self.albedo_texture = self._texture(4, layout.albedo_dtype)
+            self.geometry = self._keep(fb([self.gbuffer_texture, self.albedo_texture], depth))
+            self.lighting = self._keep(fb([self.color_texture]))
+            self.albedo_only = self._keep(fb([self.albedo_texture]))
         self.resolved = self.fbo
 
     def clear(self, background: tuple[float, float, float, float], far: float) -> None:
         if self.gbuffer_texture is not None:
             # Background in the geometry buffer: no normal, and a depth beyond everything drawn
-            # (a framebuffer of its own, since a clear sets every attachment to one value).
+            # (a framebuffer of its own, since a clear sets every attachment to one value); no
+            # object's index (-1) where screen space reads whose material a pixel has.
             self.gbuffer_only.clear(0.0, 0.0, 0.0, far)
+            if self.albedo_only is not None:
+                self.albedo_only.clear(0.0, 0.0, 0.0, -1.0)
         # Last: moderngl's clear() sets the GL write masks to the cleared framebuffer's and leaves
         # them so. After the geometry buffer's (no depth attachment: depth mask off) the forward
         # pass wrote no depth, so a frame with a post-process outline had no occlusion (issue #9).
-        self.fbo.clear(*background, depth=1.0)
+        # The colour alone (and depth): a clear of ``fbo`` would set the geometry buffer to the
+        # background colour too, as it did until screen space's depth-buffer layouts showed it.
+        self.color_only.clear(*background, depth=1.0)
 
     def read(self) -> np.ndarray:
         if self.resolved is not self.fbo:
@@ -82,16 +107,16 @@ class Target:
 
 
 class TargetPool:
-    """Targets kept by (size, samples, gbuffer) so a batch of same-sized scenes allocates once."""
+    """Targets kept by (size, samples, layout, deferred) so a batch of same-sized scenes allocates once."""
 
     def __init__(self, ctx) -> None:
         self.ctx = ctx
         self._targets: dict[tuple, Target] = {}
 
-    def get(self, size: tuple[int, int], samples: int, gbuffer: bool = False) -> Target:
-        key = (tuple(size), samples, gbuffer)
+    def get(self, size: tuple[int, int], samples: int, layout=None, deferred: bool = False) -> Target:
+        key = (tuple(size), samples, layout, deferred)
         if key not in self._targets:
-            self._targets[key] = Target(self.ctx, tuple(size), samples, gbuffer)
+            self._targets[key] = Target(self.ctx, tuple(size), samples, layout, deferred)
         return self._targets[key]
 
     def release(self) -> None:

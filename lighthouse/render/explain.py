@@ -4,11 +4,14 @@ its defines, the passes, and what was left out."""
 
 from __future__ import annotations
 
+from lighthouse.render.light_tiles import TILE_SIZE
+from lighthouse.render.passes import all_pass_names, passes_for
 from lighthouse.scene import model
-from lighthouse.scene.model import POST_OUTLINES
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders import program_features
+from lighthouse.shaders.assemble import defines_key
+from lighthouse.shaders.features import frame_gbuffer
 
 
 def _camera_line(scene: ResolvedScene) -> str:
@@ -67,20 +70,29 @@ def explain(scene: ResolvedScene) -> list[str]:
     programs: dict[tuple, tuple] = {}
     for node in scene.nodes:
         f = program_features(scene, node)
-        programs.setdefault(f.key, (f, []))[1].append(node.name)
+        if node.shading.space == "screen":  # two programs: the geometry and the lighting pass
+            for stage, defines in (("gbuffer", f.geometry_defines()), ("lighting", f.lighting_defines())):
+                programs.setdefault((stage, defines_key(defines)), (stage, defines, []))[2].append(node.name)
+        else:
+            programs.setdefault(("forward", f.key), ("forward", f.defines(), []))[2].append(node.name)
     lines.append(f"  programs ({len(programs)}):")
-    for k, (f, users) in enumerate(programs.values(), 1):
-        defines = " ".join(name if v is None else f"{name}={v}" for name, v in f.defines().items())
-        lines.append(f"    {k}. {', '.join(users)}: {defines}")
-    passes = ["forward"] + (["outline"] if any(n.outline for n in scene.nodes) else [])
-    passes += [scene.post_outline.method] if scene.post_outline else []
+    for k, (stage, defines, users) in enumerate(programs.values(), 1):
+        shown = " ".join(name if v is None else f"{name}={v}" for name, v in defines.items())
+        lines.append(f"    {k}. {stage}: {', '.join(users)}: {shown}")
+    passes = passes_for(scene)
     lines.append(f"  passes: {', '.join(passes)}")
+    layout = frame_gbuffer(scene)
+    if scene.screen_lit:
+        lines.append(
+            f"  geometry buffer: {layout.name} ({layout.bytes_per_pixel} bytes a pixel: {layout.meaning}); "
+            f"point and spot lights culled per {TILE_SIZE}x{TILE_SIZE}-pixel tile"
+        )
     used_models = {n.shading.model for n in scene.nodes}
     used_lights = {light.type for light in scene.lights}
     absent = [
         f"models {', '.join(m for m in SHADING_MODELS if m not in used_models)}",
         f"light types {', '.join(t for t in model.LIGHT_TYPES if t not in used_lights) or 'none'}",
-        f"passes {', '.join(p for p in ('outline', *POST_OUTLINES) if p not in passes)}",
+        f"passes {', '.join(p for p in all_pass_names() if p not in passes)}",
     ]
     lines.append(f"  not compiled: {'; '.join(absent)}")
     return lines

@@ -35,43 +35,59 @@ def _floats(value) -> bytes:
     return np.ascontiguousarray(value, dtype=np.float32).tobytes()
 
 
-def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:
+def transform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:
+    """Where the vertex stage puts the object: clip space, the lighting space, the eye's buffer."""
     space = lighting_space(scene, node, view)
-    toward_viewer = maths.normalize(scene.view.position - scene.view.target)
-    m = node.material
-    values = {
+    return {
         "u_mvp": maths.gl_bytes(proj @ view @ node.matrix),
         "u_to_space": maths.gl_bytes(space.model_to_space),
         "u_normal_to_space": maths.gl_bytes(maths.normal_matrix(space.model_to_space)),
         "u_model_view": maths.gl_bytes(view @ node.matrix),
         "u_normal_to_eye": maths.gl_bytes(maths.normal_matrix(view @ node.matrix)),
+    }
+
+
+def shading_values(scene: ResolvedScene, node, view: np.ndarray) -> dict[str, bytes]:
+    """What the light loop and the model read: the eye in the lighting space, the material, the
+    model's parameters and the samplers' units (shared by the forward and screen-space passes)."""
+    space = lighting_space(scene, node, view)
+    toward_viewer = maths.normalize(scene.view.position - scene.view.target)
+    m = node.material
+    s = node.shading
+    g = s.gooch
+    values = {
         "u_eye": _floats(space.point(scene.view.position)),
         "u_view_dir": _floats(space.direction(toward_viewer)),
         "u_length_to_world": _floats(space.length_to_world),
-        "u_albedo": _floats(m.color),
         "u_ka": _floats(m.ka),
         "u_kd": _floats(m.kd),
         "u_ks": _floats(m.ks),
         "u_shininess": _floats(m.shininess),
-        "u_blinn_exponent": _floats(node.shading.blinn_exponent),
+        "u_blinn_exponent": _floats(s.blinn_exponent),
+        "u_cel_specular": _floats(s.cel_specular or 0.0),
+        "u_gooch_cool": _floats(g.cool),
+        "u_gooch_warm": _floats(g.warm),
+        "u_gooch_bya": _floats((g.b, g.y, g.alpha, g.beta)),
+        "u_ramp": np.int32(RAMP_UNIT).tobytes(),
+        "u_lights": np.int32(LIGHTS_UNIT).tobytes(),
     }
-    s = node.shading
-    g = s.gooch
-    values.update(
-        {
-            "u_cel_specular": _floats(s.cel_specular or 0.0),
-            "u_gooch_cool": _floats(g.cool),
-            "u_gooch_warm": _floats(g.warm),
-            "u_gooch_bya": _floats((g.b, g.y, g.alpha, g.beta)),
-            "u_ramp": np.int32(RAMP_UNIT).tobytes(),
-            "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes(),
-            "u_lights": np.int32(LIGHTS_UNIT).tobytes(),
-        }
-    )
     if node.ramp is not None:
         edges, bands = ramp_bands(node.ramp)
         values.update({"u_ramp_edges": _floats(edges), "u_ramp_values": _floats(bands)})
     return values
+
+
+def surface_values(node) -> dict[str, bytes]:
+    """The surface colour: the material's, and the albedo map's unit."""
+    return {"u_albedo": _floats(node.material.color), "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes()}
+
+
+def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:
+    return {
+        **transform_values(scene, node, view, proj),
+        **shading_values(scene, node, view),
+        **surface_values(node),
+    }
 
 
 def _release(plan: list[Draw]) -> None:
@@ -98,6 +114,8 @@ class ForwardPass:
         """(node, features, program) for every node: compiles what the scene needs, once."""
         out = []
         for node in scene.nodes:
+            if node.shading.space == "screen":
+                continue  # the screen-space passes light it (render/deferred.py)
             f = program_features(scene, node)
             out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines())))
         return out
@@ -135,11 +153,33 @@ class ForwardPass:
             draws[0] = replace(draws[0], owned=tuple(light_textures.values()))
         return draws
 
-    def run(self, ctx, scene: ResolvedScene) -> None:
-        for draw in self.plan(scene):
-            for uniform, data in draw.uniforms:
-                uniform.write(data)
-            for texture, unit in draw.textures:
-                texture.use(unit)
-            ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0))
-            draw.vao.render()
+    name = "forward"
+    covers = True  # draws objects: counted by the frame's nothing-visible query
+
+    @staticmethod
+    def wanted(scene: ResolvedScene) -> bool:
+        return len(scene.screen_lit) < len(scene.nodes)
+
+    def drop_program(self, program) -> None:
+        pass  # its vertex arrays are the mesh cache's (MeshBuffers.drop_program)
+
+    def release(self) -> None:
+        self.plans.forget()
+
+    def run(self, ctx, scene: ResolvedScene, target) -> None:
+        # The geometry buffer too where a post-process outline reads it (USE_GBUFFER), else colour:
+        # a screen-space frame's target has a geometry buffer these programs do not write.
+        (target.fbo if scene.post_outline is not None else target.color_only).use()
+        draw_objects(ctx, self.plan(scene))
+
+
+def draw_objects(ctx, draws: list[Draw]) -> None:
+    """Each object's draw with its uniforms and textures, depth-tested (the forward pass's and
+    screen space's geometry pass)."""
+    for draw in draws:
+        for uniform, data in draw.uniforms:
+            uniform.write(data)
+        for texture, unit in draw.textures:
+            texture.use(unit)
+        ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0))
+        draw.vao.render()

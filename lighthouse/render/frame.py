@@ -1,8 +1,16 @@
-"""A frame: the passes a scene needs, run in order into one float target, read back as an image."""
+"""A frame: the passes a scene needs, run in order into one float target, read back as an image.
+
+Every pass has one interface (render/passes.py): ``wanted(scene)``, ``plan(scene)`` (compile and
+upload once per scene), ``run(ctx, scene, target)``, ``forget(keep)``, ``drop_program(program)``
+and ``release()``; ``Frame.passes_for(scene)`` is the list render and ``--explain`` both use. A
+render's result (image, coverage, timings, the passes run) belongs to that call (FrameResult),
+asked for by its caller, not read from flags on the shared frame.
+"""
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -11,12 +19,30 @@ from lighthouse.gpu.meshes import MeshBuffers
 from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
 from lighthouse.gpu.textures import TextureCache
+from lighthouse.render.deferred import GeometryPass, LightingPass
 from lighthouse.render.forward import ForwardPass
+from lighthouse.render.outlines import OutlinePass
+from lighthouse.render.passes import pass_label, pass_types
+from lighthouse.render.post import PostPass
 from lighthouse.scene.resolve import ResolvedScene
+from lighthouse.shaders.features import frame_gbuffer
+
+
+@dataclass(frozen=True, eq=False)
+class FrameResult:
+    """One render: the image (linear RGBA float32, (H, W, 4), row 0 at the top) and what the caller
+    asked for with it."""
+
+    image: np.ndarray
+    passes: tuple[str, ...]  # what ran, in order
+    covered: bool  # whether an object drew any sample (else: nothing visible)
+    coverage: np.ndarray | None = None  # (H, W) in [0, 1], with coverage=True
+    draw_s: float | None = None  # the passes, synced with finish(), no readback (timing=True)
+    gpu_ns: int | None = None  # the timer query's (timing=True); misses llvmpipe's threads
 
 
 class Frame:
-    """GPU state shared by every render of a run: programs, mesh buffers, targets."""
+    """GPU state shared by every render of a run: programs, mesh buffers, targets, the passes."""
 
     def __init__(self, gpu, search=None) -> None:
         self.gpu = gpu
@@ -26,36 +52,32 @@ class Frame:
         self.meshes = MeshBuffers(self.ctx)
         self.targets = TargetPool(self.ctx)
         self.textures = TextureCache(self.ctx)
+        self.geometry = GeometryPass(self.programs, self.meshes, self.textures)
+        self.lighting = LightingPass(self.ctx, self.programs, self.textures)
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
-        self.passes_run: list[str] = []  # what the last render ran, in order
-        self.coverage: np.ndarray | None = None  # the last render's coverage, (H, W) in [0, 1]
-        self.keep_coverage = False  # set by whoever reads coverage
-        self.time_gpu = False  # the bench: time the passes with a timer query (a sync per frame)
-        self.last_gpu_ns: int | None = None
-        self.last_draw_s: float | None = None  # the passes, synced with finish(), no readback
+        self.outlines = OutlinePass(self.programs, self.meshes)
+        self.post = PostPass(self.ctx, self.programs)
+        by_type = {type(p): p for p in (self.geometry, self.lighting, self.forward, self.outlines, self.post)}
+        self.passes = tuple(by_type[t] for t in pass_types())  # in the order they run
+        self.last: FrameResult | None = None  # the latest render's (Session.nothing_visible reads it)
         self._timer = None
         self._covered_query = None
-        self.covered: bool | None = None  # whether the last render's forward pass drew any sample
-        self._outlines = self._post = None  # made when a scene first asks for them
+
+    # The latest render's, for callers that render through Session.render and ask afterwards.
+    @property
+    def coverage(self) -> np.ndarray | None:
+        return None if self.last is None else self.last.coverage
 
     @property
-    def outlines(self):
-        if self._outlines is None:
-            from lighthouse.render.outlines import OutlinePass
-
-            self._outlines = OutlinePass(self.programs, self.meshes)
-        return self._outlines
+    def covered(self) -> bool | None:
+        return None if self.last is None else self.last.covered
 
     @property
-    def post(self):
-        if self._post is None:
-            from lighthouse.render.post import PostPass
+    def passes_run(self) -> list[str]:
+        return [] if self.last is None else list(self.last.passes)
 
-            self._post = PostPass(self.ctx, self.programs)
-        return self._post
-
-    def _wants_outlines(self, scene: ResolvedScene) -> bool:
-        return any(n.outline is not None for n in scene.nodes)
+    def passes_for(self, scene: ResolvedScene) -> list:
+        return [p for p in self.passes if p.wanted(scene)]
 
     def check_limits(self, scene: ResolvedScene) -> None:
         src, r = scene.file.source, scene.render
@@ -68,8 +90,7 @@ class Frame:
             raise src.error(
                 ("render", "samples"), f"{r.samples} exceeds this context's {self.ctx.max_samples}"
             )
-        counts = {t: sum(1 for li in scene.lights if li.type == t) for t in lights.TEXELS}
-        need, room = lights.texels_needed(counts), lights.capacity(self.ctx)
+        need, room = lights.texels_needed(scene.light_counts), lights.capacity(self.ctx)
         if need > room:  # the light texture: WIDTH texels a row, GL_MAX_TEXTURE_SIZE rows
             raise src.error(
                 ("lights",),
@@ -90,50 +111,81 @@ class Frame:
         self.check_limits(scene)
         self.gpu.use()
         self._use_roots(scene)
-        self.forward.plan(scene)
-        if self._wants_outlines(scene):
-            self.outlines.plan(scene)
+        for p in self.passes_for(scene):
+            p.plan(scene)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
         """The scene as linear RGBA float32, (H, W, 4), row 0 at the top."""
+        return self.draw(scene).image
+
+    def draw(self, scene: ResolvedScene, *, coverage: bool = False, timing: bool = False) -> FrameResult:
+        """Render ``scene``; ``coverage``: with each pixel's coverage (alpha before the background's
+        is composited under it); ``timing``: the passes timed (a sync per frame, for the bench)."""
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
         self.gpu.use()  # another context (a second Session in this process) may be current
         self._use_roots(scene)
-        target = self.targets.get(size, samples, gbuffer=scene.post_outline is not None)
+        target = self.targets.get(size, samples, frame_gbuffer(scene), deferred=bool(scene.screen_lit))
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
         background = scene.render.background_rgba()
         # Where coverage is wanted (the metrics), cleared with alpha 0 so that alpha is coverage, and
         # the background's alpha composited under it at the end; otherwise the clear gives the final
         # alpha directly (a resolved MSAA edge mixes to the same value), with no pass over the image.
-        target.clear((*background[:3], 0.0 if self.keep_coverage else background[3]), scene.view.far)
-        if self.time_gpu:
+        target.clear((*background[:3], 0.0 if coverage else background[3]), scene.view.far)
+        draw_s = gpu_ns = None
+        if timing:
             if self._timer is None:
                 self._timer = self.ctx.query(time=True)
             start = time.perf_counter()
             with self._timer:
-                out = self._passes(scene, target)
+                out, ran = self._passes(scene, target)
                 self.ctx.finish()  # so that the wall time below holds the rasterising too
-            self.last_draw_s = time.perf_counter() - start
+            draw_s = time.perf_counter() - start
             # On llvmpipe the query misses most of the rasterising (done by worker threads at the
             # flush): the bench reports it beside the synced wall time, and charts the latter.
-            self.last_gpu_ns = self._timer.elapsed
+            gpu_ns = self._timer.elapsed
         else:
-            out = self._passes(scene, target)
+            out, ran = self._passes(scene, target)
         if out is None:
             image = target.read()
         else:
             image = np.empty((size[1], size[0], 4), np.float32)
             out.read_into(image, components=4, dtype="f4")
             image = image[::-1]
-        self.covered = bool(self._covered_query.samples)
-        self.coverage = None
-        if self.keep_coverage:
+        covered = None
+        if coverage:
             alpha = image[..., 3]
-            self.coverage = alpha.copy()
+            covered = alpha.copy()
             alpha += background[3] * (1.0 - alpha)
-        return image
+        self.last = FrameResult(
+            image, tuple(ran), bool(self._covered_query.samples), covered, draw_s, gpu_ns
+        )
+        return self.last
+
+    def _passes(self, scene: ResolvedScene, target):
+        """Run the scene's passes; returns (the framebuffer to read, or None for the target's colour,
+        and the passes' names)."""
+        if self._covered_query is None:
+            self._covered_query = self.ctx.query(samples=True)
+        wanted = self.passes_for(scene)
+        last_cover = max((k for k, p in enumerate(wanted) if p.covers), default=-1)
+        out, ran = None, []
+
+        def run(p) -> None:
+            nonlocal out
+            result = p.run(self.ctx, scene, target)
+            out = result if result is not None else out
+            ran.append(pass_label(p, scene))
+
+        # The query counts the samples the objects' passes draw: a nothing-visible image is a
+        # warning (render --strict: an error).
+        with self._covered_query:
+            for p in wanted[: last_cover + 1]:
+                run(p)
+        for p in wanted[last_cover + 1 :]:
+            run(p)
+        return out, ran
 
     def shaders_changed(self, files) -> int:
         """A GLSL edit: recompile (on next use) only the programs that include a changed file."""
@@ -141,48 +193,28 @@ class Frame:
         dropped = self.programs.invalidate(set(files))
         for program in dropped:
             self.meshes.drop_program(program)
-            if self._post is not None:
-                self._post.drop_program(program)
+            for p in self.passes:
+                p.drop_program(program)
         if dropped:
-            self.forward.forget()
-            if self._outlines is not None:
-                self._outlines.forget()
+            for p in self.passes:
+                p.forget()
         return len(dropped)
 
     def retain(self, scene: ResolvedScene) -> None:
         """Keep the GPU state ``scene`` uses, release the rest (long watch runs must not grow)."""
         self.gpu.use()
-        self.forward.forget(keep=scene)
-        if self._outlines is not None:
-            self._outlines.forget(keep=scene)
+        for p in self.passes:
+            p.forget(keep=scene)
         self.meshes.retain([n.mesh for n in scene.nodes])
         self.textures.retain(
             [n.albedo for n in scene.nodes if n.albedo is not None],
             [n.ramp for n in scene.nodes if n.ramp is not None],
         )
 
-    def _passes(self, scene: ResolvedScene, target):
-        """Run the passes the scene asks for; returns the framebuffer to read, or None for the target."""
-        if self._covered_query is None:
-            self._covered_query = self.ctx.query(samples=True)
-        with self._covered_query:  # a nothing-visible image is a warning (render --strict: an error)
-            self.forward.run(self.ctx, scene)
-        self.passes_run = ["forward"]
-        if self._wants_outlines(scene):
-            target.color_only.use()
-            self.outlines.run(self.ctx, scene)
-            self.passes_run.append("outline")
-        if scene.post_outline is None:
-            return None
-        self.passes_run.append(scene.post_outline.method)
-        return self.post.run(scene, target)
-
     def release(self) -> None:
         self.gpu.use()
-        if self._post is not None:
-            self._post.release()
-        if self._outlines is not None:
-            self._outlines.release()
+        for p in reversed(self.passes):
+            p.release()
         self.targets.release()
         self.textures.release()
         self.meshes.release()

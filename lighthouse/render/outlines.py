@@ -153,7 +153,14 @@ class OutlinePass:
         view, proj = scene.view.view_matrix(), scene.view.projection_matrix(w / h)
         return [self._draw(scene, n, view, proj) for n in scene.nodes if n.outline is not None]
 
-    def run(self, ctx, scene: ResolvedScene) -> None:
+    name = "outline"
+    covers = False
+
+    def drop_program(self, program) -> None:
+        pass  # the plans hold the vertex arrays: forget() drops them
+
+    def run(self, ctx, scene: ResolvedScene, target) -> None:
+        target.color_only.use()  # the outline writes no geometry buffer
         for d in self.plan(scene):
             if d.vao is None:
                 continue

@@ -15,9 +15,11 @@ import math
 
 import numpy as np
 
+from lighthouse import maths
 from lighthouse.render.uniforms import POST_OPTIONAL, bind, overridden
 from lighthouse.scene.model import CannyOutline, SobelOutline
 from lighthouse.scene.resolve import ResolvedScene
+from lighthouse.shaders.features import frame_gbuffer
 
 FULLSCREEN = "fullscreen.vert"
 HYSTERESIS_CHECK_EVERY = 4  # iterations between occlusion-query checks (each check is a sync)
@@ -102,22 +104,46 @@ class PostPass:
         w, h = size
         return np.frombuffer(tex.read(), np.float32).reshape(h, w, 4)[::-1]
 
-    def run(self, scene: ResolvedScene, target) -> object:
+    name = "post"
+    covers = False
+
+    @staticmethod
+    def wanted(scene: ResolvedScene) -> bool:
+        return scene.post_outline is not None
+
+    def plan(self, scene: ResolvedScene) -> None:
+        pass  # its programs are made on first draw (their defines follow the outline's keys)
+
+    def forget(self, keep: ResolvedScene | None = None) -> None:
+        pass  # nothing per scene: images are per size, programs the cache's
+
+    def run(self, ctx, scene: ResolvedScene, target) -> object:
         """Edges of ``target`` (colour and geometry buffer) composited: returns the framebuffer to read."""
         o: SobelOutline | CannyOutline = scene.post_outline
         size = tuple(scene.render.size)
-        if "gbuffer" in self.keep:
-            w, h = size
+        w, h = size
+        self._gbuffer = {"u_gbuffer": target.gbuffer_texture}  # read in the frame's layout
+        if target.depth_texture is not None:
+            self._gbuffer["u_depth"] = target.depth_texture
+        self._layout = {frame_gbuffer(scene).macro: None}
+        inverse = np.linalg.inv(scene.view.projection_matrix(w / h))
+        column_major = np.frombuffer(maths.gl_bytes(inverse), np.float32).tolist()
+        self._inverse = {"u_inverse_projection": tuple(column_major)}
+        if "gbuffer" in self.keep and target.gbuffer_texture.dtype == "f4":  # the tests' forward frames
             self.kept["gbuffer"] = np.frombuffer(target.gbuffer_texture.read(), np.float32).reshape(h, w, 4)[
                 ::-1
             ]
         if o.method == "sobel":
             edges = self._draw(
-                self._program("post/sobel_edges.frag"),
+                self._program("post/sobel_edges.frag", self._layout),
                 "sobel",
                 size,
-                {"u_gbuffer": target.gbuffer_texture},
-                {"u_depth_threshold": o.depth_threshold, "u_normal_threshold": o.normal_threshold},
+                self._gbuffer,
+                {
+                    "u_depth_threshold": o.depth_threshold,
+                    "u_normal_threshold": o.normal_threshold,
+                    **self._inverse,
+                },
             )
             channel = 2
         else:
@@ -144,10 +170,11 @@ class PostPass:
     def _canny(self, o: CannyOutline, size, target):
         source = f"CANNY_SOURCE_{o.source.upper()}"
         src = self._draw(
-            self._program("post/canny_source.frag", {source: None}),
+            self._program("post/canny_source.frag", {source: None, **self._layout}),
             "canny_source",
             size,
-            {"u_color": target.color_texture, "u_gbuffer": target.gbuffer_texture},
+            {"u_color": target.color_texture, **self._gbuffer},
+            self._inverse,
         )
         w = gaussian_weights(o.sigma)
         blur = self._program("post/blur.frag", {"KERNEL_RADIUS": str(len(w) - 1)})

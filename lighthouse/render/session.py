@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.gpu.context import GpuContext, create_context
-from lighthouse.render.frame import Frame
+from lighthouse.render.frame import Frame, FrameResult
 from lighthouse.scene import ResolvedScene, load_scene, resolve
 from lighthouse.scene.resolve import Resources
 
@@ -46,6 +46,10 @@ class Session:
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
         return self.frame.render(scene)
+
+    def draw(self, scene: ResolvedScene, *, coverage: bool = False, timing: bool = False) -> FrameResult:
+        """A render with what the caller asks for beside the image (coverage, timings)."""
+        return self.frame.draw(scene, coverage=coverage, timing=timing)
 
     def nothing_visible(self, scene: ResolvedScene) -> str | None:
         """After rendering ``scene``: why no object covered a pixel, in words, or None if one did."""

@@ -2,6 +2,8 @@
 
 World space is the scene as resolved; eye space applies the view matrix V = M_eye^-1; object
 space applies M_object^-1 (the object is the new origin). Normals go with the inverse transpose.
+Screen space lights in eye coordinates too (positions rebuilt per pixel from the geometry buffer's
+depth and the inverse projection), so its lights and eye are eye space's.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ def lighting_space(scene: ResolvedScene, node: Node, view: np.ndarray) -> Lighti
     space = node.shading.space
     if space == "world":
         return LightingSpace(np.eye(4), node.matrix, 1.0)
-    if space == "eye":
+    if space in ("eye", "screen"):
         return LightingSpace(view, view @ node.matrix, 1.0)
     inverse = np.linalg.inv(node.matrix)
     # Exact for uniform scale; under non-uniform scale object space is wrong anyway (and warned).

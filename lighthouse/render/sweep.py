@@ -127,13 +127,13 @@ def sweep(
             raise SceneError(f"--vary {v.key}: {unused[0].reason} (in every cell)")
     result.name, result.size = files[0].name, tuple(files[0].scene.render.size)
     start = time.perf_counter()
-    session.frame.keep_coverage = True  # the errors need each cell's coverage
     for index, scene in progress(list(scenes.items())) if progress else scenes.items():
         cell = result.cells[index]
         try:
             # The first draw of a program also JIT-compiles it on llvmpipe: time warm frames only.
-            cell.image = np.ascontiguousarray(session.render(scene))
-            cell.coverage = session.frame.coverage > 0
+            drawn = session.draw(scene, coverage=True)  # the errors need each cell's coverage
+            cell.image = np.ascontiguousarray(drawn.image)
+            cell.coverage = drawn.coverage > 0
             times = []
             for _ in range(TIMED_FRAMES):
                 t = time.perf_counter()

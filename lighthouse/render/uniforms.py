@@ -45,6 +45,28 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_albedo_map": "the albedo map's sampler: only with material.albedo_map (USE_ALBEDO_MAP)",
 }
 
+# Screen space's geometry pass (render/deferred.py): the forward vertex stage's transforms and the
+# surface colour.
+GEOMETRY_OPTIONAL: dict[str, str] = {
+    "u_to_space": "the eye position: the depth-buffer layouts store none (the depth buffer has it)",
+    "u_albedo_map": FORWARD_OPTIONAL["u_albedo_map"],
+}
+
+# Screen space's lighting pass: the forward pass's shading uniforms, the geometry buffer, the tiles.
+_FROM_FORWARD = (
+    "u_eye", "u_view_dir", "u_length_to_world", "u_lights", "u_ka", "u_kd", "u_ks", "u_shininess",
+    "u_blinn_exponent", "u_cel_specular", "u_gooch_cool", "u_gooch_warm", "u_gooch_bya", "u_ramp",
+    "u_ramp_edges", "u_ramp_values",
+)
+LIGHTING_OPTIONAL: dict[str, str] = {
+    **{name: FORWARD_OPTIONAL[name] for name in _FROM_FORWARD},
+    "u_depth": "the depth buffer: read only by the depth-buffer layouts (f16-depth, oct16-depth)",
+    "u_light_tiles": "the per-tile light lists: only with point or spot lights (USE_LIGHT_TILES)",
+    "u_inverse_projection": "the position: dropped where nothing reads it (directional lights on a "
+    "model with no view vector)",
+    "u_gbuffer": "the normal and depth: dropped where nothing reads them (no lights: the ambient alone)",
+}
+
 # Hull and wireframe outlines (render/outlines.py): the two vertex stages share one set of values.
 OUTLINE_OPTIONAL: dict[str, str] = {
     "u_model": "the hull's world-units width (HULL_UNITS_WORLD) alone moves vertices in world space",
@@ -60,6 +82,8 @@ OUTLINE_OPTIONAL: dict[str, str] = {
 POST_OPTIONAL: dict[str, str] = {
     "u_color": "canny's source image: only the color and luminance sources read the colour",
     "u_gbuffer": "canny's source image: only the depth and normal sources read the geometry buffer",
+    "u_depth": "the depth buffer: read only through the depth-buffer layouts (f16-depth, oct16-depth)",
+    "u_inverse_projection": "depth to eye depth: only the depth-buffer layouts rebuild it",
 }
 
 

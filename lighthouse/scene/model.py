@@ -12,6 +12,7 @@ from typing import Annotated, ClassVar, Literal, Union
 import msgspec
 from msgspec import Meta
 
+from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 
 Num = Annotated[float, Meta(description="number")]
@@ -103,7 +104,7 @@ class Material(_Struct):
 MODELS = tuple(SHADING_MODELS)
 RAMP_MODELS = tuple(name for name, m in SHADING_MODELS.items() if m.ramp)
 PRECISIONS = ("face", "vertex", "fragment")
-SPACES = ("object", "world", "eye")
+SPACES = ("object", "world", "eye", "screen")
 Unit = Annotated[float, Meta(ge=0, le=1)]
 
 
@@ -138,7 +139,11 @@ class Shading(_Struct):
         "blinn-phong"
     )
     precision: doc(Literal[PRECISIONS], "face, vertex (Gouraud) or fragment") = "fragment"
-    space: doc(Literal[SPACES], "space the lighting is computed in: object, world or eye") = "world"
+    space: doc(
+        Literal[SPACES],
+        "space the lighting is computed in: object, world, eye, or screen (deferred: a geometry "
+        "buffer, then the light loop per pixel)",
+    ) = "world"
     blinn_exponent: doc(Pos, "Blinn-Phong specular exponent is blinn_exponent * shininess") = 4.0
     two_sided: doc(bool, "light the back of open meshes (planes) with the flipped normal") = True
     renormalize: doc(
@@ -306,6 +311,11 @@ class Render(_Struct):
     )
     format: doc(Literal["png", "exr"], "png (8-bit) or exr (float32 linear)") = "png"
     encoding: doc(Literal["srgb", "linear"], "PNG encoding of the linear render") = "srgb"
+    gbuffer: doc(
+        Literal[GBUFFER_LAYOUTS],
+        "screen space's geometry buffer: auto (the measured cheapest within a step), f32, f16, "
+        "f16-depth or oct16-depth",
+    ) = "auto"
 
     def background_rgba(self) -> tuple[float, float, float, float]:
         """The background with its alpha (1 where only [r, g, b] is given)."""

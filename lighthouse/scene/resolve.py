@@ -4,6 +4,7 @@ parent hierarchy (forward kinematics), camera framed and lights placed in world 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +17,7 @@ from lighthouse.scene.images import ImageCache
 from lighthouse.scene.load import SceneFile
 from lighthouse.scene.meshes import MeshCache, is_file_mesh
 from lighthouse.scene.model import (
+    LIGHT_TYPES,
     POST_OUTLINES,
     RAMP_MODELS,
     Camera,
@@ -118,6 +120,19 @@ class ResolvedScene:
     @property
     def name(self) -> str:
         return self.file.name
+
+    @cached_property
+    def light_counts(self) -> dict[str, int]:
+        """Lights of each type (every program's NUM_*_LIGHTS), counted once per scene."""
+        counts = dict.fromkeys(LIGHT_TYPES, 0)
+        for light in self.lights:
+            counts[light.type] += 1
+        return counts
+
+    @cached_property
+    def screen_lit(self) -> tuple[Node, ...]:
+        """The objects lit in screen space (shading.space: screen), drawn by the deferred passes."""
+        return tuple(n for n in self.nodes if n.shading.space == "screen")
 
 
 def _world_matrices(scene, names: dict[str, int], src) -> list[np.ndarray]:

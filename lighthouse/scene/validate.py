@@ -8,7 +8,7 @@ import msgspec
 import numpy as np
 
 from lighthouse import limits
-from lighthouse.scene import shading_models
+from lighthouse.scene import gbuffer_layouts, shading_models
 from lighthouse.scene.model import POST_OUTLINES, DirectionalLight, Scene, SpotLight
 from lighthouse.scene.source import Source
 
@@ -103,6 +103,7 @@ def _check_npr(scene: Scene, src: Source) -> None:
             if len(p) >= length and (q not in written_at or len(p) < len(written_at[q])):
                 written_at[q] = p
     for path, shading in places:
+        _check_screen(scene, src, path, shading, written_at)
         r = shading.ramp
         given = [k for k in ("steps", "stops", "image") if getattr(r, k) is not None]
         if len(given) > 1:
@@ -128,6 +129,34 @@ def _check_npr(scene: Scene, src: Source) -> None:
                 ("objects", i, "outline", "method"),
                 f"{obj.outline.method} is a post-process of the whole frame: set it in the scene's outline",
             )
+
+
+def _check_screen(scene: Scene, src: Source, path: tuple, shading, written_at: dict) -> None:
+    """Screen space (deferred) lights each pixel once from the geometry buffer: what it cannot do
+    is an error where it was asked for, not a silent fallback to another space."""
+    if shading.space != "screen":
+        return
+    if shading.precision == "vertex":
+        where = written_at.get(path + ("precision",)) or written_at.get(path + ("space",)) or path
+        raise src.error(
+            where,
+            "per-vertex (Gouraud) shading cannot be lit in screen space: its colour is computed "
+            "before rasterising, and screen space lights the pixels afterwards; use precision: "
+            "fragment or face, or space: eye",
+        )
+    if scene.render.samples > 1:
+        raise src.error(
+            ("render", "samples"),
+            "screen-space lighting shades one sample per pixel (a single-sample geometry buffer): "
+            "use samples: 1, or space: eye for multisampling",
+        )
+    layout = gbuffer_layouts.TABLE.get(scene.render.gbuffer)
+    if layout is not None and len(scene.objects) > layout.max_objects:
+        raise src.error(
+            ("render", "gbuffer"),
+            f"{layout.name} stores object indices exactly up to {layout.max_objects}, and the "
+            f"scene has {len(scene.objects)} objects: use f32 or auto",
+        )
 
 
 def _unknown_parent(name: str, names: dict) -> str:

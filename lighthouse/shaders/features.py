@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from lighthouse.scene.model import LIGHT_TYPES
+from lighthouse.scene import gbuffer_layouts
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -42,6 +42,7 @@ class Features:
     cel_specular: bool = False
     gooch_reserialize: bool = False
     gbuffer: bool = False  # write normals and depth for a post-process outline
+    gbuffer_layout: str | None = None  # the frame's geometry-buffer layout, where it has one
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
 
     def defines(self) -> dict[str, str | None]:
@@ -74,6 +75,29 @@ class Features:
             "SKIP_RENORMALIZE": self.skip_renormalize,
         }
         d.update({k: None for k, on in flags.items() if on})
+        if self.gbuffer_layout is not None:
+            d[gbuffer_layouts.TABLE[self.gbuffer_layout].macro] = None
+        return d
+
+    def geometry_defines(self) -> dict[str, str | None]:
+        """Screen space's geometry pass (forward.vert + deferred/geometry.frag): the surface alone,
+        so objects of every model and light share its programs."""
+        keep = {
+            f"PRECISION_{_macro(self.precision)}", "SPACE_SCREEN", "USE_TWO_SIDED", "USE_ALBEDO_MAP",
+            "USE_VERTEX_COLOR", "SKIP_RENORMALIZE", "POSITION_LOC", "NORMAL_LOC", "UV_LOC", "COLOR_LOC",
+            gbuffer_layouts.TABLE[self.gbuffer_layout].macro,
+        }
+        return {k: v for k, v in self.defines().items() if k in keep}
+
+    def lighting_defines(self) -> dict[str, str | None]:
+        """Screen space's lighting pass (fullscreen.vert + deferred/lighting.frag): the model and the
+        lights, with the per-tile light lists; none of the surface's inputs (they are stored)."""
+        drop = {
+            f"PRECISION_{_macro(self.precision)}", "USE_TWO_SIDED", "USE_ALBEDO_MAP", "USE_VERTEX_COLOR",
+            "SKIP_RENORMALIZE", "POSITION_LOC", "NORMAL_LOC", "UV_LOC", "COLOR_LOC",
+        }
+        d = {k: v for k, v in self.defines().items() if k not in drop}
+        d["USE_LIGHT_TILES"] = None
         return d
 
     @property
@@ -82,11 +106,10 @@ class Features:
 
 
 def program_features(scene: ResolvedScene, node: Node) -> Features:
-    counts = {
-        t: sum(1 for light in scene.lights if light.type == t) for t in LIGHT_TYPES
-    }
+    counts = scene.light_counts
     s = node.shading
     m = SHADING_MODELS[s.model]
+    layout = frame_gbuffer(scene) if scene.post_outline is not None or s.space == "screen" else None
     return Features(
         model=s.model,
         precision=s.precision,
@@ -103,9 +126,18 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,
         gooch_reserialize=m.gooch and s.gooch.reserialize,
-        gbuffer=scene.post_outline is not None,
+        gbuffer=scene.post_outline is not None and s.space != "screen",
+        gbuffer_layout=None if layout is None else layout.name,
         skip_renormalize=not s.renormalize and s.precision == "fragment",
     )
+
+
+def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:
+    """The frame's geometry-buffer layout: screen space's (render.gbuffer), f32 where only a
+    post-process outline reads one (the forward pass writes it), None where nothing does."""
+    if scene.screen_lit:
+        return gbuffer_layouts.chosen(scene.render.gbuffer, len(scene.screen_lit))
+    return gbuffer_layouts.TABLE["f32"] if scene.post_outline is not None else None
 
 
 def outline_features(node: Node) -> dict[str, str | None]:

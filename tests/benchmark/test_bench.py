@@ -52,8 +52,9 @@ def test_quick_bench_writes_csv_json_and_chart(tmp_path):
         "branches, 16 steps",
     }
     assert set(data["extras"]["outlines"]["draw_ms"]) == {"none", "hull", "wireframe", "sobel", "canny"}
-    lights = data["extras"]["lights"]["draw_ms"]
-    assert list(lights) == ["1", "16", "256"] and all(v > 0 for v in lights.values())
+    for key in ("draw_ms", "screen_draw_ms"):  # forward, and screen space's tiles
+        lights = data["extras"]["lights"][key]
+        assert list(lights) == ["1", "16", "256"] and all(v > 0 for v in lights.values())
 
 
 def need_detail_table() -> None:

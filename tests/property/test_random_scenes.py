@@ -109,6 +109,24 @@ def shading(draw, partial: bool = False) -> dict:
     return out
 
 
+def screen_valid(data: dict) -> dict:
+    """What screen space refuses made valid (tests/render/test_screen_space.py tests the refusals):
+    per-vertex shading where the lighting is in screen space lit per fragment instead, and a
+    multisampled frame single-sample where any object is lit in screen space."""
+    base = data.setdefault("shading", {})
+    places = [base] + [o.setdefault("shading", {}) for o in data["objects"]]
+    effective = [base] + [{**base, **o["shading"]} for o in data["objects"]]
+    for place, eff in zip(places, effective, strict=True):
+        if eff.get("space") == "screen" and eff.get("precision") == "vertex":
+            place["precision"] = "fragment"
+    if any(eff.get("space") == "screen" for eff in effective):
+        data.setdefault("render", {})["samples"] = 1
+    for o in data["objects"]:
+        if not o["shading"]:
+            del o["shading"]
+    return data
+
+
 @st.composite
 def scene_data(draw) -> dict:
     objects = []
@@ -186,7 +204,7 @@ def scene_data(draw) -> dict:
                 # Travelling toward the eye: L = -V (exactly so with an orthographic camera).
                 li["direction"] = [p - q for p, q in zip(camera["position"], target, strict=True)]
         data["camera"] = camera
-    return data
+    return screen_valid(data)
 
 
 @settings(
@@ -421,7 +439,7 @@ def ref_scene_data(draw, precisions=("fragment",), models=model.MODELS) -> dict:
     lights = draw(st.one_of(st.none(), st.lists(ref_light(centres, far=flat), min_size=1, max_size=3)))
     if lights is not None:  # else the default light (placed from the view)
         data["lights"] = lights
-    return data
+    return screen_valid(data)
 
 
 def scene_of(data: dict, where: str, resources):

@@ -11,8 +11,29 @@ ROOT = Path(__file__).parents[2]
 
 def test_a_rigid_scene_agrees_in_every_space(session):
     report = compare_spaces(session, ROOT / "scenes" / "reference_sphere.yaml", ["render.size=[96, 96]"])
-    assert [(p.a, p.b) for p in report.pairs] == [("object", "world"), ("eye", "world"), ("object", "eye")]
-    assert report.worst <= 1 and report.skewed == ()
+    assert [(p.a, p.b) for p in report.pairs] == [
+        ("object", "world"),
+        ("eye", "world"),
+        ("object", "eye"),
+        ("screen", "eye"),
+    ]
+    assert report.worst <= 1 and report.skewed == () and report.spaces == 4
+    assert all(p.largest >= 0 for p in report.pairs)
+
+
+def test_screen_space_is_compared_single_sample_or_says_why_not(session, tmp_path):
+    scene = tmp_path / "s.yaml"
+    scene.write_text(
+        "objects: [{mesh: sphere, detail: 16}]\nlights: [{type: point, position: [1, 2, 3]}]\n"
+        "render: {size: [64, 64], samples: 4}\n"
+    )
+    screen = compare_spaces(session, scene).pairs[-1]
+    assert (screen.a, screen.b) == ("screen", "eye") and 0 <= screen.largest <= 1
+    assert "single-sample" in screen.note
+    report = compare_spaces(session, scene, ["shading.precision=vertex"])
+    screen = report.pairs[-1]
+    assert screen.largest == -1 and "not compared" in screen.note and "per-vertex" in screen.note
+    assert report.spaces == 3 and report.worst <= 1  # the other three still agree
 
 
 def test_non_uniform_scale_is_named_where_object_space_goes_wrong(session, tmp_path):

@@ -16,13 +16,15 @@ from lighthouse.render import forward
 from lighthouse.render.outlines import HULL_STAGES, WIRE_STAGES, outline_uniforms
 from lighthouse.render.uniforms import (
     FORWARD_OPTIONAL,
+    GEOMETRY_OPTIONAL,
+    LIGHTING_OPTIONAL,
     OUTLINE_OPTIONAL,
     POST_OPTIONAL,
     active_uniforms,
     bind,
     missing,
 )
-from lighthouse.scene import resolve, scene_from_text
+from lighthouse.scene import gbuffer_layouts, resolve, scene_from_text
 from lighthouse.scene.model import MODELS
 from lighthouse.shaders.features import outline_features
 from tests.render.test_mesh_materials import car
@@ -32,11 +34,13 @@ LIGHTS = {"point": "{type: point}", "directional": "{type: directional}", "spot"
 MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot",), ()]
 
 
-def scene(model="blinn-phong", precision="fragment", space="world", lights=MIXES[0], shading="", extra=""):
+def scene(
+    model="blinn-phong", precision="fragment", space="world", lights=MIXES[0], shading="", extra="", render=""
+):
     text = (
         f"lights: [{', '.join(LIGHTS[t] for t in lights)}]\n"
         f"shading: {{model: {model}, precision: {precision}, space: {space}{shading}}}\n"
-        "render: {size: [16, 16]}\n"
+        f"render: {{size: [16, 16]{render}}}\n"
         f"{extra}"
     )
     if "objects:" not in extra:
@@ -120,6 +124,49 @@ def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
     assert sorted(supplied_ever - kept) == [], "supplied, yet no variant reads it"
 
 
+def screen_variants(tmp_path: Path):
+    """Screen space: every model x precision it takes, every light mix, each flag and layout."""
+    for model, precision in itertools.product(MODELS, ("face", "fragment")):
+        yield scene(model, precision, "screen")
+    for model, lights in itertools.product(MODELS, MIXES[1:]):
+        yield scene(model, space="screen", lights=lights)
+    for model in MODELS:
+        yield scene(model, space="screen", extra="camera: {projection: orthographic}\n")
+        yield scene(model, space="screen", shading=", renormalize: false")
+        yield scene(model, space="screen", extra="objects: [{mesh: plane}]\n")
+        yield scene(
+            model,
+            space="screen",
+            extra="objects: [{mesh: sphere, detail: 4, material: {albedo_map: textures/checker.png}}]\n",
+        )
+        yield car(tmp_path, model, "fragment", ["shading.space=screen"])
+    for layout, lights in itertools.product(gbuffer_layouts.TABLE, MIXES):
+        yield scene(space="screen", lights=lights, render=f", gbuffer: {layout}")
+    for model, method in itertools.product([m for m in MODELS if m.startswith("cel")], ("ramp", "branches")):
+        yield scene(model, space="screen", shading=f", cel_method: {method}, cel_specular: 0.9")
+    for model in ("gooch", "cel-gooch"):
+        yield scene(model, space="screen", shading=", gooch: {reserialize: false}")
+
+
+def test_every_screen_space_variant_shakes_hands(session, tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT / "scenes")  # the albedo map's path
+    frame = session.frame
+    for sc in screen_variants(tmp_path):
+        frame.render(sc)
+    for done, optional, least in (
+        (frame.geometry, GEOMETRY_OPTIONAL, 8),  # the surface alone: shared by every model
+        (frame.lighting, LIGHTING_OPTIONAL, 60),
+    ):
+        recorded = list(done.supplied.values())
+        assert len(recorded) >= least, "the sweep compiled fewer variants than it means to"
+        absent: set[str] = set()
+        for program, supplied in recorded:
+            active = active_uniforms(program)
+            assert handshake(active, supplied, optional) == [], sorted(supplied)
+            absent |= supplied - active
+        assert absent == set(optional), "each optional name is missing from some variant"
+
+
 @pytest.mark.parametrize("projection", ["perspective", "orthographic"])
 def test_every_outline_variant_shakes_hands(session, projection):
     frame = session.frame
@@ -147,6 +194,8 @@ def test_every_post_pass_shakes_hands(session):
     ]
     for outline in outlines:
         frame.render(scene(extra=f"outline: {outline}\n"))
+        for layout in gbuffer_layouts.TABLE:  # screen space's frames: the post reads its layout
+            frame.render(scene(space="screen", render=f", gbuffer: {layout}", extra=f"outline: {outline}\n"))
     recorded = list(frame.post.supplied.values())
     assert len(recorded) >= 10  # sobel, dilate, composite, 4 canny sources, blur, nms, hysteresis, changed
     absent: set[str] = set()
@@ -190,5 +239,5 @@ def test_the_handshake_fails_where_it_should(session):
 
 
 def test_every_optional_name_says_why():
-    for table in (FORWARD_OPTIONAL, OUTLINE_OPTIONAL, POST_OPTIONAL):
+    for table in (FORWARD_OPTIONAL, GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, OUTLINE_OPTIONAL, POST_OPTIONAL):
         assert all(name.startswith("u_") and len(reason) > 20 for name, reason in table.items())
