@@ -21,6 +21,12 @@ from lighthouse.scene import gbuffer_layouts, resolve, scene_from_text
 STEP = 1.0 / 255.0
 
 
+def max_steps(a: np.ndarray, b: np.ndarray) -> float:
+    """The largest channel difference in 8-bit steps of the linear values an image shows (clamped
+    to [0, 1]: 4096 lights light parts of the floor to 9, where a 1e-4 relative error is 2/255)."""
+    return float(np.abs(np.clip(a, 0, 1) - np.clip(b, 0, 1))[..., :3].max() / STEP)
+
+
 def in_space(text: str, space: str, layout: str | None = None) -> str:
     """``text`` (a scene with ``precision: fragment`` in its shading) lit in ``space``."""
     text = text.replace("precision: fragment", f"precision: fragment, space: {space}", 1)
@@ -66,7 +72,7 @@ def light_counts(session, counts=(1, 4, 16, 64, 256, 1024, 4096), size: int = 51
         images = {s: session.render(sc) for s, sc in scenes.items()}
         out["forward_ms"].append(ms["eye"])
         out["screen_ms"].append(ms["screen"])
-        out["max_steps"].append(float(np.abs(images["eye"] - images["screen"])[..., :3].max() / STEP))
+        out["max_steps"].append(max_steps(images["eye"], images["screen"]))
     out["crossing"] = crossing(counts, out["forward_ms"], out["screen_ms"])
     return out
 
@@ -116,9 +122,9 @@ def layouts(session, size: int = 512, rounds: int = 9, lights: int = 16) -> dict
             "bytes_per_pixel": lay.bytes_per_pixel,
             "draw_ms": ms[name],
             "draw_ms_lights": ms_many[name],
-            "max_steps_vs_eye": float(np.abs(drawn.image - eye_drawn.image)[..., :3].max() / STEP),
+            "max_steps_vs_eye": max_steps(drawn.image, eye_drawn.image),
             # lights 0.15 to 0.65 above the floor: where a position's error shows most
-            "max_steps_lights": float(np.abs(session.render(many[name]) - eye_many)[..., :3].max() / STEP),
+            "max_steps_lights": max_steps(session.render(many[name]), eye_many),
             "rmse_steps": stats.rmse_steps,
             "meaning": lay.meaning,
         }

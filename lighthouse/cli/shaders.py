@@ -21,20 +21,16 @@ from lighthouse.cli.options import glsl_option, set_option
 def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None, only_list: bool) -> None:
     """Print the assembled vertex and fragment sources of each distinct program SCENE compiles."""
     from lighthouse.scene import load_scene, resolve
-    from lighthouse.shaders import FORWARD_STAGES, assemble, program_features, scene_glsl_dir, search_path
+    from lighthouse.shaders import assemble, scene_glsl_dir, scene_programs, search_path
 
     resolved = resolve(load_scene(scene, sets))
-    programs: dict[tuple, tuple] = {}
-    for node in resolved.nodes:
-        f = program_features(resolved, node)
-        programs.setdefault(f.key, (f, []))[1].append(node.name)
-    for number, (f, users) in enumerate(programs.values(), start=1):
-        click.echo(f"// program {number}: {', '.join(users)}")
-        click.echo(f"// defines: {' '.join(k if v is None else f'{k}={v}' for k, v in f.defines().items())}")
+    for number, (name, stages, defines, users) in enumerate(scene_programs(resolved), start=1):
+        click.echo(f"// program {number} ({name} pass): {', '.join(users)}")
+        click.echo(f"// defines: {' '.join(k if v is None else f'{k}={v}' for k, v in defines.items())}")
         if only_list:
             continue
-        for stage in FORWARD_STAGES:
+        for stage in stages:
             folder = glsl_dir or scene_glsl_dir(resolved.file)  # checked like a render's roots
-            src = assemble(stage, f.defines(), search_path(folder))
+            src = assemble(stage, defines, search_path(folder))
             click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
             click.echo(src.source)

@@ -32,10 +32,9 @@ from lighthouse.render.light_tiles import TILE_SIZE, listed_lights, tile_lists
 from lighthouse.render.plans import Plans
 from lighthouse.render.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind, overridden
 from lighthouse.scene.resolve import Node, ResolvedScene
+from lighthouse.shaders import GEOMETRY_STAGES, LIGHTING_STAGES
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH, frame_gbuffer, program_features
 
-GEOMETRY_STAGES = ("forward.vert", "deferred/geometry.frag")
-LIGHTING_STAGES = ("fullscreen.vert", "deferred/lighting.frag")
 LIGHTS_UNIT, GBUFFER_UNIT, ALBEDO_OBJECT_UNIT, DEPTH_UNIT, TILES_UNIT = 2, 3, 4, 5, 6
 
 

@@ -9,8 +9,7 @@ from lighthouse.render.passes import all_pass_names, passes_for
 from lighthouse.scene import model
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
-from lighthouse.shaders import program_features
-from lighthouse.shaders.assemble import defines_key
+from lighthouse.shaders import scene_programs
 from lighthouse.shaders.features import frame_gbuffer
 
 
@@ -67,16 +66,9 @@ def explain(scene: ResolvedScene) -> list[str]:
             text += f"; material from {node.material_from}"
         lines.append(text)
     lines += _unused_file_features(scene)
-    programs: dict[tuple, tuple] = {}
-    for node in scene.nodes:
-        f = program_features(scene, node)
-        if node.shading.space == "screen":  # two programs: the geometry and the lighting pass
-            for stage, defines in (("gbuffer", f.geometry_defines()), ("lighting", f.lighting_defines())):
-                programs.setdefault((stage, defines_key(defines)), (stage, defines, []))[2].append(node.name)
-        else:
-            programs.setdefault(("forward", f.key), ("forward", f.defines(), []))[2].append(node.name)
+    programs = scene_programs(scene)
     lines.append(f"  programs ({len(programs)}):")
-    for k, (stage, defines, users) in enumerate(programs.values(), 1):
+    for k, (stage, _, defines, users) in enumerate(programs, 1):
         shown = " ".join(name if v is None else f"{name}={v}" for name, v in defines.items())
         lines.append(f"    {k}. {stage}: {', '.join(users)}: {shown}")
     passes = passes_for(scene)

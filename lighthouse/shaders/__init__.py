@@ -6,6 +6,32 @@ from lighthouse.shaders.assemble import Assembled, assemble, builtin_glsl_dir, s
 from lighthouse.shaders.features import Features, program_features
 
 FORWARD_STAGES = ("forward.vert", "forward.frag")
+# Screen space: the geometry pass (the surface alone) and the lighting pass (the model and lights).
+GEOMETRY_STAGES = ("forward.vert", "deferred/geometry.frag")
+LIGHTING_STAGES = ("fullscreen.vert", "deferred/lighting.frag")
+
+
+def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str]]]:
+    """Every distinct program ``scene`` compiles for its objects, in order: (the pass, its stage
+    files, its defines, the objects drawn with it); ``render --explain`` and ``lighthouse shaders``
+    list these (an object in screen space has two, the geometry and the lighting pass's)."""
+    from lighthouse.shaders.assemble import defines_key
+
+    programs: dict[tuple, tuple] = {}
+    for node in scene.nodes:
+        f = program_features(scene, node)
+        if node.shading.space == "screen":
+            uses = [
+                ("gbuffer", GEOMETRY_STAGES, f.geometry_defines()),
+                ("lighting", LIGHTING_STAGES, f.lighting_defines()),
+            ]
+        else:
+            uses = [("forward", FORWARD_STAGES, f.defines())]
+        for name, stages, defines in uses:
+            programs.setdefault((stages, defines_key(defines)), (name, stages, defines, []))[3].append(
+                node.name
+            )
+    return list(programs.values())
 
 
 def search_path(user_dir=None) -> tuple:
@@ -40,11 +66,14 @@ def scene_glsl_dir(file) -> Path | None:
 
 __all__ = [
     "FORWARD_STAGES",
+    "GEOMETRY_STAGES",
+    "LIGHTING_STAGES",
     "Assembled",
     "Features",
     "assemble",
     "builtin_glsl_dir",
     "program_features",
     "scene_glsl_dir",
+    "scene_programs",
     "search_path",
 ]

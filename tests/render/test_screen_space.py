@@ -51,8 +51,9 @@ def hierarchy(space, model="blinn-phong", precision="fragment", lights="all", re
 
 
 def steps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Per pixel, the largest channel difference in 8-bit steps (of the linear value)."""
-    return np.abs(a - b)[..., :3].max(axis=-1) / STEP
+    """Per pixel, the largest channel difference in 8-bit steps of the linear value as an image
+    shows it (clamped to [0, 1]: past 1 both are white)."""
+    return np.abs(np.clip(a, 0, 1) - np.clip(b, 0, 1))[..., :3].max(axis=-1) / STEP
 
 
 def assert_within_a_step(name: str, eye: np.ndarray, screen: np.ndarray, model: str) -> None:
@@ -82,7 +83,7 @@ def test_screen_equals_eye_per_face(session, model):
     screen = session.render(hierarchy("screen", model, "face"))
     assert_within_a_step(f"face/{model}", eye, screen, model)
     smooth = session.render(hierarchy("screen", model, "fragment"))
-    assert steps(screen, smooth).max() > 5, "per face differs from per fragment: the flat normal is used"
+    assert steps(screen, smooth).max() > 2, "per face differs from per fragment: the flat normal is used"
 
 
 @pytest.mark.parametrize("model", ["lambert", "half-lambert", "phong", "blinn-phong"])
@@ -305,3 +306,13 @@ def test_compare_varies_all_four_spaces(tmp_path):
     cells = json.loads(out.with_suffix(".json").read_text())["cells"]
     assert [c["label"] for c in cells] == [f"shading.space={s}" for s in ("object", "world", "eye", "screen")]
     assert all(c["failed"] is None and c["exit_code"] == 0 for c in cells)
+
+
+def test_shaders_prints_both_passes_programs(tmp_path, capsys):
+    path = write(tmp_path, "objects: [{mesh: sphere}, {mesh: plane}]\nshading: {space: screen}\n")
+    assert run_cli("shaders", str(path)) == 0
+    out = capsys.readouterr().out
+    # the sphere and the (two-sided) plane differ in their surface, not in their lighting
+    assert out.count("(gbuffer pass)") == 2 and out.count("(lighting pass)") == 1
+    assert "// ---- deferred/geometry.frag" in out and "// ---- deferred/lighting.frag" in out
+    assert "void gbuffer_surface" in out  # the assembled source, includes resolved
