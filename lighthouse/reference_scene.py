@@ -7,6 +7,10 @@ and matrices); any other primitive has no exact answer and is an error.
 
 from __future__ import annotations
 
+from dataclasses import fields
+
+import numpy as np
+
 from lighthouse.errors import SceneError
 from lighthouse.reference import (
     RefCamera,
@@ -38,6 +42,15 @@ def _triangles(node) -> RefMesh:
     return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors)
 
 
+def _ref_light(li) -> RefLight:
+    """A world light as the reference's record: the fields its type has, by name; RefLight's defaults
+    stand for the rest (a directional light's position, a point light's cone), which the
+    reference's formula for that type never reads."""
+    given = {f.name: getattr(li, f.name) for f in fields(li) if f.name != "radiance"}
+    given = {k: tuple(map(float, v)) if isinstance(v, np.ndarray) else v for k, v in given.items()}
+    return RefLight(li.type, tuple(li.radiance), 1.0, **given)
+
+
 def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], list[RefLight]]:
     v = scene.view
     c = v.camera
@@ -46,7 +59,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
     )
     objects = []
     for node in scene.nodes:
-        mesh = scene.file.scene.objects[node.index].mesh
+        mesh = node.mesh_name
         if mesh not in ANALYTIC and not is_file_mesh(mesh):
             raise SceneError(
                 f"{node.name}: no exact reference for mesh '{mesh}' (only {', '.join(ANALYTIC)} "
@@ -65,21 +78,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 None if mesh in ANALYTIC else _triangles(node),
             )
         )
-    lights = [
-        RefLight(
-            li.type,
-            tuple(li.radiance),
-            1.0,
-            tuple(li.position),
-            tuple(li.direction),
-            li.attenuation,
-            li.inner,
-            li.outer,
-            li.range,
-        )
-        for li in scene.lights
-    ]
-    return camera, objects, lights
+    return camera, objects, [_ref_light(li) for li in scene.lights]
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:

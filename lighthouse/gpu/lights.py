@@ -15,14 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from lighthouse.scene.world_lights import WORLD_LIGHTS
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH as WIDTH
-
-# Texels a light of each type takes; lights_pars.glsl's *_TEXELS, in this order in the texture.
-TEXELS = {"point": 3, "directional": 2, "spot": 4}
 
 
 def texels_needed(counts: dict[str, int]) -> int:
-    return sum(TEXELS[t] * n for t, n in counts.items())
+    return sum(WORLD_LIGHTS[t].TEXELS * n for t, n in counts.items())
 
 
 def capacity(ctx) -> int:
@@ -30,46 +28,15 @@ def capacity(ctx) -> int:
     return WIDTH * int(ctx.info["GL_MAX_TEXTURE_SIZE"])
 
 
-def _rows(m: np.ndarray, v: np.ndarray, w: float) -> np.ndarray:
-    """(n, 3) points (w = 1) or directions (w = 0) through the 4x4 matrix ``m``."""
-    out = v @ m[:3, :3].T
-    if w:
-        out = out + m[:3, 3]
-        out = out / (v @ m[3, :3] + m[3, 3])[:, None]
-    return out
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    n = np.linalg.norm(v, axis=1, keepdims=True)
-    return np.divide(v, n, out=np.zeros_like(v), where=n > 0)
-
-
-def _inv_range(lights) -> np.ndarray:
-    return np.array([0.0 if li.range is None else 1.0 / li.range for li in lights])
-
-
 def pack_lights(lights, world_to_space: np.ndarray) -> np.ndarray:
-    """The texels, (rows * WIDTH, 4) float32, of world lights carried into a lighting space."""
-    by_type = {t: [li for li in lights if li.type == t] for t in TEXELS}
+    """The texels, (rows * WIDTH, 4) float32, of world lights carried into a lighting space: each
+    type's block in WORLD_LIGHTS's order, each packed by its own type (scene/world_lights.py)."""
     blocks = []
-    for t, group in by_type.items():
-        if not group:
-            continue
-        rec = np.zeros((len(group), TEXELS[t], 4))
-        radiance = np.array([li.radiance for li in group], dtype=np.float64)
-        if t == "directional":
-            rec[:, 0, :3] = _unit(_rows(world_to_space, np.array([li.direction for li in group]), 0.0))
-            rec[:, 1, :3] = radiance
-        else:
-            rec[:, 0, :3] = _rows(world_to_space, np.array([li.position for li in group]), 1.0)
-            rec[:, 0, 3] = _inv_range(group)
-            rec[:, 1, :3] = radiance
-            rec[:, 2, :3] = np.array([li.attenuation for li in group], dtype=np.float64)
-        if t == "spot":
-            rec[:, 1, 3] = np.cos(np.radians([li.inner for li in group]))
-            rec[:, 2, 3] = np.cos(np.radians([li.outer for li in group]))
-            rec[:, 3, :3] = _unit(_rows(world_to_space, np.array([li.direction for li in group]), 0.0))
-        blocks.append(rec.transpose(1, 0, 2).reshape(-1, 4))  # field-major: field f of light i at f*n + i
+    for t, kind in WORLD_LIGHTS.items():
+        group = [li for li in lights if li.type == t]
+        if group:
+            rec = kind.texels(group, world_to_space)
+            blocks.append(rec.transpose(1, 0, 2).reshape(-1, 4))  # field-major: field f of light i at f*n + i
     flat = np.concatenate(blocks) if blocks else np.zeros((0, 4))
     rows = max(1, -(-len(flat) // WIDTH))
     out = np.zeros((rows * WIDTH, 4), np.float32)

@@ -41,28 +41,27 @@ def _unused_file_features(scene: ResolvedScene) -> list[str]:
 def explain(scene: ResolvedScene) -> list[str]:
     lines = [f"{scene.file.path}:", _camera_line(scene), "  objects:"]
     for node in scene.nodes:
-        obj = scene.file.scene.objects[node.index]
         s = node.shading
         m = SHADING_MODELS[s.model]
         e = m.exponent(s, node.material)
         lobe = "no specular" if e is None else f"specular exponent {e:g}"
         if e is not None and m.specular == "band":
             lobe += f", a band where it reaches {s.cel_specular:g}"
-        text = f"    {node.name}: {obj.mesh}, {s.model} ({lobe}), {s.precision} precision, "
+        text = f"    {node.name}: {node.mesh_name}, {s.model} ({lobe}), {s.precision} precision, "
         text += f"{node.mesh.triangles} triangles"
-        if obj.detail == "auto":
+        if node.detail == "auto":
             a = node.auto
             if a is None:
                 text += " (detail auto: no table for this mesh, its default detail)"
             else:
                 text += (
                     f" (detail auto -> {a.detail}: {a.radius_px:.0f} px radius on screen, specular exponent "
-                    f"{a.exponent:g}, expected RMSE {a.expected_rmse:.2f} steps <= {obj.auto_tolerance:g}"
+                    f"{a.exponent:g}, expected RMSE {a.expected_rmse:.2f} steps <= {node.auto_tolerance:g}"
                     + (f"; {a.note}" if a.note else "")
                     + ")"
                 )
         else:
-            text += f" (detail {obj.detail if obj.detail is not None else 'default'})"
+            text += f" (detail {node.detail if node.detail is not None else 'default'})"
         if node.material_from is not None:  # a mesh file's part: whose material it wears
             text += f"; material from {node.material_from}"
         lines.append(text)

@@ -52,6 +52,11 @@ class _Light(_Struct, tag_field="type"):
     intensity: doc(NonNeg, "scales the colour") = 1.0
     parent: doc(str | None, "object whose world matrix carries the light") = None
 
+    @property
+    def type(self) -> str:
+        """The tag (msgspec keeps it on the class, not as a field)."""
+        return self.__struct_config__.tag
+
 
 Attenuation = doc(tuple[NonNeg, NonNeg, NonNeg], "[constant, linear, quadratic]: 1 / (c + l d + q d^2)")
 Range = doc(

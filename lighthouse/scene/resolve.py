@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -32,14 +33,19 @@ from lighthouse.scene.model import (
 from lighthouse.scene.outline_visibility import invisible_outlines
 from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
+from lighthouse.scene.world_lights import PointWorldLight, WorldLight, world_light
 
 
 @dataclass(frozen=True, eq=False)
 class Node:
-    """One drawable object: its mesh, world matrix, material, effective shading and outline."""
+    """One drawable object: its mesh, world matrix, material, effective shading and outline, and
+    what the scene wrote for its mesh (explain and the reference read them here, not the file)."""
 
     index: int
     name: str
+    mesh_name: str  # the object's mesh: as written, a primitive's name or a mesh file's path
+    detail: int | Literal["auto"] | None  # as written; None: the primitive's default
+    auto_tolerance: float  # detail: auto's error bound, in 8-bit steps
     mesh: MeshData
     matrix: np.ndarray
     material: Material
@@ -87,20 +93,6 @@ class View:
     def planes_fitted(self) -> tuple[bool, bool]:
         """(near, far): whether each plane was fitted rather than set by the scene."""
         return self.camera.near is None, self.camera.far is None
-
-
-@dataclass(frozen=True, eq=False)
-class WorldLight:
-    """A light in world space; ``radiance`` is colour times intensity."""
-
-    type: str
-    radiance: np.ndarray
-    position: np.ndarray
-    direction: np.ndarray  # unit, the way the light travels
-    attenuation: tuple[float, float, float]
-    inner: float
-    outer: float
-    range: float | None = None  # world distance where the window reaches 0; None: unbounded
 
 
 @dataclass(frozen=True, eq=False)
@@ -201,30 +193,13 @@ def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | No
     return View(position, target, up, cam, height, near, far)
 
 
-def _default_light(view: View) -> WorldLight:
+def _default_light(view: View) -> PointWorldLight:
     forward = view.target - view.position
     distance = float(np.linalg.norm(forward))
     right = maths.normalize(np.cross(forward, view.up))
     up = maths.normalize(np.cross(right, forward))
     position = view.position + 0.5 * distance * (up - right)  # above and to the left of the eye
-    return WorldLight("point", np.ones(3), position, -up, (1.0, 0.0, 0.0), 0.0, 0.0)
-
-
-def _world_light(light, parent: np.ndarray | None) -> WorldLight:
-    pos = np.array(getattr(light, "position", (0.0, 0.0, 0.0)), dtype=np.float64)
-    direction = np.array(getattr(light, "direction", (0.0, -1.0, 0.0)), dtype=np.float64)
-    if parent is not None:
-        pos, direction = maths.transform_point(parent, pos), maths.transform_direction(parent, direction)
-    return WorldLight(
-        light.type if hasattr(light, "type") else type(light).__struct_config__.tag,
-        np.array(light.color, dtype=np.float64) * light.intensity,
-        pos,
-        maths.normalize(direction),
-        tuple(getattr(light, "attenuation", (1.0, 0.0, 0.0))),
-        getattr(light, "inner", 0.0),
-        getattr(light, "outer", 0.0),
-        getattr(light, "range", None),
-    )
+    return PointWorldLight(np.ones(3), position, (1.0, 0.0, 0.0))
 
 
 DEPTH_RATIO_WARNING = 1e5
@@ -263,23 +238,22 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
         if obj.outline is not None and obj.outline.method not in ("none", *POST_OUTLINES)
         else None
     )
+    written = {"index": i, "mesh_name": obj.mesh, "detail": obj.detail, "auto_tolerance": obj.auto_tolerance}
+    drawn = {"shading": obj.shading, "ramp": ramp, "outline": outline}
     if is_file_mesh(obj.mesh):
         parts = file_parts(file, i, res, name)
         return [
             Node(
-                i,
-                name if len(parts) == 1 else f"{name}/{part.name}",
-                part.mesh,
-                matrix @ part.matrix,
-                pm.material,
-                obj.shading,
-                ramp,
-                image,
-                outline,
-                None,
-                part.name,
-                pm.source,
-                pm.unused,
+                **written,
+                **drawn,
+                name=name if len(parts) == 1 else f"{name}/{part.name}",
+                mesh=part.mesh,
+                matrix=matrix @ part.matrix,
+                material=pm.material,
+                albedo=image,
+                part=part.name,
+                material_from=pm.source,
+                unused=pm.unused,
             )
             for part, pm, image in parts
         ]
@@ -299,7 +273,9 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
             albedo = res.images.get(obj.material.albedo_map, file.base)
         except SceneError as exc:
             raise src.error(where, str(exc)) from None
-    return [Node(i, name, mesh, matrix, obj.material, obj.shading, ramp, albedo, outline)]
+    return [
+        Node(**written, **drawn, name=name, mesh=mesh, matrix=matrix, material=obj.material, albedo=albedo)
+    ]
 
 
 def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Node:
@@ -337,14 +313,12 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     w, h = scene.render.size
     cam_parent = matrices[names[scene.camera.parent]] if scene.camera.parent else None
     view = _view(scene.camera, nodes, w / h, cam_parent)
-    nodes = [
-        _auto_detail(file, n, view, res) if scene.objects[n.index].detail == "auto" else n for n in nodes
-    ]
+    nodes = [_auto_detail(file, n, view, res) if n.detail == "auto" else n for n in nodes]
     if scene.lights is None:
         lights = (_default_light(view),)
     else:
         lights = tuple(
-            _world_light(light, matrices[names[light.parent]] if light.parent else None)
+            world_light(light, matrices[names[light.parent]] if light.parent else None)
             for light in scene.lights
         )
     ratio = view.far / view.near

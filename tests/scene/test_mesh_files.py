@@ -180,3 +180,32 @@ def test_what_a_file_brings_in_is_watched_and_an_edit_to_it_reloads(tmp_path):
     os.utime(tmp_path / "m.gltf", ns=(stamp, stamp))
     os.utime(tmp_path / "m.bin", ns=(stamp + 10**9, stamp + 10**9))
     assert resolve(file, res).nodes[0].mesh.positions.max() == 1.0
+
+
+def test_nodes_carry_the_mesh_as_written_and_explain_reads_it_from_them(tmp_path):
+    """A file's path and a primitive's name, detail and auto_tolerance as the scene wrote them, on
+    every node (each part of a file too): explain and the reference read them there."""
+    from dataclasses import replace
+
+    from lighthouse.render.explain import explain
+
+    (tmp_path / "meshes").mkdir()
+    car(tmp_path / "meshes")
+    r = scene(
+        tmp_path,
+        "[{name: car, mesh: meshes/car.glb}, {name: ball, mesh: sphere, detail: auto, auto_tolerance: 2.5},"
+        " {name: box, mesh: cube, detail: 3}]",
+    )
+    written = {n.name: (n.mesh_name, n.detail, n.auto_tolerance) for n in r.nodes}
+    assert written == {
+        **{f"car/{p}": ("meshes/car.glb", None, 1.0) for p in ("body", "wheels", "paint", "sticker")},
+        "ball": ("sphere", "auto", 2.5),
+        "box": ("cube", 3, 1.0),
+    }
+    lines = {ln.split(":")[0].strip(): ln for ln in explain(r) if ln.startswith("    ") and ": " in ln}
+    assert lines["car/body"].startswith("    car/body: meshes/car.glb, ") and "(detail default)" in lines["car/body"]
+    assert lines["ball"].startswith("    ball: sphere, ") and "<= 2.5" in lines["ball"]
+    assert lines["box"].startswith("    box: cube, ") and lines["box"].endswith("(detail 3)")
+    # From the node, not the scene file: a node's own mesh name is what explain says.
+    moved = replace(r, nodes=(replace(r.nodes[-1], mesh_name="elsewhere.obj"), *r.nodes[:-1]))
+    assert any(ln.startswith("    box: elsewhere.obj, ") for ln in explain(moved))

@@ -1,0 +1,148 @@
+"""Lights in world space, one frozen type per scene light type with only that type's fields, each
+knowing how a group of its kind is packed into the light texture (glsl/lib/lights_pars.glsl's
+layout, mirrored here field by field; gpu/lights.py walks WORLD_LIGHTS in its order).
+
+``radiance`` is colour times intensity; ``direction`` is unit, the way the light travels;
+``attenuation`` is (constant, linear, quadratic) over world distances; ``range`` is the world
+distance where the window reaches 0, None for an unbounded light."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from lighthouse import maths
+from lighthouse.scene.geometry import normalize_rows
+
+
+def _radiance(light) -> np.ndarray:
+    return np.array(light.color, dtype=np.float64) * light.intensity
+
+
+def _point(light, parent: np.ndarray | None) -> np.ndarray:
+    p = np.array(light.position, dtype=np.float64)
+    return p if parent is None else maths.transform_point(parent, p)
+
+
+def _direction(light, parent: np.ndarray | None) -> np.ndarray:
+    d = np.array(light.direction, dtype=np.float64)
+    return maths.normalize(d if parent is None else maths.transform_direction(parent, d))
+
+
+def _rows(m: np.ndarray, v: np.ndarray, w: float) -> np.ndarray:
+    """(n, 3) points (w = 1) or directions (w = 0) through the 4x4 matrix ``m``."""
+    out = v @ m[:3, :3].T
+    if w:
+        out = out + m[:3, 3]
+        out = out / (v @ m[3, :3] + m[3, 3])[:, None]
+    return out
+
+
+def _positioned(group: Sequence, world_to_space: np.ndarray, texels: int) -> np.ndarray:
+    """The fields a point and a spot light share: (position, 1/range), (radiance, .), (attenuation, .);
+    the spot's extra fields and the fourth components are left 0 for it to fill."""
+    rec = np.zeros((len(group), texels, 4))
+    rec[:, 0, :3] = _rows(world_to_space, np.array([li.position for li in group]), 1.0)
+    rec[:, 0, 3] = [0.0 if li.range is None else 1.0 / li.range for li in group]
+    rec[:, 1, :3] = [li.radiance for li in group]
+    rec[:, 2, :3] = [li.attenuation for li in group]
+    return rec
+
+
+def _axes(group: Sequence, world_to_space: np.ndarray) -> np.ndarray:
+    """The lights' directions carried into the lighting space, unit again (its scale may not be 1)."""
+    return normalize_rows(_rows(world_to_space, np.array([li.direction for li in group]), 0.0))
+
+
+@dataclass(frozen=True, eq=False)
+class WorldLight:
+    """What every world light has, radiance, and what each type provides: its ``type`` (the scene's
+    name), its ``TEXELS`` (the texels a light takes), ``from_scene`` and ``texels(group,
+    world_to_space)``: (n, TEXELS, 4), light i's field f at [i, f] in the lighting space (pack_lights
+    lays the fields out field-major)."""
+
+    type: ClassVar[str]
+    TEXELS: ClassVar[int]
+
+    radiance: np.ndarray
+
+    def __init_subclass__(cls, kind: str, texels: int, **kwargs) -> None:
+        super().__init_subclass__(**kwargs)
+        cls.type, cls.TEXELS = kind, texels
+
+
+# texels: lights_pars.glsl's POINT_TEXELS, DIR_TEXELS and SPOT_TEXELS.
+@dataclass(frozen=True, eq=False)
+class PointWorldLight(WorldLight, kind="point", texels=3):
+    position: np.ndarray
+    attenuation: tuple[float, float, float]
+    range: float | None = None
+
+    @classmethod
+    def from_scene(cls, light, parent: np.ndarray | None) -> PointWorldLight:
+        return cls(_radiance(light), _point(light, parent), tuple(light.attenuation), light.range)
+
+    @classmethod
+    def texels(cls, group: Sequence[PointWorldLight], world_to_space: np.ndarray) -> np.ndarray:
+        return _positioned(group, world_to_space, cls.TEXELS)
+
+
+@dataclass(frozen=True, eq=False)
+class DirectionalWorldLight(WorldLight, kind="directional", texels=2):
+    direction: np.ndarray
+
+    @classmethod
+    def from_scene(cls, light, parent: np.ndarray | None) -> DirectionalWorldLight:
+        return cls(_radiance(light), _direction(light, parent))
+
+    @classmethod
+    def texels(cls, group: Sequence[DirectionalWorldLight], world_to_space: np.ndarray) -> np.ndarray:
+        rec = np.zeros((len(group), cls.TEXELS, 4))
+        rec[:, 0, :3] = _axes(group, world_to_space)
+        rec[:, 1, :3] = [li.radiance for li in group]
+        return rec
+
+
+@dataclass(frozen=True, eq=False)
+class SpotWorldLight(WorldLight, kind="spot", texels=4):
+    position: np.ndarray
+    direction: np.ndarray  # the cone's axis
+    attenuation: tuple[float, float, float]
+    inner: float  # half-angles, degrees: full light inside inner, none beyond outer
+    outer: float
+    range: float | None = None
+
+    @classmethod
+    def from_scene(cls, light, parent: np.ndarray | None) -> SpotWorldLight:
+        return cls(
+            _radiance(light),
+            _point(light, parent),
+            _direction(light, parent),
+            tuple(light.attenuation),
+            light.inner,
+            light.outer,
+            light.range,
+        )
+
+    @classmethod
+    def texels(cls, group: Sequence[SpotWorldLight], world_to_space: np.ndarray) -> np.ndarray:
+        rec = _positioned(group, world_to_space, cls.TEXELS)
+        rec[:, 1, 3] = np.cos(np.radians([li.inner for li in group]))
+        rec[:, 2, 3] = np.cos(np.radians([li.outer for li in group]))
+        rec[:, 3, :3] = _axes(group, world_to_space)
+        return rec
+
+
+# Keyed by the scene's light type names (model.LIGHT_TYPES), in the light texture's order: point,
+# directional, spot. lights_pars.glsl counts DIR_BASE and SPOT_BASE from it, so it must not change.
+WORLD_LIGHTS: dict[str, type[WorldLight]] = {
+    cls.type: cls for cls in (PointWorldLight, DirectionalWorldLight, SpotWorldLight)
+}
+
+
+def world_light(light, parent: np.ndarray | None) -> WorldLight:
+    """A scene light in world space, carried by its parent's world matrix where it has one."""
+    return WORLD_LIGHTS[light.type].from_scene(light, parent)
