@@ -91,6 +91,72 @@ def batch(count: int, out: Path) -> dict:
     return {"one_process_s": one, "separate_processes_s": many, "speedup": many / one, "scenes": count}
 
 
+BATCH_SCENE = """camera: {{position: [0, 0, 3.5], target: [0, 0, 0], fov: 45}}
+lights: [{{type: point, position: [2, 2, 3]}}]
+objects:
+  - {{mesh: icosphere, detail: 3, material: {{color: [0.8, {g:.4f}, 0.2], ka: 0.1, kd: 0.7, ks: 0.5,
+     shininess: 32}}}}
+shading: {{model: blinn-phong, precision: fragment}}
+render: {{size: [512, 512]{extra}}}
+"""
+
+
+def throughput(out: Path, count: int = 100, rounds: int = 3, jobs: tuple[int, ...] = ()) -> dict:
+    """Issue #12's aim: ``count`` scenes (512x512, icosphere 3, Blinn-Phong per fragment, sRGB PNG)
+    in one ``lighthouse render`` call against bench/minimal_batch.py writing the same with Pillow's
+    defaults, process start included on both sides; the PNGs' bytes against the baseline's."""
+    scenes = out / "throughput"
+    scenes.mkdir(exist_ok=True)
+    paths = []
+    for i in range(count):
+        p = scenes / f"s{i:03d}.yaml"
+        p.write_text(BATCH_SCENE.format(g=0.2 + 0.6 * i / count, extra=""))
+        paths.append(str(p))
+    ours, base, parallel = [], [], {n: [] for n in jobs}
+    for _ in range(rounds):  # interleaved, so drift on the machine hits both alike
+        base.append(
+            timed([sys.executable, str(ROOT / "bench" / "minimal_batch.py"), str(out / "min"), str(count)])
+        )
+        ours.append(timed([*LIGHTHOUSE, "render", *paths, "-o", str(out / "ours") + "/"]))
+        for n in jobs:
+            parallel[n].append(
+                timed([*LIGHTHOUSE, "render", *paths, "-o", str(out / f"j{n}") + "/", "--jobs", str(n)])
+            )
+    size = lambda folder: sum(f.stat().st_size for f in (out / folder).glob("*.png"))  # noqa: E731
+    m_ours, m_base = statistics.median(ours), statistics.median(base)
+    result = {
+        "scenes": count,
+        "lighthouse_s": m_ours,
+        "minimal_s": m_base,
+        "ratio": m_ours / m_base,
+        "bytes_ratio": size("ours") / size("min"),
+    }
+    for n, times in parallel.items():
+        result[f"jobs_{n}_s"] = statistics.median(times)
+        result[f"jobs_{n}_ratio"] = statistics.median(times) / m_base
+    return result
+
+
+def png_levels(out: Path) -> dict:
+    """Pillow's zlib levels on one 512x512 render of the batch: ms and bytes (what
+    render.png_compression trades)."""
+    import numpy as np
+    from PIL import Image
+
+    src = next((out / "min").glob("*.png"))
+    pixels = np.asarray(Image.open(src))
+    rows = {}
+    for level in range(10):
+        times = []
+        for _ in range(3):
+            path = out / f"level{level}.png"
+            t = time.perf_counter()
+            Image.fromarray(pixels).save(path, compress_level=level)
+            times.append(time.perf_counter() - t)
+        rows[str(level)] = {"ms": 1000 * min(times), "bytes": path.stat().st_size}
+    return rows
+
+
 def machine() -> dict:
     from lighthouse.gpu.context import create_context
 
@@ -137,6 +203,15 @@ def main() -> None:
         report("frame time", f["lighthouse_s"], f["minimal_s"], f["ratio"], "ratio", "<= 1.3")
         results["batch"] = b = batch(50, out)
         report("50 scenes", b["one_process_s"], b["separate_processes_s"], b["speedup"], "speedup", ">= 5")
+        results["throughput"] = t = throughput(out)
+        report("100 scenes", t["lighthouse_s"], t["minimal_s"], t["ratio"], "ratio", "<= 0.8")
+        print(f"{'':12s} PNG bytes {t['bytes_ratio']:.2f}x the baseline's (aim <= 1.6)", flush=True)
+        results["png_levels"] = levels = png_levels(out)
+        print(
+            "png levels: "
+            + ", ".join(f"{k} {v['ms']:.1f} ms {v['bytes'] / 1000:.0f} kB" for k, v in levels.items()),
+            flush=True,
+        )
     dest = ROOT / "bench" / "results"
     dest.mkdir(exist_ok=True)
     (dest / "core.json").write_text(json.dumps(results, indent=2) + "\n")

@@ -5,7 +5,8 @@
 // directional, then the spot lights; texel k sits at (k % LIGHT_TEXTURE_WIDTH, k / WIDTH). Field 0
 // (position and 1/range) of every light lies together, read by the range test that skips most
 // lights (measured on llvmpipe as fast as one record a light: 4.0 s against 3.9 s for 4096 lights).
-// The layout is written by lighthouse/gpu/lights.py (pack_lights), which mirrors these constants.
+// The layout is written by lighthouse/gpu/lights.py (pack_lights), each type's texels by its class in
+// lighthouse/scene/world_lights.py, which mirror these constants.
 //   point:       (position, 1/range), (radiance, 0), (attenuation, 0)
 //   directional: (direction the light travels, 0), (radiance, 0)
 //   spot:        (position, 1/range), (radiance, cos inner), (attenuation, cos outer), (axis, 0)

@@ -11,10 +11,15 @@ import click
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import glsl_option, progress, set_option
-from lighthouse.errors import LighthouseError, RenderError, SceneError, internal_error, written_error
+from lighthouse.errors import LighthouseError, SceneError, internal_error
 from lighthouse.output.formats import NAMES
 from lighthouse.output.targets import Target, output_targets
 from lighthouse.signals import held
+
+# --jobs when not given (make bench measures 1 and 2 on the 100-scene batch): JOBS_DEFAULT
+# processes for batches of JOBS_MIN_SCENES or more.
+JOBS_DEFAULT = 1
+JOBS_MIN_SCENES = 8
 
 
 def parse_size(text: str | None) -> str | None:
@@ -56,6 +61,31 @@ def output_paths(
             f"{'; '.join(clashes)}: nothing was rendered (rename one, or render them to separate folders)"
         )
     return [(t, t.fmt) for t in targets]
+
+
+def default_jobs(scenes: int) -> int:
+    """Worker processes when --jobs is not given: JOBS_DEFAULT (measured in make bench), for a
+    batch long enough to repay starting them (each loads lighthouse and makes a context)."""
+    return JOBS_DEFAULT if scenes >= JOBS_MIN_SCENES else 1
+
+
+def _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search) -> None:
+    from lighthouse.render.batch import run_in_workers
+
+    tasks = [(s, t, overrides, explain, strict) for s, (t, _) in zip(scenes, targets, strict=True)]
+    with progress(tasks, f"rendering ({jobs} processes)") as bar:
+        counted = iter(bar)
+        for outcome in run_in_workers(jobs, tasks, app.backend, search, app.traceback):
+            next(counted, None)
+            for w in outcome.warnings:
+                app.warn(w)
+            if outcome.explained:
+                click.echo("\n".join(outcome.explained))
+            if outcome.error is None:
+                click.echo(outcome.path)
+                continue
+            click.echo(outcome.error if outcome.internal else f"error: {outcome.error}", err=True)
+            app.fail(outcome.exit_code)
 
 
 def _scene_format(path: Path, overrides) -> str | None:
@@ -103,6 +133,14 @@ def _scene_format(path: Path, overrides) -> str | None:
     help="Fail a scene (exit 1, nothing written) whose image shows nothing, instead of warning.",
 )
 @click.option(
+    "-j",
+    "--jobs",
+    type=click.IntRange(1, 256),
+    default=None,
+    help="Worker processes, each with its own context, sharing the batch (default: "
+    f"{JOBS_DEFAULT} for {JOBS_MIN_SCENES} scenes or more, else 1); the images are those of --jobs 1.",
+)
+@click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
 @pass_app
@@ -116,53 +154,72 @@ def command(
     glsl_dir: Path | None,
     explain: bool,
     strict: bool,
+    jobs: int | None,
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
-    from lighthouse.output.scene_image import write_scene_image
+    from lighthouse.output.writer import ImageWriter
     from lighthouse.render import Session
+    from lighthouse.render.batch import as_error, prepare
     from lighthouse.shaders import search_path
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
     targets = output_paths(list(scenes), out, fmt, overrides)
+    search = search_path(glsl_dir) if glsl_dir else None
     start = time.perf_counter()
-    with Session(app.backend, search_path(glsl_dir) if glsl_dir else None) as session:
-        items = list(zip(scenes, targets, strict=True))
-        with progress(items, "rendering") as bar:
-            for scene_path, (target, forced_fmt) in bar:
-                try:
-                    scene = session.load(scene_path, overrides)
-                    for w in scene.warnings:
-                        app.warn(w)
-                    if explain:
-                        from lighthouse.render.explain import explain as explain_lines
+    jobs = min(jobs or default_jobs(len(scenes)), len(scenes))
+    if jobs > 1:
+        _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search)
+        if verbose:
+            click.echo(
+                f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s; {jobs} worker processes",
+                err=True,
+            )
+        return
 
-                        click.echo("\n".join(explain_lines(scene)))
-                    image = session.render(scene)
-                    empty = session.nothing_visible(scene)
-                    if empty and strict:
-                        raise RenderError(empty)
-                    if empty:
-                        app.warn(empty)
-                    with held():  # the image and its line on stdout together: a signal waits for both
-                        try:
-                            path, _ = write_scene_image(scene, image, target, forced_fmt)
-                        except OSError as exc:  # a read-only folder, a file where a folder must be, ...
-                            why = written_error(exc)
-                            raise RenderError(f"{scene_path}: cannot write the image: {why}") from None
-                        click.echo(str(path))
-                except LighthouseError as exc:
-                    if app.traceback:
-                        raise
-                    app.error(str(exc))
-                    app.fail(exc.exit_code)
-                    continue
-                except Exception as exc:  # a bug: this scene's, reported as such; the batch goes on
-                    if app.traceback:
-                        raise
-                    click.echo(internal_error(exc, scene_path), err=True)
-                    app.fail(1)
-                    continue
+    def failed(exc: BaseException, scene_path: Path) -> None:
+        """One scene's failure, reported as the error boundary does; the batch goes on."""
+        exc = as_error(exc, scene_path)
+        if app.traceback:
+            raise exc
+        if isinstance(exc, LighthouseError):
+            app.error(str(exc))
+            app.fail(exc.exit_code)
+        else:  # a bug: this scene's, reported as such
+            click.echo(internal_error(exc, scene_path), err=True)
+            app.fail(1)
+
+    def report(take) -> None:
+        """The writes ``take()`` hands back, in the batch's order: each image's line on stdout (or
+        its error). Held, so that a signal never falls between an image taken back and its line."""
+        with held():
+            for d in take():
+                if d.error is not None:
+                    failed(d.error, d.key)
+                else:
+                    click.echo(str(d.value))
+
+    # Each image is compressed and written in a background thread while the next renders, a
+    # bounded few waiting (lighthouse/output/writer.py); lines and errors come back in order.
+    writer = ImageWriter()
+    with Session(app.backend, search) as session:
+        items = list(zip(scenes, targets, strict=True))
+        try:
+            with progress(items, "rendering") as bar:
+                for scene_path, (target, _) in bar:
+                    try:
+                        prepared = prepare(session, scene_path, target, overrides, explain, strict)
+                        for w in prepared.warnings:
+                            app.warn(w)
+                        if prepared.explained:
+                            click.echo("\n".join(prepared.explained))
+                        writer.submit(scene_path, prepared.write)
+                    except Exception as exc:
+                        failed(exc, scene_path)
+                    report(writer.finished)
+                report(lambda: writer.finished(wait=True))
+        finally:
+            report(lambda: writer.close(cancel=True))  # on an exception: the write under way finishes
         if verbose:
             s = session.stats
             backend = session.backend_name

@@ -56,8 +56,14 @@ class GpuContext:
         a frame (a third of a 512x512 frame), so the context stays current until another is used.
         """
         if _CURRENT[0] is not self:
+            if _BACKEND[0] not in (None, self.backend):
+                # Another backend's context was made current since: EGL still thinks its own is
+                # current and would skip the make-current that rebinds Mesa's dispatch (every
+                # object creation then failed after an OSMesa session), so release it first.
+                self.ctx.__exit__(None, None, None)
             self.ctx.__enter__()
             _CURRENT[0] = self
+            _BACKEND[0] = self.backend
 
     def release(self) -> None:
         if self.ctx is not None:
@@ -74,6 +80,7 @@ class GpuContext:
 
 
 _CURRENT: list[GpuContext | None] = [None]  # the context last made current in this process
+_BACKEND: list[str | None] = [None]  # its backend
 
 
 def create_context(backend: str | None = None) -> GpuContext:
@@ -93,7 +100,7 @@ def create_context(backend: str | None = None) -> GpuContext:
             )
             continue
         gpu = GpuContext(ctx, name)
-        _CURRENT[0] = gpu  # a new context is current
+        _CURRENT[0], _BACKEND[0] = gpu, name  # a new context is current
         return gpu
     install = " or ".join(f"{PACKAGES[n]} ({n})" for n in order)
     raise ContextError(f"no headless OpenGL 3.3 context ({'; '.join(failures)}); install {install}")

@@ -45,7 +45,10 @@ class Target:
         return objects[0]
 
     def _framebuffer(self, samples: int):
-        color = self._keep(self.ctx.renderbuffer(self.size, 4, samples=samples, dtype="f4"))
+        if samples:
+            color = self._keep(self.ctx.renderbuffer(self.size, 4, samples=samples, dtype="f4"))
+        else:  # single-sample: a texture, which the 8-bit encoding pass samples (render/encode.py)
+            color = self.color_texture = self._texture(4, "f4")
         depth = self._keep(self.ctx.depth_renderbuffer(self.size, samples=samples))
         return self._keep(self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth))
 
@@ -91,9 +94,13 @@ class Target:
         # background colour too, as it did until screen space's depth-buffer layouts showed it.
         self.color_only.clear(*background, depth=1.0)
 
-    def read(self) -> np.ndarray:
+    def resolve(self) -> None:
+        """A multisampled frame resolved into ``resolved`` (and its ``color_texture``)."""
         if self.resolved is not self.fbo:
             self.ctx.copy_framebuffer(self.resolved, self.fbo)
+
+    def read(self) -> np.ndarray:
+        self.resolve()
         w, h = self.size
         image = np.empty((h, w, 4), dtype=np.float32)
         self.resolved.read_into(image, components=4, dtype="f4", attachment=0)

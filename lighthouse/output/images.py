@@ -18,12 +18,13 @@ def write_png(
     encoding: str = "srgb",
     alpha: bool = False,
     text: dict[str, str] | None = None,
+    level: int = 6,
 ) -> None:
-    save_png(to_8bit(image, encoding, alpha), path, text)
+    save_png(to_8bit(image, encoding, alpha), path, text, level)
 
 
-def save_png(pixels: np.ndarray, path: Path, text: dict[str, str] | None = None) -> None:
-    """8-bit (H, W, 3 or 4) pixels to a PNG with text chunks, written atomically."""
+def save_png(pixels: np.ndarray, path: Path, text: dict[str, str] | None = None, level: int = 6) -> None:
+    """8-bit (H, W, 3 or 4) pixels to a PNG with text chunks at zlib ``level``, written atomically."""
     from PIL import Image, PngImagePlugin
 
     info = PngImagePlugin.PngInfo()
@@ -31,8 +32,12 @@ def save_png(pixels: np.ndarray, path: Path, text: dict[str, str] | None = None)
         info.add_itxt(key, value)
     with atomic_path(path) as tmp:
         Image.fromarray(pixels, "RGBA" if pixels.shape[-1] == 4 else "RGB").save(
-            tmp, format="PNG", pnginfo=info
+            tmp, format="PNG", pnginfo=info, compress_level=level
         )
+
+
+def not_finite(path: Path) -> str:
+    return f"{path}: the render holds NaN or Inf values; nothing was written"
 
 
 def write_exr(image: np.ndarray, path: Path, text: dict[str, str] | None = None) -> None:
@@ -65,11 +70,12 @@ def write_image(
     encoding: str = "srgb",
     alpha: bool = False,
     text: dict[str, str] | None = None,
+    level: int = 6,
 ) -> None:
     if not np.isfinite(image).all():
-        raise RenderError(f"{path}: the render holds NaN or Inf values; nothing was written")
+        raise RenderError(not_finite(path))
     if fmt == "png":
-        write_png(image, path, encoding, alpha, text)
+        write_png(image, path, encoding, alpha, text, level)
     elif fmt == "exr":
         write_exr(image, path, text)
     else:

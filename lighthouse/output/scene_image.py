@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lighthouse.output.images import write_image
+from lighthouse.output.images import save_png, write_image
 from lighthouse.output.targets import Target, file_target
 
 
@@ -25,6 +25,17 @@ def settings_text(scene) -> dict[str, str]:
     return {"Software": f"lighthouse {__version__}", "lighthouse:scene": settings}
 
 
+def png_request(scene, fmt: str) -> tuple[str, bool] | None:
+    """What the frame encodes on the GPU for an 8-bit PNG of ``scene`` (Frame.draw's ``encode``),
+    or None where the image is written from floats (EXR)."""
+    return (scene.render.encoding, has_alpha(scene.render)) if fmt == "png" else None
+
+
+def write_scene_pixels(scene, pixels: np.ndarray, path: Path) -> None:
+    """The GPU-encoded 8-bit pixels of ``scene`` as its PNG, with its settings and zlib level."""
+    save_png(pixels, path, settings_text(scene), scene.render.png_compression)
+
+
 def write_scene_image(
     scene, image: np.ndarray, target: Target | Path, fmt: str | None = None
 ) -> tuple[Path, str]:
@@ -37,5 +48,5 @@ def write_scene_image(
         target = file_target(target, fmt, option=None)
     path, chosen = target.final(r.format)
     text = settings_text(scene) if chosen == "png" else {"lighthouse": __version__}
-    write_image(image, path, chosen, r.encoding, has_alpha(r), text)
+    write_image(image, path, chosen, r.encoding, has_alpha(r), text, r.png_compression)
     return path, chosen

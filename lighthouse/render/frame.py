@@ -20,6 +20,7 @@ from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
 from lighthouse.gpu.textures import TextureCache
 from lighthouse.render.deferred import GeometryPass, LightingPass
+from lighthouse.render.encode import EncodePass
 from lighthouse.render.forward import ForwardPass
 from lighthouse.render.outlines import OutlinePass
 from lighthouse.render.passes import pass_label, pass_types
@@ -33,12 +34,14 @@ class FrameResult:
     """One render: the image (linear RGBA float32, (H, W, 4), row 0 at the top) and what the caller
     asked for with it."""
 
-    image: np.ndarray
+    image: np.ndarray | None  # None where the caller asked for the 8-bit encoding alone
     passes: tuple[str, ...]  # what ran, in order
     covered: bool  # whether an object drew any sample (else: nothing visible)
     coverage: np.ndarray | None = None  # (H, W) in [0, 1], with coverage=True
     draw_s: float | None = None  # the passes, synced with finish(), no readback (timing=True)
     gpu_ns: int | None = None  # the timer query's (timing=True); misses llvmpipe's threads
+    pixels: np.ndarray | None = None  # (H, W, 3 or 4) uint8, top-down, with encode=(encoding, alpha)
+    finite: bool = True  # whether every pixel was finite (known on the GPU path; else the writer checks)
 
 
 class Frame:
@@ -57,6 +60,7 @@ class Frame:
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
         self.outlines = OutlinePass(self.programs, self.meshes)
         self.post = PostPass(self.ctx, self.programs)
+        self.encoder = EncodePass(self.ctx, self.programs)  # not a scene's pass: a caller's request
         by_type = {type(p): p for p in (self.geometry, self.lighting, self.forward, self.outlines, self.post)}
         self.passes = tuple(by_type[t] for t in pass_types())  # in the order they run
         self.last: FrameResult | None = None  # the latest render's (Session.nothing_visible reads it)
@@ -118,9 +122,20 @@ class Frame:
         """The scene as linear RGBA float32, (H, W, 4), row 0 at the top."""
         return self.draw(scene).image
 
-    def draw(self, scene: ResolvedScene, *, coverage: bool = False, timing: bool = False) -> FrameResult:
+    def draw(
+        self,
+        scene: ResolvedScene,
+        *,
+        coverage: bool = False,
+        timing: bool = False,
+        encode: tuple[str, bool] | None = None,
+    ) -> FrameResult:
         """Render ``scene``; ``coverage``: with each pixel's coverage (alpha before the background's
-        is composited under it); ``timing``: the passes timed (a sync per frame, for the bench)."""
+        is composited under it); ``timing``: the passes timed (a sync per frame, for the bench);
+        ``encode`` = (encoding, alpha): the 8-bit pixels a PNG holds, encoded on the GPU
+        (render/encode.py), in place of the float image."""
+        if encode is not None and coverage:
+            raise ValueError("coverage needs the float image: ask for it or for the 8-bit encoding")
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
         self.gpu.use()  # another context (a second Session in this process) may be current
@@ -147,6 +162,22 @@ class Frame:
             gpu_ns = self._timer.elapsed
         else:
             out, ran = self._passes(scene, target)
+        if encode is not None:
+            if out is None:
+                target.resolve()
+            source = target.color_texture if out is None else out.color_attachments[0]
+            pixels, finite = self.encoder.run(source, size, *encode)
+            self.last = FrameResult(
+                None,
+                (*ran, "encode"),
+                bool(self._covered_query.samples),
+                None,
+                draw_s,
+                gpu_ns,
+                pixels,
+                finite,
+            )
+            return self.last
         if out is None:
             image = target.read()
         else:
@@ -158,9 +189,7 @@ class Frame:
             alpha = image[..., 3]
             covered = alpha.copy()
             alpha += background[3] * (1.0 - alpha)
-        self.last = FrameResult(
-            image, tuple(ran), bool(self._covered_query.samples), covered, draw_s, gpu_ns
-        )
+        self.last = FrameResult(image, tuple(ran), bool(self._covered_query.samples), covered, draw_s, gpu_ns)
         return self.last
 
     def _passes(self, scene: ResolvedScene, target):
@@ -195,6 +224,7 @@ class Frame:
             self.meshes.drop_program(program)
             for p in self.passes:
                 p.drop_program(program)
+            self.encoder.drop_program(program)
         if dropped:
             for p in self.passes:
                 p.forget()
@@ -213,6 +243,7 @@ class Frame:
 
     def release(self) -> None:
         self.gpu.use()
+        self.encoder.release()
         for p in reversed(self.passes):
             p.release()
         self.targets.release()

@@ -45,11 +45,12 @@ class Session:
         return resolve(load_scene(path, overrides), self.resources)
 
     def render(self, scene: ResolvedScene) -> np.ndarray:
-        return self.frame.render(scene)
+        return self.draw(scene).image
 
-    def draw(self, scene: ResolvedScene, *, coverage: bool = False, timing: bool = False) -> FrameResult:
-        """A render with what the caller asks for beside the image (coverage, timings)."""
-        return self.frame.draw(scene, coverage=coverage, timing=timing)
+    def draw(self, scene: ResolvedScene, **asked) -> FrameResult:
+        """A render with what the caller asks for beside the image or in place of it (coverage,
+        timing, encode: Frame.draw's keywords)."""
+        return self.frame.draw(scene, **asked)
 
     def nothing_visible(self, scene: ResolvedScene) -> str | None:
         """After rendering ``scene``: why no object covered a pixel, in words, or None if one did."""

@@ -316,6 +316,11 @@ class Render(_Struct):
     )
     format: doc(Literal["png", "exr"], "png (8-bit) or exr (float32 linear)") = "png"
     encoding: doc(Literal["srgb", "linear"], "PNG encoding of the linear render") = "srgb"
+    png_compression: doc(
+        Annotated[int, Meta(ge=0, le=9)],
+        "PNG zlib level, 0 (none) to 9 (smallest, slowest); 1: measured fastest within 1.6x "
+        "the bytes of level 6",
+    ) = 1
     gbuffer: doc(
         Literal[GBUFFER_LAYOUTS],
         "screen space's geometry buffer: auto (the measured cheapest within a step), f32, f16, "

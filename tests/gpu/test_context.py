@@ -36,3 +36,23 @@ def test_a_failure_of_both_names_each_attempt_and_the_packages(monkeypatch):
 def test_an_unknown_backend_lists_the_valid_ones():
     with pytest.raises(ContextError, match="unknown backend 'vulkan': not one of auto, egl, osmesa"):
         context.create_context("vulkan")
+
+
+def test_sessions_of_both_backends_take_turns_in_one_process(session):
+    """Found by the GPU-encoding tests: after an OSMesa session had drawn, every object creation of
+    the EGL session failed ("cannot create texture"), EGL skipping a make-current it thought done."""
+    import numpy as np
+
+    from lighthouse.render import Session
+    from lighthouse.scene import resolve, scene_from_text
+
+    def scene(size):
+        return resolve(scene_from_text(f"objects: [{{mesh: sphere}}]\nrender: {{size: [{size}, {size}]}}\n"))
+
+    before = session.render(scene(40))
+    with Session(backend="osmesa") as other:
+        theirs = other.render(scene(40))
+        mine = session.render(scene(48))  # a new size: new objects made in the EGL context
+    after = session.render(scene(40))
+    assert np.array_equal(before, after) and mine.shape == (48, 48, 4)
+    assert np.abs(theirs - before).max() < 1e-5

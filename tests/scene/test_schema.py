@@ -146,7 +146,8 @@ shading:
   gooch: {cool: [0, 0, 0.6], warm: [0.6, 0.6, 0], b: 0.3, y: 0.5, alpha: 0.1, beta: 0.5, reserialize: false}
 outline: {method: canny, color: [0, 0, 0], width: 2, source: depth, sigma: 1.5, low: 0.1, high: 0.2,
           iterations: 64}
-render: {size: [64, 48], samples: 1, background: [0.1, 0.1, 0.1, 0.5], format: exr, encoding: linear, gbuffer: oct16-depth}
+render: {size: [64, 48], samples: 1, background: [0.1, 0.1, 0.1, 0.5], format: exr, encoding: linear, gbuffer: oct16-depth,
+         png_compression: 9}
 shaders: glsl_overrides
 """
 # One scene has one frame outline: the other post-process method's keys, in a scene of their own.

@@ -1,0 +1,90 @@
+"""Images compressed and written in a background thread while the next one renders (issue #12).
+
+zlib releases the GIL while it compresses, so on two cores the PNG of image N is made while the
+GPU (llvmpipe's threads) and Python work on image N+1. At most ``depth`` images wait to be written
+(the queue is bounded: memory stays bounded whatever the batch), and ``submit`` blocks when it is
+full. Each write is atomic (lighthouse/output/atomic.py). Results come back to the caller's thread
+in submission order (``finished``), so what is printed and which errors are reported follow the
+batch's order, and the error boundary stays in one thread.
+
+On an exception in the caller (a signal included), ``close(cancel=True)`` drops what has not
+started, lets the write under way finish (it is atomic: a whole file or none, never a temporary
+left: signals reach the main thread only), and joins the thread.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+DEPTH = 2  # images waiting beside the one being written: enough to overlap, measured in the bench
+
+
+@dataclass
+class Done:
+    key: Any  # what the caller gave with the job
+    value: Any = None  # the job's return value
+    error: BaseException | None = None
+
+
+class ImageWriter:
+    def __init__(self, depth: int = DEPTH) -> None:
+        self.depth = depth
+        self._jobs: queue.Queue = queue.Queue(maxsize=depth)
+        self._done: queue.Queue = queue.Queue()
+        self._thread: threading.Thread | None = None
+        self._cancelled = threading.Event()
+        self.in_flight = 0  # submitted and not yet taken back by finished()
+        self.most_in_flight = 0  # the largest in_flight seen (the bounded-queue test reads it)
+
+    def _run(self) -> None:
+        while True:
+            item = self._jobs.get()
+            if item is None:
+                return
+            key, job = item
+            if self._cancelled.is_set():
+                continue  # dropped: never started
+            try:
+                self._done.put(Done(key, job()))
+            except BaseException as exc:
+                self._done.put(Done(key, error=exc))
+
+    def submit(self, key: Any, job: Callable[[], Any]) -> None:
+        """Queue ``job`` (blocks while ``depth`` jobs wait)."""
+        if self._thread is None:
+            self._thread = threading.Thread(target=self._run, name="lighthouse-writer")
+            self._thread.start()
+        self._jobs.put((key, job))
+        self.in_flight += 1
+        self.most_in_flight = max(self.most_in_flight, self.in_flight)
+
+    def finished(self, wait: bool = False) -> list[Done]:
+        """The jobs done since the last call, in submission order; ``wait``: all submitted ones."""
+        out = []
+        while self.in_flight:
+            try:
+                done = self._done.get(block=wait)
+            except queue.Empty:
+                break
+            self.in_flight -= 1
+            out.append(done)
+        return out
+
+    def close(self, cancel: bool = False) -> list[Done]:
+        """Stop the thread after the queued jobs (``cancel``: after the one under way); returns
+        the jobs finished and not yet taken back."""
+        if cancel:
+            self._cancelled.set()
+        if self._thread is not None:
+            self._jobs.put(None)
+            self._thread.join()
+            self._thread = None
+        out = []
+        while not self._done.empty():
+            out.append(self._done.get())
+        self.in_flight = 0
+        return out

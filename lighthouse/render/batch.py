@@ -1,0 +1,146 @@
+"""A batch of scene files to images: one scene's render prepared as data (its warnings, its
+explanation, the job that writes its image), and the same for N worker processes (issue #12).
+
+``render`` runs ``prepare`` in its own process and hands each write to the background writer
+(lighthouse/output/writer.py). With ``--jobs N`` each of N worker processes (spawned: a GL context
+does not survive fork) holds its own Session (context, programs, caches), renders whole scenes and
+writes their images, and sends back an ``Outcome``: what the parent prints, in the batch's order,
+so the output is the same as one process's, byte for byte (tested). The parent keeps at most
+``2 N`` scenes submitted (memory stays bounded), and on a signal cancels what has not started and
+waits for what has: each image is written atomically, so none is left half-written.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from lighthouse.errors import LighthouseError, RenderError, internal_error, written_error
+from lighthouse.output.targets import Target
+
+
+@dataclass
+class Prepared:
+    warnings: list[str]
+    explained: list[str]
+    write: Callable[[], Path]  # writes the image; returns the path written
+
+
+def prepare(session, scene_path: Path, target: Target, overrides, explain: bool, strict: bool) -> Prepared:
+    """Load and render one scene; the image is written by the returned job."""
+    from lighthouse import __version__
+    from lighthouse.output.images import not_finite, write_image
+    from lighthouse.output.scene_image import has_alpha, png_request, settings_text, write_scene_pixels
+
+    scene = session.load(scene_path, overrides)
+    warnings = list(scene.warnings)
+    explained = []
+    if explain:
+        from lighthouse.render.explain import explain as explain_lines
+
+        explained = explain_lines(scene)
+    path, chosen = target.final(scene.render.format)
+    request = png_request(scene, chosen)
+    drawn = session.draw(scene, encode=request)  # 8-bit PNG: encoded on the GPU, bytes read back
+    empty = session.nothing_visible(scene)
+    if empty and strict:
+        raise RenderError(empty)
+    if empty:
+        warnings.append(empty)
+    if request is not None:
+        if not drawn.finite:
+            raise RenderError(not_finite(path))
+        pixels = drawn.pixels
+        return Prepared(warnings, explained, lambda: (write_scene_pixels(scene, pixels, path), path)[1])
+    r, image = scene.render, drawn.image
+    text = settings_text(scene) if chosen == "png" else {"lighthouse": __version__}
+
+    def write() -> Path:
+        write_image(image, path, chosen, r.encoding, has_alpha(r), text, r.png_compression)
+        return path
+
+    return Prepared(warnings, explained, write)
+
+
+def as_error(exc: BaseException, scene_path: Path) -> BaseException:
+    """A write's OSError in the words the error boundary prints; any other exception as it is."""
+    if isinstance(exc, OSError):  # a read-only folder, a file where a folder must be, ...
+        return RenderError(f"{scene_path}: cannot write the image: {written_error(exc)}")
+    return exc
+
+
+@dataclass
+class Outcome:
+    """One scene's result from a worker, as the parent prints it (picklable)."""
+
+    index: int
+    path: str | None = None
+    warnings: list[str] = field(default_factory=list)
+    explained: list[str] = field(default_factory=list)
+    error: str | None = None  # the one line the boundary prints (its "error: " prefix aside)
+    internal: bool = False  # a bug: printed as an internal error, not "error: ..."
+    exit_code: int = 0
+
+
+_session = None  # the worker's own
+
+
+def _start_worker(backend, search) -> None:
+    global _session
+    import atexit
+
+    from lighthouse.render import Session
+
+    _session = Session(backend, search)
+    atexit.register(_session.close)
+
+
+def _work(task) -> Outcome:
+    index, scene_path, target, overrides, explain, strict, traceback = task
+    out = Outcome(index)
+    try:
+        prepared = prepare(_session, scene_path, target, overrides, explain, strict)
+        out.warnings, out.explained = prepared.warnings, prepared.explained
+        out.path = str(prepared.write())
+    except Exception as exc:  # reported by the parent, the batch goes on
+        exc = as_error(exc, scene_path)
+        if traceback:
+            import traceback as tb
+
+            out.error, out.internal, out.exit_code = "".join(tb.format_exception(exc)).rstrip(), True, 1
+        elif isinstance(exc, LighthouseError):
+            out.error, out.exit_code = str(exc), exc.exit_code
+        else:
+            out.error, out.internal, out.exit_code = internal_error(exc, scene_path), True, 1
+    return out
+
+
+def run_in_workers(
+    jobs: int, tasks: list[tuple], backend, search, traceback: bool = False
+) -> Iterator[Outcome]:
+    """Each of ``tasks`` (scene path, target, overrides, explain, strict) rendered by one of
+    ``jobs`` worker processes; the outcomes in the tasks' order."""
+    import multiprocessing
+    from collections import deque
+    from concurrent.futures import ProcessPoolExecutor
+
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(
+        jobs, mp_context=context, initializer=_start_worker, initargs=(backend, search)
+    )
+    pending: deque = deque()
+    todo = iter(enumerate(tasks))
+    try:
+        while True:
+            while len(pending) < 2 * jobs:  # bounded: a few scenes queued per worker
+                item = next(todo, None)
+                if item is None:
+                    break
+                index, task = item
+                pending.append(pool.submit(_work, (index, *task, traceback)))
+            if not pending:
+                return
+            yield pending.popleft().result()
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)  # what is under way finishes, atomically
