@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 import time
 from collections import Counter
@@ -16,9 +17,10 @@ from lighthouse.output.formats import NAMES
 from lighthouse.output.targets import Target, output_targets
 from lighthouse.signals import held
 
-# --jobs when not given (make bench measures 1 and 2 on the 100-scene batch): JOBS_DEFAULT
-# processes for batches of JOBS_MIN_SCENES or more.
-JOBS_DEFAULT = 1
+# --jobs when not given: 2 processes (where there are 2 cores) for batches of 8 scenes or more.
+# Measured here (make bench, 100 scenes of 512x512): 2 took 0.88x the time of 1; each process
+# starts lighthouse and a context (about 0.4 s), which a shorter batch does not repay.
+JOBS_DEFAULT = min(2, os.cpu_count() or 1)
 JOBS_MIN_SCENES = 8
 
 
@@ -75,7 +77,8 @@ def _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, s
     tasks = [(s, t, overrides, explain, strict) for s, (t, _) in zip(scenes, targets, strict=True)]
     with progress(tasks, f"rendering ({jobs} processes)") as bar:
         counted = iter(bar)
-        for outcome in run_in_workers(jobs, tasks, app.backend, search, app.traceback):
+
+        def emit(outcome) -> None:
             next(counted, None)
             for w in outcome.warnings:
                 app.warn(w)
@@ -83,9 +86,11 @@ def _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, s
                 click.echo("\n".join(outcome.explained))
             if outcome.error is None:
                 click.echo(outcome.path)
-                continue
+                return
             click.echo(outcome.error if outcome.internal else f"error: {outcome.error}", err=True)
             app.fail(outcome.exit_code)
+
+        run_in_workers(jobs, tasks, app.backend, search, emit, app.traceback)
 
 
 def _scene_format(path: Path, overrides) -> str | None:

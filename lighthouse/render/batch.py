@@ -12,7 +12,7 @@ waits for what has: each image is written atomically, so none is left half-writt
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -117,13 +117,17 @@ def _work(task) -> Outcome:
 
 
 def run_in_workers(
-    jobs: int, tasks: list[tuple], backend, search, traceback: bool = False
-) -> Iterator[Outcome]:
-    """Each of ``tasks`` (scene path, target, overrides, explain, strict) rendered by one of
-    ``jobs`` worker processes; the outcomes in the tasks' order."""
+    jobs: int, tasks: list[tuple], backend, search, emit: Callable[[Outcome], None], traceback: bool = False
+) -> None:
+    """Each of ``tasks`` (scene path, target, overrides, explain, strict) rendered by one of ``jobs``
+    worker processes; ``emit`` gets the outcomes in the tasks' order. On an exception here (a
+    signal), the scenes not started are cancelled and those under way finish and are emitted
+    (their images are complete: every file present has its line), then it propagates."""
     import multiprocessing
     from collections import deque
     from concurrent.futures import ProcessPoolExecutor
+
+    from lighthouse.signals import held
 
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(
@@ -141,6 +145,20 @@ def run_in_workers(
                 pending.append(pool.submit(_work, (index, *task, traceback)))
             if not pending:
                 return
-            yield pending.popleft().result()
+            outcome = pending[0].result()
+            with held():  # taken off the queue and emitted together
+                pending.popleft()
+                emit(outcome)
+    except BaseException:
+        for future in pending:
+            future.cancel()  # not started: dropped
+        with held():
+            for future in pending:
+                if not future.cancelled():
+                    try:
+                        emit(future.result())
+                    except Exception:
+                        continue
+        raise
     finally:
-        pool.shutdown(wait=True, cancel_futures=True)  # what is under way finishes, atomically
+        pool.shutdown(wait=True, cancel_futures=True)

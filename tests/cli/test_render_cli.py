@@ -22,7 +22,7 @@ def run(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
 
 
 def test_many_scenes_render_in_one_process_with_one_context(tmp_path):
-    r = run("render", *map(str, SCENES), "-o", str(tmp_path), "--size", "64x48", "-v")
+    r = run("render", *map(str, SCENES), "-o", str(tmp_path), "--size", "64x48", "-v", "--jobs", "1")
     assert r.returncode == 0, r.stderr
     written = r.stdout.split()
     assert sorted(Path(p).name for p in written) == sorted(f"{s.stem}.png" for s in SCENES)

@@ -57,7 +57,10 @@ def test_a_signal_mid_batch_leaves_only_complete_images(tmp_path, signum):
         first = proc.stdout.readline()  # blocks until the first image is written (or the run ends)
         assert first.strip(), proc.communicate()[1]
         proc.send_signal(signum)
-        rest, err = proc.communicate(timeout=120)
+        # Through the same buffered reader: readline may already hold the next lines (two worker
+        # processes print close together), which communicate(), reading the pipe itself, would miss.
+        rest, err = proc.stdout.read(), proc.stderr.read()
+        proc.wait(timeout=120)
     finally:
         if proc.poll() is None:
             proc.kill()

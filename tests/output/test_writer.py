@@ -87,7 +87,7 @@ def test_a_batch_keeps_a_bounded_number_of_images_in_flight(tmp_path, monkeypatc
     for i in range(count):
         (tmp_path / f"s{i:02}.yaml").write_text("objects: [{mesh: cube}]\nrender: {size: [16, 16]}\n")
     scenes = sorted(str(p) for p in tmp_path.glob("*.yaml"))
-    assert run_cli("render", *scenes, "-o", str(tmp_path / "out") + "/") == 0
+    assert run_cli("render", *scenes, "-o", str(tmp_path / "out") + "/", "--jobs", "1") == 0
     assert len(list((tmp_path / "out").glob("*.png"))) == count
     assert max(seen) <= writer_module.DEPTH + 2 and max(seen) >= 2  # it did fill, and stayed bounded
 
