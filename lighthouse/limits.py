@@ -30,16 +30,32 @@ FLOAT32_TINY = float(np.finfo(np.float32).tiny)  # about 1.2e-38, the smallest n
 MIN_WORLD_AXIS = FLOAT32_TINY**0.5
 MAX_IMAGE_PIXELS = 8192 * 8192  # an albedo map, a ramp strip, a texture, an image compared
 MAX_RENDER_BYTES = 4 * 2**30  # framebuffers of one render, estimated before any is made
-# A comparison keeps every cell until the sheet is drawn: its float image and coverage (20 bytes a
-# pixel), a difference map (4) and the reference (20) where asked, and its place on the 8-bit sheet (3).
+# A comparison keeps every cell until the sheet is drawn: for a PNG sheet its 8-bit tile (3 bytes a
+# pixel) and its place on the sheet (3), a half-float difference map (2) and the first column's
+# 8-bit reference (3) where asked; for an EXR sheet the float image (16, and the sheet's float copy
+# 16), a difference map (2) and the reference (16).
 MAX_SHEET_BYTES = 4 * 2**30
-SHEET_BYTES_PER_PIXEL, DIFF_BYTES_PER_PIXEL, REFERENCE_BYTES_PER_PIXEL = 23, 4, 20
+SHEET_BYTES_PER_PIXEL, DIFF_BYTES_PER_PIXEL, REFERENCE_BYTES_PER_PIXEL = 6, 2, 3
+FLOAT_SHEET_BYTES_PER_PIXEL, FLOAT_REFERENCE_BYTES_PER_PIXEL = 32, 16
+# What a long run keeps (issue #12): each cache evicts its least recently used entries past its
+# budget, so memory follows the configuration, not the batch's length or variety.
+TARGET_POOL_BYTES = 64 * 2**20  # framebuffers of sizes not in use (the one in use is always kept)
+GPU_MESH_BYTES = 128 * 2**20  # vertex and index buffers (on llvmpipe, in the process's memory)
+TEXTURE_BYTES = 256 * 2**20  # albedo maps and ramps on the GPU
+PROGRAMS_KEPT = 256  # compiled programs (llvmpipe's JIT code: about 0.2 MiB each)
+MESH_CACHE_BYTES = 128 * 2**20  # built primitives on the CPU (mesh files: one version each)
 MAX_MESSAGE_VALUE = 80  # characters of a value quoted in an error message
 
-# A render's buffers per pixel: each sample holds RGBA float32 colour and a 32-bit depth; the
-# resolved target holds one more of each, and the read-back image is RGBA float32.
+# A render's memory per pixel (measured at 4096x4096 as peak RSS less the process's own, issue #12):
+# each sample holds RGBA float32 colour and a 32-bit depth; a multisampled frame resolves into one
+# more of each; the image read back, RGBA float32, and what writing it copies (32: the float path
+# that EXR, watch, compare and the metrics take; a PNG render's bytes take less, measured 12). A
+# geometry buffer adds its layout's bytes (16 for a post-process outline's), and each post-process
+# image 16: Sobel keeps 3, Canny 9. Measured against these: PNG 31 (estimated 52), EXR 51 (52),
+# 4 samples 109 (132), Sobel 93 (116), Canny 187 (212), screen space 43 (68).
 BYTES_PER_SAMPLE = 16 + 4
-BYTES_PER_PIXEL_FIXED = 16 + 4 + 16
+BYTES_PER_PIXEL_FIXED = 32  # the image read back and written
+POST_IMAGES = {"sobel": 3, "canny": 9}
 
 
 def cut(text: str, limit: int = MAX_MESSAGE_VALUE) -> str:
@@ -104,30 +120,38 @@ def pixels_problem(width: int, height: int) -> str | None:
     return None
 
 
-def render_bytes(width: int, height: int, samples: int) -> int:
-    """The estimated framebuffer memory of one render."""
-    return width * height * (samples * BYTES_PER_SAMPLE + BYTES_PER_PIXEL_FIXED)
+def render_bytes(width: int, height: int, samples: int, gbuffer: int = 0, post: str | None = None) -> int:
+    """The estimated memory of one render: ``gbuffer`` bytes a pixel of geometry buffer, ``post``
+    the post-process outline's method."""
+    target = samples * BYTES_PER_SAMPLE + (BYTES_PER_SAMPLE if samples > 1 else 0)
+    per = target + gbuffer + 16 * POST_IMAGES.get(post, 0) + BYTES_PER_PIXEL_FIXED
+    return width * height * per
 
 
-def render_problem(width: int, height: int, samples: int) -> str | None:
-    need = render_bytes(width, height, samples)
+def render_problem(
+    width: int, height: int, samples: int, gbuffer: int = 0, post: str | None = None
+) -> str | None:
+    need = render_bytes(width, height, samples, gbuffer, post)
     if need > MAX_RENDER_BYTES:
+        per = need // (width * height)
         return (
-            f"{width}x{height} at {samples} sample(s) needs about {need / 2**30:.1f} GiB of framebuffers, "
-            f"over the limit of {MAX_RENDER_BYTES / 2**30:.0f} GiB"
+            f"{width}x{height} at {samples} sample(s) needs about {need / 2**30:.1f} GiB of framebuffers "
+            f"and images ({per} bytes a pixel), over the limit of {MAX_RENDER_BYTES / 2**30:.0f} GiB"
         )
     return None
 
 
-def sheet_bytes(sizes, reference: bool, diff: bool) -> int:
-    """The estimated memory of a comparison's cells, each (width, height), kept for the sheet."""
-    per = SHEET_BYTES_PER_PIXEL + (DIFF_BYTES_PER_PIXEL if diff else 0)
-    per += REFERENCE_BYTES_PER_PIXEL if reference else 0
+def sheet_bytes(sizes, reference: bool, diff: bool, floats: bool = False) -> int:
+    """The estimated memory of a comparison's cells, each (width, height), kept for the sheet
+    (``floats``: an EXR sheet, which keeps the float images)."""
+    per = FLOAT_SHEET_BYTES_PER_PIXEL if floats else SHEET_BYTES_PER_PIXEL
+    per += DIFF_BYTES_PER_PIXEL if diff else 0
+    per += (FLOAT_REFERENCE_BYTES_PER_PIXEL if floats else REFERENCE_BYTES_PER_PIXEL) if reference else 0
     return sum(w * h for w, h in sizes) * per
 
 
-def sheet_problem(sizes, reference: bool, diff: bool) -> str | None:
-    need = sheet_bytes(sizes, reference, diff)
+def sheet_problem(sizes, reference: bool, diff: bool, floats: bool = False) -> str | None:
+    need = sheet_bytes(sizes, reference, diff, floats)
     if need > MAX_SHEET_BYTES:
         return (
             f"{len(sizes)} cells need about {need / 2**30:.1f} GiB kept for the sheet, over the limit of "

@@ -93,7 +93,9 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
 
         sheet, table = file_sheet(files, diff, baseline)
     else:
-        sheet, table = scene_sheet(app, inputs[0], list(varies), list(sets), size, reference, diff, baseline)
+        sheet, table = scene_sheet(
+            app, inputs[0], list(varies), list(sets), size, reference, diff, baseline, chosen == "exr"
+        )
     with held():  # a signal once the sheet is written waits for its table too
         write_sheet(sheet, sheet_path, chosen)
         click.echo(str(sheet_path))
@@ -108,7 +110,7 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
         app.fail(1)  # the sheet was written, with an error tile per failed cell (its status in the JSON)
 
 
-def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff, baseline):
+def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False):
     from lighthouse.cli.render import parse_size
     from lighthouse.render import Session
     from lighthouse.render.comparison import sweep_sheet
@@ -131,6 +133,7 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
             baseline,
             cells,
             app.traceback,
+            floats,
         )
         info = session.gpu_info()
     for w in dict.fromkeys(w for c in result.cells.values() for w in c.warnings):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import numpy as np
 
 from lighthouse.scene.geometry import MeshData, hull_normals, unweld
@@ -58,6 +60,14 @@ class GpuMesh:
         for key in [k for k in self._vaos if k == id(program) or k == ("hull", id(program))]:
             self._vaos.pop(key).release()
 
+    @property
+    def bytes(self) -> int:
+        return sum(
+            b.size
+            for b in (self.positions, self.normals, self.indices, self.uvs, self.colors, self.hull)
+            if b is not None
+        )
+
     def release(self) -> None:
         for vao in self._vaos.values():
             vao.release()
@@ -75,7 +85,7 @@ class MeshBuffers:
 
     def __init__(self, ctx) -> None:
         self.ctx = ctx
-        self._meshes: dict[tuple[int, bool], tuple[MeshData, GpuMesh]] = {}
+        self._meshes: OrderedDict[tuple[int, bool], tuple[MeshData, GpuMesh]] = OrderedDict()
 
     def get(self, mesh: MeshData, flat: bool) -> GpuMesh:
         key = (id(mesh), flat)
@@ -84,7 +94,28 @@ class MeshBuffers:
             # Keeping the MeshData in the entry pins its id() for the life of the cache.
             entry = (mesh, GpuMesh(self.ctx, unweld(mesh) if flat else mesh))
             self._meshes[key] = entry
+        self._meshes.move_to_end(key)
         return entry[1]
+
+    @property
+    def bytes(self) -> int:
+        return sum(gpu.bytes for _, gpu in self._meshes.values())
+
+    def evict(self, budget: int, keep) -> int:
+        """Release the least recently used buffers until ``budget`` bytes remain, never those of
+        ``keep`` (meshes); vertex arrays on them must be dropped first (the frame forgets its plans)."""
+        kept = {id(m) for m in keep}
+        total, dropped = self.bytes, 0
+        for key in list(self._meshes):
+            if total <= budget:
+                break
+            if key[0] in kept:
+                continue
+            _, gpu = self._meshes.pop(key)
+            total -= gpu.bytes
+            gpu.release()
+            dropped += 1
+        return dropped
 
     def drop_program(self, program) -> None:
         for _, gpu in self._meshes.values():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections import OrderedDict
 from pathlib import Path
 
 from lighthouse.errors import ShaderError
@@ -19,7 +20,7 @@ class ProgramCache:
         self.ctx = ctx
         self.search = search
         self.stats = stats if stats is not None else {"programs_compiled": 0, "program_hits": 0}
-        self._programs: dict[tuple, tuple[object, tuple[Assembled, ...]]] = {}
+        self._programs: OrderedDict[tuple, tuple[object, tuple[Assembled, ...]]] = OrderedDict()
 
     def get(self, stages: tuple[str, str], defines: dict):
         """The program for ``stages`` specialised by ``defines``, cached by both (and the roots)."""
@@ -27,6 +28,7 @@ class ProgramCache:
         hit = self._programs.get(full_key)
         if hit is not None:
             self.stats["program_hits"] += 1
+            self._programs.move_to_end(full_key)
             return hit[0]
         vs, fs = (assemble(name, defines, self.search) for name in stages)
         try:
@@ -36,6 +38,19 @@ class ProgramCache:
         self.stats["programs_compiled"] += 1
         self._programs[full_key] = (program, (vs, fs))
         return program
+
+    def __len__(self) -> int:
+        return len(self._programs)
+
+    def evict(self, kept: int) -> list:
+        """Release the least recently used programs past ``kept``; returns them, so that the vertex
+        arrays bound to them can be dropped (the frame forgets its plans first)."""
+        dropped = []
+        while len(self._programs) > kept:
+            program = self._programs.popitem(last=False)[1][0]
+            program.release()
+            dropped.append(program)
+        return dropped
 
     def sources(self) -> list[tuple[tuple, tuple[Assembled, ...]]]:
         return [(k, srcs) for k, (_, srcs) in self._programs.items()]

@@ -3,6 +3,8 @@ with textures and a geometry buffer when a post-process reads them."""
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import numpy as np
 
 from lighthouse.errors import RenderError
@@ -107,6 +109,18 @@ class Target:
         # GL's rows run bottom-up: a flipped view, not a copy (a 4 MB copy is a tenth of a frame).
         return image[::-1]
 
+    @property
+    def bytes(self) -> int:
+        """What its attachments hold (moderngl's objects report no size: from their formats)."""
+        total = 0
+        for obj in self._objects:
+            size, components = getattr(obj, "size", None), getattr(obj, "components", None)
+            if size is None or components is None:
+                continue  # a framebuffer: its attachments are counted
+            per = {"f4": 4, "f2": 2, "f1": 1, "nu2": 2}.get(getattr(obj, "dtype", "f4"), 4)
+            total += size[0] * size[1] * max(getattr(obj, "samples", 0), 1) * components * per
+        return total
+
     def release(self) -> None:
         for obj in reversed(self._objects):
             obj.release()
@@ -114,17 +128,31 @@ class Target:
 
 
 class TargetPool:
-    """Targets kept by (size, samples, layout, deferred) so a batch of same-sized scenes allocates once."""
+    """Targets kept by (size, samples, layout, deferred) so a batch of same-sized scenes allocates
+    once; past ``budget`` bytes the least recently used are released (the one just asked for stays)."""
 
-    def __init__(self, ctx) -> None:
+    def __init__(self, ctx, budget: int | None = None) -> None:
+        from lighthouse import limits
+
         self.ctx = ctx
-        self._targets: dict[tuple, Target] = {}
+        self.budget = limits.TARGET_POOL_BYTES if budget is None else budget
+        self._targets: OrderedDict[tuple, Target] = OrderedDict()
 
     def get(self, size: tuple[int, int], samples: int, layout=None, deferred: bool = False) -> Target:
         key = (tuple(size), samples, layout, deferred)
         if key not in self._targets:
             self._targets[key] = Target(self.ctx, tuple(size), samples, layout, deferred)
+        self._targets.move_to_end(key)
+        while len(self._targets) > 1 and self.bytes > self.budget:
+            self._targets.popitem(last=False)[1].release()
         return self._targets[key]
+
+    @property
+    def bytes(self) -> int:
+        return sum(t.bytes for t in self._targets.values())
+
+    def __len__(self) -> int:
+        return len(self._targets)
 
     def release(self) -> None:
         for t in self._targets.values():

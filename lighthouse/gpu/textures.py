@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import numpy as np
 
 GL_SRGB8_ALPHA8 = 0x8C43
@@ -10,7 +12,7 @@ GL_SRGB8_ALPHA8 = 0x8C43
 class TextureCache:
     def __init__(self, ctx) -> None:
         self.ctx = ctx
-        self._textures: dict[tuple, tuple[object, object]] = {}
+        self._textures: OrderedDict[tuple, tuple[object, object]] = OrderedDict()
 
     def ramp(self, table: np.ndarray):
         """A RAMP_SIZE x 1 RGB32F texture of a baked ramp, read with texelFetch (no filtering)."""
@@ -22,6 +24,7 @@ class TextureCache:
             tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
             tex.repeat_x = tex.repeat_y = False
             self._textures[key] = (None, tex)
+        self._textures.move_to_end(key)
         return self._textures[key][1]
 
     def albedo(self, image: np.ndarray, wrap: str):
@@ -36,7 +39,34 @@ class TextureCache:
             tex.repeat_x = tex.repeat_y = wrap == "repeat"
             # The image is kept in the entry, so its id() is not reused while the texture lives.
             self._textures[key] = (image, tex)
+        self._textures.move_to_end(key)
         return self._textures[key][1]
+
+    @staticmethod
+    def _bytes(tex) -> int:
+        w, h = tex.size
+        per = 4 if tex.dtype == "f4" else 1
+        return w * h * tex.components * per * 4 // 3  # with its mipmaps (at most a third more)
+
+    @property
+    def bytes(self) -> int:
+        return sum(self._bytes(tex) for _, tex in self._textures.values())
+
+    def evict(self, budget: int, images, ramps) -> int:
+        """Release the least recently used textures until ``budget`` bytes remain, never those made
+        from ``images`` or ``ramps`` (the scene being drawn)."""
+        keep = {("albedo", id(i)) for i in images} | {("ramp", r.tobytes()) for r in ramps}
+        total, dropped = self.bytes, 0
+        for key in list(self._textures):
+            if total <= budget:
+                break
+            if key[:2] in keep:
+                continue
+            tex = self._textures.pop(key)[1]
+            total -= self._bytes(tex)
+            tex.release()
+            dropped += 1
+        return dropped
 
     def retain(self, images, ramps) -> None:
         """Release every texture not made from ``images`` (albedo maps) or ``ramps`` (tables)."""

@@ -18,9 +18,7 @@ class Format:
         return self.suffixes[0]
 
 
-FORMATS: dict[str, Format] = {
-    f.name: f for f in (Format("png", (".png",)), Format("exr", (".exr",)))
-}
+FORMATS: dict[str, Format] = {f.name: f for f in (Format("png", (".png",)), Format("exr", (".exr",)))}
 NAMES: tuple[str, ...] = tuple(FORMATS)
 
 

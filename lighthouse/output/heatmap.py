@@ -31,4 +31,4 @@ def nice_scale(max_value: float) -> float:
 
 
 def heatmap(diff_steps: np.ndarray, scale: float) -> np.ndarray:
-    return colormap(diff_steps / scale)
+    return colormap(np.asarray(diff_steps, np.float32) / scale)

@@ -23,17 +23,21 @@ def write_png(
     save_png(to_8bit(image, encoding, alpha), path, text, level)
 
 
-def save_png(pixels: np.ndarray, path: Path, text: dict[str, str] | None = None, level: int = 6) -> None:
-    """8-bit (H, W, 3 or 4) pixels to a PNG with text chunks at zlib ``level``, written atomically."""
+def save_png(pixels, path: Path, text: dict[str, str] | None = None, level: int = 6) -> None:
+    """8-bit (H, W, 3 or 4) pixels (or a PIL image) to a PNG with text chunks at zlib ``level``,
+    written atomically."""
     from PIL import Image, PngImagePlugin
 
     info = PngImagePlugin.PngInfo()
     for key, value in (text or {}).items():
         info.add_itxt(key, value)
     with atomic_path(path) as tmp:
-        Image.fromarray(pixels, "RGBA" if pixels.shape[-1] == 4 else "RGB").save(
-            tmp, format="PNG", pnginfo=info, compress_level=level
+        image = (
+            pixels
+            if isinstance(pixels, Image.Image)
+            else Image.fromarray(pixels, "RGBA" if pixels.shape[-1] == 4 else "RGB")
         )
+        image.save(tmp, format="PNG", pnginfo=info, compress_level=level)
 
 
 def not_finite(path: Path) -> str:

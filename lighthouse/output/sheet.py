@@ -190,6 +190,11 @@ def _error_tile(message: str, size: tuple[int, int]) -> np.ndarray:
 
 def draw(sheet: Sheet, lay: Layout | None = None) -> np.ndarray:
     """The sheet as (H, W, 3) uint8, each cell encoded like PNG output (sRGB by default)."""
+    return np.asarray(draw_image(sheet, lay))
+
+
+def draw_image(sheet: Sheet, lay: Layout | None = None):
+    """The sheet as a PIL image (written as it is: a 256-cell sheet is 60 MB, not copied twice)."""
     from PIL import Image, ImageDraw
 
     lay = lay or layout(sheet)
@@ -199,7 +204,7 @@ def draw(sheet: Sheet, lay: Layout | None = None) -> np.ndarray:
         if cell.image is None:
             canvas.paste(Image.fromarray(_error_tile(cell.error or "", lay.cell_size)), (x, y))
         else:
-            canvas.paste(Image.fromarray(to_8bit(_flatten(cell.image), sheet.encoding)), (x, y))
+            canvas.paste(Image.fromarray(tile_8bit(cell.image, sheet.encoding)), (x, y))
         if cell.diff is not None:
             canvas.paste(Image.fromarray(heatmap(cell.diff, sheet.diff_scale or 1.0)), lay.diffs[(g, r, c)])
     if lay.scale_bar is not None:
@@ -210,7 +215,15 @@ def draw(sheet: Sheet, lay: Layout | None = None) -> np.ndarray:
     colours = {"title": FG, "heading": FG, "header": FG, "label": FG, "note": MUTED, "footer": MUTED}
     for kind, text, xy in lay.texts:
         d.text(xy, text, fill=colours[kind], font=font(SIZES[kind]))
-    return np.asarray(canvas)
+    return canvas
+
+
+def tile_8bit(image: np.ndarray, encoding: str = "srgb") -> np.ndarray:
+    """A cell as the sheet shows it: (H, W, 3) uint8, transparency over the sheet's background,
+    encoded like PNG output; an already reduced cell (lighthouse/render/sweep.py) as it is."""
+    if image.dtype == np.uint8:
+        return image
+    return to_8bit(_flatten(image), encoding)
 
 
 def _flatten(image: np.ndarray) -> np.ndarray:
@@ -229,6 +242,8 @@ def float_grid(sheet: Sheet, lay: Layout | None = None) -> np.ndarray:
     for (g, r, c), (x, y) in lay.images.items():
         cell = sheet.grids[g].cells[r][c]
         if cell.image is not None:
+            if cell.image.dtype == np.uint8:
+                raise ValueError("an EXR sheet needs the cells' float images (sweep(floats=True))")
             h, w = cell.image.shape[:2]
             out[y : y + h, x : x + w] = cell.image
     return out

@@ -177,6 +177,7 @@ class Frame:
                 pixels,
                 finite,
             )
+            self._bound(scene)
             return self.last
         if out is None:
             image = target.read()
@@ -190,7 +191,38 @@ class Frame:
             covered = alpha.copy()
             alpha += background[3] * (1.0 - alpha)
         self.last = FrameResult(image, tuple(ran), bool(self._covered_query.samples), covered, draw_s, gpu_ns)
+        self._bound(scene)
         return self.last
+
+    def _bound(self, scene: ResolvedScene) -> None:
+        """After a draw (no plan in use): past a cache's budget (limits.py), forget every pass's
+        plans (they hold vertex arrays and programs) and evict the least recently used programs,
+        mesh buffers and textures, never the scene just drawn's meshes and textures."""
+        from lighthouse import limits
+
+        over = (
+            len(self.programs) > limits.PROGRAMS_KEPT
+            or self.meshes.bytes > limits.GPU_MESH_BYTES
+            or self.textures.bytes > limits.TEXTURE_BYTES
+        )
+        if not over:
+            return
+        for p in self.passes:
+            p.forget()
+        self._drop_programs(self.programs.evict(limits.PROGRAMS_KEPT))
+        self.meshes.evict(limits.GPU_MESH_BYTES, [n.mesh for n in scene.nodes])
+        self.textures.evict(
+            limits.TEXTURE_BYTES,
+            [n.albedo for n in scene.nodes if n.albedo is not None],
+            [n.ramp for n in scene.nodes if n.ramp is not None],
+        )
+
+    def _drop_programs(self, dropped) -> None:
+        for program in dropped:
+            self.meshes.drop_program(program)
+            for p in self.passes:
+                p.drop_program(program)
+            self.encoder.drop_program(program)
 
     def _passes(self, scene: ResolvedScene, target):
         """Run the scene's passes; returns (the framebuffer to read, or None for the target's colour,
@@ -220,11 +252,7 @@ class Frame:
         """A GLSL edit: recompile (on next use) only the programs that include a changed file."""
         self.gpu.use()
         dropped = self.programs.invalidate(set(files))
-        for program in dropped:
-            self.meshes.drop_program(program)
-            for p in self.passes:
-                p.drop_program(program)
-            self.encoder.drop_program(program)
+        self._drop_programs(dropped)
         if dropped:
             for p in self.passes:
                 p.forget()

@@ -37,7 +37,8 @@ def dilate_radius(width: float) -> int:
 
 
 class Images:
-    """Float textures and framebuffers of one size, by name, reused across frames."""
+    """Float textures and framebuffers of one size, by name, reused across frames; another size
+    replaces them (a batch of many sizes keeps one set)."""
 
     def __init__(self, ctx) -> None:
         self.ctx = ctx
@@ -46,6 +47,8 @@ class Images:
     def get(self, name: str, size: tuple[int, int]):
         key = (name, size)
         if key not in self._items:
+            if any(k[1] != size for k in self._items):
+                self.release()
             tex = self.ctx.texture(size, 4, dtype="f4")
             tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
             tex.repeat_x = tex.repeat_y = False

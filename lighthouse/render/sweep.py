@@ -63,6 +63,30 @@ def _fail(cell: CellResult, exc: Exception, traceback: bool) -> None:
         cell.failed, cell.exit_code = internal_error(exc), 1
 
 
+def _group(index: tuple, base: tuple[int, int]) -> tuple:
+    """The cells that share a baseline: the index without the baseline's key."""
+    return index[: base[0]] + index[base[0] + 1 :]
+
+
+def _in_order(scenes: dict, base) -> list:
+    """The cells to render: each group's baseline first, the groups one after another, so that
+    only one baseline's float image is kept for the differences."""
+    items = list(scenes.items())
+    if base is None:
+        return items
+    return sorted(items, key=lambda kv: (_group(kv[0], base), kv[0][base[0]] != base[1], kv[0]))
+
+
+def _reduce(cell: CellResult, keep_reference: bool) -> None:
+    """A rendered cell reduced to what a PNG sheet draws: the 8-bit tiles, not the floats."""
+    from lighthouse.output.sheet import tile_8bit
+
+    if cell.image is not None:
+        cell.image = tile_8bit(cell.image)
+    cell.coverage = None
+    cell.reference = tile_8bit(cell.reference) if keep_reference and cell.reference is not None else None
+
+
 def parse_baseline(text: str | None, varies: list[Vary]) -> tuple[int, int] | None:
     """``key=value`` of a varied key: (which key, which value)."""
     if text is None:
@@ -88,8 +112,12 @@ def sweep(
     baseline: str | None,
     progress=None,
     traceback: bool = False,
+    floats: bool = True,
 ) -> Sweep:
-    """Validate every cell first (bad input stops everything), then render them all."""
+    """Validate every cell first (bad input stops everything), then render them all. ``floats``:
+    keep each cell's float image (an EXR sheet); else each cell is reduced to what a PNG sheet
+    draws (its 8-bit sRGB tile, its difference map, its error figures) as soon as it is rendered,
+    so memory follows the sheet's pixels, not the cells' floats (issue #12)."""
     from lighthouse.reference_scene import reference_image, reference_inputs
 
     varies = [parse_vary(v) for v in vary_options]
@@ -118,7 +146,7 @@ def sweep(
             scenes.pop(index, None)
             continue
         cell.warnings = scenes[index].warnings
-    too_much = limits.sheet_problem([tuple(f.scene.render.size) for f in files], reference, diff)
+    too_much = limits.sheet_problem([tuple(f.scene.render.size) for f in files], reference, diff, floats)
     if too_much:  # before any cell renders: every cell is kept until the sheet is drawn
         raise SceneError(f"--vary: {too_much}")
     for v in varies:  # varying a key no cell can use compares nothing: as a plain render, refused
@@ -126,8 +154,10 @@ def sweep(
         if all(unused):
             raise SceneError(f"--vary {v.key}: {unused[0].reason} (in every cell)")
     result.name, result.size = files[0].name, tuple(files[0].scene.render.size)
+    column = 1 if len(varies) > 1 else 0  # the reference column shows the first column's references
     start = time.perf_counter()
-    for index, scene in progress(list(scenes.items())) if progress else scenes.items():
+    baselines: dict[tuple, np.ndarray] = {}  # the float image of the group's baseline cell, while needed
+    for index, scene in progress(_in_order(scenes, base)) if progress else _in_order(scenes, base):
         cell = result.cells[index]
         try:
             # The first draw of a program also JIT-compiles it on llvmpipe: time warm frames only.
@@ -148,17 +178,17 @@ def sweep(
                 )
         except Exception as exc:
             _fail(cell, exc, traceback)
-            continue
+        if diff:
+            if base is not None:
+                group = _group(index, base)
+                if index[base[0]] == base[1]:
+                    baselines = {group: cell.image}  # the groups come one after another
+                target = baselines.get(group)
+            else:
+                target = cell.reference
+            if cell.image is not None and target is not None and target.shape == cell.image.shape:
+                cell.diff = difference(cell.image, target).astype(np.float16)
+        if not floats:
+            _reduce(cell, keep_reference=index[column] == 0)
     result.seconds = time.perf_counter() - start
-    for index, cell in result.cells.items():
-        if not diff or cell.image is None:
-            continue
-        if base is not None:
-            other = list(index)
-            other[base[0]] = base[1]
-            target = result.cells[tuple(other)].image
-        else:
-            target = cell.reference
-        if target is not None and target.shape == cell.image.shape:
-            cell.diff = difference(cell.image, target)
     return result

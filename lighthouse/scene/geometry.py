@@ -24,6 +24,11 @@ class MeshData:
     closed: bool = True
     colors: np.ndarray | None = None  # (n, 3) float32 linear RGB: a mesh file's vertex colours
 
+    @property
+    def nbytes(self) -> int:
+        arrays = (self.positions, self.normals, self.faces, self.uvs, self.colors)
+        return sum(a.nbytes for a in arrays if a is not None)
+
     @staticmethod
     def build(positions, normals, faces, uvs=None, closed=True, colors=None) -> MeshData:
         return MeshData(

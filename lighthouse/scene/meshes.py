@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import difflib
 import os
+from collections import OrderedDict
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.scene.geometry import MeshData, creased_normals, face_normals
 from lighthouse.scene.mesh_files import MeshFile, load_mesh_file
@@ -78,7 +80,7 @@ class MeshCache:
     """Each distinct (mesh, detail, normals) built once per run; files re-read when their mtime changes."""
 
     def __init__(self, read: set[Path] | None = None) -> None:
-        self._meshes: dict[tuple, MeshData] = {}
+        self._meshes: OrderedDict[tuple, MeshData] = OrderedDict()
         self._files: dict[tuple, MeshFile] = {}
         self._sidecars: dict[Path, tuple[Path, ...]] = {}  # each file's files read, as last loaded
         self.read = read if read is not None else set()  # every file asked for, found or not (watch)
@@ -141,4 +143,15 @@ class MeshCache:
             built = prim.make(d)
             keep = normals in ("auto", "file")
             self._meshes[key] = built if keep else with_normals(built, True, normals, 0.0)
+            self._bound(key)
+        self._meshes.move_to_end(key)
         return self._meshes[key]
+
+    def _bound(self, newest) -> None:
+        """The least recently used primitives dropped past limits.MESH_CACHE_BYTES (a resolved
+        scene keeps its own meshes: only the cache's reference goes)."""
+        total = sum(m.nbytes for m in self._meshes.values())
+        for key in list(self._meshes):
+            if total <= limits.MESH_CACHE_BYTES or key == newest:
+                break
+            total -= self._meshes.pop(key).nbytes

@@ -52,9 +52,21 @@ def _check_values(scene: Scene, src: Source) -> None:
     r = scene.render
     if r.samples & (r.samples - 1):
         raise src.error(("render", "samples"), f"{r.samples} is not a power of two (1, 2, 4, 8, ...)")
-    problem = limits.render_problem(r.size[0], r.size[1], r.samples)
+    problem = limits.render_problem(r.size[0], r.size[1], r.samples, *_frame_extras(scene))
     if problem is not None:
         raise src.error(("render", "size"), problem)
+
+
+def _frame_extras(scene: Scene) -> tuple[int, str | None]:
+    """(geometry-buffer bytes a pixel, the post-process outline's method) of the frame ``scene``
+    asks for, for its memory estimate (limits.render_bytes)."""
+    post = (
+        scene.outline.method if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
+    )
+    spaces = {scene.shading.space} | {o.shading.space for o in scene.objects}
+    if "screen" in spaces:
+        return gbuffer_layouts.chosen(scene.render.gbuffer, len(scene.objects)).bytes_per_pixel, post
+    return (gbuffer_layouts.TABLE["f32"].normal[0] * 4 if post else 0), post
 
 
 def check_scene(scene: Scene, src: Source) -> None:

@@ -25,8 +25,8 @@ SPHERE = ROOT / "scenes" / "reference_sphere.yaml"
 SMALL = ["render.size=[64, 48]", "objects[0].detail=12"]
 
 
-def build(varies, reference=None, diff=False, baseline=None):
-    return scene_sheet(App(), SPHERE, varies, list(SMALL), None, reference, diff, baseline)
+def build(varies, reference=None, diff=False, baseline=None, floats=False):
+    return scene_sheet(App(), SPHERE, varies, list(SMALL), None, reference, diff, baseline, floats)
 
 
 def test_one_key_is_a_row(session):
@@ -38,9 +38,12 @@ def test_one_key_is_a_row(session):
     xs = [xy[0] for _, xy in cells]
     assert len(ys) == 1 and np.all(np.diff(xs) == 64 + 8)  # one row, cells a gap apart
     pixels = draw(sheet, lay)
+    floats, _ = build(["shading.model=lambert,phong,blinn-phong"], floats=True)  # as an EXR sheet keeps them
     for (g, r, c), (x, y) in cells:  # every cell is painted where the layout says, unchanged
-        expected = to_8bit(sheet.grids[g].cells[r][c].image)
-        np.testing.assert_array_equal(pixels[y : y + 48, x : x + 64], expected)
+        reduced = sheet.grids[g].cells[r][c].image  # reduced as soon as rendered: the 8-bit tile
+        assert reduced.dtype == np.uint8
+        np.testing.assert_array_equal(reduced, to_8bit(floats.grids[g].cells[r][c].image))
+        np.testing.assert_array_equal(pixels[y : y + 48, x : x + 64], reduced)
 
 
 def test_two_keys_are_a_grid_first_down_second_across(session):
@@ -89,7 +92,7 @@ def test_a_label_can_be_found_where_the_layout_put_it(session):
 
 
 def test_reference_column_and_error_figures_match_the_reference_module(session):
-    sheet, table = build(["shading.precision=vertex,fragment"], reference="analytic")
+    sheet, table = build(["shading.precision=vertex,fragment"], reference="analytic", floats=True)
     assert sheet.grids[0].col_headers[-1] == "exact reference"
     for cell, row in zip(sheet.grids[0].cells[0][:2], table["cells"], strict=True):
         scene = resolve(
@@ -259,7 +262,7 @@ def plain_render_refuses(tmp_path, *sets: str) -> bool:
 
 def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(session, capsys, tmp_path):
     sets = [*SMALL, "shading.cel_specular=0.9"]
-    sheet, table = scene_sheet(App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None)
+    sheet, table = scene_sheet(App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None, True)
     cel, gooch = sheet.grids[0].cells[0]
     # Each cell is the plain render of what it kept: the cel cell with its band, gooch without it.
     with_band = session.render(resolve(load_scene(SPHERE, [*sets, "shading.model=cel"])))
@@ -314,7 +317,7 @@ def test_an_object_whose_model_reads_the_scenes_key_keeps_it_in_a_cell_that_leav
 
 def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(session, capsys, tmp_path):
     sets = [*SMALL, "render.samples=4"]
-    sheet, table = scene_sheet(App(), SPHERE, ["outline.method=hull,sobel"], sets, None, None, False, None)
+    sheet, table = scene_sheet(App(), SPHERE, ["outline.method=hull,sobel"], sets, None, None, False, None, True)
     hull, sobel = sheet.grids[0].cells[0]
     np.testing.assert_array_equal(
         hull.image, session.render(resolve(load_scene(SPHERE, [*sets, "outline.method=hull"])))

@@ -88,7 +88,7 @@ def test_image_pixel_budget_at_and_past_the_limit(tmp_path):
 
 
 def test_render_memory_at_and_past_the_budget():
-    # 4 samples: 116 bytes a pixel; the largest square under 4 GiB, and one pixel wider
+    # 4 samples: 132 bytes a pixel; the largest square under 4 GiB, and one pixel wider
     side = int((limits.MAX_RENDER_BYTES / limits.render_bytes(1, 1, 4)) ** 0.5)
     scene_from_text(f"render: {{size: [{side}, {side}], samples: 4}}\n" + SPHERE)
     with pytest.raises(SceneError, match=r"render\.size: .* over the limit of 4 GiB"):
@@ -96,23 +96,29 @@ def test_render_memory_at_and_past_the_budget():
 
 
 def test_a_comparison_keeps_its_cells_within_the_sheet_budget(tmp_path, session):
-    """Every cell is kept until the sheet is drawn: 23 bytes a pixel (float image, coverage, its 8-bit
-    place), 4 more with --diff, 20 more with the reference. Worked out here: 4 GiB / 23 bytes is
-    186 737 381 pixels, so 2849 cells of 256x256 fit and 2850 do not; past it, compare refuses
-    before any cell renders (a 900-cell grid of 512x512 took 6.4 GB)."""
+    """Every cell is kept until the sheet is drawn, reduced as soon as it renders: 6 bytes a pixel
+    for a PNG sheet (its 8-bit tile and its place on the sheet), 2 more with --diff, 3 more with the
+    reference; 32 for an EXR sheet (the floats). Worked out here: 4 GiB / 6 bytes is 715 827 882
+    pixels, so 10 922 cells of 256x256 fit and 10 923 do not; past it, compare refuses before any
+    cell renders (a 900-cell grid of 512x512 took 6.4 GB when every cell kept its floats)."""
     from lighthouse.render.sweep import sweep
 
     per_cell = 256 * 256
-    fit = (4 * 2**30) // (23 * per_cell)
-    assert fit == 2849
+    fit = (4 * 2**30) // (6 * per_cell)
+    assert fit == 10922
     assert limits.sheet_problem([(256, 256)] * fit, False, False) is None
     assert "over the limit of 4 GiB" in limits.sheet_problem([(256, 256)] * (fit + 1), False, False)
-    assert limits.sheet_problem([(256, 256)] * (4 * 2**30 // (47 * per_cell) + 1), True, True)
+    assert limits.sheet_problem([(256, 256)] * (4 * 2**30 // (11 * per_cell) + 1), True, True)
+    exr_fit = (4 * 2**30) // (32 * per_cell)
+    assert limits.sheet_problem([(256, 256)] * exr_fit, False, False, floats=True) is None
+    assert limits.sheet_problem([(256, 256)] * (exr_fit + 1), False, False, floats=True)
     scene = tmp_path / "s.yaml"
     scene.write_text("objects: [{mesh: sphere}]\nrender: {size: [4096, 4096]}\n")
-    values = ",".join(str(round(0.1 + k / 100, 2)) for k in range(12))  # 12 cells of 16.8 Mpx: 4.3 GiB
+    values = ",".join(
+        str(round(0.1 + k / 100, 2)) for k in range(12)
+    )  # 12 cells of 16.8 Mpx as floats: 6 GiB
     start = time.perf_counter()
-    with pytest.raises(SceneError, match=r"^--vary: 12 cells need about 4\.3 GiB kept for the sheet"):
+    with pytest.raises(SceneError, match=r"^--vary: 12 cells need about 6\.0 GiB kept for the sheet"):
         sweep(session, scene, [f"objects[0].material.ks={values}"], [], False, False, None)
     assert time.perf_counter() - start < 10  # refused from the loaded scenes, nothing rendered
 
@@ -187,3 +193,45 @@ def test_world_matrix_axis_at_and_past_the_limit():
                 f"objects: [{{mesh: sphere, name: a, scale: {at!r}}}, {{mesh: sphere, parent: a, scale: 0.5}}]"
             )
         )
+
+
+def test_the_memory_estimate_follows_the_frame():
+    """A post-process outline's images and a geometry buffer count: 8192x8192 renders plainly
+    (52 bytes a pixel, 3.25 GiB) and is refused with Canny's nine images (212, 13.2 GiB), before
+    anything is allocated; 16384x16384 is refused plainly (13 GiB) naming the bytes a pixel."""
+    big = "render: {size: [8192, 8192]}\n"
+    scene_from_text(big + SPHERE)
+    with pytest.raises(
+        SceneError, match=r"needs about 13\.2 GiB of framebuffers and images \(212 bytes a pixel\)"
+    ):
+        scene_from_text(big + "outline: {method: canny}\n" + SPHERE)
+    with pytest.raises(
+        SceneError, match=r"render\.size: 16384x16384 .* about 13\.0 GiB .*\(52 bytes a pixel\)"
+    ):
+        scene_from_text("render: {size: [16384, 16384]}\n" + SPHERE)
+    assert limits.render_bytes(100, 100, 1, 16, "sobel") == 100 * 100 * (20 + 16 + 48 + 32)
+
+
+def test_8192_square_renders_within_its_budget(tmp_path):
+    """The stated budget holds for the largest plain render it allows: peak RSS of a fresh process
+    (measured 2.2 GB) under the estimate (3.25 GiB) and the 4 GiB limit."""
+    import subprocess
+    import sys
+
+    scene = tmp_path / "big.yaml"
+    scene.write_text("objects: [{mesh: icosphere, detail: 2}]\nrender: {size: [8192, 8192]}\n")
+    code = (
+        "import resource, sys; from lighthouse.cli import main\n"
+        "try: main(['render', sys.argv[1], '-o', sys.argv[2]])\n"
+        "except SystemExit as e: assert not e.code, e.code\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code, str(scene), str(tmp_path / "big.png")],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    peak = int(out.stdout.split()[-1])
+    assert peak < limits.render_bytes(8192, 8192, 1) < limits.MAX_RENDER_BYTES, peak
+    assert (tmp_path / "big.png").stat().st_size > 0
