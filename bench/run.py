@@ -203,9 +203,10 @@ def main() -> None:
         report("frame time", f["lighthouse_s"], f["minimal_s"], f["ratio"], "ratio", "<= 1.3")
         results["batch"] = b = batch(50, out)
         report("50 scenes", b["one_process_s"], b["separate_processes_s"], b["speedup"], "speedup", ">= 5")
-        results["throughput"] = t = throughput(out)
+        results["throughput"] = t = throughput(out, jobs=(2,))
         report("100 scenes", t["lighthouse_s"], t["minimal_s"], t["ratio"], "ratio", "<= 0.8")
         print(f"{'':12s} PNG bytes {t['bytes_ratio']:.2f}x the baseline's (aim <= 1.6)", flush=True)
+        report("  --jobs 2", t["jobs_2_s"], t["minimal_s"], t["jobs_2_ratio"], "ratio", "<= 0.8")
         results["png_levels"] = levels = png_levels(out)
         print(
             "png levels: "

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lighthouse.scene.geometry import MeshData, normalize_rows
+from lighthouse.scene.geometry import MeshData, in_locality_order, normalize_rows
 
 
 def _grid_faces(rows: int, cols: int) -> np.ndarray:
@@ -105,7 +105,7 @@ def icosphere(detail: int) -> MeshData:
         [0.5 + np.arctan2(v[:, 0], v[:, 2]) / (2 * np.pi), 0.5 + np.arcsin(np.clip(v[:, 1], -1, 1)) / np.pi],
         1,
     )
-    return MeshData.build(v, v, f, uv)
+    return in_locality_order(MeshData.build(v, v, f, uv))
 
 
 def plane(detail: int) -> MeshData:
