@@ -18,8 +18,7 @@ from lighthouse.errors import RenderError, SceneError
 @click.option(
     "--spaces",
     is_flag=True,
-    help="Render in object, world, eye and screen space; fail where they disagree beyond 8-bit "
-    "quantisation.",
+    help="Render in object, world, eye and screen space; fail where they disagree beyond 8-bit quantisation.",
 )
 @set_option
 @pass_app

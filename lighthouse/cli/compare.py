@@ -58,9 +58,17 @@ from lighthouse.output.formats import NAMES, format_of_suffix
     "--json", "as_json", is_flag=True, help="Write the cell table (settings, error, time) beside the sheet."
 )
 @click.option("--size", default=None, metavar="WxH", help="Override render.size of every cell.")
+@click.option(
+    "-j",
+    "--jobs",
+    type=click.IntRange(1, 256),
+    default=1,
+    help="Worker processes rendering the cells (and computing their references); the cells' times "
+    "are then measured with the workers sharing the cores (default 1: times alone).",
+)
 @set_option
 @pass_app
-def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, sets) -> None:
+def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, jobs, sets) -> None:
     """Compare SCENE across --vary settings, or image files A.png B.exr ..., in one sheet."""
     from lighthouse.output.atomic import atomic_path
     from lighthouse.output.sheet_file import write_sheet
@@ -94,7 +102,7 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
         sheet, table = file_sheet(files, diff, baseline)
     else:
         sheet, table = scene_sheet(
-            app, inputs[0], list(varies), list(sets), size, reference, diff, baseline, chosen == "exr"
+            app, inputs[0], list(varies), list(sets), size, reference, diff, baseline, chosen == "exr", jobs
         )
     with held():  # a signal once the sheet is written waits for its table too
         write_sheet(sheet, sheet_path, chosen)
@@ -110,7 +118,9 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
         app.fail(1)  # the sheet was written, with an error tile per failed cell (its status in the JSON)
 
 
-def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False):
+def scene_sheet(
+    app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False, jobs: int = 1
+):
     from lighthouse.cli.render import parse_size
     from lighthouse.render import Session
     from lighthouse.render.comparison import sweep_sheet
@@ -134,6 +144,7 @@ def scene_sheet(app: App, scene_path: Path, varies, sets, size, reference, diff,
             cells,
             app.traceback,
             floats,
+            jobs,
         )
         info = session.gpu_info()
     for w in dict.fromkeys(w for c in result.cells.values() for w in c.warnings):

@@ -116,13 +116,14 @@ def _work(task) -> Outcome:
     return out
 
 
-def run_in_workers(
-    jobs: int, tasks: list[tuple], backend, search, emit: Callable[[Outcome], None], traceback: bool = False
+def in_workers(
+    jobs: int, work: Callable, tasks: list[tuple], backend, search, emit: Callable, traceback: bool = False
 ) -> None:
-    """Each of ``tasks`` (scene path, target, overrides, explain, strict) rendered by one of ``jobs``
-    worker processes; ``emit`` gets the outcomes in the tasks' order. On an exception here (a
-    signal), the scenes not started are cancelled and those under way finish and are emitted
-    (their images are complete: every file present has its line), then it propagates."""
+    """``work(index, *task, traceback)`` for each of ``tasks`` in one of ``jobs`` worker processes
+    (each with its own Session), ``emit`` getting the results in the tasks' order. At most
+    ``2 jobs`` tasks are submitted at a time (memory stays bounded). On an exception here (a
+    signal), the tasks not started are cancelled and those under way finish and are emitted (an
+    image they wrote is complete and has its line), then it propagates."""
     import multiprocessing
     from collections import deque
     from concurrent.futures import ProcessPoolExecutor
@@ -137,18 +138,18 @@ def run_in_workers(
     todo = iter(enumerate(tasks))
     try:
         while True:
-            while len(pending) < 2 * jobs:  # bounded: a few scenes queued per worker
+            while len(pending) < 2 * jobs:  # bounded: a few tasks queued per worker
                 item = next(todo, None)
                 if item is None:
                     break
                 index, task = item
-                pending.append(pool.submit(_work, (index, *task, traceback)))
+                pending.append(pool.submit(work, (index, *task, traceback)))
             if not pending:
                 return
-            outcome = pending[0].result()
+            result = pending[0].result()
             with held():  # taken off the queue and emitted together
                 pending.popleft()
-                emit(outcome)
+                emit(result)
     except BaseException:
         for future in pending:
             future.cancel()  # not started: dropped
@@ -162,3 +163,16 @@ def run_in_workers(
         raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def run_in_workers(
+    jobs: int, tasks: list[tuple], backend, search, emit: Callable[[Outcome], None], traceback: bool = False
+) -> None:
+    """Each of ``tasks`` (scene path, target, overrides, explain, strict) rendered and written by
+    one of ``jobs`` worker processes; ``emit`` gets the outcomes in the tasks' order."""
+    in_workers(jobs, _work, tasks, backend, search, emit, traceback)
+
+
+def worker_session():
+    """The Session of this worker process (made by in_workers' initializer)."""
+    return _session

@@ -63,6 +63,46 @@ def _fail(cell: CellResult, exc: Exception, traceback: bool) -> None:
         cell.failed, cell.exit_code = internal_error(exc), 1
 
 
+def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: bool) -> CellResult:
+    """One cell rendered and timed, with its error against its exact reference where asked."""
+    from lighthouse.reference_scene import reference_image
+
+    try:
+        # The first draw of a program also JIT-compiles it on llvmpipe: time warm frames only.
+        drawn = session.draw(scene, coverage=True)  # the errors need each cell's coverage
+        cell.image = np.ascontiguousarray(drawn.image)
+        cell.coverage = drawn.coverage > 0
+        times = []
+        for _ in range(TIMED_FRAMES):
+            t = time.perf_counter()
+            session.render(scene)
+            times.append(time.perf_counter() - t)
+        cell.seconds = float(np.median(times))
+        if reference:
+            ref = reference_image(scene)
+            cell.reference = ref.rgba
+            cell.stats = error_stats(
+                cell.image, ref.rgba, cell.coverage, ref.mask, expected_objects=ref.object_index
+            )
+    except Exception as exc:
+        _fail(cell, exc, traceback)
+    return cell
+
+
+def _cell_work(task) -> CellResult:
+    """A cell in a worker process (lighthouse/render/batch.in_workers): loaded, resolved, rendered."""
+    from lighthouse.render.batch import worker_session
+
+    _, path, cell_sets, cell, reference, traceback = task
+    session = worker_session()
+    try:
+        scene = resolve(load_cell(Path(path), cell_sets)[0], session.resources)
+    except Exception as exc:
+        _fail(cell, exc, traceback)
+        return cell
+    return _render_cell(session, scene, cell, reference, traceback)
+
+
 def _group(index: tuple, base: tuple[int, int]) -> tuple:
     """The cells that share a baseline: the index without the baseline's key."""
     return index[: base[0]] + index[base[0] + 1 :]
@@ -113,12 +153,14 @@ def sweep(
     progress=None,
     traceback: bool = False,
     floats: bool = True,
+    jobs: int = 1,
 ) -> Sweep:
     """Validate every cell first (bad input stops everything), then render them all. ``floats``:
     keep each cell's float image (an EXR sheet); else each cell is reduced to what a PNG sheet
     draws (its 8-bit sRGB tile, its difference map, its error figures) as soon as it is rendered,
-    so memory follows the sheet's pixels, not the cells' floats (issue #12)."""
-    from lighthouse.reference_scene import reference_image, reference_inputs
+    so memory follows the sheet's pixels, not the cells' floats (issue #12). ``jobs`` > 1: the
+    cells rendered (and their references computed) in that many worker processes."""
+    from lighthouse.reference_scene import reference_inputs
 
     varies = [parse_vary(v) for v in vary_options]
     if len({v.key for v in varies}) != len(varies):
@@ -127,12 +169,13 @@ def sweep(
     if diff and base is None and not reference:
         raise SceneError("--diff needs --reference analytic or --baseline key=value")
     result = Sweep(varies)
-    scenes, files = {}, []
+    scenes, files, sets_of = {}, [], {}
     for index in cell_overrides(varies):
         cell_sets = list(overrides) + [
             ("--vary", v.assignment(i)) for v, i in zip(varies, index, strict=True)
         ]
         file, left_out = load_cell(Path(path), cell_sets)
+        sets_of[index] = cell_sets
         files.append(file)
         cell = result.cells[index] = CellResult(
             index, {v.key: v.texts[i] for v, i in zip(varies, index, strict=True)}, left_out=left_out
@@ -157,27 +200,12 @@ def sweep(
     column = 1 if len(varies) > 1 else 0  # the reference column shows the first column's references
     start = time.perf_counter()
     baselines: dict[tuple, np.ndarray] = {}  # the float image of the group's baseline cell, while needed
-    for index, scene in progress(_in_order(scenes, base)) if progress else _in_order(scenes, base):
-        cell = result.cells[index]
-        try:
-            # The first draw of a program also JIT-compiles it on llvmpipe: time warm frames only.
-            drawn = session.draw(scene, coverage=True)  # the errors need each cell's coverage
-            cell.image = np.ascontiguousarray(drawn.image)
-            cell.coverage = drawn.coverage > 0
-            times = []
-            for _ in range(TIMED_FRAMES):
-                t = time.perf_counter()
-                session.render(scene)
-                times.append(time.perf_counter() - t)
-            cell.seconds = float(np.median(times))
-            if reference:
-                ref = reference_image(scene)
-                cell.reference = ref.rgba
-                cell.stats = error_stats(
-                    cell.image, ref.rgba, cell.coverage, ref.mask, expected_objects=ref.object_index
-                )
-        except Exception as exc:
-            _fail(cell, exc, traceback)
+    ordered = _in_order(scenes, base)
+
+    def finish(index: tuple, cell: CellResult) -> None:
+        """A rendered cell's difference map, then (a PNG sheet) its reduction to 8-bit tiles."""
+        nonlocal baselines
+        result.cells[index] = cell
         if diff:
             if base is not None:
                 group = _group(index, base)
@@ -190,5 +218,24 @@ def sweep(
                 cell.diff = difference(cell.image, target).astype(np.float16)
         if not floats:
             _reduce(cell, keep_reference=index[column] == 0)
+
+    shown = iter(progress(ordered)) if progress else iter(ordered)
+    if jobs > 1:
+        tasks = [(str(path), sets_of[index], result.cells[index], reference) for index, _ in ordered]
+
+        def emit(cell: CellResult) -> None:
+            index, _ = next(shown)
+            kept = result.cells[index]
+            cell.left_out, cell.warnings = kept.left_out, kept.warnings
+            finish(index, cell)
+
+        from lighthouse.render.batch import in_workers
+
+        in_workers(jobs, _cell_work, tasks, session.backend, session.search, emit, traceback)
+        for _ in shown:  # the progress bar to its end
+            pass
+    else:
+        for index, scene in shown:
+            finish(index, _render_cell(session, scene, result.cells[index], reference, traceback))
     result.seconds = time.perf_counter() - start
     return result

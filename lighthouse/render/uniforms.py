@@ -54,9 +54,22 @@ GEOMETRY_OPTIONAL: dict[str, str] = {
 
 # Screen space's lighting pass: the forward pass's shading uniforms, the geometry buffer, the tiles.
 _FROM_FORWARD = (
-    "u_eye", "u_view_dir", "u_length_to_world", "u_lights", "u_ka", "u_kd", "u_ks", "u_shininess",
-    "u_blinn_exponent", "u_cel_specular", "u_gooch_cool", "u_gooch_warm", "u_gooch_bya", "u_ramp",
-    "u_ramp_edges", "u_ramp_values",
+    "u_eye",
+    "u_view_dir",
+    "u_length_to_world",
+    "u_lights",
+    "u_ka",
+    "u_kd",
+    "u_ks",
+    "u_shininess",
+    "u_blinn_exponent",
+    "u_cel_specular",
+    "u_gooch_cool",
+    "u_gooch_warm",
+    "u_gooch_bya",
+    "u_ramp",
+    "u_ramp_edges",
+    "u_ramp_values",
 )
 LIGHTING_OPTIONAL: dict[str, str] = {
     **{name: FORWARD_OPTIONAL[name] for name in _FROM_FORWARD},

@@ -23,6 +23,8 @@ _TYPE_WORDS = {
     "bool": "true or false",
     "null": "null",
 }
+
+
 def _model_choices() -> dict[str, tuple[str, ...]]:
     """Choices of every enumerated key, by key name, walked from the model's own types: each
     ``Literal`` field and each tagged union's tag (a light's ``type``, an outline's ``method``).

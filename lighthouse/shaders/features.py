@@ -83,8 +83,16 @@ class Features:
         """Screen space's geometry pass (forward.vert + deferred/geometry.frag): the surface alone,
         so objects of every model and light share its programs."""
         keep = {
-            f"PRECISION_{_macro(self.precision)}", "SPACE_SCREEN", "USE_TWO_SIDED", "USE_ALBEDO_MAP",
-            "USE_VERTEX_COLOR", "SKIP_RENORMALIZE", "POSITION_LOC", "NORMAL_LOC", "UV_LOC", "COLOR_LOC",
+            f"PRECISION_{_macro(self.precision)}",
+            "SPACE_SCREEN",
+            "USE_TWO_SIDED",
+            "USE_ALBEDO_MAP",
+            "USE_VERTEX_COLOR",
+            "SKIP_RENORMALIZE",
+            "POSITION_LOC",
+            "NORMAL_LOC",
+            "UV_LOC",
+            "COLOR_LOC",
             gbuffer_layouts.TABLE[self.gbuffer_layout].macro,
         }
         return {k: v for k, v in self.defines().items() if k in keep}
@@ -93,8 +101,15 @@ class Features:
         """Screen space's lighting pass (fullscreen.vert + deferred/lighting.frag): the model and the
         lights, with the per-tile light lists; none of the surface's inputs (they are stored)."""
         drop = {
-            f"PRECISION_{_macro(self.precision)}", "USE_TWO_SIDED", "USE_ALBEDO_MAP", "USE_VERTEX_COLOR",
-            "SKIP_RENORMALIZE", "POSITION_LOC", "NORMAL_LOC", "UV_LOC", "COLOR_LOC",
+            f"PRECISION_{_macro(self.precision)}",
+            "USE_TWO_SIDED",
+            "USE_ALBEDO_MAP",
+            "USE_VERTEX_COLOR",
+            "SKIP_RENORMALIZE",
+            "POSITION_LOC",
+            "NORMAL_LOC",
+            "UV_LOC",
+            "COLOR_LOC",
         }
         d = {k: v for k, v in self.defines().items() if k not in drop}
         d["USE_LIGHT_TILES"] = None

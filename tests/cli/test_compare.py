@@ -357,3 +357,20 @@ def test_varying_a_key_that_no_cell_can_use_is_refused(capsys, tmp_path):
     assert code == 2
     err = capsys.readouterr().err.strip()
     assert err == "error: --vary shading.cel_specular: not used by gooch (in every cell)"
+
+
+def test_cells_rendered_by_two_worker_processes_are_the_same(session):
+    """compare --jobs 2: each worker process has its own context; the cells' images, references,
+    differences and error figures are those of one process (their times aside)."""
+    varies = ["shading.model=lambert,phong,blinn-phong", "shading.precision=face,fragment"]
+    one, t1 = build(varies, reference="analytic", diff=True)
+    two, t2 = scene_sheet(App(), SPHERE, varies, list(SMALL), None, "analytic", True, None, False, 2)
+    for g1, g2 in zip(one.grids, two.grids, strict=True):
+        for r1, r2 in zip(g1.cells, g2.cells, strict=True):
+            for a, b in zip(r1, r2, strict=True):
+                np.testing.assert_array_equal(a.image, b.image)
+                assert (a.diff is None) == (b.diff is None)
+                if a.diff is not None:
+                    np.testing.assert_array_equal(a.diff, b.diff)
+    strip = lambda t: [{k: v for k, v in c.items() if k != "render_s"} for c in t["cells"]]  # noqa: E731
+    assert strip(t1) == strip(t2) and all(c["error"] for c in t2["cells"])
