@@ -86,6 +86,7 @@ class MeshBuffers:
     def __init__(self, ctx) -> None:
         self.ctx = ctx
         self._meshes: OrderedDict[tuple[int, bool], tuple[MeshData, GpuMesh]] = OrderedDict()
+        self.bytes = 0  # of the buffers held, kept as they are made (a hull's, made later, at eviction)
 
     def get(self, mesh: MeshData, flat: bool) -> GpuMesh:
         key = (id(mesh), flat)
@@ -94,18 +95,15 @@ class MeshBuffers:
             # Keeping the MeshData in the entry pins its id() for the life of the cache.
             entry = (mesh, GpuMesh(self.ctx, unweld(mesh) if flat else mesh))
             self._meshes[key] = entry
+            self.bytes += entry[1].bytes
         self._meshes.move_to_end(key)
         return entry[1]
-
-    @property
-    def bytes(self) -> int:
-        return sum(gpu.bytes for _, gpu in self._meshes.values())
 
     def evict(self, budget: int, keep) -> int:
         """Release the least recently used buffers until ``budget`` bytes remain, never those of
         ``keep`` (meshes); vertex arrays on them must be dropped first (the frame forgets its plans)."""
         kept = {id(m) for m in keep}
-        total, dropped = self.bytes, 0
+        total, dropped = sum(gpu.bytes for _, gpu in self._meshes.values()), 0  # exact (hulls are lazy)
         for key in list(self._meshes):
             if total <= budget:
                 break
@@ -115,6 +113,7 @@ class MeshBuffers:
             total -= gpu.bytes
             gpu.release()
             dropped += 1
+        self.bytes = total
         return dropped
 
     def drop_program(self, program) -> None:
@@ -125,9 +124,12 @@ class MeshBuffers:
         """Release the buffers of every mesh not in ``meshes`` (an edited mesh file's old version)."""
         keep = {id(m) for m in meshes}
         for key in [k for k in self._meshes if k[0] not in keep]:
-            self._meshes.pop(key)[1].release()
+            gpu = self._meshes.pop(key)[1]
+            self.bytes -= gpu.bytes
+            gpu.release()
 
     def release(self) -> None:
         for _, gpu in self._meshes.values():
             gpu.release()
         self._meshes.clear()
+        self.bytes = 0

@@ -13,6 +13,7 @@ class TextureCache:
     def __init__(self, ctx) -> None:
         self.ctx = ctx
         self._textures: OrderedDict[tuple, tuple[object, object]] = OrderedDict()
+        self.bytes = 0  # of every texture held: kept up to date, read after every frame
 
     def ramp(self, table: np.ndarray):
         """A RAMP_SIZE x 1 RGB32F texture of a baked ramp, read with texelFetch (no filtering)."""
@@ -24,6 +25,7 @@ class TextureCache:
             tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
             tex.repeat_x = tex.repeat_y = False
             self._textures[key] = (None, tex)
+            self.bytes += self._bytes(tex)
         self._textures.move_to_end(key)
         return self._textures[key][1]
 
@@ -39,6 +41,7 @@ class TextureCache:
             tex.repeat_x = tex.repeat_y = wrap == "repeat"
             # The image is kept in the entry, so its id() is not reused while the texture lives.
             self._textures[key] = (image, tex)
+            self.bytes += self._bytes(tex)
         self._textures.move_to_end(key)
         return self._textures[key][1]
 
@@ -47,10 +50,6 @@ class TextureCache:
         w, h = tex.size
         per = 4 if tex.dtype == "f4" else 1
         return w * h * tex.components * per * 4 // 3  # with its mipmaps (at most a third more)
-
-    @property
-    def bytes(self) -> int:
-        return sum(self._bytes(tex) for _, tex in self._textures.values())
 
     def evict(self, budget: int, images, ramps) -> int:
         """Release the least recently used textures until ``budget`` bytes remain, never those made
@@ -66,6 +65,7 @@ class TextureCache:
             total -= self._bytes(tex)
             tex.release()
             dropped += 1
+        self.bytes = total
         return dropped
 
     def retain(self, images, ramps) -> None:
@@ -76,9 +76,12 @@ class TextureCache:
             if (key[0] == "albedo" and key[1] not in keep_images) or (
                 key[0] == "ramp" and key[1] not in keep_ramps
             ):
-                self._textures.pop(key)[1].release()
+                tex = self._textures.pop(key)[1]
+                self.bytes -= self._bytes(tex)
+                tex.release()
 
     def release(self) -> None:
         for _, tex in self._textures.values():
             tex.release()
         self._textures.clear()
+        self.bytes = 0
