@@ -12,6 +12,17 @@ from lighthouse.cli.options import progress
 from lighthouse.errors import SceneError
 
 
+def _measure_config(task) -> dict:
+    """One configuration of the built-in suite measured in a worker process (bench --jobs)."""
+    from lighthouse.benchmark.measure import Measurer
+    from lighthouse.render.batch import worker_session
+
+    _, config, frames, _ = task
+    measurer = Measurer(worker_session(), frames)
+    m = measurer.measure_text(config.scene_text(), f"{config.model}/{config.light}/{config.size}")
+    return {**config.as_dict(), **vars(m)}
+
+
 def _bar(items, label: str):
     with progress(items, label, show=lambda c: c.label() if hasattr(c, "label") else "") as bar:
         yield from bar
@@ -38,9 +49,17 @@ def _bar(items, label: str):
 @click.option(
     "--detail-table", is_flag=True, help="Measure the detail: auto table and write it into the package."
 )
+@click.option(
+    "-j",
+    "--jobs",
+    type=click.IntRange(1, 256),
+    default=1,
+    help="Worker processes sharing the built-in suite's configurations (their errors are the same; "
+    "their times are then measured with the workers sharing the cores: default 1).",
+)
 @pass_app
 def command(
-    app: App, scenes: tuple[Path, ...], out: Path, quick: bool, frames: int, detail_table: bool
+    app: App, scenes: tuple[Path, ...], out: Path, quick: bool, frames: int, detail_table: bool, jobs: int
 ) -> None:
     """Measure speed against accuracy: the built-in suite on analytic primitives, or SCENES' methods."""
     from lighthouse.benchmark import extras, report
@@ -65,6 +84,18 @@ def command(
             return
         if scenes:
             rows = scene_rows(session, measurer, list(scenes), lambda c: _bar(c, "configurations"))
+        elif jobs > 1:
+            from lighthouse.render.batch import in_workers
+
+            configs = builtin_suite(quick)
+            shown = iter(_bar(configs, f"configurations ({jobs} processes)"))
+            rows = []
+
+            def emit(row) -> None:
+                next(shown, None)
+                rows.append(row)
+
+            in_workers(jobs, _measure_config, [(c, frames) for c in configs], app.backend, None, emit)
         else:
             rows = []
             for config in _bar(builtin_suite(quick), "configurations"):

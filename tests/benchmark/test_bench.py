@@ -147,3 +147,24 @@ def test_bench_over_a_scene_sweeps_its_methods(tmp_path):
     assert all(r["model"] == "blinn-phong" and r["rmse_steps"] is not None for r in rows)
     frag = sorted((r for r in rows if r["precision"] == "fragment"), key=lambda r: r["detail"])
     assert frag[0]["rmse_steps"] > frag[-1]["rmse_steps"]
+
+
+def test_bench_jobs_measure_the_same_errors_in_worker_processes(session):
+    """bench --jobs: the built-in suite's configurations shared by worker processes give the same
+    rows (in order) and the same errors as one process; only the times differ."""
+    from lighthouse.benchmark.measure import Measurer
+    from lighthouse.cli.bench import _measure_config
+    from lighthouse.render.batch import in_workers
+
+    configs = builtin_suite(quick=True)[:4]
+    serial = Measurer(session, 1)
+    alone = [
+        {**c.as_dict(), **vars(serial.measure_text(c.scene_text(), f"{c.model}/{c.light}/{c.size}"))}
+        for c in configs
+    ]
+    rows: list = []
+    in_workers(2, _measure_config, [(c, 1) for c in configs], None, None, rows.append)
+    assert [r["model"] for r in rows] == [r["model"] for r in alone]
+    for a, b in zip(alone, rows, strict=True):
+        assert a["rmse_steps"] == pytest.approx(b["rmse_steps"], abs=1e-9) and a["triangles"] == b["triangles"]
+        assert b["draw_ms"] > 0
