@@ -21,6 +21,24 @@ from dataclasses import dataclass
 from typing import Any
 
 DEPTH = 2  # images waiting beside the one being written: enough to overlap, measured in the bench
+TRIM_EVERY = 16  # images between returns of freed heap memory to the system (glibc's malloc_trim)
+
+
+def _malloc_trim():
+    """glibc's malloc_trim, or None elsewhere. Freed images and compression buffers stay in the
+    process's heap otherwise: a batch's peak memory crept up 3 MB a hundred scenes (146 MB at 10,
+    153 at 300) with the Python heap flat; trimmed every 16 images, 143 and 146 MB."""
+    import ctypes
+    import ctypes.util
+
+    try:
+        name = ctypes.util.find_library("c")
+        trim = ctypes.CDLL(name).malloc_trim if name else None
+    except (OSError, AttributeError):
+        return None
+    if trim is not None:
+        trim.argtypes, trim.restype = [ctypes.c_size_t], ctypes.c_int
+    return trim
 
 
 @dataclass
@@ -38,6 +56,8 @@ class ImageWriter:
         self._thread: threading.Thread | None = None
         self._cancelled = threading.Event()
         self.in_flight = 0  # submitted and not yet taken back by finished()
+        self._since_trim = 0
+        self._trim = _malloc_trim()
         self.most_in_flight = 0  # the largest in_flight seen (the bounded-queue test reads it)
 
     def _run(self) -> None:
@@ -72,6 +92,10 @@ class ImageWriter:
                 break
             self.in_flight -= 1
             out.append(done)
+        self._since_trim += len(out)
+        if self._trim is not None and self._since_trim >= TRIM_EVERY:
+            self._since_trim = 0
+            self._trim(0)
         return out
 
     def close(self, cancel: bool = False) -> list[Done]:
