@@ -38,14 +38,15 @@ def assert_complete_pngs(folder: Path, printed: list[str], size: tuple[int, int]
             im.load()  # a truncated file fails here
 
 
+@pytest.mark.parametrize("jobs", ["1", "2"], ids=["background writer", "two worker processes"])
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
-def test_a_signal_mid_batch_leaves_only_complete_images(tmp_path, signum):
+def test_a_signal_mid_batch_leaves_only_complete_images(tmp_path, signum, jobs):
     scenes = tmp_path / "scenes"
     scenes.mkdir()
     for i in range(BATCH):
         shutil.copy(SCENE, scenes / f"s{i:02}.yaml")
     out = tmp_path / "out"
-    args = ["render", *sorted(map(str, scenes.iterdir())), "-o", str(out), *SLOW]
+    args = ["render", *sorted(map(str, scenes.iterdir())), "-o", str(out), *SLOW, "--jobs", jobs]
     proc = subprocess.Popen(
         [sys.executable, "-m", "lighthouse", *args],
         stdout=subprocess.PIPE,
