@@ -52,22 +52,24 @@ def test_no_more_than_depth_wait_and_submit_blocks():
 def test_cancel_finishes_the_write_under_way_and_drops_the_rest():
     w = ImageWriter(depth=4)
     ran = []
-    gate = threading.Event()
+    gate, started = threading.Event(), threading.Event()
 
     def job(i):
         if i == 0:
+            started.set()
             gate.wait(5)
         ran.append(i)
         return i
 
     for i in range(4):
         w.submit(i, lambda i=i: job(i))
+    assert started.wait(5)  # the first is under way (not merely queued) when the cancel comes
     threading.Timer(0.2, gate.set).start()
     done = w.close(cancel=True)
     assert ran == [0] and [d.key for d in done] == [0]
 
 
-@pytest.mark.parametrize("count", [12])
+@pytest.mark.parametrize("count", [8])
 def test_a_batch_keeps_a_bounded_number_of_images_in_flight(tmp_path, monkeypatch, count):
     """render's writer never holds more than its depth waiting, whatever the batch's length."""
     from lighthouse.output import writer as writer_module
@@ -77,7 +79,7 @@ def test_a_batch_keeps_a_bounded_number_of_images_in_flight(tmp_path, monkeypatc
 
     def submit(self, key, job):
         def slow():
-            time.sleep(0.02)  # slower than rendering a tiny scene: the queue fills
+            time.sleep(0.15)  # far slower than rendering a 16x16 scene, even on a loaded machine: it fills
             return job()
 
         real_submit(self, key, slow)
