@@ -64,6 +64,8 @@ readme-images: setup
 		--reference analytic --size 176x176 -o docs/images/sheet_models.png
 	$(LH) compare scenes/light_point.yaml --vary 'lights[0]={type: point, position: [0.8, 1.2, 0.6], attenuation: [1, 0.2, 0.6]},{type: directional, direction: [-1, -2, -1]},{type: spot, position: [0, 3, 0], direction: [0, -1, 0]}' \
 		--size 256x192 -o docs/images/sheet_lights.png
+	$(BIN)/python -c "import lighthouse; lighthouse.render('scenes/reference_sphere.yaml', size=(256, 256), \
+		set={'shading.model': 'phong', 'objects[0].material.shininess': 64}).save('docs/images/api_sphere.png')"
 	$(LH) compare scenes/world.yaml --vary shading.space=object,world,eye,screen --set render.samples=1 \
 		--baseline shading.space=eye --diff --size 240x180 -o docs/images/sheet_spaces.png
 	$(LH) compare scenes/toon_sphere.yaml --vary shading.model=cel,gooch,cel-gooch,blinn-phong \

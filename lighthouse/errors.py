@@ -10,9 +10,23 @@ class LighthouseError(Exception):
 
 
 class SceneError(LighthouseError):
-    """Bad input: a scene file, a --set override or a referenced file is wrong."""
+    """Bad input: a scene file, a --set override or a referenced file is wrong. Where the error has
+    a place, ``path`` (the scene file, or its name), ``line`` and ``col`` (1-based, None for a value
+    from --set or a dict) and ``key`` (the key path, as ``objects[0].material.ks``) say where."""
 
     exit_code = 2
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        path: str | None = None,
+        line: int | None = None,
+        col: int | None = None,
+        key: str | None = None,
+    ) -> None:
+        super().__init__(message)
+        self.path, self.line, self.col, self.key = path, line, col, key
 
 
 class ShaderError(LighthouseError):

@@ -49,7 +49,17 @@ class Source:
     def error(self, path: KeyPath, message: str, at_key: bool = False) -> SceneError:
         loc = self.where(path, at_key)
         prefix = f"{format_path(path)}: " if path else ""
-        return SceneError(f"{loc}: {prefix}{message}")
+        line = col = None
+        table = self.keys if at_key else self.values
+        p = tuple(path)
+        while p not in table and p not in self.values and p:
+            p = p[:-1]
+        mark = table.get(p) or self.values.get(p)
+        if isinstance(mark, tuple):
+            line, col = mark
+        return SceneError(
+            f"{loc}: {prefix}{message}", path=self.name, line=line, col=col, key=format_path(path) or None
+        )
 
 
 class _Bounded:
@@ -217,13 +227,19 @@ def _parse(text: str, name: str, src: Source | None, root: KeyPath, loader_class
         line = text.count("\n", 0, exc.position) + 1
         col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
         raise SceneError(
-            f"{name}:{line}:{col}: invalid YAML: control character #x{exc.character:04x} is not allowed"
+            f"{name}:{line}:{col}: invalid YAML: control character #x{exc.character:04x} is not allowed",
+            path=name,
+            line=line,
+            col=col,
         ) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{name}:{mark.line + 1}:{mark.column + 1}" if mark else name
         raise SceneError(
-            f"{where}: invalid YAML: {limits.cut(str(exc.problem or exc.context), 200)}"
+            f"{where}: invalid YAML: {limits.cut(str(exc.problem or exc.context), 200)}",
+            path=name,
+            line=mark.line + 1 if mark else None,
+            col=mark.column + 1 if mark else None,
         ) from None
     except yaml.YAMLError as exc:
         raise SceneError(f"{name}: invalid YAML: {limits.cut(str(exc).splitlines()[0], 200)}") from None
