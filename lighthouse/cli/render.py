@@ -15,6 +15,7 @@ from lighthouse.cli.options import glsl_option, progress, set_option
 from lighthouse.errors import LighthouseError, SceneError, internal_error
 from lighthouse.output.formats import NAMES
 from lighthouse.output.targets import Target, output_targets
+from lighthouse.shards import COUNT_VARIABLE, parse_shard, select
 from lighthouse.signals import held
 
 # --jobs when not given: 2 processes (where there are 2 cores) for batches of 8 scenes or more.
@@ -146,6 +147,14 @@ def _scene_format(path: Path, overrides) -> str | None:
     f"{JOBS_DEFAULT} for {JOBS_MIN_SCENES} scenes or more, else 1); the images are those of --jobs 1.",
 )
 @click.option(
+    "--shard",
+    default=None,
+    metavar="K/N",
+    help="Render the K-th (0-based) of N disjoint parts of the batch (by scene path); auto/N or auto: "
+    "the part of this Slurm array task or Kubernetes indexed job (a Slurm array task picks its own "
+    f"part without the option). Env for Kubernetes' count: {COUNT_VARIABLE}.",
+)
+@click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
 @pass_app
@@ -160,6 +169,7 @@ def command(
     explain: bool,
     strict: bool,
     jobs: int | None,
+    shard: str | None,
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
@@ -169,7 +179,15 @@ def command(
     from lighthouse.shaders import search_path
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
-    targets = output_paths(list(scenes), out, fmt, overrides)
+    targets = output_paths(list(scenes), out, fmt, overrides)  # the whole batch's: parts never collide
+    part = parse_shard(shard)
+    if part is not None:
+        chosen = select([str(s) for s in scenes], part)
+        if explain:
+            click.echo(part.describe(len(chosen), len(scenes)))
+        scenes, targets = tuple(scenes[i] for i in chosen), [targets[i] for i in chosen]
+        if not scenes:
+            return
     search = search_path(glsl_dir) if glsl_dir else None
     start = time.perf_counter()
     jobs = min(jobs or default_jobs(len(scenes)), len(scenes))

@@ -143,7 +143,8 @@ def in_workers(
                 if item is None:
                     break
                 index, task = item
-                pending.append(pool.submit(work, (index, *task, traceback)))
+                with held():  # submitted and remembered together: a signal between would lose it
+                    pending.append(pool.submit(work, (index, *task, traceback)))
             if not pending:
                 return
             result = pending[0].result()
@@ -151,15 +152,13 @@ def in_workers(
                 pending.popleft()
                 emit(result)
     except BaseException:
-        for future in pending:
-            future.cancel()  # not started: dropped
         with held():
+            # What has not started is dropped; what has finishes (its image complete); then each
+            # finished one is emitted in order, so every image written has its line.
+            pool.shutdown(wait=True, cancel_futures=True)
             for future in pending:
-                if not future.cancelled():
-                    try:
-                        emit(future.result())
-                    except Exception:
-                        continue
+                if future.done() and not future.cancelled() and future.exception() is None:
+                    emit(future.result())
         raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
