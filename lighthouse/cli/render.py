@@ -72,10 +72,12 @@ def default_jobs(scenes: int) -> int:
     return JOBS_DEFAULT if scenes >= JOBS_MIN_SCENES else 1
 
 
-def _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search) -> None:
+def _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search, skip_existing) -> None:
     from lighthouse.render.batch import run_in_workers
 
-    tasks = [(s, t, overrides, explain, strict) for s, (t, _) in zip(scenes, targets, strict=True)]
+    tasks = [
+        (s, t, overrides, explain, strict, skip_existing) for s, (t, _) in zip(scenes, targets, strict=True)
+    ]
     with progress(tasks, f"rendering ({jobs} processes)") as bar:
         counted = iter(bar)
 
@@ -147,6 +149,13 @@ def _scene_format(path: Path, overrides) -> str | None:
     f"{JOBS_DEFAULT} for {JOBS_MIN_SCENES} scenes or more, else 1); the images are those of --jobs 1.",
 )
 @click.option(
+    "--skip-existing",
+    is_flag=True,
+    help="Keep an output that already holds this scene's hash (its settings, GLSL, the files it "
+    "read and the version): a batch resumed after a crash or a preempted array task renders only "
+    "what is missing or changed.",
+)
+@click.option(
     "--shard",
     default=None,
     metavar="K/N",
@@ -169,6 +178,7 @@ def command(
     explain: bool,
     strict: bool,
     jobs: int | None,
+    skip_existing: bool,
     shard: str | None,
     verbose: bool,
 ) -> None:
@@ -192,7 +202,7 @@ def command(
     start = time.perf_counter()
     jobs = min(jobs or default_jobs(len(scenes)), len(scenes))
     if jobs > 1:
-        _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search)
+        _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search, skip_existing)
         if verbose:
             click.echo(
                 f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s; {jobs} worker processes",
@@ -231,7 +241,9 @@ def command(
             with progress(items, "rendering") as bar:
                 for scene_path, (target, _) in bar:
                     try:
-                        prepared = prepare(session, scene_path, target, overrides, explain, strict)
+                        prepared = prepare(
+                            session, scene_path, target, overrides, explain, strict, skip_existing
+                        )
                         for w in prepared.warnings:
                             app.warn(w)
                         if prepared.explained:

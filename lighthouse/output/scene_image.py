@@ -31,9 +31,10 @@ def png_request(scene, fmt: str) -> tuple[str, bool] | None:
     return (scene.render.encoding, has_alpha(scene.render)) if fmt == "png" else None
 
 
-def write_scene_pixels(scene, pixels: np.ndarray, path: Path) -> None:
-    """The GPU-encoded 8-bit pixels of ``scene`` as its PNG, with its settings and zlib level."""
-    save_png(pixels, path, settings_text(scene), scene.render.png_compression)
+def write_scene_pixels(scene, pixels: np.ndarray, path: Path, text: dict | None = None) -> None:
+    """The GPU-encoded 8-bit pixels of ``scene`` as its PNG, with its settings (``text``: these
+    chunks instead) and zlib level."""
+    save_png(pixels, path, settings_text(scene) if text is None else text, scene.render.png_compression)
 
 
 def write_scene_image(

@@ -25,11 +25,22 @@ class Prepared:
     warnings: list[str]
     explained: list[str]
     write: Callable[[], Path]  # writes the image; returns the path written
+    skipped: bool = False  # --skip-existing: the output already holds this scene's hash
 
 
-def prepare(session, scene_path: Path, target: Target, overrides, explain: bool, strict: bool) -> Prepared:
-    """Load and render one scene; the image is written by the returned job."""
+def prepare(
+    session,
+    scene_path: Path,
+    target: Target,
+    overrides,
+    explain: bool,
+    strict: bool,
+    skip_existing: bool = False,
+) -> Prepared:
+    """Load and render one scene; the image is written by the returned job. ``skip_existing``: an
+    output that already holds the scene's hash (lighthouse/output/fingerprint.py) is kept."""
     from lighthouse import __version__
+    from lighthouse.output.fingerprint import KEY, scene_hash, written_hash
     from lighthouse.output.images import not_finite, write_image
     from lighthouse.output.scene_image import has_alpha, png_request, settings_text, write_scene_pixels
 
@@ -41,6 +52,9 @@ def prepare(session, scene_path: Path, target: Target, overrides, explain: bool,
 
         explained = explain_lines(scene)
     path, chosen = target.final(scene.render.format)
+    digest = scene_hash(scene, session.search)
+    if skip_existing and written_hash(path) == digest:
+        return Prepared(warnings, explained, lambda: path, skipped=True)
     request = png_request(scene, chosen)
     drawn = session.draw(scene, encode=request)  # 8-bit PNG: encoded on the GPU, bytes read back
     empty = session.nothing_visible(scene)
@@ -52,9 +66,11 @@ def prepare(session, scene_path: Path, target: Target, overrides, explain: bool,
         if not drawn.finite:
             raise RenderError(not_finite(path))
         pixels = drawn.pixels
-        return Prepared(warnings, explained, lambda: (write_scene_pixels(scene, pixels, path), path)[1])
+        text = {**settings_text(scene), KEY: digest}
+        return Prepared(warnings, explained, lambda: (write_scene_pixels(scene, pixels, path, text), path)[1])
     r, image = scene.render, drawn.image
     text = settings_text(scene) if chosen == "png" else {"lighthouse": __version__}
+    text[KEY] = digest
 
     def write() -> Path:
         write_image(image, path, chosen, r.encoding, has_alpha(r), text, r.png_compression)
@@ -97,10 +113,10 @@ def _start_worker(backend, search) -> None:
 
 
 def _work(task) -> Outcome:
-    index, scene_path, target, overrides, explain, strict, traceback = task
+    index, scene_path, target, overrides, explain, strict, skip_existing, traceback = task
     out = Outcome(index)
     try:
-        prepared = prepare(_session, scene_path, target, overrides, explain, strict)
+        prepared = prepare(_session, scene_path, target, overrides, explain, strict, skip_existing)
         out.warnings, out.explained = prepared.warnings, prepared.explained
         out.path = str(prepared.write())
     except Exception as exc:  # reported by the parent, the batch goes on
