@@ -1,12 +1,12 @@
 """lighthouse: YAML scenes rendered headless with the classic lighting models of the lecture.
 
-The Python API (lighthouse/api.py): ``render``, ``reference``, ``Session``, ``Image``, ``load``
-and the errors, imported on first use so that the command line starts without them.
+The Python API (lighthouse/api.py): ``render``, ``reference``, ``compare``, ``Session``, ``Image``,
+``Sheet``, ``load`` and the errors, imported on first use so that the command line starts without them.
 """
 
 __version__ = "0.1.0"
 
-_API = ("Image", "Session", "load", "reference", "render")
+_API = ("Image", "Session", "Sheet", "compare", "load", "reference", "render")
 _ERRORS = ("LighthouseError", "SceneError", "ShaderError", "ContextError", "RenderError")
 __all__ = [*_API, *_ERRORS, "__version__"]
 

@@ -227,6 +227,67 @@ class Session:
         self.close()
 
 
+class Sheet:
+    """A comparison sheet: ``image`` (H, W, 3) uint8 as ``lighthouse compare`` draws it, ``table`` the
+    cells' settings, times and errors (its --json), ``save(path)`` (PNG), ``_repr_png_``."""
+
+    def __init__(self, sheet, table: dict) -> None:
+        self._sheet, self.table = sheet, table
+        self._image: np.ndarray | None = None
+
+    @property
+    def image(self) -> np.ndarray:
+        if self._image is None:
+            from lighthouse.output.sheet import draw
+
+            self._image = draw(self._sheet)
+        return self._image
+
+    def save(self, path: str | Path) -> Path:
+        from lighthouse.output.sheet_file import write_sheet
+
+        path = Path(path)
+        write_sheet(self._sheet, path, "exr" if path.suffix.lower() == ".exr" else "png")
+        return path
+
+    def _repr_png_(self) -> bytes:
+        from PIL import Image as PILImage
+
+        buffer = io.BytesIO()
+        PILImage.fromarray(self.image).save(buffer, format="PNG")
+        return buffer.getvalue()
+
+
+def compare(
+    scene: str | Path,
+    vary: Mapping[str, Sequence[Any]],
+    *,
+    reference: bool = False,
+    diff: bool = False,
+    baseline: tuple[str, Any] | None = None,
+    set=None,
+    size=None,
+    session: Session | None = None,
+) -> Sheet:
+    """The comparison sheet of the scene file ``scene`` at every combination of ``vary``'s values
+    (key path -> values), as ``lighthouse compare`` makes it: ``reference`` adds the exact
+    reference and each cell's error, ``diff`` the difference maps (to the reference, or to the
+    ``baseline`` = (key, value) cell)."""
+    from lighthouse.render.comparison import sweep_sheet
+    from lighthouse.render.sweep import sweep
+
+    if not isinstance(scene, (str, Path)) or not _names_a_file(str(scene)):
+        raise TypeError("compare takes a scene file's path (render takes strings and dicts)")
+    varies = [f"{key}={','.join(json.dumps(v) for v in values)}" for key, values in vary.items()]
+    base = None if baseline is None else f"{baseline[0]}={json.dumps(baseline[1])}"
+    inner = (session or _session())._session
+    result = sweep(
+        inner, Path(scene), varies, _overrides(set, size), reference, diff, base, None, False, True
+    )
+    sheet, table = sweep_sheet(result, inner.gpu_info(), Path(scene), "analytic" if reference else None)
+    return Sheet(sheet, table)
+
+
 _default: Session | None = None
 
 
@@ -251,4 +312,14 @@ def reference(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | N
     return _session().reference(scene, set=set, size=size, base_dir=base_dir)
 
 
-__all__ = ["Image", "LighthouseError", "SceneError", "Session", "load", "reference", "render"]
+__all__ = [
+    "Image",
+    "LighthouseError",
+    "SceneError",
+    "Session",
+    "Sheet",
+    "compare",
+    "load",
+    "reference",
+    "render",
+]

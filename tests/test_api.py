@@ -132,3 +132,24 @@ def test_the_readmes_python_examples_run_as_written(tmp_path, monkeypatch, capsy
     commented = [m.strip() for m in re.findall(r"print\(.*\)\s+# (.*)", "\n".join(blocks))]
     assert printed == commented
     assert (tmp_path / "sphere.png").is_file() and (tmp_path / "lambert.png").is_file()
+
+
+def test_compare_gives_the_clis_sheet_and_table(tmp_path):
+    """lighthouse.compare: the same cells, errors and layout as ``lighthouse compare --json``."""
+    import json
+
+    scene = ROOT / "scenes" / "reference_sphere.yaml"
+    sheet = lighthouse.compare(
+        scene, {"shading.model": ["lambert", "phong"]}, reference=True, diff=True, size=(48, 48)
+    )
+    out = tmp_path / "cli.png"
+    args = ["compare", str(scene), "--vary", "shading.model=lambert,phong", "--reference", "analytic"]
+    assert run_cli(*args, "--diff", "--size", "48x48", "--json", "-o", str(out)) == 0
+    cli = json.loads(out.with_suffix(".json").read_text())
+    strip = lambda t: [{k: v for k, v in c.items() if k != "render_s"} for c in t["cells"]]  # noqa: E731
+    assert strip(sheet.table) == strip(cli) and all(c["error"] for c in cli["cells"])
+    with PILImage.open(out) as im:
+        assert im.size == (sheet.image.shape[1], sheet.image.shape[0])
+    assert sheet.save(tmp_path / "api.png").is_file() and sheet._repr_png_()[:4] == b"\x89PNG"
+    with pytest.raises(TypeError):
+        lighthouse.compare("objects: [{mesh: sphere}]", {"shading.model": ["phong"]})
