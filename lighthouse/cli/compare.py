@@ -66,14 +66,20 @@ from lighthouse.output.formats import NAMES, format_of_suffix
     help="Worker processes rendering the cells (and computing their references); the cells' times "
     "are then measured with the workers sharing the cores (default 1: times alone).",
 )
+@click.option(
+    "--shard",
+    default=None,
+    metavar="K/N",
+    help="Render the K-th (0-based) of N parts of the cells (auto: this array task's) and write them "
+    "as <sheet stem>.part-K-of-N.npz; lighthouse merge joins the parts into the sheet.",
+)
 @set_option
 @pass_app
-def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, jobs, sets) -> None:
+def command(
+    app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, jobs, shard, sets
+) -> None:
     """Compare SCENE across --vary settings, or image files A.png B.exr ..., in one sheet."""
-    from lighthouse.output.atomic import atomic_path
-    from lighthouse.output.sheet_file import write_sheet
     from lighthouse.output.targets import Target, check_replaceable, file_target
-    from lighthouse.signals import held
 
     files = [p for p in inputs if format_of_suffix(p.suffix)]
     if files and len(files) != len(inputs):
@@ -96,15 +102,104 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
     json_path = sheet_path.with_suffix(".json") if as_json else None
     if json_path is not None:
         check_replaceable(json_path)
+    part = None
+    if shard is not None or not files:
+        from lighthouse.shards import parse_shard
+
+        part = parse_shard(shard)
     if files:
         from lighthouse.render.comparison import file_sheet
 
+        if shard is not None:
+            raise SceneError("--shard splits a scene's cells, not image files")
         sheet, table = file_sheet(files, diff, baseline)
+    elif part is not None:
+        written = scene_part(
+            app,
+            inputs[0],
+            list(varies),
+            list(sets),
+            size,
+            reference,
+            diff,
+            baseline,
+            chosen == "exr",
+            jobs,
+            part,
+            sheet_path,
+        )
+        click.echo(str(written))
+        return
     else:
         sheet, table = scene_sheet(
             app, inputs[0], list(varies), list(sets), size, reference, diff, baseline, chosen == "exr", jobs
         )
-    with held():  # a signal once the sheet is written waits for its table too
+    publish(app, sheet, table, sheet_path, chosen, json_path)
+
+
+def _sweep(
+    app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats, jobs, part=None
+):
+    """(the sweep's result, the renderer's description, the overrides): the cells rendered."""
+    from lighthouse.cli.render import parse_size
+    from lighthouse.render import Session
+    from lighthouse.render.sweep import sweep
+
+    overrides = sets + ([f"render.size={parse_size(size)}"] if size else [])
+
+    def cells(items):
+        with progress(items, "cells") as bar:
+            yield from bar
+
+    with Session(app.backend) as session:
+        result = sweep(
+            session, scene_path, varies, overrides, reference is not None, diff, baseline, cells,
+            app.traceback, floats, jobs, part,
+        )  # fmt: skip
+        info = session.gpu_info()
+    for w in dict.fromkeys(w for c in result.cells.values() for w in c.warnings):
+        app.warn(w)
+    return result, info, overrides
+
+
+def scene_part(
+    app, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs, part, sheet_path
+):
+    """One part of an array job's comparison: its cells rendered, written for lighthouse merge."""
+    from lighthouse.render.sweep_parts import part_path, write_part
+
+    result, info, overrides = _sweep(
+        app, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs, part
+    )
+    meta = {
+        "scene": str(Path(scene_path).resolve()),
+        "varies": varies,
+        "overrides": [str(o) for o in overrides],
+        "reference": reference is not None,
+        "diff": diff,
+        "baseline": baseline,
+        "shard": [part.index, part.count],
+    }
+    return write_part(result, part_path(sheet_path, part.index, part.count), meta, info)
+
+
+def scene_sheet(
+    app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False, jobs: int = 1
+):
+    from lighthouse.render.comparison import sweep_sheet
+
+    result, info, _ = _sweep(app, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs)
+    return sweep_sheet(result, info, scene_path, reference)
+
+
+def publish(app: App, sheet, table: dict, sheet_path: Path, chosen: str, json_path: Path | None) -> None:
+    """The sheet and its table written (a signal once the sheet is written waits for its table),
+    their paths printed, and each failed cell an error (exit 1: the sheet has its error tile)."""
+    from lighthouse.output.atomic import atomic_path
+    from lighthouse.output.sheet_file import write_sheet
+    from lighthouse.signals import held
+
+    with held():
         write_sheet(sheet, sheet_path, chosen)
         click.echo(str(sheet_path))
         if json_path is not None:
@@ -115,38 +210,4 @@ def command(app: App, inputs, varies, reference, diff, baseline, out, fmt, as_js
     for c in failed:
         app.error(f"cell {c['label']}: {c['failed']}")
     if failed:
-        app.fail(1)  # the sheet was written, with an error tile per failed cell (its status in the JSON)
-
-
-def scene_sheet(
-    app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False, jobs: int = 1
-):
-    from lighthouse.cli.render import parse_size
-    from lighthouse.render import Session
-    from lighthouse.render.comparison import sweep_sheet
-    from lighthouse.render.sweep import sweep
-
-    overrides = sets + ([f"render.size={parse_size(size)}"] if size else [])
-    with Session(app.backend) as session:
-
-        def cells(items):
-            with progress(items, "cells") as bar:
-                yield from bar
-
-        result = sweep(
-            session,
-            scene_path,
-            varies,
-            overrides,
-            reference is not None,
-            diff,
-            baseline,
-            cells,
-            app.traceback,
-            floats,
-            jobs,
-        )
-        info = session.gpu_info()
-    for w in dict.fromkeys(w for c in result.cells.values() for w in c.warnings):
-        app.warn(w)
-    return sweep_sheet(result, info, scene_path, reference)
+        app.fail(1)

@@ -103,6 +103,18 @@ def _cell_work(task) -> CellResult:
     return _render_cell(session, scene, cell, reference, traceback)
 
 
+def part_cells(indices: list[tuple], base, shard) -> set[tuple]:
+    """The cells of ``shard`` (lighthouse/shards.py): rank mod N in the cells' order, or with a
+    baseline whole groups (a difference map needs its baseline's floats in the same process)."""
+    if shard is None:
+        return set(indices)
+    if base is None:
+        return {i for rank, i in enumerate(indices) if rank % shard.count == shard.index}
+    groups = list(dict.fromkeys(_group(i, base) for i in indices))
+    chosen = {g for rank, g in enumerate(groups) if rank % shard.count == shard.index}
+    return {i for i in indices if _group(i, base) in chosen}
+
+
 def _group(index: tuple, base: tuple[int, int]) -> tuple:
     """The cells that share a baseline: the index without the baseline's key."""
     return index[: base[0]] + index[base[0] + 1 :]
@@ -154,6 +166,7 @@ def sweep(
     traceback: bool = False,
     floats: bool = True,
     jobs: int = 1,
+    shard=None,
 ) -> Sweep:
     """Validate every cell first (bad input stops everything), then render them all. ``floats``:
     keep each cell's float image (an EXR sheet); else each cell is reduced to what a PNG sheet
@@ -200,7 +213,8 @@ def sweep(
     column = 1 if len(varies) > 1 else 0  # the reference column shows the first column's references
     start = time.perf_counter()
     baselines: dict[tuple, np.ndarray] = {}  # the float image of the group's baseline cell, while needed
-    ordered = _in_order(scenes, base)
+    mine = part_cells(list(result.cells), base, shard)
+    ordered = [item for item in _in_order(scenes, base) if item[0] in mine]
 
     def finish(index: tuple, cell: CellResult) -> None:
         """A rendered cell's difference map, then (a PNG sheet) its reduction to 8-bit tiles."""
@@ -238,4 +252,6 @@ def sweep(
         for index, scene in shown:
             finish(index, _render_cell(session, scene, result.cells[index], reference, traceback))
     result.seconds = time.perf_counter() - start
+    if shard is not None:  # a part of an array job: its cells alone (render/sweep_parts.py)
+        result.cells = {i: c for i, c in result.cells.items() if i in mine}
     return result

@@ -1,0 +1,42 @@
+"""``lighthouse merge``: the parts of an array job's comparison (``compare --shard K/N``) joined into
+its sheet and table, as one ``compare`` would have made them (lighthouse/render/sweep_parts.py)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from lighthouse.cli.app import App, pass_app
+from lighthouse.output.formats import NAMES
+
+
+@click.command("merge")
+@click.argument("parts", nargs=-1, required=True, type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    "out",
+    type=click.Path(path_type=Path, dir_okay=False),
+    required=True,
+    help="The sheet (.png labelled, .exr the raw linear grid).",
+)
+@click.option("--format", "fmt", type=click.Choice(NAMES), default=None, help="Override the suffix's format.")
+@click.option(
+    "--json", "as_json", is_flag=True, help="Write the cell table beside the sheet, as compare --json."
+)
+@pass_app
+def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_json: bool) -> None:
+    """Join PARTS (compare --shard K/N's .npz files, every part once) into one sheet."""
+    from lighthouse.cli.compare import publish
+    from lighthouse.output.targets import check_replaceable, file_target
+    from lighthouse.render.comparison import sweep_sheet
+    from lighthouse.render.sweep_parts import merge
+
+    sheet_path, chosen = file_target(out, fmt).final("png")
+    json_path = sheet_path.with_suffix(".json") if as_json else None
+    if json_path is not None:
+        check_replaceable(json_path)
+    result, info, scene, reference = merge(list(parts))
+    sheet, table = sweep_sheet(result, info, scene, reference)
+    publish(app, sheet, table, sheet_path, chosen, json_path)
