@@ -57,9 +57,23 @@ def _bar(items, label: str):
     help="Worker processes sharing the built-in suite's configurations (their errors are the same; "
     "their times are then measured with the workers sharing the cores: default 1).",
 )
+@click.option(
+    "--shard",
+    default=None,
+    metavar="K/N",
+    help="Measure the K-th (0-based) of N parts of the built-in suite (auto: this array task's; the "
+    "extras in part 0) and write bench.part-K-of-N.json; lighthouse merge joins the parts.",
+)
 @pass_app
 def command(
-    app: App, scenes: tuple[Path, ...], out: Path, quick: bool, frames: int, detail_table: bool, jobs: int
+    app: App,
+    scenes: tuple[Path, ...],
+    out: Path,
+    quick: bool,
+    frames: int,
+    detail_table: bool,
+    jobs: int,
+    shard: str | None,
 ) -> None:
     """Measure speed against accuracy: the built-in suite on analytic primitives, or SCENES' methods."""
     from lighthouse.benchmark import extras, report
@@ -73,6 +87,13 @@ def command(
             f"-o {out}: bench writes bench.csv, bench.json and bench.png into a folder, not a file name "
             f"(e.g. -o {out.with_suffix('')}/)"
         )
+    from lighthouse.shards import parse_shard
+
+    part = parse_shard(shard) if not detail_table else None
+    if part is not None and scenes:
+        raise SceneError("--shard splits the built-in suite's configurations, not SCENES")
+    configs = builtin_suite(quick)
+    ranks = [r for r in range(len(configs)) if part is None or r % part.count == part.index]
     with Session(app.backend) as session:
         meta = report.machine(session.frame.gpu.info())
         measurer = Measurer(session, frames)
@@ -87,20 +108,26 @@ def command(
         elif jobs > 1:
             from lighthouse.render.batch import in_workers
 
-            configs = builtin_suite(quick)
-            shown = iter(_bar(configs, f"configurations ({jobs} processes)"))
+            mine = [configs[r] for r in ranks]
+            shown = iter(_bar(mine, f"configurations ({jobs} processes)"))
             rows = []
 
             def emit(row) -> None:
                 next(shown, None)
                 rows.append(row)
 
-            in_workers(jobs, _measure_config, [(c, frames) for c in configs], app.backend, None, emit)
+            in_workers(jobs, _measure_config, [(c, frames) for c in mine], app.backend, None, emit)
         else:
             rows = []
-            for config in _bar(builtin_suite(quick), "configurations"):
+            for config in _bar([configs[r] for r in ranks], "configurations"):
                 m = measurer.measure_text(config.scene_text(), f"{config.model}/{config.light}/{config.size}")
                 rows.append({**config.as_dict(), **vars(m)})
+        if part is not None:
+            for rank, row in zip(ranks, rows, strict=True):
+                row["rank"] = rank  # the suite's order, for the merge
+            if part.index != 0:  # the extras are measured once, in part 0
+                click.echo(str(write_bench_part(out, part, quick, meta, rows, None)))
+                return
         more = {
             "cel": extras.cel_methods(measurer, 256 if quick else 512),
             "outlines": extras.outline_methods(measurer, 256 if quick else 512),
@@ -108,6 +135,34 @@ def command(
         }
         if not quick:
             more["auto"] = extras.auto_detail(measurer)
+    if part is not None:
+        click.echo(str(write_bench_part(out, part, quick, meta, rows, more)))
+        return
+    publish_bench(rows, more, meta, out)
+
+
+def write_bench_part(out: Path, part, quick: bool, meta: dict, rows: list, more: dict | None) -> Path:
+    """A part of an array job's bench: its rows (and part 0's extras), for lighthouse merge."""
+    import json
+
+    from lighthouse import __version__
+    from lighthouse.benchmark.parts import KIND
+    from lighthouse.output.atomic import atomic_path
+
+    path = out / f"bench.part-{part.index}-of-{part.count}.json"
+    document = {
+        "kind": KIND, "version": __version__, "shard": [part.index, part.count], "quick": quick,
+        "meta": meta, "rows": rows, "extras": more,
+    }  # fmt: skip
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(document, default=float) + "\n")
+    return path
+
+
+def publish_bench(rows: list, more: dict, meta: dict, out: Path) -> None:
+    """The tables, the chart and the summary lines of a bench (of one run, or merged parts)."""
+    from lighthouse.benchmark import extras, report
+
     for path in report.write_tables(rows, more, meta, out):
         click.echo(str(path))
     if any(r.get("rmse_steps") is not None for r in rows):

@@ -17,9 +17,9 @@ from lighthouse.output.formats import NAMES
     "-o",
     "--output",
     "out",
-    type=click.Path(path_type=Path, dir_okay=False),
+    type=click.Path(path_type=Path),
     required=True,
-    help="The sheet (.png labelled, .exr the raw linear grid).",
+    help="The sheet (.png labelled, .exr the raw linear grid); for bench parts, their folder.",
 )
 @click.option("--format", "fmt", type=click.Choice(NAMES), default=None, help="Override the suffix's format.")
 @click.option(
@@ -27,7 +27,16 @@ from lighthouse.output.formats import NAMES
 )
 @pass_app
 def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_json: bool) -> None:
-    """Join PARTS (compare --shard K/N's .npz files, every part once) into one sheet."""
+    """Join PARTS (compare --shard K/N's .npz files, or bench --shard K/N's .json files, every part
+    once) into one sheet, or one bench's tables and chart."""
+    if parts[0].suffix.lower() == ".json":
+        from lighthouse.benchmark.parts import merge_bench
+        from lighthouse.cli.bench import publish_bench
+
+        rows, more, meta = merge_bench(list(parts))
+        out.mkdir(parents=True, exist_ok=True)
+        publish_bench(rows, more, meta, out)
+        return
     from lighthouse.cli.compare import publish
     from lighthouse.output.targets import check_replaceable, file_target
     from lighthouse.render.comparison import sweep_sheet

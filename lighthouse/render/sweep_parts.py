@@ -19,6 +19,7 @@ import numpy as np
 
 from lighthouse import __version__
 from lighthouse.errors import SceneError
+from lighthouse.shards import check_parts
 
 KIND = "lighthouse compare part"
 
@@ -90,20 +91,11 @@ def merge(paths: list[Path]):
 
     parts = [(_read(p), p) for p in paths]
     (first, _), first_path = parts[0]
-    count = first["shard"][1]
     for (doc, _), p in parts[1:]:
         for key in SAME:
             if doc.get(key) != first.get(key):
                 raise SceneError(f"{p}: another comparison than {first_path} ({key} differs)")
-    seen = sorted(doc["shard"][0] for (doc, _), _ in parts)
-    if seen != list(range(count)) or any(doc["shard"][1] != count for (doc, _), _ in parts):
-        missing = sorted(set(range(count)) - set(seen))
-        twice = sorted({k for k in seen if seen.count(k) > 1})
-        raise SceneError(
-            f"merge: the parts of {count} are not each there once"
-            + (f"; missing {', '.join(map(str, missing))}" if missing else "")
-            + (f"; given twice {', '.join(map(str, twice))}" if twice else "")
-        )
+    check_parts([tuple(doc["shard"]) for (doc, _), _ in parts])
     varies = [parse_vary(v) for v in first["varies"]]
     result = Sweep(varies)
     result.name, result.size = first["name"], tuple(first["size"])

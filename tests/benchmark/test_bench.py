@@ -168,3 +168,36 @@ def test_bench_jobs_measure_the_same_errors_in_worker_processes(session):
     for a, b in zip(alone, rows, strict=True):
         assert a["rmse_steps"] == pytest.approx(b["rmse_steps"], abs=1e-9) and a["triangles"] == b["triangles"]
         assert b["draw_ms"] > 0
+
+
+def test_bench_parts_merge_into_one_runs_tables(tmp_path, capsys):
+    """bench --shard K/N measures its part of the suite (the extras in part 0); lighthouse merge
+    joins every part once into the tables and chart of one run, in the suite's order."""
+    for k in (1, 0):
+        main_ok(["bench", "--quick", "--frames", "1", "--shard", f"{k}/2", "-o", str(tmp_path / "parts")])
+    parts = sorted(str(p) for p in (tmp_path / "parts").glob("bench.part-*-of-2.json"))
+    assert len(parts) == 2
+    main_ok(["merge", *parts, "-o", str(tmp_path / "merged")])
+    with open(tmp_path / "merged" / "bench.csv") as f:
+        rows = list(csv.DictReader(f))
+    suite = builtin_suite(quick=True)
+    assert [(r["model"], r["precision"], int(r["detail"])) for r in rows] == [
+        (c.model, c.precision, c.detail) for c in suite
+    ]
+    assert all(float(r["rmse_steps"]) >= 0 for r in rows)
+    data = json.loads((tmp_path / "merged" / "bench.json").read_text())
+    assert set(data["extras"]) >= {"cel", "outlines", "lights"}
+    assert (tmp_path / "merged" / "bench.png").stat().st_size > 0
+    from lighthouse.benchmark.parts import merge_bench
+    from lighthouse.errors import SceneError
+
+    with pytest.raises(SceneError, match="missing 1"):
+        merge_bench([tmp_path / "parts" / "bench.part-0-of-2.json"])
+    capsys.readouterr()
+
+
+def main_ok(argv: list[str]) -> None:
+    try:
+        main(argv)
+    except SystemExit as exc:
+        assert not exc.code, exc.code
