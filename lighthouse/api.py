@@ -178,12 +178,15 @@ class Session:
     def render(self, scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None) -> Image:
         """Render ``scene`` (a path, a YAML string or a dict) with ``set`` overrides (a mapping of key
         paths to values, or "key=value" strings) and ``size`` (width, height)."""
-        from lighthouse.scene.resolve import resolve
-
-        resolved = resolve(load(scene, set=set, size=size, base_dir=base_dir), self._session.resources)
+        resolved = self._resolve(scene, set, size, base_dir)
         image = self._session.render(resolved)  # as render's: the same floats the PNG encodes
         settings = _settings(resolved)
         return Image(np.ascontiguousarray(image), settings, resolved, self)
+
+    def _resolve(self, scene: SceneLike, set, size, base_dir):
+        from lighthouse.scene.resolve import resolve
+
+        return resolve(load(scene, set=set, size=size, base_dir=base_dir), self._session.resources)
 
     def _encode(self, array: np.ndarray, encoding: str, alpha: bool) -> np.ndarray:
         """``array`` encoded to 8 bits by the GPU pass the PNG output uses: the same bytes."""
@@ -204,9 +207,8 @@ class Session:
         """The exact NumPy reference of ``scene`` (lighthouse.reference): what every render is
         measured against; ``coverage`` is its object mask."""
         from lighthouse.reference_scene import reference_image
-        from lighthouse.scene.resolve import resolve
 
-        resolved = resolve(load(scene, set=set, size=size, base_dir=base_dir), self._session.resources)
+        resolved = self._resolve(scene, set, size, base_dir)
         ref = reference_image(resolved)
         image = Image(
             np.ascontiguousarray(ref.rgba, np.float32),

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import progress
+from lighthouse.cli.options import jobs_option, progress
 from lighthouse.errors import SceneError
 
 
@@ -49,14 +49,7 @@ def _bar(items, label: str):
 @click.option(
     "--detail-table", is_flag=True, help="Measure the detail: auto table and write it into the package."
 )
-@click.option(
-    "-j",
-    "--jobs",
-    type=click.IntRange(1, 256),
-    default=1,
-    help="Worker processes sharing the built-in suite's configurations (their errors are the same; "
-    "their times are then measured with the workers sharing the cores: default 1).",
-)
+@jobs_option("the built-in suite's configurations")
 @click.option(
     "--shard",
     default=None,

@@ -9,7 +9,7 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import progress, set_option
+from lighthouse.cli.options import jobs_option, progress, set_option
 from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES, format_of_suffix
 
@@ -58,14 +58,7 @@ from lighthouse.output.formats import NAMES, format_of_suffix
     "--json", "as_json", is_flag=True, help="Write the cell table (settings, error, time) beside the sheet."
 )
 @click.option("--size", default=None, metavar="WxH", help="Override render.size of every cell.")
-@click.option(
-    "-j",
-    "--jobs",
-    type=click.IntRange(1, 256),
-    default=1,
-    help="Worker processes rendering the cells (and computing their references); the cells' times "
-    "are then measured with the workers sharing the cores (default 1: times alone).",
-)
+@jobs_option("the cells (their rendering and references)")
 @click.option(
     "--shard",
     default=None,

@@ -35,3 +35,16 @@ def progress(items, label: str, show=None):
             yield bar
     else:
         yield iter(items)
+
+
+def jobs_option(what: str):
+    """``-j/--jobs N`` of compare and bench: worker processes, each with its own context, sharing
+    ``what`` (render's own default differs: lighthouse/cli/render.py)."""
+    return click.option(
+        "-j",
+        "--jobs",
+        type=click.IntRange(1, 256),
+        default=1,
+        help=f"Worker processes sharing {what}, each with its own context; the results are those of "
+        "--jobs 1, the times then measured with the workers sharing the cores (default 1: times alone).",
+    )

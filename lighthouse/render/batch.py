@@ -24,8 +24,7 @@ from lighthouse.output.targets import Target
 class Prepared:
     warnings: list[str]
     explained: list[str]
-    write: Callable[[], Path]  # writes the image; returns the path written
-    skipped: bool = False  # --skip-existing: the output already holds this scene's hash
+    write: Callable[[], Path]  # writes the image (or, an output kept by --skip-existing, nothing); its path
 
 
 def prepare(
@@ -54,7 +53,7 @@ def prepare(
     path, chosen = target.final(scene.render.format)
     digest = scene_hash(scene, session.search)
     if skip_existing and written_hash(path) == digest:
-        return Prepared(warnings, explained, lambda: path, skipped=True)
+        return Prepared(warnings, explained, lambda: path)
     request = png_request(scene, chosen)
     drawn = session.draw(scene, encode=request)  # 8-bit PNG: encoded on the GPU, bytes read back
     empty = session.nothing_visible(scene)

@@ -12,7 +12,7 @@ loop, the position rebuilt from the depth), the point and spot lights culled per
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -217,11 +217,10 @@ class LightingPass:
                 LightingDraw(self._vao(program), uniforms, screen_rect(node, mvp, size), tuple(textures))
             )
         if draws:
-            draws[0] = LightingDraw(
-                *(getattr(draws[0], f) for f in ("vao", "uniforms", "scissor", "textures")), tuple(owned)
-            )
+            draws[0] = replace(draws[0], owned=tuple(owned))  # released with the plan
         else:
-            _release([LightingDraw(None, (), None, (), tuple(owned))])
+            for obj in owned:  # no object to light: nothing keeps them
+                obj.release()
         return draws
 
     def run(self, ctx, scene: ResolvedScene, target) -> None:

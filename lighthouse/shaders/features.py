@@ -79,12 +79,11 @@ class Features:
             d[gbuffer_layouts.TABLE[self.gbuffer_layout].macro] = None
         return d
 
-    def geometry_defines(self) -> dict[str, str | None]:
-        """Screen space's geometry pass (forward.vert + deferred/geometry.frag): the surface alone,
-        so objects of every model and light share its programs."""
-        keep = {
+    def _surface_keys(self) -> set[str]:
+        """The defines of the surface a pixel shows (its normal, albedo, attributes): screen space's
+        geometry pass compiles these alone, its lighting pass everything but these."""
+        return {
             f"PRECISION_{_macro(self.precision)}",
-            "SPACE_SCREEN",
             "USE_TWO_SIDED",
             "USE_ALBEDO_MAP",
             "USE_VERTEX_COLOR",
@@ -93,27 +92,19 @@ class Features:
             "NORMAL_LOC",
             "UV_LOC",
             "COLOR_LOC",
-            gbuffer_layouts.TABLE[self.gbuffer_layout].macro,
         }
+
+    def geometry_defines(self) -> dict[str, str | None]:
+        """Screen space's geometry pass (forward.vert + deferred/geometry.frag): the surface, the
+        space and the layout, so objects of every model and light share its programs."""
+        keep = self._surface_keys() | {"SPACE_SCREEN", gbuffer_layouts.TABLE[self.gbuffer_layout].macro}
         return {k: v for k, v in self.defines().items() if k in keep}
 
     def lighting_defines(self) -> dict[str, str | None]:
         """Screen space's lighting pass (fullscreen.vert + deferred/lighting.frag): the model and the
         lights, with the per-tile light lists; none of the surface's inputs (they are stored)."""
-        drop = {
-            f"PRECISION_{_macro(self.precision)}",
-            "USE_TWO_SIDED",
-            "USE_ALBEDO_MAP",
-            "USE_VERTEX_COLOR",
-            "SKIP_RENORMALIZE",
-            "POSITION_LOC",
-            "NORMAL_LOC",
-            "UV_LOC",
-            "COLOR_LOC",
-        }
-        d = {k: v for k, v in self.defines().items() if k not in drop}
-        d["USE_LIGHT_TILES"] = None
-        return d
+        drop = self._surface_keys()
+        return {**{k: v for k, v in self.defines().items() if k not in drop}, "USE_LIGHT_TILES": None}
 
     @property
     def key(self) -> tuple:
