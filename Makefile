@@ -12,7 +12,7 @@ $(STAMP): pyproject.toml scripts/ensure-gl
 	./scripts/ensure-gl
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[test]'
+	$(BIN)/pip install -q -e '.[test,dask]'
 	$(BIN)/python -m compileall -q lighthouse  # bytecode now, even where PYTHONDONTWRITEBYTECODE is set
 	touch $(STAMP)
 
@@ -40,6 +40,7 @@ bench: setup
 	$(BIN)/python bench/watch_latency.py
 	$(BIN)/python bench/screen_space.py
 	$(BIN)/python bench/memory.py
+	$(BIN)/python bench/dask_batch.py
 	$(BIN)/lighthouse bench -o bench/results
 
 lint: setup

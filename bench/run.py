@@ -213,10 +213,15 @@ def main() -> None:
             + ", ".join(f"{k} {v['ms']:.1f} ms {v['bytes'] / 1000:.0f} kB" for k, v in levels.items()),
             flush=True,
         )
+    save_results("core.json", results)
+
+
+def save_results(name: str, results: dict) -> None:
+    """``results`` as bench/results/NAME (JSON), said on stdout."""
     dest = ROOT / "bench" / "results"
     dest.mkdir(exist_ok=True)
-    (dest / "core.json").write_text(json.dumps(results, indent=2) + "\n")
-    print(f"wrote {dest / 'core.json'}")
+    (dest / name).write_text(json.dumps(results, indent=2) + "\n")
+    print(f"wrote {dest / name}")
 
 
 if __name__ == "__main__":

@@ -1,14 +1,16 @@
 """lighthouse: YAML scenes rendered headless with the classic lighting models of the lecture.
 
 The Python API (lighthouse/api.py): ``render``, ``reference``, ``compare``, ``Session``, ``Image``,
-``Sheet``, ``load`` and the errors, imported on first use so that the command line starts without them.
+``Sheet``, ``load``, ``render_files`` (lighthouse/batches.py: a batch of files, as the render
+command) and the errors, imported on first use so that the command line starts without them.
 """
 
 __version__ = "0.1.0"
 
 _API = ("Image", "Session", "Sheet", "compare", "load", "reference", "render")
+_BATCHES = ("Batch", "render_files")
 _ERRORS = ("LighthouseError", "SceneError", "ShaderError", "ContextError", "RenderError")
-__all__ = [*_API, *_ERRORS, "__version__"]
+__all__ = [*_API, *_BATCHES, *_ERRORS, "__version__"]
 
 
 def __getattr__(name: str):
@@ -16,6 +18,10 @@ def __getattr__(name: str):
         from lighthouse import api
 
         return getattr(api, name)
+    if name in _BATCHES:
+        from lighthouse import batches
+
+        return getattr(batches, name)
     if name in _ERRORS:
         from lighthouse import errors
 

@@ -1,22 +1,20 @@
-"""``lighthouse render``: scenes to PNG or EXR files, all in one process, context and program cache."""
+"""``lighthouse render``: scenes to PNG or EXR files; the options turned into the arguments of
+``lighthouse.render_files`` (lighthouse/batches.py), and what it reports printed."""
 
 from __future__ import annotations
 
 import os
 import re
 import time
-from collections import Counter
 from pathlib import Path
 
 import click
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import glsl_option, progress, set_option
-from lighthouse.errors import LighthouseError, SceneError, internal_error
+from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES
-from lighthouse.output.targets import Target, output_targets
 from lighthouse.shards import COUNT_VARIABLE, parse_shard, select
-from lighthouse.signals import held
 
 # --jobs when not given: 2 processes (where there are 2 cores) for batches of 8 scenes or more.
 # Measured here (make bench, 100 scenes of 512x512): 2 took 0.88x the time of 1; each process
@@ -35,76 +33,10 @@ def parse_size(text: str | None) -> str | None:
     return f"[{m.group(1)}, {m.group(2)}]"
 
 
-def output_paths(
-    scenes: list[Path], text: str | None, fmt: str | None, overrides=()
-) -> list[tuple[Target, str | None]]:
-    """Where each scene is written (lighthouse.output.targets), and its format where it is decided
-    before rendering. ``text`` is -o as typed. Two scenes that would write the same file are an
-    error here, before anything renders: in a folder only scenes of one stem can collide, so only
-    those are loaded now, for their render.format, which then holds for their render."""
-    targets = output_targets(text, [s.stem for s in scenes], fmt)
-    stems = Counter(t.path for t in targets)
-    targets = [
-        t.decided(_scene_format(s, overrides)) if t.fmt is None and stems[t.path] > 1 else t
-        for s, t in zip(scenes, targets, strict=True)
-    ]
-    writers: dict[Path, tuple[Path, list[Path]]] = {}  # resolved -> (as shown, scenes)
-    for s, t in zip(scenes, targets, strict=True):
-        if t.fmt is not None:  # undecided: a stem of its own, or a scene that fails to load
-            path = t.final_path(t.fmt)  # whether a file can go there is each write's to say
-            writers.setdefault(path.resolve(), (path, []))[1].append(s)
-    clashes = [
-        f"{', '.join(map(str, group[:-1]))} and {group[-1]} would {'both' if len(group) == 2 else 'all'} "
-        f"write {path}"
-        for path, group in writers.values()
-        if len(group) > 1
-    ]
-    if clashes:
-        raise SceneError(
-            f"{'; '.join(clashes)}: nothing was rendered (rename one, or render them to separate folders)"
-        )
-    return [(t, t.fmt) for t in targets]
-
-
 def default_jobs(scenes: int) -> int:
     """Worker processes when --jobs is not given: JOBS_DEFAULT (measured in make bench), for a
     batch long enough to repay starting them (each loads lighthouse and makes a context)."""
     return JOBS_DEFAULT if scenes >= JOBS_MIN_SCENES else 1
-
-
-def _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search, skip_existing) -> None:
-    from lighthouse.render.batch import run_in_workers
-
-    tasks = [
-        (s, t, overrides, explain, strict, skip_existing) for s, (t, _) in zip(scenes, targets, strict=True)
-    ]
-    with progress(tasks, f"rendering ({jobs} processes)") as bar:
-        counted = iter(bar)
-
-        def emit(outcome) -> None:
-            next(counted, None)
-            for w in outcome.warnings:
-                app.warn(w)
-            if outcome.explained:
-                click.echo("\n".join(outcome.explained))
-            if outcome.error is None:
-                click.echo(outcome.path)
-                return
-            click.echo(outcome.error if outcome.internal else f"error: {outcome.error}", err=True)
-            app.fail(outcome.exit_code)
-
-        run_in_workers(jobs, tasks, app.backend, search, emit, app.traceback)
-
-
-def _scene_format(path: Path, overrides) -> str | None:
-    """The scene's render.format (after --set), or None when it does not load: the render loop
-    loads it again and reports why, as for any scene."""
-    from lighthouse.scene import load_scene
-
-    try:
-        return load_scene(path, overrides).scene.render.format
-    except Exception:  # whatever it is, it is that scene's failure, reported in its turn
-        return None
 
 
 @click.command("render")
@@ -149,6 +81,16 @@ def _scene_format(path: Path, overrides) -> str | None:
     f"{JOBS_DEFAULT} for {JOBS_MIN_SCENES} scenes or more, else 1); the images are those of --jobs 1.",
 )
 @click.option(
+    "--dask",
+    "dask",
+    default=None,
+    metavar="ADDRESS",
+    envvar="LIGHTHOUSE_DASK",
+    help="Render on the workers of a running Dask cluster: its scheduler's address (tcp://host:port) "
+    "or scheduler file. The workers write the images, so they must see this folder at the same path "
+    "(a shared filesystem). Needs the extra: pip install 'lighthouse[dask]'. Env: LIGHTHOUSE_DASK.",
+)
+@click.option(
     "--skip-existing",
     is_flag=True,
     help="Keep an output that already holds this scene's hash (its settings, GLSL, the files it "
@@ -178,15 +120,13 @@ def command(
     explain: bool,
     strict: bool,
     jobs: int | None,
+    dask: str | None,
     skip_existing: bool,
     shard: str | None,
     verbose: bool,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
-    from lighthouse.output.writer import ImageWriter
-    from lighthouse.render import Session
-    from lighthouse.render.batch import as_error, prepare
-    from lighthouse.shaders import search_path
+    from lighthouse.batches import output_paths, render_files
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
     targets = output_paths(list(scenes), out, fmt, overrides)  # the whole batch's: parts never collide
@@ -198,68 +138,50 @@ def command(
         scenes, targets = tuple(scenes[i] for i in chosen), [targets[i] for i in chosen]
         if not scenes:
             return
-    search = search_path(glsl_dir) if glsl_dir else None
-    start = time.perf_counter()
+    if dask and jobs is not None:
+        raise SceneError(f"--jobs {jobs} and --dask {dask}: the cluster's workers are the jobs (choose one)")
     jobs = min(jobs or default_jobs(len(scenes)), len(scenes))
-    if jobs > 1:
-        _render_in_workers(app, jobs, scenes, targets, overrides, explain, strict, search, skip_existing)
-        if verbose:
+    where = f" (Dask at {dask})" if dask else f" ({jobs} processes)" if jobs > 1 else ""
+    start = time.perf_counter()
+    with progress(scenes, f"rendering{where}") as bar:
+        counted = iter(bar)
+
+        def emit(outcome) -> None:
+            next(counted, None)
+            for w in outcome.warnings:
+                app.warn(w)
+            if outcome.explained:
+                click.echo("\n".join(outcome.explained))
+            if outcome.error is None:
+                click.echo(outcome.path)
+                return
+            click.echo(outcome.error if outcome.internal else f"error: {outcome.error}", err=True)
+            app.fail(outcome.exit_code)
+
+        batch = render_files(
+            scenes,
+            set=overrides,
+            glsl=glsl_dir,
+            jobs=jobs,
+            dask=dask,
+            skip_existing=skip_existing,
+            strict=strict,
+            explain=explain,
+            on_result=emit,
+            backend=app.backend,
+            raise_errors=app.traceback,
+            targets=targets,
+        )
+    if verbose:
+        took = f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s"
+        if dask:
+            click.echo(f"{took}; the Dask cluster at {dask}", err=True)
+        elif jobs > 1:
+            click.echo(f"{took}; {jobs} worker processes", err=True)
+        else:
+            s = batch.stats
             click.echo(
-                f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s; {jobs} worker processes",
-                err=True,
-            )
-        return
-
-    def failed(exc: BaseException, scene_path: Path) -> None:
-        """One scene's failure, reported as the error boundary does; the batch goes on."""
-        exc = as_error(exc, scene_path)
-        if app.traceback:
-            raise exc
-        if isinstance(exc, LighthouseError):
-            app.error(str(exc))
-            app.fail(exc.exit_code)
-        else:  # a bug: this scene's, reported as such
-            click.echo(internal_error(exc, scene_path), err=True)
-            app.fail(1)
-
-    def report(take) -> None:
-        """The writes ``take()`` hands back, in the batch's order: each image's line on stdout (or
-        its error). Held, so that a signal never falls between an image taken back and its line."""
-        with held():
-            for d in take():
-                if d.error is not None:
-                    failed(d.error, d.key)
-                else:
-                    click.echo(str(d.value))
-
-    # Each image is compressed and written in a background thread while the next renders, a
-    # bounded few waiting (lighthouse/output/writer.py); lines and errors come back in order.
-    writer = ImageWriter()
-    with Session(app.backend, search) as session:
-        items = list(zip(scenes, targets, strict=True))
-        try:
-            with progress(items, "rendering") as bar:
-                for scene_path, (target, _) in bar:
-                    try:
-                        prepared = prepare(
-                            session, scene_path, target, overrides, explain, strict, skip_existing
-                        )
-                        for w in prepared.warnings:
-                            app.warn(w)
-                        if prepared.explained:
-                            click.echo("\n".join(prepared.explained))
-                        writer.submit(scene_path, prepared.write)
-                    except Exception as exc:
-                        failed(exc, scene_path)
-                    report(writer.finished)
-                report(lambda: writer.finished(wait=True))
-        finally:
-            report(lambda: writer.close(cancel=True))  # on an exception: the write under way finishes
-        if verbose:
-            s = session.stats
-            backend = session.backend_name
-            click.echo(
-                f"{len(scenes)} scene(s) in {time.perf_counter() - start:.3f} s; 1 context ({backend}); "
+                f"{took}; 1 context ({batch.backend}); "
                 f"{s['programs_compiled']} program(s) compiled, {s['program_hits']} reused",
                 err=True,
             )

@@ -112,10 +112,16 @@ def _start_worker(backend, search) -> None:
 
 
 def _work(task) -> Outcome:
+    return work(_session, task)
+
+
+def work(session, task) -> Outcome:
+    """One scene rendered and written by ``session``, its result (or its failure) as an Outcome:
+    what a worker process (here) or a Dask worker (render/cluster.py) sends back."""
     index, scene_path, target, overrides, explain, strict, skip_existing, traceback = task
     out = Outcome(index)
     try:
-        prepared = prepare(_session, scene_path, target, overrides, explain, strict, skip_existing)
+        prepared = prepare(session, scene_path, target, overrides, explain, strict, skip_existing)
         out.warnings, out.explained = prepared.warnings, prepared.explained
         out.path = str(prepared.write())
     except Exception as exc:  # reported by the parent, the batch goes on
