@@ -231,10 +231,11 @@ class Session:
 
 class Sheet:
     """A comparison sheet: ``image`` (H, W, 3) uint8 as ``lighthouse compare`` draws it, ``table`` the
-    cells' settings, times and errors (its --json), ``save(path)`` (PNG), ``_repr_png_``."""
+    cells' settings, times and errors (its --json), ``warnings`` the cells' warnings (each once),
+    ``save(path)`` (PNG, or EXR where the cells' floats were kept), ``_repr_png_``."""
 
-    def __init__(self, sheet, table: dict) -> None:
-        self._sheet, self.table = sheet, table
+    def __init__(self, sheet, table: dict, warnings: Sequence[str] = ()) -> None:
+        self._sheet, self.table, self.warnings = sheet, table, list(warnings)
         self._image: np.ndarray | None = None
 
     @property
@@ -262,32 +263,48 @@ class Sheet:
 
 def compare(
     scene: str | Path,
-    vary: Mapping[str, Sequence[Any]],
+    vary: Mapping[str, Sequence[Any]] | Sequence[str],
     *,
     reference: bool = False,
     diff: bool = False,
-    baseline: tuple[str, Any] | None = None,
+    baseline: tuple[str, Any] | str | None = None,
     set=None,
     size=None,
     session: Session | None = None,
+    jobs: int = 1,
+    keep_floats: bool = True,
+    progress=None,
+    raise_errors: bool = False,
 ) -> Sheet:
     """The comparison sheet of the scene file ``scene`` at every combination of ``vary``'s values
-    (key path -> values), as ``lighthouse compare`` makes it: ``reference`` adds the exact
-    reference and each cell's error, ``diff`` the difference maps (to the reference, or to the
-    ``baseline`` = (key, value) cell)."""
+    (key path -> values, or "key=v1,v2" strings as --vary), as ``lighthouse compare`` makes it:
+    ``reference`` adds the exact reference and each cell's error, ``diff`` the difference maps (to
+    the reference, or to the ``baseline`` = (key, value) or "key=value" cell). ``jobs`` > 1: the
+    cells in that many worker processes; ``keep_floats=False`` keeps only what a PNG sheet draws
+    (memory as the sheet's pixels); ``progress`` wraps the iteration over the cells (a progress
+    bar); ``raise_errors``: a cell's exception propagates instead of becoming its error tile."""
     from lighthouse.render.comparison import sweep_sheet
     from lighthouse.render.sweep import sweep
 
-    if not isinstance(scene, (str, Path)) or not _names_a_file(str(scene)):
+    if not isinstance(scene, Path) and not (isinstance(scene, str) and _names_a_file(scene)):
         raise TypeError("compare takes a scene file's path (render takes strings and dicts)")
-    varies = [f"{key}={','.join(json.dumps(v) for v in values)}" for key, values in vary.items()]
-    base = None if baseline is None else f"{baseline[0]}={json.dumps(baseline[1])}"
+    if isinstance(vary, Mapping):
+        varies = [f"{key}={','.join(json.dumps(v) for v in values)}" for key, values in vary.items()]
+    else:
+        varies = list(vary)
+    base = (
+        baseline
+        if baseline is None or isinstance(baseline, str)
+        else f"{baseline[0]}={json.dumps(baseline[1])}"
+    )
     inner = (session or _session())._session
     result = sweep(
-        inner, Path(scene), varies, _overrides(set, size), reference, diff, base, None, False, True
-    )
+        inner, Path(scene), varies, _overrides(set, size), reference, diff, base, progress, raise_errors,
+        keep_floats, jobs,
+    )  # fmt: skip
     sheet, table = sweep_sheet(result, inner.gpu_info(), Path(scene), "analytic" if reference else None)
-    return Sheet(sheet, table)
+    warnings = dict.fromkeys(w for c in result.cells.values() for w in c.warnings)
+    return Sheet(sheet, table, warnings)
 
 
 _default: Session | None = None

@@ -130,6 +130,12 @@ def command(
     publish(app, sheet, table, sheet_path, chosen, json_path)
 
 
+def _cells(items):
+    """The cells, with a progress bar on a terminal."""
+    with progress(items, "cells") as bar:
+        yield from bar
+
+
 def _sweep(
     app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats, jobs, part=None
 ):
@@ -140,13 +146,9 @@ def _sweep(
 
     overrides = sets + ([f"render.size={parse_size(size)}"] if size else [])
 
-    def cells(items):
-        with progress(items, "cells") as bar:
-            yield from bar
-
     with Session(app.backend) as session:
         result = sweep(
-            session, scene_path, varies, overrides, reference is not None, diff, baseline, cells,
+            session, scene_path, varies, overrides, reference is not None, diff, baseline, _cells,
             app.traceback, floats, jobs, part,
         )  # fmt: skip
         info = session.gpu_info()
@@ -179,10 +181,21 @@ def scene_part(
 def scene_sheet(
     app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False, jobs: int = 1
 ):
-    from lighthouse.render.comparison import sweep_sheet
+    """The sheet and its table, made by the Python API's compare (lighthouse/api.py)."""
+    from lighthouse.api import Session, compare
+    from lighthouse.cli.render import parse_size
 
-    result, info, _ = _sweep(app, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs)
-    return sweep_sheet(result, info, scene_path, reference)
+    overrides = sets + ([f"render.size={parse_size(size)}"] if size else [])
+
+    with Session(app.backend) as session:
+        sheet = compare(
+            scene_path, varies, reference=reference is not None, diff=diff, baseline=baseline,
+            set=overrides, session=session, jobs=jobs, keep_floats=floats, progress=_cells,
+            raise_errors=app.traceback,
+        )  # fmt: skip
+    for w in sheet.warnings:
+        app.warn(w)
+    return sheet._sheet, sheet.table
 
 
 def publish(app: App, sheet, table: dict, sheet_path: Path, chosen: str, json_path: Path | None) -> None:
