@@ -24,3 +24,11 @@ float safe_smoothstep(float edge0, float edge1, float x) {
     float t = clamp((x - edge0) / max(edge1 - edge0, 1e-6), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
 }
+
+// Built-ins for user GLSL (a custom model, --glsl and shaders: files), supplied to every pass that
+// runs it: the scene's time in seconds and frame number, the image's size in pixels and the
+// camera's position in world space (not the lighting space: u_eye is that).
+uniform float u_time;
+uniform int u_frame;
+uniform vec2 u_resolution;
+uniform vec3 u_camera_position;

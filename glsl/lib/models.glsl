@@ -7,3 +7,4 @@
 #include "blinn_phong.glsl"
 #include "cel.glsl"
 #include "gooch.glsl"
+#include "custom.glsl"

@@ -6,7 +6,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import asdict, dataclass
 
-from lighthouse.scene.model import MODELS, PRECISIONS
+from lighthouse.scene.model import BUILTIN_MODELS, PRECISIONS
 
 LIGHTS = {
     "point": "{type: point, position: [2, 2, 3]}",
@@ -59,7 +59,7 @@ def builtin_suite(quick: bool = False) -> list[Config]:
     if quick:
         models, lights, details, sizes = ("lambert", "blinn-phong"), ("point",), (1, 3, 5), (128,)
     else:
-        models, lights, details, sizes = MODELS, tuple(LIGHTS), DETAILS, SIZES
+        models, lights, details, sizes = BUILTIN_MODELS, tuple(LIGHTS), DETAILS, SIZES
     return [
         Config(m, p, li, "icosphere", d, s)
         for s, li, m, p, d in itertools.product(sizes, lights, models, PRECISIONS, details)

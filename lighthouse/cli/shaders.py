@@ -24,13 +24,13 @@ def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None,
     from lighthouse.shaders import assemble, scene_glsl_dir, scene_programs, search_path
 
     resolved = resolve(load_scene(scene, sets))
-    for number, (name, stages, defines, users) in enumerate(scene_programs(resolved), start=1):
+    for number, (name, stages, defines, users, model) in enumerate(scene_programs(resolved), start=1):
         click.echo(f"// program {number} ({name} pass): {', '.join(users)}")
         click.echo(f"// defines: {' '.join(k if v is None else f'{k}={v}' for k, v in defines.items())}")
         if only_list:
             continue
         for stage in stages:
             folder = glsl_dir or scene_glsl_dir(resolved.file)  # checked like a render's roots
-            src = assemble(stage, defines, search_path(folder))
+            src = assemble(stage, defines, search_path(folder), model)
             click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
             click.echo(src.source)

@@ -22,15 +22,16 @@ class ProgramCache:
         self.stats = stats if stats is not None else {"programs_compiled": 0, "program_hits": 0}
         self._programs: OrderedDict[tuple, tuple[object, tuple[Assembled, ...]]] = OrderedDict()
 
-    def get(self, stages: tuple[str, str], defines: dict):
-        """The program for ``stages`` specialised by ``defines``, cached by both (and the roots)."""
-        full_key = (stages, defines_key(defines), self.search)  # other roots: another program
+    def get(self, stages: tuple[str, str], defines: dict, model_file: Path | None = None):
+        """The program for ``stages`` specialised by ``defines``, cached by both (and the roots, and
+        a custom model's file: its digest is in the defines, its path here)."""
+        full_key = (stages, defines_key(defines), self.search, model_file)  # other roots: another program
         hit = self._programs.get(full_key)
         if hit is not None:
             self.stats["program_hits"] += 1
             self._programs.move_to_end(full_key)
             return hit[0]
-        vs, fs = (assemble(name, defines, self.search) for name in stages)
+        vs, fs = (assemble(name, defines, self.search, model_file) for name in stages)
         try:
             program = self.ctx.program(vertex_shader=vs.source, fragment_shader=fs.source)
         except Exception as exc:  # moderngl raises a bare Error with the driver's log

@@ -29,15 +29,15 @@ def _stamps(files) -> tuple:
     return tuple(out)
 
 
-def _source_digest(stage: str, defines: dict, roots) -> bytes:
+def _source_digest(stage: str, defines: dict, roots, model=None) -> bytes:
     from lighthouse.shaders import assemble
     from lighthouse.shaders.assemble import defines_key
 
-    key = (stage, defines_key(defines), tuple(roots))
+    key = (stage, defines_key(defines), tuple(roots), model)
     hit = _SOURCES.get(key)
     if hit is not None and _stamps(f for f, _, _ in hit[0]) == hit[0]:
         return hit[1]
-    assembled = assemble(stage, defines, roots)
+    assembled = assemble(stage, defines, roots, model)
     digest = hashlib.sha256(assembled.source.encode()).digest()
     if len(_SOURCES) >= _SOURCES_KEPT:
         _SOURCES.clear()
@@ -55,9 +55,9 @@ def scene_hash(scene, search=None) -> str:
     h.update(__version__.encode())
     h.update(msgspec.json.encode(scene.file.scene, order="sorted"))
     roots = search if search is not None else search_path(scene_glsl_dir(scene.file))
-    for _, stages, defines, _ in scene_programs(scene):
+    for _, stages, defines, _, model in scene_programs(scene):
         for stage in stages:
-            h.update(_source_digest(stage, defines, roots))
+            h.update(_source_digest(stage, defines, roots, model))
     for path in sorted(str(p) for p in scene.files):
         try:
             st = Path(path).stat()

@@ -204,7 +204,7 @@ class LightingPass:
         draws = []
         for i, node in enumerate(scene.screen_lit):
             features = program_features(scene, node)
-            program = self.programs.get(LIGHTING_STAGES, features.lighting_defines())
+            program = self.programs.get(LIGHTING_STAGES, features.lighting_defines(), features.model_path)
             values = {**shading_values(scene, node, view), **shared, "u_object": _index(i)}
             self.supplied.setdefault(id(program), (program, set()))[1].update(values)
             what = " + ".join(LIGHTING_STAGES)

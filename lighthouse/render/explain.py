@@ -67,7 +67,7 @@ def explain(scene: ResolvedScene) -> list[str]:
     lines += _unused_file_features(scene)
     programs = scene_programs(scene)
     lines.append(f"  programs ({len(programs)}):")
-    for k, (stage, _, defines, users) in enumerate(programs, 1):
+    for k, (stage, _, defines, users, _model) in enumerate(programs, 1):
         shown = " ".join(name if v is None else f"{name}={v}" for name, v in defines.items())
         lines.append(f"    {k}. {stage}: {', '.join(users)}: {shown}")
     passes = passes_for(scene)

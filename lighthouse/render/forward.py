@@ -117,7 +117,7 @@ class ForwardPass:
             if node.shading.space == "screen":
                 continue  # the screen-space passes light it (render/deferred.py)
             f = program_features(scene, node)
-            out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines())))
+            out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines(), f.model_path)))
         return out
 
     def plan(self, scene: ResolvedScene) -> list[Draw]:

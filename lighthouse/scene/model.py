@@ -91,10 +91,11 @@ LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": Spo
 
 class Material(_Struct):
     color: doc(Color, "surface (albedo) colour, linear RGB") = (0.8, 0.8, 0.8)
-    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel)") = 0.1
-    kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong)") = 0.7
+    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel, custom)") = 0.1
+    kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong, custom)") = 0.7
     ks: doc(
-        NonNeg, "specular coefficient (read by phong, blinn-phong, cel, cel-gooch; cel: the band's height)"
+        NonNeg,
+        "specular coefficient (read by phong, blinn-phong, cel, cel-gooch, custom; cel: the band's height)",
     ) = 0.5
     shininess: doc(NonNeg, "specular exponent alpha") = 32.0
     albedo_map: doc(
@@ -108,6 +109,8 @@ class Material(_Struct):
 # The shading models and what each reads: lighthouse/scene/shading_models.py, the one table.
 MODELS = tuple(SHADING_MODELS)
 RAMP_MODELS = tuple(name for name, m in SHADING_MODELS.items() if m.ramp)
+# The models lighthouse defines itself (the exact reference knows them; custom needs a file).
+BUILTIN_MODELS = tuple(name for name, m in SHADING_MODELS.items() if not m.custom)
 PRECISIONS = ("face", "vertex", "fragment")
 SPACES = ("object", "world", "eye", "screen")
 Unit = Annotated[float, Meta(ge=0, le=1)]
@@ -140,9 +143,11 @@ class Gooch(_Struct):
 
 
 class Shading(_Struct):
-    model: doc(Literal[MODELS], "lambert, half-lambert, phong, blinn-phong, cel, gooch or cel-gooch") = (
-        "blinn-phong"
-    )
+    model: doc(
+        Literal[MODELS],
+        "lambert, half-lambert, phong, blinn-phong, cel, gooch, cel-gooch, or custom (your own GLSL: "
+        "shading.glsl)",
+    ) = "blinn-phong"
     precision: doc(Literal[PRECISIONS], "face, vertex (Gouraud) or fragment") = "fragment"
     space: doc(
         Literal[SPACES],
@@ -166,6 +171,11 @@ class Shading(_Struct):
         "cel and cel-gooch: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
     ) = None
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
+    glsl: doc(
+        str | None,
+        "custom: the GLSL file defining custom_direct(N, L, V, radiance, albedo) and "
+        "custom_ambient(N, V, albedo), relative to the scene",
+    ) = None
 
 
 OutlineColor = doc(Color, "outline colour, linear RGB")

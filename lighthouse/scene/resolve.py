@@ -13,6 +13,7 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.errors import SceneError
 from lighthouse.scene import framing
+from lighthouse.scene.custom_model import ModelFile, model_file
 from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.images import ImageCache
 from lighthouse.scene.load import SceneFile
@@ -57,6 +58,7 @@ class Node:
     part: str | None = None  # the mesh file's part this node draws (index stays the scene object's)
     material_from: str | None = None  # a file part's material source: scene, file, default or a mix
     unused: tuple[str, ...] = ()  # the file material's features the lighting models cannot use
+    model_file: ModelFile | None = None  # shading.model: custom's GLSL file
 
 
 class Resources:
@@ -239,7 +241,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
         else None
     )
     written = {"index": i, "mesh_name": obj.mesh, "detail": obj.detail, "auto_tolerance": obj.auto_tolerance}
-    drawn = {"shading": obj.shading, "ramp": ramp, "outline": outline}
+    drawn = {"shading": obj.shading, "ramp": ramp, "outline": outline, "model_file": model_file(file, i, res)}
     if is_file_mesh(obj.mesh):
         parts = file_parts(file, i, res, name)
         return [

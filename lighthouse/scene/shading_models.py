@@ -42,10 +42,12 @@ KEYS: dict[str, Key] = {
         Key("shading.ramp", True, "the ramp over I'"),
         Key("shading.cel_specular", True, "the hard-edged specular band's threshold"),
         Key("shading.gooch", True, "the cool-to-warm colours and weights"),
+        Key("shading.glsl", True, "the GLSL file defining custom_direct and custom_ambient"),
     )
 }
 
 BAND_SWITCH = "shading.cel_specular"
+CUSTOM_FILE = "shading.glsl"
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,9 @@ class ShadingModel:
     specular: str | None = None  # "phong", "blinn" or "band" (cel's, only with shading.cel_specular)
     ramp: bool = False  # I' re-mapped by shading.ramp
     gooch: bool = False  # cool-to-warm, shading.gooch
+    # The user's own: shading.glsl's custom_direct and custom_ambient (lib/custom.glsl calls them),
+    # which may read every material uniform, so every material key is read.
+    custom: bool = False
 
     @property
     def macro(self) -> str:
@@ -79,6 +84,8 @@ class ShadingModel:
             keys |= {"shading.ramp", "shading.cel_method"}
         if self.gooch:
             keys.add("shading.gooch")
+        if self.custom:
+            keys |= {k for k in KEYS if k.startswith("material.")} | {"shading.blinn_exponent", CUSTOM_FILE}
         return frozenset(keys)
 
     def condition(self, key: str) -> str | None:
@@ -109,6 +116,8 @@ TABLE: dict[str, ShadingModel] = {
         ShadingModel("gooch", "lib/gooch.glsl", gooch=True),
         # Gooch et al. put highlights over the cool-to-warm blend; the band is cel's hard-edged one.
         ShadingModel("cel-gooch", "lib/gooch.glsl", specular="band", ramp=True, gooch=True),
+        # Yours: shading.glsl defines one light's contribution and the ambient term (README).
+        ShadingModel("custom", "lib/custom.glsl", custom=True),
     )
 }
 

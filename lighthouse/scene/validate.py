@@ -116,6 +116,12 @@ def _check_npr(scene: Scene, src: Source) -> None:
                 written_at[q] = p
     for path, shading in places:
         _check_screen(scene, src, path, shading, written_at)
+        if shading.model == "custom" and shading.glsl is None:
+            where = written_at.get(path + ("model",)) or path
+            raise src.error(
+                where,
+                "custom shading needs shading.glsl: the GLSL file defining custom_direct and custom_ambient",
+            )
         r = shading.ramp
         given = [k for k in ("steps", "stops", "image") if getattr(r, k) is not None]
         if len(given) > 1:

@@ -11,10 +11,11 @@ GEOMETRY_STAGES = ("forward.vert", "deferred/geometry.frag")
 LIGHTING_STAGES = ("fullscreen.vert", "deferred/lighting.frag")
 
 
-def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str]]]:
+def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str], Path | None]]:
     """Every distinct program ``scene`` compiles for its objects, in order: (the pass, its stage
-    files, its defines, the objects drawn with it); ``render --explain`` and ``lighthouse shaders``
-    list these (an object in screen space has two, the geometry and the lighting pass's)."""
+    files, its defines, the objects drawn with it, a custom model's file or None); ``render
+    --explain`` and ``lighthouse shaders`` list these (an object in screen space has two, the
+    geometry and the lighting pass's)."""
     from lighthouse.shaders.assemble import defines_key
 
     programs: dict[tuple, tuple] = {}
@@ -22,15 +23,14 @@ def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str]]]:
         f = program_features(scene, node)
         if node.shading.space == "screen":
             uses = [
-                ("gbuffer", GEOMETRY_STAGES, f.geometry_defines()),
-                ("lighting", LIGHTING_STAGES, f.lighting_defines()),
+                ("gbuffer", GEOMETRY_STAGES, f.geometry_defines(), None),
+                ("lighting", LIGHTING_STAGES, f.lighting_defines(), f.model_path),
             ]
         else:
-            uses = [("forward", FORWARD_STAGES, f.defines())]
-        for name, stages, defines in uses:
-            programs.setdefault((stages, defines_key(defines)), (name, stages, defines, []))[3].append(
-                node.name
-            )
+            uses = [("forward", FORWARD_STAGES, f.defines(), f.model_path)]
+        for name, stages, defines, model in uses:
+            key = (stages, defines_key(defines), model)
+            programs.setdefault(key, (name, stages, defines, [], model))[3].append(node.name)
     return list(programs.values())
 
 

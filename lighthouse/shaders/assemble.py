@@ -25,6 +25,9 @@ VERSION = "#version 330 core"
 # the line number itself: file k's line n is reported as (k + 1) * LINE_BASE + n.
 LINE_BASE = 100_000
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+# Where lib/custom.glsl takes a custom model's file (shading.glsl): a name no file can be found by,
+# replaced by the file the program was assembled for, or by nothing.
+MODEL_INCLUDE = "<shading.glsl>"
 
 
 def builtin_glsl_dir() -> Path:
@@ -41,11 +44,12 @@ class Assembled:
     source: str
     files: tuple[Path, ...]
     defines: tuple[tuple[str, str], ...]
+    model_dir: Path | None = None  # a custom model file's folder: its files are named from there
 
     def display_name(self, file_id: int, roots: tuple[Path, ...] = ()) -> str:
         if not 0 <= file_id < len(self.files):
             return "<generated #defines>"
-        return display_path(self.files[file_id], roots)
+        return display_path(self.files[file_id], (*roots, *([self.model_dir] if self.model_dir else [])))
 
 
 def display_path(path: Path, roots: tuple[Path, ...] = ()) -> str:
@@ -129,9 +133,18 @@ def define_lines(defines: dict[str, str | int | None]) -> list[str]:
     return [f"#define {k}" if v is None or v == "" else f"#define {k} {v}" for k, v in defines.items()]
 
 
-def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = None) -> Assembled:
-    """The complete source for ``stage_file`` (found in ``search``) specialised by ``defines``."""
+def assemble(
+    stage_file: str, defines: dict, search: tuple[Path, ...] | None = None, model_file: Path | None = None
+) -> Assembled:
+    """The complete source for ``stage_file`` (found in ``search``) specialised by ``defines``;
+    ``model_file`` (a custom model's shading.glsl) goes where lib/custom.glsl includes MODEL_INCLUDE.
+    That file's own includes resolve relative to it, then in ``search`` (its folder is one more root
+    for the files of that folder alone, so it cannot override a built-in chunk by name)."""
     search = search or (builtin_glsl_dir(),)
+    model_dir = model_file.resolve().parent if model_file is not None else None
+    user_search = (model_dir, *search) if model_dir is not None else search
+    shown_roots = (*search, *([model_dir] if model_dir else []))
+    real_search = tuple(r.resolve() for r in search)
     try:
         found = find_file(stage_file, search)
     except EscapeError as exc:
@@ -141,9 +154,11 @@ def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = N
     files: list[Path] = []
     out: list[str] = [VERSION, *define_lines(defines)]
 
-    def include(path: Path, logical: str, stack: tuple[Path, ...], where: str) -> None:
+    def include(
+        path: Path, logical: str, stack: tuple[Path, ...], where: str, roots: tuple[Path, ...]
+    ) -> None:
         if path in stack:
-            chain = " -> ".join(display_path(p, search) for p in (*stack, path))
+            chain = " -> ".join(display_path(p, shown_roots) for p in (*stack, path))
             raise ShaderError(f"{where}: #include cycle: {chain}")
         if path in files:
             return  # each file once, like an include guard
@@ -152,33 +167,43 @@ def assemble(stage_file: str, defines: dict, search: tuple[Path, ...] | None = N
         try:
             lines = path.read_text(encoding="utf-8").splitlines()
         except (OSError, UnicodeDecodeError) as exc:
-            raise ShaderError(f"{where}: cannot read {display_path(path, search)}: {exc}") from None
+            raise ShaderError(f"{where}: cannot read {display_path(path, shown_roots)}: {exc}") from None
         out.append(line_directive(file_id, 1))
         for number, line in enumerate(lines, start=1):
             m = _INCLUDE.match(line)
             if not m:
                 if line.lstrip().startswith("#version"):
                     raise ShaderError(
-                        f"{display_path(path, search)}:{number}: #version is added by lighthouse"
+                        f"{display_path(path, shown_roots)}:{number}: #version is added by lighthouse"
                     )
                 out.append(line)
                 continue
-            here = f"{display_path(path, search)}:{number}"
+            here = f"{display_path(path, shown_roots)}:{number}"
+            if m.group(1) == MODEL_INCLUDE:
+                if model_file is None:
+                    out.append("")  # not a custom model's program: nothing here
+                    continue
+                include(model_file.resolve(), model_file.name, (*stack, path), here, user_search)
+                out.append(line_directive(file_id, number + 1))
+                continue
             parent = Path(logical).parent.as_posix()
             try:
-                target = find_file(m.group(1), search, "" if parent == "." else parent)
+                target = find_file(m.group(1), roots, "" if parent == "." else parent)
             except EscapeError as exc:
-                folders = ", ".join(f"{r.name}/" for r in search)
+                folders = ", ".join(f"{r.name}/" for r in roots)
                 what = f'#include "{shown_name(m.group(1))}"'
                 raise ShaderError(f"{here}: {what} is outside the GLSL folders ({folders}): {exc}") from None
             if target is None:
                 raise ShaderError(f'{here}: #include "{shown_name(m.group(1))}" not found')
-            include(*target, (*stack, path), here)
+            # A built-in file the model's file includes searches as every built-in file does.
+            ours = roots is user_search and not inside(target[0], real_search)
+            include(*target, (*stack, path), here, user_search if ours else search)
             out.append(line_directive(file_id, number + 1))
 
-    include(*found, (), stage_file)
+    include(*found, (), stage_file, search)
     return Assembled(
         "\n".join(out) + "\n",
         tuple(files),
         tuple((k, "" if v is None else str(v)) for k, v in defines.items()),
+        model_dir,
     )

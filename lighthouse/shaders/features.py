@@ -4,8 +4,10 @@ and the program cache key are both derived from the result, never written out tw
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 from lighthouse.scene import gbuffer_layouts
+from lighthouse.scene.custom_model import ModelFile
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -44,6 +46,12 @@ class Features:
     gbuffer: bool = False  # write normals and depth for a post-process outline
     gbuffer_layout: str | None = None  # the frame's geometry-buffer layout, where it has one
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
+    model_file: ModelFile | None = None  # shading.model: custom's file (assembled into the program)
+
+    @property
+    def model_path(self) -> Path | None:
+        """The custom model's file, which the assembler puts into lib/custom.glsl (None: no model file)."""
+        return None if self.model_file is None else self.model_file.path
 
     def defines(self) -> dict[str, str | None]:
         d: dict[str, str | None] = {
@@ -58,6 +66,8 @@ class Features:
             "NORMAL_LOC": str(NORMAL_LOC),
             "UV_LOC": str(UV_LOC),
         }
+        if self.model_file is not None:  # its digest: two files (or one edited) are two programs
+            d["CUSTOM_MODEL_FILE"] = self.model_file.define
         if self.vertex_color:  # only then: every other program keeps its define block (and key)
             d["COLOR_LOC"] = str(COLOR_LOC)
         if self.cel_method == "ramp":
@@ -135,6 +145,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         gbuffer=scene.post_outline is not None and s.space != "screen",
         gbuffer_layout=None if layout is None else layout.name,
         skip_renormalize=not s.renormalize and s.precision == "fragment",
+        model_file=node.model_file,
     )
 
 

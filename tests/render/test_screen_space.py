@@ -13,6 +13,8 @@ step are allowed, and counted.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -21,6 +23,7 @@ from lighthouse.scene import gbuffer_layouts, resolve, scene_from_text
 from lighthouse.scene.model import MODELS, RAMP_MODELS
 from tests.helpers import STEP, assert_close, covered, run_cli
 
+CUSTOM = Path(__file__).parent / "data" / "custom_blinn_phong.glsl"
 LIGHTS = {
     "point": "{type: point, position: [2, 3, 3], attenuation: [1, 0.1, 0.02]}",
     "directional": "{type: directional, direction: [1, -1, -0.5], intensity: 0.6}",
@@ -44,8 +47,15 @@ render: {{size: [160, 120], background: [0, 0, 0, 0]{render}}}
 
 
 def hierarchy(space, model="blinn-phong", precision="fragment", lights="all", render="", extra=""):
+    if model == "custom":
+        model = f"custom, glsl: {CUSTOM}"  # a Blinn-Phong of the user's
     text = HIERARCHY.format(
-        lights=LIGHTS[lights], model=model, precision=precision, space=space, render=render, extra=extra
+        lights=LIGHTS[lights],
+        model=model,
+        precision=precision,
+        space=space,
+        render=render,
+        extra=extra,
     )
     return resolve(scene_from_text(text, "s.yaml"))
 

@@ -88,6 +88,9 @@ ACCEPTED = {
     "normals_file_without_normals": "a mesh file's contents (normals: file on a file without normals)",
     "unknown_part": "a mesh file's contents (the file's part names)",
     "unsupported_mesh_format": "mesh is any string: a primitive's name or a file",
+    "custom_glsl_missing": "a missing file",
+    "custom_without_glsl": "cross-key: custom needs shading.glsl (validate.py)",
+    "glsl_not_custom": "cross-key: a key the shading model does not read (validate.py)",
 }
 # Invalid cases the loader's YAML reader rejects before any schema sees data.
 NOT_DATA = {
@@ -132,7 +135,7 @@ objects:
     parts: {spout: {material: {color: [0.2, 0.2, 0.8]}}}
     shading: {model: cel, ramp: {image: ramps/warm.png}}
     outline: {method: wireframe, color: [0.1, 0.1, 0.1], width: 1}
-  - {name: plain, mesh: cube, outline: {method: none}}
+  - {name: plain, mesh: cube, outline: {method: none}, shading: {model: custom, glsl: custom_rim.glsl}}
 shading:
   model: cel-gooch
   precision: vertex

@@ -24,6 +24,8 @@ from lighthouse.shaders import program_features
 from tests.helpers import STEP, assert_close, covered
 
 GLSL = Path(__file__).parents[2] / "glsl"
+# Custom models: a Blinn-Phong of the user's (it reads every material key), and another file.
+CUSTOM = Path(__file__).parents[1] / "render" / "data"
 
 # A changed value for every model-dependent key: a key added to KEYS without one fails here.
 CHANGED = {
@@ -36,6 +38,7 @@ CHANGED = {
     "shading.ramp": {"steps": 5},
     "shading.cel_specular": 0.8,
     "shading.gooch": {"cool": [0.0, 0.6, 0.2]},
+    "shading.glsl": str(CUSTOM / "custom_lambert.glsl"),
 }
 BAND = 0.5  # the base scene's cel_specular for the models with the band: (N.H)^16 >= 0.5, ~17 degrees
 
@@ -48,6 +51,8 @@ def base(name: str, band: bool = True) -> dict:
         shading["ramp"] = {"steps": 3}
     if m.specular == "band" and band:
         shading["cel_specular"] = BAND
+    if m.custom:
+        shading["glsl"] = str(CUSTOM / "custom_blinn_phong.glsl")
     return {
         "camera": {"position": [0, 0, 3.5]},
         "lights": [{"type": "directional", "direction": [-1, -1, -1]}],

@@ -30,6 +30,7 @@ from lighthouse.shaders.features import outline_features
 from tests.render.test_mesh_materials import car
 
 ROOT = Path(__file__).parents[2]
+CUSTOM = ROOT / "tests/render/data/custom_blinn_phong.glsl"
 LIGHTS = {"point": "{type: point}", "directional": "{type: directional}", "spot": "{type: spot}"}
 MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot",), ()]
 
@@ -37,6 +38,8 @@ MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot"
 def scene(
     model="blinn-phong", precision="fragment", space="world", lights=MIXES[0], shading="", extra="", render=""
 ):
+    if model == "custom":  # a Blinn-Phong of the user's: it reads every material uniform
+        shading += f", glsl: {CUSTOM}"
     text = (
         f"lights: [{', '.join(LIGHTS[t] for t in lights)}]\n"
         f"shading: {{model: {model}, precision: {precision}, space: {space}{shading}}}\n"
@@ -46,6 +49,11 @@ def scene(
     if "objects:" not in extra:
         text += "objects: [{mesh: sphere, detail: 4}]\n"
     return resolve(scene_from_text(text, "s.yaml"))
+
+
+def car_for(tmp_path: Path, model: str, precision: str, overrides=()):
+    custom = [f"shading.glsl={CUSTOM}"] if model == "custom" else []
+    return car(tmp_path, model, precision, [*overrides, *custom])
 
 
 def handshake(active: set[str], supplied: set[str], optional: dict[str, str]) -> list[str]:
@@ -79,7 +87,7 @@ def forward_variants(tmp_path: Path):
             extra="objects: [{mesh: sphere, detail: 4, material: {albedo_map: textures/checker.png}}]\n",
         )
         for precision in ("face", "vertex", "fragment"):
-            yield car(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
+            yield car_for(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
     for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
         shading = f", cel_method: {method}" + (", cel_specular: 0.9" if band else "")
         yield scene(model, shading=shading)
@@ -139,7 +147,7 @@ def screen_variants(tmp_path: Path):
             space="screen",
             extra="objects: [{mesh: sphere, detail: 4, material: {albedo_map: textures/checker.png}}]\n",
         )
-        yield car(tmp_path, model, "fragment", ["shading.space=screen"])
+        yield car_for(tmp_path, model, "fragment", ["shading.space=screen"])
     for layout, lights in itertools.product(gbuffer_layouts.TABLE, MIXES):
         yield scene(space="screen", lights=lights, render=f", gbuffer: {layout}")
     for model, method in itertools.product([m for m in MODELS if m.startswith("cel")], ("ramp", "branches")):
