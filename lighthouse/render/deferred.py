@@ -19,10 +19,12 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.errors import RenderError
 from lighthouse.gpu.lights import light_texture, pack_lights
+from lighthouse.render import user_uniforms
 from lighthouse.render.forward import (
     ALBEDO_UNIT,
     RAMP_UNIT,
     Draw,
+    builtin_values,
     draw_objects,
     shading_values,
     surface_values,
@@ -97,11 +99,12 @@ class GeometryPass:
             program = self.programs.get(GEOMETRY_STAGES, features.geometry_defines())
             t = transform_values(scene, node, view, proj)
             values = {k: t[k] for k in ("u_mvp", "u_to_space", "u_normal_to_space")}
-            values.update(surface_values(node), u_object=_index(i))
+            values.update(surface_values(node), **builtin_values(scene), u_object=_index(i))
             self.supplied.setdefault(id(program), (program, set()))[1].update(values)
             what = " + ".join(GEOMETRY_STAGES)
-            uniforms = tuple(bind(program, values, GEOMETRY_OPTIONAL, what, overridden(self.programs)))
-            textures = []
+            uniforms = bind(program, values, GEOMETRY_OPTIONAL, what, overridden(self.programs))
+            given, textures = user_uniforms.pack(scene, node, program, self.textures)
+            uniforms = tuple(uniforms + given)
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
@@ -205,11 +208,20 @@ class LightingPass:
         for i, node in enumerate(scene.screen_lit):
             features = program_features(scene, node)
             program = self.programs.get(LIGHTING_STAGES, features.lighting_defines(), features.model_path)
-            values = {**shading_values(scene, node, view), **shared, "u_object": _index(i)}
+            values = {
+                **shading_values(scene, node, view),
+                **builtin_values(scene),
+                **shared,
+                "u_object": _index(i),
+            }
             self.supplied.setdefault(id(program), (program, set()))[1].update(values)
             what = " + ".join(LIGHTING_STAGES)
-            uniforms = tuple(bind(program, values, LIGHTING_OPTIONAL, what, overridden(self.programs)))
-            textures = list(shared_textures)
+            # A custom model is user GLSL too: it may leave out what the light loop reads.
+            user = overridden(self.programs) or features.model_file is not None
+            uniforms = bind(program, values, LIGHTING_OPTIONAL, what, user)
+            given, textures = user_uniforms.pack(scene, node, program, self.textures)
+            uniforms = tuple(uniforms + given)
+            textures = list(shared_textures) + textures
             if features.cel_method == "ramp":
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
             mvp = proj @ view @ node.matrix

@@ -12,6 +12,7 @@ import numpy as np
 
 from lighthouse import maths
 from lighthouse.gpu.lights import light_texture, pack_lights
+from lighthouse.render import user_uniforms
 from lighthouse.render.plans import Plans
 from lighthouse.render.space import lighting_space
 from lighthouse.render.uniforms import FORWARD_OPTIONAL, bind, overridden
@@ -77,6 +78,17 @@ def shading_values(scene: ResolvedScene, node, view: np.ndarray) -> dict[str, by
     return values
 
 
+def builtin_values(scene: ResolvedScene) -> dict[str, bytes]:
+    """The built-ins of user GLSL (glsl/lib/common.glsl): the scene's time and frame, the image's
+    size in pixels and the camera's world position; every pass that runs user code supplies them."""
+    return {
+        "u_time": _floats(scene.time),
+        "u_frame": np.int32(scene.frame).tobytes(),
+        "u_resolution": _floats(scene.render.size),
+        "u_camera_position": _floats(scene.view.position),
+    }
+
+
 def surface_values(node) -> dict[str, bytes]:
     """The surface colour: the material's, and the albedo map's unit."""
     return {"u_albedo": _floats(node.material.color), "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes()}
@@ -87,6 +99,7 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
         **transform_values(scene, node, view, proj),
         **shading_values(scene, node, view),
         **surface_values(node),
+        **builtin_values(scene),
     }
 
 
@@ -138,9 +151,12 @@ class ForwardPass:
             if key not in light_textures and scene.lights:
                 light_textures[key] = light_texture(self.programs.ctx, pack_lights(scene.lights, to_space))
             stages = " + ".join(FORWARD_STAGES)
-            uniforms = tuple(bind(program, values, FORWARD_OPTIONAL, stages, overridden(self.programs)))
+            # A custom model is user GLSL too: it may leave out what the light loop reads.
+            user = overridden(self.programs) or features.model_file is not None
+            uniforms = bind(program, values, FORWARD_OPTIONAL, stages, user)
+            given, textures = user_uniforms.pack(scene, node, program, self.textures)
+            uniforms = tuple(uniforms + given)
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
-            textures = []
             if features.cel_method == "ramp":
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
             if node.albedo is not None:

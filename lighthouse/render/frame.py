@@ -24,6 +24,7 @@ from lighthouse.render.encode import EncodePass
 from lighthouse.render.forward import ForwardPass
 from lighthouse.render.outlines import OutlinePass
 from lighthouse.render.passes import pass_label, pass_types
+from lighthouse.render.plans import Plans
 from lighthouse.render.post import PostPass
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders.features import frame_gbuffer
@@ -66,6 +67,7 @@ class Frame:
         self.last: FrameResult | None = None  # the latest render's (Session.nothing_visible reads it)
         self._timer = None
         self._covered_query = None
+        self._uniforms_checked = Plans(16)  # the scenes whose uniforms were checked
 
     # The latest render's, for callers that render through Session.render and ask afterwards.
     @property
@@ -110,11 +112,32 @@ class Frame:
             return
         self.programs.search = search_path(scene_glsl_dir(scene.file))
 
+    def check_uniforms(self, scene: ResolvedScene) -> None:
+        """The scene's uniforms: against the user GLSL of its programs (render/user_uniforms.py),
+        once per scene: from the programs' source text, before anything is compiled."""
+        from lighthouse.render import user_uniforms
+        from lighthouse.shaders import assemble, scene_programs
+
+        def build(scene: ResolvedScene) -> list:
+            given = scene.uniforms or any(n.uniforms for n in scene.nodes)
+            if not given and self.programs.search is None and not any(n.model_file for n in scene.nodes):
+                return []  # no user GLSL and no uniforms: nothing to check
+            sources: dict[str, list] = {}
+            for _, stages, defines, users, model in scene_programs(scene):
+                assembled = [assemble(stage, defines, self.programs.search, model) for stage in stages]
+                for user in users:
+                    sources.setdefault(user, []).extend(assembled)
+            user_uniforms.check(scene, sources)
+            return []
+
+        self._uniforms_checked.get(scene, build)
+
     def prepare(self, scene: ResolvedScene) -> None:
         """Compile every program the scene needs (separately timed by the bench)."""
         self.check_limits(scene)
         self.gpu.use()
         self._use_roots(scene)
+        self.check_uniforms(scene)
         for p in self.passes_for(scene):
             p.plan(scene)
 
@@ -140,6 +163,7 @@ class Frame:
         size, samples = tuple(scene.render.size), scene.render.samples
         self.gpu.use()  # another context (a second Session in this process) may be current
         self._use_roots(scene)
+        self.check_uniforms(scene)
         target = self.targets.get(size, samples, frame_gbuffer(scene), deferred=bool(scene.screen_lit))
         target.fbo.use()
         self.ctx.viewport = (0, 0, *size)
@@ -213,7 +237,7 @@ class Frame:
         self.meshes.evict(limits.GPU_MESH_BYTES, [n.mesh for n in scene.nodes])
         self.textures.evict(
             limits.TEXTURE_BYTES,
-            [n.albedo for n in scene.nodes if n.albedo is not None],
+            _images(scene),
             [n.ramp for n in scene.nodes if n.ramp is not None],
         )
 
@@ -265,7 +289,7 @@ class Frame:
             p.forget(keep=scene)
         self.meshes.retain([n.mesh for n in scene.nodes])
         self.textures.retain(
-            [n.albedo for n in scene.nodes if n.albedo is not None],
+            _images(scene),
             [n.ramp for n in scene.nodes if n.ramp is not None],
         )
 
@@ -278,3 +302,10 @@ class Frame:
         self.textures.release()
         self.meshes.release()
         self.programs.release()
+
+
+def _images(scene: ResolvedScene) -> list:
+    """The images ``scene`` samples: albedo maps and its uniforms' sampler2D images."""
+    from lighthouse.render.user_uniforms import images
+
+    return [n.albedo for n in scene.nodes if n.albedo is not None] + images(scene)

@@ -5,9 +5,10 @@ variant reads. GLSL compilers drop a declared uniform that does not affect the o
 program has no ``u_ks``), so a supplied name may be missing from the program, but only a name in the
 pass's optional set below, each with the reason it may be missing. Any other missing name is an
 error (a renamed uniform would otherwise be silently never set), except in a user's GLSL (--glsl, a
-scene's ``shaders:``), which may leave out what it does not need. The other direction (a uniform the
-program reads that no pass supplies: it would stay 0) is checked over every built-in variant by
-tests/shaders/test_uniform_handshake.py, from ``active_uniforms`` and each pass's supplied names.
+scene's ``shaders:``, a custom model's ``shading.glsl``), which may leave out what it does not need.
+The other direction (a uniform the program reads that no pass supplies: it would stay 0) is checked
+over every built-in variant by tests/shaders/test_uniform_handshake.py, from ``active_uniforms``
+and each pass's supplied names.
 """
 
 from __future__ import annotations
@@ -18,6 +19,11 @@ from lighthouse.errors import ShaderError
 
 _MODEL = "read only by the shading models that use it (shading_models.py); dropped by the others"
 _NO_LIGHT = "read by the light loop: dropped when the scene has no lights"
+# glsl/lib/common.glsl's built-ins for user GLSL: no built-in program reads them.
+BUILTINS: dict[str, str] = {
+    name: "a built-in of user GLSL (a custom model, --glsl, shaders:): dropped where none reads it"
+    for name in ("u_time", "u_frame", "u_resolution", "u_camera_position")
+}
 
 # The forward pass (render/forward.py), by name.
 FORWARD_OPTIONAL: dict[str, str] = {
@@ -43,6 +49,7 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_ramp_edges": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_ramp_values": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_albedo_map": "the albedo map's sampler: only with material.albedo_map (USE_ALBEDO_MAP)",
+    **BUILTINS,
 }
 
 # Screen space's geometry pass (render/deferred.py): the forward vertex stage's transforms and the
@@ -50,6 +57,7 @@ FORWARD_OPTIONAL: dict[str, str] = {
 GEOMETRY_OPTIONAL: dict[str, str] = {
     "u_to_space": "the eye position: the depth-buffer layouts store none (the depth buffer has it)",
     "u_albedo_map": FORWARD_OPTIONAL["u_albedo_map"],
+    **BUILTINS,
 }
 
 # Screen space's lighting pass: the forward pass's shading uniforms, the geometry buffer, the tiles.
@@ -78,6 +86,7 @@ LIGHTING_OPTIONAL: dict[str, str] = {
     "u_inverse_projection": "the position: dropped where nothing reads it (directional lights on a "
     "model with no view vector)",
     "u_gbuffer": "the normal and depth: dropped where nothing reads them (no lights: the ambient alone)",
+    **BUILTINS,
 }
 
 # Hull and wireframe outlines (render/outlines.py): the two vertex stages share one set of values.

@@ -11,6 +11,7 @@ from lighthouse.scene.convert import convert
 from lighthouse.scene.model import OUTLINE_TYPES, POST_OUTLINES, Outline, Scene, Shading, outline_keys
 from lighthouse.scene.overrides import apply_overrides
 from lighthouse.scene.source import Source, parse_yaml, read_yaml
+from lighthouse.scene.uniform_values import check_uniform_data
 from lighthouse.scene.validate import check_scene
 
 
@@ -77,6 +78,7 @@ def build_scene(data: Any, src: Source, path: Path, overrides=()) -> SceneFile:
     data = apply_overrides(data, overrides, src)
     if not isinstance(data, dict):
         raise src.error((), "expected a mapping of scene keys (camera, lights, objects, shading, render)")
+    check_uniform_data(data, src)
     _inherit(data, src, "shading", Shading)
     # Post-process outlines belong to the frame; hull and wireframe are drawn per object.
     _default_methods(data)

@@ -263,6 +263,14 @@ class Part(_Struct):
     material: doc(Material, "this part's material keys, over the object's and the file's") = Material()
 
 
+# A uniform's value (uniforms:): its GLSL type, from the program, decides which shape is right.
+UniformValue = Union[bool, int, float, Annotated[list[float], Meta(min_length=2, max_length=4)], str]
+Uniforms = dict[str, UniformValue] | None
+UNIFORMS_DOC = (
+    "your GLSL's uniforms by name: a number (float, int), true/false (bool), a list of 2 to 4 numbers "
+    "(vec2 to vec4) or an image path relative to the scene (sampler2D)"
+)
+
 # Positivity is checked in validate.py: msgspec 0.23 corrupts memory on a union of constrained floats
 # with a tuple of them.
 Scale = Union[float, tuple[float, float, float]]
@@ -306,6 +314,7 @@ class Object(_Struct):
         "normals: auto on a file without normals: faces meeting at more than this many degrees "
         "keep a hard edge (0 to 180)",
     ) = 30.0
+    uniforms: doc(Uniforms, UNIFORMS_DOC + "; over the scene's uniforms") = None
     parts: doc(
         dict[str, Part] | None,
         "a mesh file's parts by name (glTF node, OBJ group): {name: {material: {...}}}, over the object's",
@@ -357,3 +366,4 @@ class Scene(_Struct, kw_only=True):
         str | None,
         "a folder of GLSL files over the built-in glsl/, by name (relative to the scene; --glsl wins)",
     ) = None
+    uniforms: doc(Uniforms, UNIFORMS_DOC + ", for every object (an object's own win)") = None

@@ -34,6 +34,7 @@ from lighthouse.scene.model import (
 from lighthouse.scene.outline_visibility import invisible_outlines
 from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
+from lighthouse.scene.uniform_values import GivenUniform, given_uniforms
 from lighthouse.scene.world_lights import PointWorldLight, WorldLight, world_light
 
 
@@ -59,6 +60,7 @@ class Node:
     material_from: str | None = None  # a file part's material source: scene, file, default or a mix
     unused: tuple[str, ...] = ()  # the file material's features the lighting models cannot use
     model_file: ModelFile | None = None  # shading.model: custom's GLSL file
+    uniforms: tuple[GivenUniform, ...] = ()  # uniforms: the object's over the scene's
 
 
 class Resources:
@@ -104,8 +106,12 @@ class ResolvedScene:
     view: View
     lights: tuple[WorldLight, ...]
     warnings: tuple[str, ...]
+    # The scene's own uniforms: (each object's, over these, are its node's).
+    uniforms: tuple[GivenUniform, ...] = ()
     post_outline: SobelOutline | CannyOutline | None = None  # over the whole frame
     files: frozenset = frozenset()  # every file resolving it read (Resources.read)
+    time: float = 0.0
+    frame: int = 0
 
     @property
     def render(self) -> Render:
@@ -241,7 +247,13 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
         else None
     )
     written = {"index": i, "mesh_name": obj.mesh, "detail": obj.detail, "auto_tolerance": obj.auto_tolerance}
-    drawn = {"shading": obj.shading, "ramp": ramp, "outline": outline, "model_file": model_file(file, i, res)}
+    drawn = {
+        "shading": obj.shading,
+        "ramp": ramp,
+        "outline": outline,
+        "model_file": model_file(file, i, res),
+        "uniforms": given_uniforms(file, i, res),
+    }
     if is_file_mesh(obj.mesh):
         parts = file_parts(file, i, res, name)
         return [
@@ -335,7 +347,17 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         )
     warnings += invisible_outlines(scene, src, nodes)
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
-    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post, frozenset(res.read))
+    scene_uniforms = given_uniforms(file, None, res)
+    return ResolvedScene(
+        file,
+        tuple(nodes),
+        view,
+        lights,
+        tuple(warnings),
+        uniforms=scene_uniforms,
+        post_outline=post,
+        files=frozenset(res.read),
+    )
 
 
 __all__ = ["Node", "ResolvedScene", "Resources", "View", "WorldLight", "resolve"]

@@ -52,6 +52,7 @@ REJECTED = {
     "wireframe_outline_with_units": "additionalProperties: false (of the wireframe branch)",
     "unknown_top_key": "additionalProperties: false",
     "wrong_type": "type: number",
+    "uniform_bad_value": "maxItems (of the vector branch)",
     "bad_normals": "enum",
     "crease_angle_too_wide": "maximum",
 }
@@ -91,6 +92,10 @@ ACCEPTED = {
     "custom_glsl_missing": "a missing file",
     "custom_without_glsl": "cross-key: custom needs shading.glsl (validate.py)",
     "glsl_not_custom": "cross-key: a key the shading model does not read (validate.py)",
+    "uniform_missing": "the GLSL's declarations (uniforms are typed by the program)",
+    "uniform_undeclared": "the GLSL's declarations",
+    "uniform_wrong_type": "the GLSL's declarations (the value's shape against the uniform's type)",
+    "uniform_without_user_glsl": "the GLSL's declarations",
 }
 # Invalid cases the loader's YAML reader rejects before any schema sees data.
 NOT_DATA = {
@@ -135,7 +140,8 @@ objects:
     parts: {spout: {material: {color: [0.2, 0.2, 0.8]}}}
     shading: {model: cel, ramp: {image: ramps/warm.png}}
     outline: {method: wireframe, color: [0.1, 0.1, 0.1], width: 1}
-  - {name: plain, mesh: cube, outline: {method: none}, shading: {model: custom, glsl: custom_rim.glsl}}
+  - {name: plain, mesh: cube, outline: {method: none}, shading: {model: custom, glsl: custom_rim.glsl},
+     uniforms: {u_rim: 2}}
 shading:
   model: cel-gooch
   precision: vertex
@@ -152,6 +158,7 @@ outline: {method: canny, color: [0, 0, 0], width: 2, source: depth, sigma: 1.5, 
 render: {size: [64, 48], samples: 1, background: [0.1, 0.1, 0.1, 0.5], format: exr, encoding: linear, gbuffer: oct16-depth,
          png_compression: 9}
 shaders: glsl_overrides
+uniforms: {u_tint: [1, 0.5, 0.25], u_on: true, u_count: 3, u_map: textures/checker.png}
 """
 # One scene has one frame outline: the other post-process method's keys, in a scene of their own.
 FULL_SOBEL = """

@@ -31,6 +31,7 @@ from tests.render.test_mesh_materials import car
 
 ROOT = Path(__file__).parents[2]
 CUSTOM = ROOT / "tests/render/data/custom_blinn_phong.glsl"
+BUILTINS = ROOT / "tests/render/data/custom_builtins.glsl"
 LIGHTS = {"point": "{type: point}", "directional": "{type: directional}", "spot": "{type: spot}"}
 MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot",), ()]
 
@@ -38,7 +39,9 @@ MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot"
 def scene(
     model="blinn-phong", precision="fragment", space="world", lights=MIXES[0], shading="", extra="", render=""
 ):
-    if model == "custom":  # a Blinn-Phong of the user's: it reads every material uniform
+    if (
+        model == "custom" and "glsl:" not in shading
+    ):  # a Blinn-Phong of the user's: it reads every material uniform
         shading += f", glsl: {CUSTOM}"
     text = (
         f"lights: [{', '.join(LIGHTS[t] for t in lights)}]\n"
@@ -94,6 +97,7 @@ def forward_variants(tmp_path: Path):
         yield scene(model, shading=shading, extra="camera: {projection: orthographic}\n")
     for model in ("gooch", "cel-gooch"):
         yield scene(model, shading=", gooch: {reserialize: false}")
+    yield scene("custom", shading=f", glsl: {BUILTINS}")  # the built-ins of user GLSL
 
 
 def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
@@ -154,6 +158,7 @@ def screen_variants(tmp_path: Path):
         yield scene(model, space="screen", shading=f", cel_method: {method}, cel_specular: 0.9")
     for model in ("gooch", "cel-gooch"):
         yield scene(model, space="screen", shading=", gooch: {reserialize: false}")
+    yield scene("custom", space="screen", shading=f", glsl: {BUILTINS}")
 
 
 def test_every_screen_space_variant_shakes_hands(session, tmp_path, monkeypatch):
