@@ -201,8 +201,10 @@ def draw_image(sheet: Sheet, lay: Layout | None = None):
     canvas = Image.new("RGB", lay.size, BG)
     for (g, r, c), (x, y) in lay.images.items():
         cell = sheet.grids[g].cells[r][c]
-        if cell.image is None:
-            canvas.paste(Image.fromarray(_error_tile(cell.error or "", lay.cell_size)), (x, y))
+        if cell.image is None and cell.error is None:
+            pass  # no image and no failure (no exact reference of a custom model): its notes say why
+        elif cell.image is None:
+            canvas.paste(Image.fromarray(_error_tile(cell.error, lay.cell_size)), (x, y))
         else:
             canvas.paste(Image.fromarray(tile_8bit(cell.image, sheet.encoding)), (x, y))
         if cell.diff is not None:

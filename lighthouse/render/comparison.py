@@ -34,6 +34,8 @@ def sweep_sheet(result: Sweep, info: dict, scene_path: Path, reference) -> tuple
                 notes = []
                 if res.stats is not None:
                     notes.append(res.stats.short() + " steps")
+                if res.no_reference is not None:
+                    notes.append(res.no_reference)
                 if res.seconds is not None:
                     notes.append(f"{res.seconds * 1000:.1f} ms")
                 row.append(Cell(res.image, label, tuple(notes), res.failed, res.diff))
@@ -45,20 +47,20 @@ def sweep_sheet(result: Sweep, info: dict, scene_path: Path, reference) -> tuple
                         "exit_code": res.exit_code,
                         "render_s": res.seconds,
                         "error": res.stats.as_dict() if res.stats else None,
+                        "no_reference": res.no_reference,
                         "left_out": [{"key": o.key, "reason": o.reason} for o in res.left_out],
                     }
                 )
             if reference is not None:
                 first = result.cells[((r,) if rows_v else ()) + (0,) + tuple(extra_index)]
-                row.append(
-                    Cell(
-                        first.reference,
-                        "exact reference (NumPy ray caster)",
-                        ("each cell's error is against its own settings' reference",)
-                        if rows_v is None and len(cells) == 0
-                        else (),
-                    )
+                note = (
+                    ("each cell's error is against its own settings' reference",)
+                    if rows_v is None and len(cells) == 0
+                    else ()
                 )
+                if first.no_reference is not None:  # an empty tile, saying why
+                    note = (first.no_reference,)
+                row.append(Cell(first.reference, "exact reference (NumPy ray caster)", note))
             cells.append(row)
         col_headers = list(cols_v.texts) + (["exact reference"] if reference else [])
         col_headers = [f"{cols_v.key}={h}" if h != "exact reference" else h for h in col_headers]

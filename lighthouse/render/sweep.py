@@ -32,6 +32,7 @@ class CellResult:
     diff: np.ndarray | None = None  # in 8-bit steps, against the reference or the baseline
     left_out: tuple[LeftOut, ...] = ()  # settings this cell cannot use, left out of it
     warnings: tuple[str, ...] = ()  # its scene's
+    no_reference: str | None = None  # why the exact reference cannot know this cell (custom shading)
 
 
 @dataclass
@@ -63,6 +64,15 @@ def _fail(cell: CellResult, exc: Exception, traceback: bool) -> None:
         cell.failed, cell.exit_code = internal_error(exc), 1
 
 
+def no_reference(scene) -> str | None:
+    """Why the exact reference has no image of ``scene``: it knows the built-in models, not yours
+    (reference.py shares no code with the renderer, GLSL least of all)."""
+    custom = [n.name for n in scene.nodes if n.model_file is not None]
+    if not custom:
+        return None
+    return f"no exact reference: custom shading is your own GLSL ({custom[0]})"
+
+
 def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: bool) -> CellResult:
     """One cell rendered and timed, with its error against its exact reference where asked."""
     from lighthouse.reference_scene import reference_image
@@ -78,7 +88,7 @@ def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: b
             session.render(scene)
             times.append(time.perf_counter() - t)
         cell.seconds = float(np.median(times))
-        if reference:
+        if reference and cell.no_reference is None:
             ref = reference_image(scene)
             cell.reference = ref.rgba
             cell.stats = error_stats(
@@ -195,7 +205,8 @@ def sweep(
         )
         try:  # what the cell reads (meshes, images) and builds fails that cell alone: an error tile
             scenes[index] = resolve(file, session.resources)
-            if reference:
+            cell.no_reference = no_reference(scenes[index]) if reference else None
+            if reference and cell.no_reference is None:
                 reference_inputs(scenes[index])  # a mesh with no exact answer fails here, before rendering
         except Exception as exc:
             _fail(cell, exc, traceback)

@@ -47,6 +47,7 @@ def write_part(result, path: Path, meta: dict, info: dict) -> Path:
                 "exit_code": cell.exit_code,
                 "seconds": cell.seconds,
                 "stats": cell.stats.as_dict() if cell.stats else None,
+                "no_reference": cell.no_reference,
                 "left_out": [asdict(o) for o in cell.left_out],
                 "warnings": list(cell.warnings),
             }
@@ -108,6 +109,7 @@ def merge(paths: list[Path]):
             cell = CellResult(index, c["settings"], failed=c["failed"], exit_code=c["exit_code"])
             cell.seconds, cell.warnings = c["seconds"], tuple(c["warnings"])
             cell.stats = ErrorStats(**c["stats"]) if c["stats"] else None
+            cell.no_reference = c.get("no_reference")
             cell.left_out = tuple(LeftOut(**o) for o in c["left_out"])
             cell.image, cell.diff, cell.reference = (
                 arrays.get(f"{k}_{n}") for k in ("image", "diff", "reference")

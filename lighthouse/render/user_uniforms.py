@@ -58,7 +58,7 @@ def shape_problem(type_: str, value, array: bool = False) -> str | None:
     """Why ``value`` cannot be a ``type_`` uniform's (None: it can)."""
     if type_ not in EXPECTED or array:
         what = f"{type_}[]" if array else type_
-        return f"a {what}: uniforms: gives float, int, bool, vec2, vec3, vec4 and sampler2D uniforms"
+        return f"{_a(what)}: uniforms: gives float, int, bool, vec2, vec3, vec4 and sampler2D uniforms"
     number = isinstance(value, (int, float)) and not isinstance(value, bool)
     ok = {
         "float": number,
@@ -69,6 +69,10 @@ def shape_problem(type_: str, value, array: bool = False) -> str | None:
     if ok is None:  # a vector
         ok = isinstance(value, tuple) and len(value) == int(type_[-1])
     return None if ok else f"expected {EXPECTED[type_]}, got {_shown(value)}"
+
+
+def _a(type_: str) -> str:
+    return f"an {type_}" if type_[0] in "aeiou" else f"a {type_}"
 
 
 def _error(scene: ResolvedScene, where: tuple, message: str):
@@ -111,7 +115,7 @@ def _check_node(scene: ResolvedScene, node: Node, declared: dict[str, Declaratio
             continue
         problem = shape_problem(d.type, g.value, d.array)
         if problem is not None:
-            raise _error(scene, g.where, f"{g.name} is a {d.type} in {shown_file(d.file, scene)}: {problem}")
+            raise _error(scene, g.where, f"{g.name} is {_a(d.type)} in {shown_file(d.file, scene)}: {problem}")
     for name, d in declared.items():
         if name in given or d.default:
             continue
@@ -156,7 +160,7 @@ def pack(scene: ResolvedScene, node: Node, program, textures) -> tuple[list, lis
         type_ = GL_TYPES.get(getattr(uniform, "gl_type", None), f"GL type {getattr(uniform, 'gl_type', '?')}")
         problem = shape_problem(type_, g.value, uniform.array_length > 1)
         if problem is not None:
-            raise _error(scene, g.where, f"{g.name} is a {type_} in the program: {problem}")
+            raise _error(scene, g.where, f"{g.name} is {_a(type_)} in the program: {problem}")
         if type_ == "sampler2D":
             bound.append((textures.albedo(g.image, "repeat"), unit))
             values.append((uniform, np.int32(unit).tobytes()))

@@ -151,6 +151,7 @@ def _leave_out(data: dict, src: Source) -> tuple[LeftOut, ...]:
                 _drop(sh, key, src, ("objects", i, "shading", key))
                 left.append(LeftOut(key, m, format_path(("objects", i, "shading", key))))
     left += _leave_out_outline_keys(data, src, own)
+    left += _leave_out_uniforms(data, src, own, scene_model)
     outline, render = data.get("outline"), data.get("render")
     method = outline.get("method", "hull") if isinstance(outline, dict) else None
     samples = render.get("samples") if isinstance(render, dict) else None
@@ -158,6 +159,25 @@ def _leave_out(data: dict, src: Source) -> tuple[LeftOut, ...]:
         _drop(render, "samples", src, ("render", "samples"))
         left.append(LeftOut("samples", method, "render.samples"))
     return tuple(dict.fromkeys(left))
+
+
+def _leave_out_uniforms(data: dict, src: Source, own: list, scene_model: str | None) -> list[LeftOut]:
+    """uniforms: in a cell with no user GLSL to read them (--vary shading.model=blinn-phong,custom:
+    the blinn-phong cell), or on an object whose model is not custom there: left out. Where a
+    shaders: folder may declare them, they stay, checked as a render checks them."""
+    if data.get("shaders") is not None:
+        return []
+    custom = [i for i, _, m in own if m == "custom"]
+    left = []
+    if isinstance(data.get("uniforms"), dict) and not custom:
+        _drop(data, "uniforms", src, ("uniforms",))
+        left.append(LeftOut("uniforms", scene_model or "", "uniforms"))
+    for i, _, m in own:
+        obj = data["objects"][i]
+        if isinstance(obj.get("uniforms"), dict) and m != "custom" and m is not None:
+            _drop(obj, "uniforms", src, ("objects", i, "uniforms"))
+            left.append(LeftOut("uniforms", m, format_path(("objects", i, "uniforms"))))
+    return left
 
 
 def _leave_out_outline_keys(data: dict, src: Source, own: list) -> list[LeftOut]:

@@ -262,7 +262,9 @@ def plain_render_refuses(tmp_path, *sets: str) -> bool:
 
 def test_a_key_the_cells_model_does_not_read_is_left_out_of_that_cell_only(session, capsys, tmp_path):
     sets = [*SMALL, "shading.cel_specular=0.9"]
-    sheet, table = scene_sheet(App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None, True)
+    sheet, table = scene_sheet(
+        App(), SPHERE, ["shading.model=cel,gooch"], sets, None, None, False, None, True
+    )
     cel, gooch = sheet.grids[0].cells[0]
     # Each cell is the plain render of what it kept: the cel cell with its band, gooch without it.
     with_band = session.render(resolve(load_scene(SPHERE, [*sets, "shading.model=cel"])))
@@ -317,7 +319,9 @@ def test_an_object_whose_model_reads_the_scenes_key_keeps_it_in_a_cell_that_leav
 
 def test_a_post_outline_cell_renders_single_sample_and_the_footer_says_so(session, capsys, tmp_path):
     sets = [*SMALL, "render.samples=4"]
-    sheet, table = scene_sheet(App(), SPHERE, ["outline.method=hull,sobel"], sets, None, None, False, None, True)
+    sheet, table = scene_sheet(
+        App(), SPHERE, ["outline.method=hull,sobel"], sets, None, None, False, None, True
+    )
     hull, sobel = sheet.grids[0].cells[0]
     np.testing.assert_array_equal(
         hull.image, session.render(resolve(load_scene(SPHERE, [*sets, "outline.method=hull"])))
@@ -374,3 +378,42 @@ def test_cells_rendered_by_two_worker_processes_are_the_same(session):
                     np.testing.assert_array_equal(a.diff, b.diff)
     strip = lambda t: [{k: v for k, v in c.items() if k != "render_s"} for c in t["cells"]]  # noqa: E731
     assert strip(t1) == strip(t2) and all(c["error"] for c in t2["cells"])
+
+
+CUSTOM = ROOT / "tests" / "render" / "data" / "custom_blinn_phong.glsl"
+
+
+@pytest.mark.parametrize("order", ["blinn-phong,custom", "custom,blinn-phong"])
+def test_a_custom_model_cell_says_the_reference_cannot_know_it(tmp_path, order):
+    """--reference analytic beside a custom model: the built-in cell has its error, the custom cell
+    a note instead (and no failure); with the custom cell first, the reference column says why it
+    is empty. The custom Blinn-Phong is the built-in one's image within a step."""
+    out = tmp_path / "sheet.png"
+    args = ["compare", str(SPHERE), "--vary", f"shading.model={order}", "--reference", "analytic"]
+    args += ["--set", f"shading.glsl={CUSTOM}", "--size", "64x48", "--json", "-o", str(out)]
+    assert run_cli(*args) == 0
+    cells = {
+        c["settings"]["shading.model"]: c for c in json.loads(out.with_suffix(".json").read_text())["cells"]
+    }
+    assert cells["custom"]["failed"] is None and cells["custom"]["error"] is None
+    assert cells["custom"]["no_reference"] == "no exact reference: custom shading is your own GLSL (sphere)"
+    assert cells["blinn-phong"]["no_reference"] is None and cells["blinn-phong"]["error"]["rmse_steps"] < 0.5
+    sets = [*SMALL, f"shading.glsl={CUSTOM}"]
+    sheet, _ = scene_sheet(
+        App(), SPHERE, [f"shading.model={order}"], sets, None, "analytic", False, None, True
+    )
+    tiles = {c.label.split("=")[1]: c for c in sheet.grids[0].cells[0][:2]}
+    assert "no exact reference" in " ".join(tiles["custom"].notes)
+    assert np.abs(tiles["custom"].image - tiles["blinn-phong"].image).max() <= 1 / 255
+    ref_tile = sheet.grids[0].cells[0][2]
+    assert (ref_tile.image is None) == order.startswith("custom")
+
+
+def test_uniforms_are_left_out_of_a_cell_with_no_glsl_to_read_them(tmp_path):
+    out = tmp_path / "sheet.png"
+    scene = ROOT / "scenes" / "custom_wrap.yaml"
+    args = ["compare", str(scene), "--vary", "shading.model=blinn-phong,custom", "--size", "48x48", "--json"]
+    assert run_cli(*args, "-o", str(out)) == 0
+    table = json.loads(out.with_suffix(".json").read_text())
+    assert table["notes"] == ["glsl and uniforms: not used by blinn-phong (left out of 1 cell)"]
+    assert [c["failed"] for c in table["cells"]] == [None, None]

@@ -115,3 +115,30 @@ def test_an_edit_while_the_watcher_takes_on_a_new_folder_is_seen(tmp_path):
         # Only this write can make that render: the mesh was saved long before the watcher began.
         assert "tri.obj changed: 0 program(s) compiled" in w.rendered("tri.obj")
         assert w.stop() == 0
+
+
+def test_a_custom_models_file_recompiles_on_each_save_and_its_errors_name_it(tmp_path):
+    """shading.glsl is watched (resolve records it; the program was assembled from it): a save
+    recompiles, an error names the file at its own line and keeps the last image, a fix renders."""
+    from tests.live.watcher import ROOT
+
+    model = tmp_path / "custom_wrap.glsl"
+    model.write_text((ROOT / "scenes" / "custom_wrap.glsl").read_text())
+    with Watcher(tmp_path, scene="custom_wrap.yaml") as w:
+        w.rendered()
+        w.watching()
+        before = pixels(w.out)[48, 48]
+        ambient = "{ return u_ka * albedo; }"
+        w.edit(model, ambient, "{ return u_ka * albedo + vec3(0.0, 0.4, 0.0); }")
+        assert "custom_wrap.glsl changed: 1 program(s) compiled" in w.rendered("custom_wrap.glsl")
+        after = pixels(w.out)[48, 48]
+        assert after[1] > before[1] + 40 and abs(after[0] - before[0]) < 20  # the ambient's green
+        good = w.out.read_bytes()
+        line_no = next(i for i, t in enumerate(model.read_text().splitlines(), 1) if "custom_ambient" in t)
+        w.edit(model, "vec3(0.0, 0.4, 0.0); }", "vec3(0.0, 0.4, 0.0) oops; }")
+        w.wait_line(lambda s: s.startswith(f"error: {tmp_path.name}/custom_wrap.glsl:{line_no}: "))
+        w.wait_line(lambda s: "keeping the last good image" in s)
+        assert w.out.read_bytes() == good
+        w.edit(model, " oops; }", "; }")
+        assert "1 program(s) compiled" in w.rendered("custom_wrap.glsl")
+        assert w.stop() == 0

@@ -107,7 +107,7 @@ def test_a_bad_uniform_on_the_command_line_is_located_at_the_option(tmp_path, ca
     cases = {
         "uniforms.u_tint=[1,0]": "--set uniforms.u_tint: uniforms.u_tint: u_tint is a vec3 in model.glsl: "
         "expected a list of 3 numbers, got [1, 0]",
-        "uniforms.u_steps=2.5": "--set uniforms.u_steps: uniforms.u_steps: u_steps is a int in model.glsl: "
+        "uniforms.u_steps=2.5": "--set uniforms.u_steps: uniforms.u_steps: u_steps is an int in model.glsl: "
         "expected an integer, got 2.5",
         "objects.box.uniforms.u_x=2": "--set objects.box.uniforms.u_x: objects[0].uniforms.u_x: u_x is not "
         "declared in model.glsl",

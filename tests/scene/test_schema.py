@@ -141,7 +141,7 @@ objects:
     shading: {model: cel, ramp: {image: ramps/warm.png}}
     outline: {method: wireframe, color: [0.1, 0.1, 0.1], width: 1}
   - {name: plain, mesh: cube, outline: {method: none}, shading: {model: custom, glsl: custom_rim.glsl},
-     uniforms: {u_rim: 2}}
+     uniforms: {u_rim_power: 2}}
 shading:
   model: cel-gooch
   precision: vertex
