@@ -44,6 +44,10 @@ def explain(scene: ResolvedScene) -> list[str]:
         m = SHADING_MODELS[s.model]
         e = m.exponent(s, node.material)
         lobe = "no specular" if e is None else f"specular exponent {e:g}"
+        if node.model_file is not None:  # yours: what it computes is in the file
+            lobe = f"your GLSL: {s.glsl}"
+            if node.uniforms:
+                lobe += "; uniforms " + ", ".join(g.name for g in node.uniforms)
         if e is not None and m.specular == "band":
             lobe += f", a band where it reaches {s.cel_specular:g}"
         text = f"    {node.name}: {node.mesh_name}, {s.model} ({lobe}), {s.precision} precision, "

@@ -115,7 +115,8 @@ def _check_node(scene: ResolvedScene, node: Node, declared: dict[str, Declaratio
             continue
         problem = shape_problem(d.type, g.value, d.array)
         if problem is not None:
-            raise _error(scene, g.where, f"{g.name} is {_a(d.type)} in {shown_file(d.file, scene)}: {problem}")
+            where = shown_file(d.file, scene)
+            raise _error(scene, g.where, f"{g.name} is {_a(d.type)} in {where}: {problem}")
     for name, d in declared.items():
         if name in given or d.default:
             continue

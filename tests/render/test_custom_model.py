@@ -78,3 +78,16 @@ render: {{size: [64, 64], background: [0, 0, 0, 0]}}
         assert mask.sum() > 500
         # Screen space stores the albedo in the geometry buffer at half precision (2e-4 measured).
         assert np.abs(image[mask][:, :3] - expected).max() < (1e-3 if space == "screen" else 1e-5), space
+
+
+def test_explain_names_the_model_its_file_and_uniforms():
+    from lighthouse.render.explain import explain
+    from lighthouse.scene import load_scene
+
+    root = Path(__file__).parents[2]
+    lines = explain(resolve(load_scene(root / "scenes" / "custom_rim.yaml")))
+    ball = next(ln for ln in lines if ln.startswith("    ball: "))
+    teapot = next(ln for ln in lines if ln.startswith("    teapot: "))
+    assert "custom (your GLSL: custom_rim.glsl; uniforms u_rim_power)" in ball
+    assert "uniforms u_rim_power, u_rim_color" in teapot
+    assert any("MODEL_CUSTOM" in ln and "CUSTOM_MODEL_FILE=h" in ln for ln in lines)
