@@ -163,6 +163,13 @@ def pack(scene: ResolvedScene, node: Node, program, textures) -> tuple[list, lis
         if problem is not None:
             raise _error(scene, g.where, f"{g.name} is {_a(type_)} in the program: {problem}")
         if type_ == "sampler2D":
+            units = int(textures.ctx.info["GL_MAX_TEXTURE_IMAGE_UNITS"])
+            if unit >= units:
+                raise _error(
+                    scene,
+                    g.where,
+                    f"{g.name}: more images than this context's {units - USER_UNIT} sampler units",
+                )
             bound.append((textures.albedo(g.image, "repeat"), unit))
             values.append((uniform, np.int32(unit).tobytes()))
             unit += 1

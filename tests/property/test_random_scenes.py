@@ -47,6 +47,8 @@ from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.source import Source
 from tests.helpers import STEP, assert_close
 
+CUSTOM = Path(__file__).parents[1] / "render" / "data" / "custom_blinn_phong.glsl"
+
 
 def floats(lo: float, hi: float):
     return st.floats(lo, hi, allow_nan=False, allow_infinity=False)
@@ -101,10 +103,14 @@ def shading(draw, partial: bool = False) -> dict:
         # (see the regression test below).
         if out["model"] == "cel" and draw(st.booleans()):
             out["cel_specular"] = draw(floats(0.01, 0.99))
+    if out["model"] == "custom":  # a Blinn-Phong of the user's
+        out["glsl"] = str(CUSTOM)
     if partial:  # an object's own shading: some keys only, over the scene's
         keep = draw(st.sets(st.sampled_from(sorted(out)), min_size=1))
-        if "cel_specular" in keep or "ramp" in keep:
+        if "cel_specular" in keep or "ramp" in keep or "glsl" in keep:
             keep |= {"model"}
+        if "model" in keep and "glsl" in out:  # custom needs its file
+            keep |= {"glsl"}
         out = {k: v for k, v in out.items() if k in keep}
     return out
 
@@ -425,7 +431,7 @@ def drawn_camera(draw) -> dict:
 
 
 @st.composite
-def ref_scene_data(draw, precisions=("fragment",), models=model.MODELS) -> dict:
+def ref_scene_data(draw, precisions=("fragment",), models=model.BUILTIN_MODELS) -> dict:
     flat = precisions != ("fragment",)
     shading = ref_shading(precisions, models)
     objects = draw(ref_objects(FLAT_DETAIL if flat else REF_DETAIL, shading))
@@ -531,7 +537,11 @@ def _to_lights(scene, P: np.ndarray):
         d = np.linalg.norm(delta, axis=1, keepdims=True)
         c, lin, q = li.attenuation
         window = 1.0 if li.range is None else np.clip(1 - (d / li.range) ** 4, 0, 1) ** 2
-        yield li, delta / np.maximum(d, 1e-300), li.radiance * window / np.maximum(c + lin * d + q * d * d, 1e-6)
+        yield (
+            li,
+            delta / np.maximum(d, 1e-300),
+            li.radiance * window / np.maximum(c + lin * d + q * d * d, 1e-6),
+        )
 
 
 def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
@@ -562,7 +572,9 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
         for li, L, radiance in _to_lights(scene, P):
             NL = np.sum(N * L, axis=1)
             here = np.zeros(len(P), dtype=bool)
-            if sh.model in ("phong", "blinn-phong") or (sh.model in ("cel", "cel-gooch") and sh.cel_specular is not None):
+            if sh.model in ("phong", "blinn-phong") or (
+                sh.model in ("cel", "cel-gooch") and sh.cel_specular is not None
+            ):
                 here |= np.abs(NL - TERMINATOR_EPS) < m
             if sh.model in model.RAMP_MODELS:
                 edges = ramp_bands(node.ramp)[0][1:]

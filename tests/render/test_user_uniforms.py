@@ -117,3 +117,34 @@ def test_a_bad_uniform_on_the_command_line_is_located_at_the_option(tmp_path, ca
     for assignment, message in cases.items():
         assert run_cli("render", str(path), "-o", out, "--set", assignment) == 2
         assert capsys.readouterr().err.strip() == f"error: {message}"
+
+
+def test_uniforms_reach_a_shaders_folders_override_too(session, tmp_path):
+    """A scene's shaders: folder overriding lib/lambert.glsl with a tint of its own: Lambert times
+    the tint, pixel for pixel; left out, the uniform is an error naming the override file."""
+    from lighthouse.errors import SceneError
+    from lighthouse.shaders import builtin_glsl_dir
+
+    lib = tmp_path / "glsl" / "lib"
+    lib.mkdir(parents=True)
+    text = (builtin_glsl_dir() / "lib" / "lambert.glsl").read_text()
+    old = "max(dot(s.normal, light.direction), 0.0);"
+    assert old in text
+    (lib / "lambert.glsl").write_text("uniform vec3 u_tint;\n" + text.replace(old, old[:-1] + " * u_tint;"))
+    path = tmp_path / "s.yaml"
+    body = (
+        "lights: [{type: directional, direction: [-1, -1, -1]}, {type: point, position: [1, 2, 3]}]\n"
+        "objects: [{mesh: sphere, detail: 16}]\n"
+        "shading: {model: lambert}\n"
+        "render: {size: [48, 48], background: [0, 0, 0, 0]}\n"
+    )
+    path.write_text(body + "shaders: glsl\nuniforms: {u_tint: [0.5, 1, 0.25]}\n")
+    tinted = session.render(resolve(load_scene(path)))
+    (tmp_path / "plain.yaml").write_text(body)
+    plain = session.render(resolve(load_scene(tmp_path / "plain.yaml")))
+    mask = plain[..., 3] > 0
+    assert plain[mask][:, :3].max() > 0.3
+    np.testing.assert_allclose(tinted[mask][:, :3], plain[mask][:, :3] * (0.5, 1, 0.25), atol=2e-6)
+    path.write_text(body + "shaders: glsl\n")
+    with pytest.raises(SceneError, match=r"glsl/lib/lambert\.glsl declares uniform vec3 u_tint, which"):
+        session.render(resolve(load_scene(path)))
