@@ -44,6 +44,10 @@ def explain(scene: ResolvedScene) -> list[str]:
         m = SHADING_MODELS[s.model]
         e = m.exponent(s, node.material)
         lobe = "no specular" if e is None else f"specular exponent {e:g}"
+        if node.model_file is not None:  # yours: what it computes is in the file
+            lobe = f"your GLSL: {s.glsl}"
+            if node.uniforms:
+                lobe += "; uniforms " + ", ".join(g.name for g in node.uniforms)
         if e is not None and m.specular == "band":
             lobe += f", a band where it reaches {s.cel_specular:g}"
         text = f"    {node.name}: {node.mesh_name}, {s.model} ({lobe}), {s.precision} precision, "
@@ -67,7 +71,7 @@ def explain(scene: ResolvedScene) -> list[str]:
     lines += _unused_file_features(scene)
     programs = scene_programs(scene)
     lines.append(f"  programs ({len(programs)}):")
-    for k, (stage, _, defines, users) in enumerate(programs, 1):
+    for k, (stage, _, defines, users, _model) in enumerate(programs, 1):
         shown = " ".join(name if v is None else f"{name}={v}" for name, v in defines.items())
         lines.append(f"    {k}. {stage}: {', '.join(users)}: {shown}")
     passes = passes_for(scene)

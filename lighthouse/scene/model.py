@@ -91,10 +91,11 @@ LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": Spo
 
 class Material(_Struct):
     color: doc(Color, "surface (albedo) colour, linear RGB") = (0.8, 0.8, 0.8)
-    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel)") = 0.1
-    kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong)") = 0.7
+    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel, custom)") = 0.1
+    kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong, custom)") = 0.7
     ks: doc(
-        NonNeg, "specular coefficient (read by phong, blinn-phong, cel, cel-gooch; cel: the band's height)"
+        NonNeg,
+        "specular coefficient (read by phong, blinn-phong, cel, cel-gooch, custom; cel: the band's height)",
     ) = 0.5
     shininess: doc(NonNeg, "specular exponent alpha") = 32.0
     albedo_map: doc(
@@ -108,6 +109,8 @@ class Material(_Struct):
 # The shading models and what each reads: lighthouse/scene/shading_models.py, the one table.
 MODELS = tuple(SHADING_MODELS)
 RAMP_MODELS = tuple(name for name, m in SHADING_MODELS.items() if m.ramp)
+# The models lighthouse defines itself (the exact reference knows them; custom needs a file).
+BUILTIN_MODELS = tuple(name for name, m in SHADING_MODELS.items() if not m.custom)
 PRECISIONS = ("face", "vertex", "fragment")
 SPACES = ("object", "world", "eye", "screen")
 Unit = Annotated[float, Meta(ge=0, le=1)]
@@ -140,9 +143,11 @@ class Gooch(_Struct):
 
 
 class Shading(_Struct):
-    model: doc(Literal[MODELS], "lambert, half-lambert, phong, blinn-phong, cel, gooch or cel-gooch") = (
-        "blinn-phong"
-    )
+    model: doc(
+        Literal[MODELS],
+        "lambert, half-lambert, phong, blinn-phong, cel, gooch, cel-gooch, or custom (your own GLSL: "
+        "shading.glsl)",
+    ) = "blinn-phong"
     precision: doc(Literal[PRECISIONS], "face, vertex (Gouraud) or fragment") = "fragment"
     space: doc(
         Literal[SPACES],
@@ -166,6 +171,11 @@ class Shading(_Struct):
         "cel and cel-gooch: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
     ) = None
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
+    glsl: doc(
+        str | None,
+        "custom: the GLSL file defining custom_direct(N, L, V, radiance, albedo) and "
+        "custom_ambient(N, V, albedo), relative to the scene",
+    ) = None
 
 
 OutlineColor = doc(Color, "outline colour, linear RGB")
@@ -253,6 +263,14 @@ class Part(_Struct):
     material: doc(Material, "this part's material keys, over the object's and the file's") = Material()
 
 
+# A uniform's value (uniforms:): its GLSL type, from the program, decides which shape is right.
+UniformValue = Union[bool, int, float, Annotated[list[float], Meta(min_length=2, max_length=4)], str]
+Uniforms = dict[str, UniformValue] | None
+UNIFORMS_DOC = (
+    "your GLSL's uniforms by name: a number (float, int), true/false (bool), a list of 2 to 4 numbers "
+    "(vec2 to vec4) or an image path relative to the scene (sampler2D)"
+)
+
 # Positivity is checked in validate.py: msgspec 0.23 corrupts memory on a union of constrained floats
 # with a tuple of them.
 Scale = Union[float, tuple[float, float, float]]
@@ -296,6 +314,7 @@ class Object(_Struct):
         "normals: auto on a file without normals: faces meeting at more than this many degrees "
         "keep a hard edge (0 to 180)",
     ) = 30.0
+    uniforms: doc(Uniforms, UNIFORMS_DOC + "; over the scene's uniforms") = None
     parts: doc(
         dict[str, Part] | None,
         "a mesh file's parts by name (glTF node, OBJ group): {name: {material: {...}}}, over the object's",
@@ -347,3 +366,4 @@ class Scene(_Struct, kw_only=True):
         str | None,
         "a folder of GLSL files over the built-in glsl/, by name (relative to the scene; --glsl wins)",
     ) = None
+    uniforms: doc(Uniforms, UNIFORMS_DOC + ", for every object (an object's own win)") = None
