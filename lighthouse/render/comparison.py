@@ -37,7 +37,7 @@ def sweep_sheet(result: Sweep, info: dict, scene_path: Path, reference) -> tuple
                 if res.no_reference is not None:
                     notes.append(res.no_reference)
                 if res.seconds is not None:
-                    notes.append(f"{res.seconds * 1000:.1f} ms")
+                    notes.append(time_note(res.seconds))
                 row.append(Cell(res.image, label, tuple(notes), res.failed, res.diff))
                 table.append(
                     {
@@ -165,3 +165,9 @@ def file_sheet(files: list[Path], diff: bool, baseline: str | None):
         scale,
     )
     return sheet, {"files": [str(p) for p in files], "cells": table}
+
+
+def time_note(seconds: float) -> str:
+    """A cell's render time as one word (a no-break space): it never wraps, so a sheet's layout does
+    not depend on how long its cells took ("9.8 ms" on one line of a narrow cell, "12.3 ms" on two)."""
+    return f"{seconds * 1000:.1f}\u00a0ms"

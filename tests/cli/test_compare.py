@@ -417,3 +417,22 @@ def test_uniforms_are_left_out_of_a_cell_with_no_glsl_to_read_them(tmp_path):
     table = json.loads(out.with_suffix(".json").read_text())
     assert table["notes"] == ["glsl and uniforms: not used by blinn-phong (left out of 1 cell)"]
     assert [c["failed"] for c in table["cells"]] == [None, None]
+
+
+def test_a_sheets_layout_does_not_depend_on_how_long_its_cells_took():
+    """The time under a narrow cell is one word: 9.8 ms and 123.4 ms take the same lines (a merged
+    sheet once came out 17 pixels shorter than the same comparison rendered whole)."""
+    import numpy as np
+
+    from lighthouse.output.sheet import Cell, Grid, Sheet
+    from lighthouse.render.comparison import time_note
+
+    def sheet(seconds: float) -> Sheet:
+        cell = Cell(
+            np.zeros((40, 40, 4), np.float32), "model=phong", ("rmse 0.12 max 3 steps", time_note(seconds))
+        )
+        return Sheet("t", [Grid(None, ["a"], ["b"], [[cell]])], "footer")
+
+    fast, slow = layout(sheet(0.0098)), layout(sheet(0.1234))
+    assert fast.size == slow.size
+    assert [t[1] for t in slow.texts if t[0] == "note"] == ["rmse", "0.12", "max 3", "steps", "123.4\u00a0ms"]
