@@ -14,7 +14,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).parents[2]
 CORPUS = Path(__file__).parent / "corpus"
-TIME_BOUND = 10.0  # seconds for a hostile scene's whole batch (a good scene takes about 1 s here)
+# A hostile scene's whole batch may take this many times a batch of the same good scenes without
+# it, measured in the same run (about 1 s alone here; a shared machine slows both alike): a
+# blow-up (minutes) fails, a loaded machine does not (an absolute 10 s once failed at 10.7 s).
+TIME_FACTOR = 10.0
 MEMORY_BOUND = (
     4 * 2**30
 )  # address space of the process: a good render runs in 4 GiB, not in 3 (Mesa maps much)
@@ -65,6 +68,28 @@ def batch(tmp: Path, hostile: str | Path, *extra: str, memory: int | None = MEMO
     )
 
 
+_baseline: list[float] = []
+
+
+def baseline_seconds(tmp: Path) -> float:
+    """A batch of the good scenes alone, timed once a session (the slower of two runs)."""
+    if not _baseline:
+        folder = tmp / "baseline"
+        folder.mkdir(exist_ok=True)
+        for name in ("good_a", "good_b"):
+            (folder / f"{name}.yaml").write_text(GOOD)
+        runs = [
+            lighthouse("render", "good_a.yaml", "good_b.yaml", "-o", "out/", cwd=folder) for _ in range(2)
+        ]
+        assert all(r.code == 0 for r in runs), runs[0].err
+        _baseline.append(max(r.seconds for r in runs))
+    return _baseline[0]
+
+
+def within_bound(run: Run, tmp: Path) -> bool:
+    return run.seconds < TIME_FACTOR * baseline_seconds(tmp)
+
+
 def assert_one_located_error(run: Run, tmp: Path, code: int, fragment: str, where: str | None = None) -> str:
     """The batch's status, exactly one ``error:`` line (for the hostile scene, naming ``where``
     and containing ``fragment``), no internal error, the good scenes written, within the bound."""
@@ -77,6 +102,6 @@ def assert_one_located_error(run: Run, tmp: Path, code: int, fragment: str, wher
     if where is not None:
         assert line.startswith(f"error: {where}"), line
     assert (tmp / "out" / "good_a.png").is_file() and (tmp / "out" / "good_b.png").is_file(), run.out
-    assert run.seconds < TIME_BOUND, run.seconds
+    assert within_bound(run, tmp), (run.seconds, baseline_seconds(tmp))
     assert not any("Traceback" in e for e in run.err), run.err
     return line

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from lighthouse.errors import LighthouseError
 from lighthouse.scene import model, resolve, scene_from_text
-from tests.hostile.harness import TIME_BOUND, lighthouse
+from tests.hostile.harness import baseline_seconds, lighthouse, within_bound
 from tests.hostile.test_files import png_header
 
 
@@ -115,7 +115,7 @@ def test_a_hostile_cell_is_an_error_tile_and_the_sheet_completes(case, tmp_path)
     cells = json.loads((tmp_path / "sheet.json").read_text())["cells"]
     assert cells[0]["failed"] is None and words in cells[1]["failed"], cells
     assert len(run.errors()) == 1 and run.errors()[0].startswith("error: cell "), run.err
-    assert run.seconds < TIME_BOUND
+    assert within_bound(run, tmp_path), (run.seconds, baseline_seconds(tmp_path))
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])

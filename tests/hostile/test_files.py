@@ -9,7 +9,7 @@ import struct
 import zlib
 
 from lighthouse import limits
-from tests.hostile.harness import assert_one_located_error, batch
+from tests.hostile.harness import assert_one_located_error, batch, within_bound
 
 
 def png_header(path, width: int, height: int) -> None:
@@ -146,5 +146,5 @@ def test_a_chain_of_2000_parents_renders_within_the_bound(tmp_path):
     lines += [f"  - {{name: o{i}, parent: o{i - 1}}}" for i in range(1, 2000)]
     (tmp_path / "chain.yaml").write_text("\n".join(lines) + "\n")
     run = batch(tmp_path, "chain.yaml")
-    assert run.code == 0 and not run.errors() and run.seconds < 10, (run.err, run.seconds)
+    assert run.code == 0 and not run.errors() and within_bound(run, tmp_path), (run.err, run.seconds)
     assert (tmp_path / "out" / "chain.png").is_file()

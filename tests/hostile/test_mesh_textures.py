@@ -28,7 +28,14 @@ def glb(path, image: bytes) -> None:
             {"buffer": 0, "byteOffset": len(TRIANGLE), "byteLength": len(image)},
         ],
         "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}
+            {
+                "bufferView": 0,
+                "componentType": 5126,
+                "count": 3,
+                "type": "VEC3",
+                "min": [0, 0, 0],
+                "max": [1, 1, 0],
+            }
         ],
         "images": [{"bufferView": 1, "mimeType": "image/png", "name": "huge"}],
         "textures": [{"source": 0}],
@@ -39,7 +46,9 @@ def glb(path, image: bytes) -> None:
     }
     text = json.dumps(doc).encode()
     text += b" " * (-len(text) % 4)
-    body = struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(binary), b"BIN\0") + binary
+    body = (
+        struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(binary), b"BIN\0") + binary
+    )
     path.write_bytes(b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body)
 
 
@@ -53,8 +62,12 @@ def test_an_embedded_texture_past_the_budget_is_refused_from_its_header(tmp_path
         resolve(scene_from_text(f"objects: [{{mesh: '{tmp_path / 'part.glb'}'}}]", "s.yaml"))
     assert time.perf_counter() - start < 5
     text = str(exc.value)
-    assert text.startswith("s.yaml:1:18: objects[0].mesh: mesh file ") and "its texture 'huge' is" in text, text
-    assert "over the limit" in text and (f"{side}x{side}" in text or side == 100_000)  # Pillow names no size there
+    assert text.startswith("s.yaml:1:18: objects[0].mesh: mesh file ") and "its texture 'huge' is" in text, (
+        text
+    )
+    assert "over the limit" in text and (
+        f"{side}x{side}" in text or side == 100_000
+    )  # Pillow names no size there
 
 
 def test_an_embedded_texture_at_the_budget_passes_the_check(tmp_path):
