@@ -10,8 +10,10 @@ from pathlib import Path
 
 import click
 
+from lighthouse.cli import sequence
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import glsl_option, progress, set_option
+from lighthouse.cli.sequence import sequence_options
 from lighthouse.errors import LighthouseError, SceneError, internal_error
 from lighthouse.output.formats import NAMES
 from lighthouse.output.targets import Target, output_targets
@@ -166,6 +168,7 @@ def _scene_format(path: Path, overrides) -> str | None:
 @click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
+@sequence_options
 @pass_app
 def command(
     app: App,
@@ -181,6 +184,9 @@ def command(
     skip_existing: bool,
     shard: str | None,
     verbose: bool,
+    frames: str | None = None,
+    at_time: float | None = None,
+    turntable: int | None = None,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
     from lighthouse.output.writer import ImageWriter
@@ -189,6 +195,11 @@ def command(
     from lighthouse.shaders import search_path
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
+    if sequence.asked(frames, at_time, turntable):  # an animation: lighthouse/cli/sequence.py
+        search = search_path(glsl_dir) if glsl_dir else None
+        return sequence.run(
+            app, scenes, out, fmt, overrides, search, explain, strict, frames, at_time, turntable, jobs
+        )
     targets = output_paths(list(scenes), out, fmt, overrides)  # the whole batch's: parts never collide
     part = parse_shard(shard)
     if part is not None:

@@ -45,3 +45,20 @@ def atomic_path(path: Path):
         except BaseException:
             tmp.unlink(missing_ok=True)
             raise
+
+
+@contextmanager
+def atomic_stream(path: Path):
+    """``atomic_path`` for a file written over a long time (a video, frame by frame): signals are
+    held only while the temporary file is created and while it is renamed, so a stopped run
+    unwinds at once and removes it. A failure or a signal leaves no half-written file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with held():
+        tmp = _create_temporary(path)
+    try:
+        yield tmp
+        with held():
+            os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise

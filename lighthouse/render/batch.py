@@ -38,12 +38,16 @@ def prepare(
 ) -> Prepared:
     """Load and render one scene; the image is written by the returned job. ``skip_existing``: an
     output that already holds the scene's hash (lighthouse/output/fingerprint.py) is kept."""
+    return prepare_scene(session, session.load(scene_path, overrides), target, explain, strict, skip_existing)
+
+
+def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, skip_existing: bool = False):
+    """``prepare`` of a scene already resolved (a frame of an animation: lighthouse/render/sequence.py)."""
     from lighthouse import __version__
     from lighthouse.output.fingerprint import KEY, scene_hash, written_hash
     from lighthouse.output.images import not_finite, write_image
     from lighthouse.output.scene_image import has_alpha, png_request, settings_text, write_scene_pixels
 
-    scene = session.load(scene_path, overrides)
     warnings = list(scene.warnings)
     explained = []
     if explain:

@@ -36,7 +36,7 @@ def _describe(t) -> tuple[str, str]:
         return f"mapping of name to {_describe(args[1])[0]}", desc
     if t is type(None):
         return "null", desc
-    names = {"float": "number", "int": "integer", "str": "string", "bool": "true \\| false"}
+    names = {"float": "number", "int": "integer", "str": "string", "bool": "true \\| false", "Any": "value"}
     name = getattr(t, "__name__", str(t))
     return names.get(name, name), desc
 

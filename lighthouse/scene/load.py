@@ -3,13 +3,14 @@ overrides, per-object shading merged over the scene's, typed conversion, cross-k
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from lighthouse.scene.convert import convert
 from lighthouse.scene.model import OUTLINE_TYPES, POST_OUTLINES, Outline, Scene, Shading, outline_keys
-from lighthouse.scene.overrides import apply_overrides
+from lighthouse.scene.overrides import apply_overrides, assign_value
 from lighthouse.scene.source import Source, parse_yaml, read_yaml
 from lighthouse.scene.validate import check_scene
 
@@ -21,6 +22,8 @@ class SceneFile:
     scene: Scene
     source: Source
     path: Path
+    time: float = 0.0  # seconds on the scene's clock (time:): the frame of the animation this is
+    frame: int = 0
 
     @property
     def name(self) -> str:
@@ -73,17 +76,76 @@ def _default_methods(data: dict) -> None:
             _outline_method(holder["outline"])
 
 
-def build_scene(data: Any, src: Source, path: Path, overrides=()) -> SceneFile:
-    data = apply_overrides(data, overrides, src)
-    if not isinstance(data, dict):
-        raise src.error((), "expected a mapping of scene keys (camera, lights, objects, shading, render)")
+def _typed(data: dict, src: Source, path: Path, time: float, frame: int) -> SceneFile:
+    """Overridden data to the validated scene: shading and outlines inherited, converted, checked."""
     _inherit(data, src, "shading", Shading)
     # Post-process outlines belong to the frame; hull and wireframe are drawn per object.
     _default_methods(data)
     _inherit(data, src, "outline", Outline, lambda raw: raw["method"] not in POST_OUTLINES, _merge_outline)
     scene = convert(data, Scene, src)
     check_scene(scene, src)
-    return SceneFile(scene, src, path)
+    return SceneFile(scene, src, path, time, frame)
+
+
+class Frames:
+    """A scene's data, read once and overridden (--set): the scene at any time of its animation,
+    each frame built as --set builds a scene, with the animated keys' values at that time (so frame
+    k is the still scene given those values by --set), and no YAML read or parsed again.
+
+    Every value written in ``animate:`` is checked here once, in the scene at the time it is
+    written for (lighthouse/scene/animation.py)."""
+
+    def __init__(self, data, src: Source, path: Path) -> None:
+        from lighthouse.scene.animation import read_timeline
+
+        if not isinstance(data, dict):
+            raise src.error((), "expected a mapping of scene keys (camera, lights, objects, shading, render)")
+        self.data, self.src, self.path = data, src, path
+        self.timeline = read_timeline(data, src)
+        for t in self.timeline.key_times() if self.timeline else ():
+            self.at(t)
+
+    @classmethod
+    def read(cls, path: str | Path, overrides=()) -> Frames:
+        path = Path(path)
+        data, src = read_yaml(path)
+        return cls(apply_overrides(data, overrides, src), src, path)
+
+    def need_time(self, asked: str) -> None:
+        """An error, located at the file, when ``asked`` (an option) needs a clock the scene lacks."""
+        if self.timeline is None:
+            raise self.src.error(
+                ("time",),
+                f"{asked} needs the scene's time: (e.g. time: {{fps: 24, duration: 2}})",
+                at_key=True,
+            )
+
+    def at(self, time: float = 0.0, frame: int | None = None, extra=(), copy_data: bool = True) -> SceneFile:
+        """The scene at ``time`` seconds (``frame``: its number, default the one ``time`` falls in);
+        ``extra``: more (path, value, label) overrides after the animation's (the turntable's camera).
+        ``copy_data`` False: this object's data is built in place (its last use)."""
+        if self.timeline is None and (time or frame):
+            self.need_time("a time other than 0")
+        data, src = self.data, self.src
+        if copy_data and (self.timeline is not None or extra):
+            data, src = copy.deepcopy(data), Source(src.name, dict(src.values), dict(src.keys))
+        if self.timeline is not None:
+            self.timeline.apply(data, src, time)
+            frame = self.timeline.frame_of(time) if frame is None else frame
+        for path, value, label in extra:
+            assign_value(data, src, path, value, label, label)
+        return _typed(data, src, self.path, float(time), frame or 0)
+
+    def frame(self, k: int, extra=()) -> SceneFile:
+        """Frame ``k`` (at k / fps seconds)."""
+        self.need_time("a frame number")
+        return self.at(self.timeline.time_of(k), k, extra)
+
+
+def build_scene(data: Any, src: Source, path: Path, overrides=(), time: float = 0.0) -> SceneFile:
+    """The validated scene of ``data`` with ``overrides``, at ``time`` on its clock (a still: 0)."""
+    data = apply_overrides(data, overrides, src)
+    return Frames(data, src, path).at(time, copy_data=False)
 
 
 def load_scene(path: str | Path, overrides=()) -> SceneFile:

@@ -7,11 +7,12 @@ descriptions here (``lighthouse keys``), so they are the one place a key is docu
 
 from __future__ import annotations
 
-from typing import Annotated, ClassVar, Literal, Union
+from typing import Annotated, Any, ClassVar, Literal, Union
 
 import msgspec
 from msgspec import Meta
 
+from lighthouse.scene.eases import NAMES as EASES
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 
@@ -333,6 +334,28 @@ class Render(_Struct):
         return bg + (1.0,) if len(bg) == 3 else bg
 
 
+class Time(_Struct):
+    """The scene's clock: frame k is at time k / fps seconds (give duration or frames, not both)."""
+
+    fps: doc(Annotated[float, Meta(gt=0, le=1000)], "frames per second") = 24.0
+    duration: doc(Pos | None, "length in seconds: round(duration * fps) frames") = None
+    frames: doc(Annotated[int, Meta(ge=1)] | None, "number of frames, instead of duration") = None
+
+
+class Animate(_Struct):
+    """One animated key: its value at each frame eased between the keys, as if given by --set."""
+
+    key: doc(str, "a --set key path: objects.arm.rotate, lights[0].color, camera.position")
+    keys: doc(
+        Annotated[list[tuple[float, Any]], Meta(min_length=1)],
+        "[[t, value], ...]: the value at t seconds (t ascending); held before the first and after the last",
+    )
+    ease: doc(
+        Literal[EASES],
+        "linear, smooth (smoothstep) or step (held to the next key); vectors component-wise",
+    ) = "linear"
+
+
 class Scene(_Struct, kw_only=True):
     name: doc(str | None, "title of the scene; default: the file's stem") = None
     camera: doc(Camera, "the viewer") = Camera()
@@ -343,6 +366,8 @@ class Scene(_Struct, kw_only=True):
         Outline | None, "outline of every object (hull, wireframe) or of the frame (sobel, canny)"
     ) = None
     render: doc(Render, "output settings") = Render()
+    time: doc(Time | None, "the clock of an animation (render --frames); none: a still") = None
+    animate: doc(list[Animate] | None, "animated keys, each eased between its keys over time") = None
     shaders: doc(
         str | None,
         "a folder of GLSL files over the built-in glsl/, by name (relative to the scene; --glsl wins)",

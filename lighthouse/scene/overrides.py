@@ -77,22 +77,42 @@ def apply_overrides(data: Any, assignments, src: Source) -> Any:
         label = f"{option} {key}"
         path = _resolve_names(data, parse_key_path(key), label)
         value, marks = parse_yaml(raw, label, Source(label), root=path)
-        # Marks of an override's value point at the option, not at a line of the file.
-        for table in (src.values, src.keys):
-            for p in [p for p in table if p[: len(path)] == path]:
-                del table[p]
-        src.values.update(dict.fromkeys(marks.values, label))
-        src.keys.update(dict.fromkeys(marks.keys, label))
-        src.keys[path] = label
-        # Keys of mappings the override creates are the option's too (values stay as written:
-        # what counts as written in the scene is read from them).
-        for k in range(1, len(path)):
-            if path[:k] not in src.values and path[:k] not in src.keys:
-                src.keys[path[:k]] = label
-        node = data
-        for part in path[:-1]:
-            if isinstance(node, dict) and node.get(part) is None:
-                node[part] = {}
-            node = node[part]
-        node[path[-1]] = value
+        _assign(data, src, path, value, marks.values, marks.keys, label)
     return data
+
+
+def _assign(data: dict, src: Source, path: KeyPath, value: Any, values, keys, label) -> None:
+    """``value`` set at ``path`` (its names resolved), its marks (the paths ``values`` and ``keys``,
+    marked ``label``) replacing the file's there."""
+    # Marks of an override's value point at the option, not at a line of the file.
+    for table in (src.values, src.keys):
+        for p in [p for p in table if p[: len(path)] == path]:
+            del table[p]
+    src.values.update(dict.fromkeys(values, label))
+    src.keys.update(dict.fromkeys(keys, label))
+    src.keys[path] = label
+    # Keys of mappings the override creates are the option's too (values stay as written:
+    # what counts as written in the scene is read from them).
+    for k in range(1, len(path)):
+        if path[:k] not in src.values and path[:k] not in src.keys:
+            src.keys[path[:k]] = label
+    node = data
+    for part in path[:-1]:
+        if isinstance(node, dict) and node.get(part) is None:
+            node[part] = {}
+        node = node[part]
+    node[path[-1]] = value
+
+
+def resolve_key(data: Any, text: str, label: str) -> KeyPath:
+    """A key path as --set reads it (``objects.arm.rotate``), its list items' names resolved to
+    indices in ``data``; errors begin with ``label``."""
+    return _resolve_names(data, parse_key_path(text), label)
+
+
+def assign_value(data: dict, src: Source, path: KeyPath, value: Any, value_mark, key_mark) -> None:
+    """An override of a value already parsed (an animated key's value at a frame) at the resolved
+    ``path``, as --set applies one; errors about it point at ``value_mark`` and ``key_mark`` (each a
+    (line, col) of the scene file or a label)."""
+    _assign(data, src, path, value, (path,), (), value_mark)
+    src.keys[path] = key_mark

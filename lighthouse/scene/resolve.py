@@ -104,6 +104,8 @@ class ResolvedScene:
     warnings: tuple[str, ...]
     post_outline: SobelOutline | CannyOutline | None = None  # over the whole frame
     files: frozenset = frozenset()  # every file resolving it read (Resources.read)
+    time: float = 0.0
+    frame: int = 0
 
     @property
     def render(self) -> Render:
@@ -333,7 +335,9 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         )
     warnings += invisible_outlines(scene, src, nodes)
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
-    return ResolvedScene(file, tuple(nodes), view, lights, tuple(warnings), post, frozenset(res.read))
+    return ResolvedScene(
+        file, tuple(nodes), view, lights, tuple(warnings), post, frozenset(res.read), file.time, file.frame
+    )
 
 
 __all__ = ["Node", "ResolvedScene", "Resources", "View", "WorldLight", "resolve"]

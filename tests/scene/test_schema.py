@@ -148,6 +148,9 @@ outline: {method: canny, color: [0, 0, 0], width: 2, source: depth, sigma: 1.5, 
           iterations: 64}
 render: {size: [64, 48], samples: 1, background: [0.1, 0.1, 0.1, 0.5], format: exr, encoding: linear, gbuffer: oct16-depth,
          png_compression: 9}
+time: {fps: 12, duration: 1, frames: null}
+animate:
+  - {key: objects.ball.translate, keys: [[0, [1, 0, 0]], [1, [1, 1, 0]]], ease: smooth}
 shaders: glsl_overrides
 """
 # One scene has one frame outline: the other post-process method's keys, in a scene of their own.
@@ -214,9 +217,10 @@ def test_a_self_contained_draft_2020_12_schema():
     assert refs and all(r.startswith("#/$defs/") and r[len("#/$defs/") :] in SCHEMA["$defs"] for r in refs)
     assert not any("discriminator" in n for n in _nodes(SCHEMA))  # OpenAPI's, no JSON Schema keyword
     # No "items: false" (draft-07 readers: no items at all), and prefixItems only where the items
-    # differ (every tuple of the model today has one item type, said with "items").
+    # differ (a tuple of one item type is said with "items"; animate's keys, [t, value], differ).
     assert not any(n.get("items") is False for n in _nodes(SCHEMA))
-    assert not any("prefixItems" in n for n in _nodes(SCHEMA))
+    prefixed = [n["prefixItems"] for n in _nodes(SCHEMA) if "prefixItems" in n]
+    assert prefixed == [[{"type": "number"}, {}]]
 
 
 def _properties():
