@@ -67,10 +67,13 @@ def _names_a_file(text: str) -> bool:
         return False
 
 
-def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None):
-    """The validated scene file (lighthouse.scene.SceneFile) of a path, a YAML string or a dict."""
-    from lighthouse.scene.load import build_scene, load_scene
-    from lighthouse.scene.source import Source, parse_yaml
+def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None, frame=None, time=None):
+    """The validated scene file (lighthouse.scene.SceneFile) of a path, a YAML string or a dict;
+    ``frame`` (a number at the scene's fps) or ``time`` (seconds): that frame of its animation
+    (its time: and animate: keys), built as render --frames builds it (default: time 0)."""
+    from lighthouse.scene.load import Frames
+    from lighthouse.scene.overrides import apply_overrides
+    from lighthouse.scene.source import Source, parse_yaml, read_yaml
 
     overrides = _overrides(set, size)
     base = Path(base_dir) if base_dir is not None else Path.cwd()
@@ -80,13 +83,21 @@ def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None =
         data = copy.deepcopy(dict(scene))
         src = Source("<dict>")
         _mark_written(data, src, ())
-        return build_scene(data, src, base / "<dict>", overrides)
-    if isinstance(scene, Path) or (isinstance(scene, str) and _names_a_file(scene)):
-        return load_scene(scene, overrides)
-    if isinstance(scene, str):
+        path = base / "<dict>"
+    elif isinstance(scene, Path) or (isinstance(scene, str) and _names_a_file(scene)):
+        path = Path(scene)
+        data, src = read_yaml(path)
+    elif isinstance(scene, str):
         data, src = parse_yaml(scene, "<string>")
-        return build_scene(data, src, base / "<string>", overrides)
-    raise TypeError(f"a scene is a path, a YAML string or a dict, not {type(scene).__name__}")
+        path = base / "<string>"
+    else:
+        raise TypeError(f"a scene is a path, a YAML string or a dict, not {type(scene).__name__}")
+    if frame is not None and time is not None:
+        raise TypeError("give frame= or time=, not both")
+    frames = Frames(apply_overrides(data, overrides, src), src, path)
+    if frame is not None:
+        return frames.frame(int(frame))
+    return frames.at(float(time or 0.0), copy_data=False, asked="time=")
 
 
 class Image:
@@ -175,18 +186,29 @@ class Session:
 
         self._session = _Session(backend)
 
-    def render(self, scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None) -> Image:
+    def render(
+        self,
+        scene: SceneLike,
+        *,
+        set=None,
+        size=None,
+        base_dir: str | Path | None = None,
+        frame=None,
+        time=None,
+    ) -> Image:
         """Render ``scene`` (a path, a YAML string or a dict) with ``set`` overrides (a mapping of key
-        paths to values, or "key=value" strings) and ``size`` (width, height)."""
-        resolved = self._resolve(scene, set, size, base_dir)
+        paths to values, or "key=value" strings) and ``size`` (width, height); ``frame`` or ``time``:
+        that frame of its animation (``load``)."""
+        resolved = self._resolve(scene, set, size, base_dir, frame, time)
         image = self._session.render(resolved)  # as render's: the same floats the PNG encodes
         settings = _settings(resolved)
         return Image(np.ascontiguousarray(image), settings, resolved, self)
 
-    def _resolve(self, scene: SceneLike, set, size, base_dir):
+    def _resolve(self, scene: SceneLike, set, size, base_dir, frame=None, time=None):
         from lighthouse.scene.resolve import resolve
 
-        return resolve(load(scene, set=set, size=size, base_dir=base_dir), self._session.resources)
+        file = load(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
+        return resolve(file, self._session.resources)
 
     def _encode(self, array: np.ndarray, encoding: str, alpha: bool) -> np.ndarray:
         """``array`` encoded to 8 bits by the GPU pass the PNG output uses: the same bytes."""
@@ -202,13 +224,20 @@ class Session:
         return pixels
 
     def reference(
-        self, scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None
+        self,
+        scene: SceneLike,
+        *,
+        set=None,
+        size=None,
+        base_dir: str | Path | None = None,
+        frame=None,
+        time=None,
     ) -> Image:
-        """The exact NumPy reference of ``scene`` (lighthouse.reference): what every render is
-        measured against; ``coverage`` is its object mask."""
+        """The exact NumPy reference of ``scene`` (lighthouse.reference) at ``frame`` or ``time``:
+        what every render is measured against; ``coverage`` is its object mask."""
         from lighthouse.reference_scene import reference_image
 
-        resolved = self._resolve(scene, set, size, base_dir)
+        resolved = self._resolve(scene, set, size, base_dir, frame, time)
         ref = reference_image(resolved)
         image = Image(
             np.ascontiguousarray(ref.rgba, np.float32),
@@ -303,15 +332,19 @@ def _session() -> Session:
     return _default
 
 
-def render(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None) -> Image:
-    """Render ``scene`` (a path, a YAML string or a dict) in this process's warm session; see
-    ``Session.render``."""
-    return _session().render(scene, set=set, size=size, base_dir=base_dir)
+def render(
+    scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None, frame=None, time=None
+) -> Image:
+    """Render ``scene`` (a path, a YAML string or a dict) in this process's warm session, at
+    ``frame`` or ``time`` of its animation; see ``Session.render``."""
+    return _session().render(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
 
 
-def reference(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None) -> Image:
+def reference(
+    scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None, frame=None, time=None
+) -> Image:
     """The exact reference of ``scene``; see ``Session.reference``."""
-    return _session().reference(scene, set=set, size=size, base_dir=base_dir)
+    return _session().reference(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
 
 
 __all__ = [

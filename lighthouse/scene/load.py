@@ -120,12 +120,20 @@ class Frames:
                 at_key=True,
             )
 
-    def at(self, time: float = 0.0, frame: int | None = None, extra=(), copy_data: bool = True) -> SceneFile:
+    def at(
+        self,
+        time: float = 0.0,
+        frame: int | None = None,
+        extra=(),
+        copy_data: bool = True,
+        asked: str = "time",
+    ) -> SceneFile:
         """The scene at ``time`` seconds (``frame``: its number, default the one ``time`` falls in);
         ``extra``: more (path, value, label) overrides after the animation's (the turntable's camera).
-        ``copy_data`` False: this object's data is built in place (its last use)."""
+        ``copy_data`` False: this object's data is built in place (its last use). ``asked``: what
+        asked for the time, named in the error of a scene without a clock."""
         if self.timeline is None and (time or frame):
-            self.need_time("a time other than 0")
+            self.need_time(asked)
         data, src = self.data, self.src
         if copy_data and (self.timeline is not None or extra):
             data, src = copy.deepcopy(data), Source(src.name, dict(src.values), dict(src.keys))
@@ -142,10 +150,12 @@ class Frames:
         return self.at(self.timeline.time_of(k), k, extra)
 
 
-def build_scene(data: Any, src: Source, path: Path, overrides=(), time: float = 0.0) -> SceneFile:
+def build_scene(
+    data: Any, src: Source, path: Path, overrides=(), time: float = 0.0, asked: str = "time"
+) -> SceneFile:
     """The validated scene of ``data`` with ``overrides``, at ``time`` on its clock (a still: 0)."""
     data = apply_overrides(data, overrides, src)
-    return Frames(data, src, path).at(time, copy_data=False)
+    return Frames(data, src, path).at(time, copy_data=False, asked=asked)
 
 
 def load_scene(path: str | Path, overrides=()) -> SceneFile:

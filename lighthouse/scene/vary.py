@@ -105,9 +105,26 @@ def load_cell(path: Path, assignments) -> tuple[SceneFile, tuple[LeftOut, ...]]:
     same key is meant for the cells that read it, so each other cell leaves it out instead.
     """
     data, src = read_yaml(path)
+    assignments, at = frame_time(assignments)
     data = apply_overrides(data, assignments, src)
     left = _leave_out(data, src) if isinstance(data, dict) else ()
-    return build_scene(data, src, path), left
+    return build_scene(data, src, path, time=at, asked="--vary time"), left
+
+
+def frame_time(assignments) -> tuple[list, float]:
+    """``time=<seconds>`` (``--vary time=0,0.5,1``) picks the frame of the animation a cell shows
+    (the key ``time`` itself takes a mapping, so a number cannot mean it); the other assignments."""
+    rest, at = [], 0.0
+    for item in assignments:
+        text = item[1] if isinstance(item, tuple) else item
+        key, _, raw = text.partition("=")
+        if key.strip() == "time":
+            value = parse_yaml(raw, "time")[0]  # under the scene's bounds (limits.py)
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                at = float(value)
+                continue
+        rest.append(item)
+    return rest, at
 
 
 def _drop(holder: dict, key: str, src: Source, path: tuple) -> None:

@@ -58,6 +58,10 @@ REJECTED = {
 # Invalid cases whose data the schema accepts, with why it cannot say what is wrong.
 ACCEPTED = {
     "albedo_without_uvs": "a mesh file's contents (no UVs)",
+    "animate_keys_unsorted": "cross-key: the keys' t ascend (animation.py)",
+    "animate_mesh_file": "a key path's meaning: one that cannot change between frames (animation.py)",
+    "animate_value_invalid": "a value's type is its animated key's, which the path names (animation.py)",
+    "animate_without_time": "cross-key: animate needs time (animation.py)",
     "camera_target_is_position": "cross-key: target != position (validate.py)",
     "canny_low_above_high": "cross-key: low <= high (validate.py)",
     "cel_specular_not_cel": "cross-key: a key the shading model does not read (validate.py)",
