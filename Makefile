@@ -40,6 +40,7 @@ bench: setup
 	$(BIN)/python bench/watch_latency.py
 	$(BIN)/python bench/screen_space.py
 	$(BIN)/python bench/memory.py
+	$(BIN)/python bench/sequence.py
 	$(BIN)/lighthouse bench -o bench/results
 
 lint: setup
@@ -76,3 +77,5 @@ readme-images: setup
 		--size 240x180 -o docs/images/sheet_truck_models.png
 	$(LH) compare scenes/truck.yaml --vary outline.method=hull,wireframe,sobel,canny --set shading.model=cel \
 		--size 240x180 -o docs/images/sheet_truck_outlines.png
+	$(LH) render scenes/world.yaml --turntable 36 --size 256x192 -o docs/images/turntable_world.gif
+	$(LH) compare scenes/world.yaml --vary time=0,1,2,3 --size 192x144 -o docs/images/sheet_world_time.png

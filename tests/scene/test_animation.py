@@ -187,3 +187,12 @@ def test_every_fixed_key_is_a_key_of_the_model_and_the_rest_can_move():
     assert why_fixed(("objects", 0, "parts", "wheel", "material", "color")) is None
     assert why_fixed(("objects", 0, "parts", "wheel", "material", "albedo_map")) is not None
     assert why_fixed(("camera",)) is not None and why_fixed(("camera", "position")) is None
+
+
+def test_the_readme_lists_the_fixed_keys_of_the_table():
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).parents[2] / "README.md").read_text()
+    listed = re.search(r"<!-- fixed:start -->(.*?)<!-- fixed:end -->", readme, re.S).group(1)
+    assert re.findall(r"`([^`]+)`", listed) == list(FIXED)
