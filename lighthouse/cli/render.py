@@ -197,9 +197,9 @@ def command(
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
     if sequence.asked(frames, at_time, turntable):  # an animation: lighthouse/cli/sequence.py
         search = search_path(glsl_dir) if glsl_dir else None
-        return sequence.run(
-            app, scenes, out, fmt, overrides, search, explain, strict, frames, at_time, turntable, jobs
-        )
+        asked = dict(frames=frames, at_time=at_time, turntable=turntable, jobs=jobs, shard=shard)
+        asked.update(explain=explain, strict=strict, skip_existing=skip_existing)
+        return sequence.run(app, scenes, out, fmt, overrides, search, asked)
     targets = output_paths(list(scenes), out, fmt, overrides)  # the whole batch's: parts never collide
     part = parse_shard(shard)
     if part is not None:

@@ -67,28 +67,32 @@ def run(
     fmt: str | None,
     overrides,
     search,
-    explain: bool,
-    strict: bool,
-    frames: str | None,
-    at_time: float | None,
-    turntable: int | None,
-    jobs: int | None,
+    options: dict,
 ) -> None:
+    """One scene's --frames, --time or --turntable (``options``: the render command's keywords)."""
     from lighthouse.output.targets import output_targets
     from lighthouse.render import Session
     from lighthouse.render import sequence as seq
     from lighthouse.scene.load import Frames
+    from lighthouse.shards import parse_shard, select
 
+    frames, at_time, turntable = options["frames"], options["at_time"], options["turntable"]
     option = "--frames" if frames is not None else "--time" if at_time is not None else "--turntable"
     if len(scenes) != 1:
         raise SceneError(f"{option} renders one scene, not {len(scenes)}")
-    if jobs is not None and jobs > 1:
+    if (options["jobs"] or 1) > 1:
         raise SceneError(f"{option} renders in one session, whose programs every frame shares: drop --jobs")
     scene_path = Path(scenes[0])
     video = out is not None and Path(out).suffix.lower() in VIDEO_SUFFIXES
     if video and (at_time is not None or fmt is not None):
         raise SceneError(f"-o {out}: a video takes --frames or --turntable, without --format")
-    report = seq.Reporter(app.warn, lambda p: click.echo(str(p)), progress)
+    part = parse_shard(options["shard"])
+    if part is not None and (video or at_time is not None):
+        raise SceneError(
+            f"--shard {part.index}/{part.count}: a video or one frame is one file; --shard splits "
+            "the frames written to a folder"
+        )
+    report = seq.Reporter(app.warn, lambda p: click.echo(str(p)), click.echo, progress)
     with Session(app.backend, search) as session:
         animation = Frames.read(scene_path, overrides)
         if at_time is not None:
@@ -102,10 +106,18 @@ def run(
                 else seq.turntable_shots(animation, turntable, session.resources)
             )
             if video:
-                seq.render_video(session, shots, Path(out), seq.fps_of(animation), report, strict)
+                seq.render_video(session, shots, Path(out), seq.fps_of(animation), report, options["strict"])
                 return
-            targets = output_targets(_folder(out), [f"{scene_path.stem}.{s.number:04d}" for s in shots], fmt)
-        seq.render_images(session, shots, targets, report, explain, strict)
+            names = [f"{scene_path.stem}.{s.number:04d}" for s in shots]
+            targets = output_targets(_folder(out), names, fmt)
+            if part is not None:  # an array task's frames: rank mod N of the frames' names
+                chosen = select(names, part)
+                if options["explain"]:
+                    click.echo(part.describe(len(chosen), len(names)))
+                shots, targets = [shots[i] for i in chosen], [targets[i] for i in chosen]
+        seq.render_images(
+            session, shots, targets, report, options["explain"], options["strict"], options["skip_existing"]
+        )
 
 
 def _folder(out: str | None) -> str:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -94,25 +94,34 @@ def fps_of(frames: Frames) -> float:
 
 @dataclass
 class Reporter:
-    """What the command prints: each warning once, each image written; ``progress(items, label)``
-    is the CLI's bar."""
+    """What the command prints: each warning once, each file written, an explanation; ``progress``
+    (items, label) is the CLI's bar."""
 
     warn: Callable[[str], None]
     written: Callable[[Path], None]
+    echo: Callable[[str], None]
     progress: Callable
-    seen: set = None
+    seen: set = field(default_factory=set)
 
     def warnings(self, lines) -> None:
-        self.seen = self.seen or set()
         for w in lines:
             if w not in self.seen:
                 self.seen.add(w)
                 self.warn(w)
 
 
-def render_images(session, shots: list[Shot], targets, report: Reporter, explain: bool, strict: bool) -> None:
+def render_images(
+    session,
+    shots: list[Shot],
+    targets,
+    report: Reporter,
+    explain: bool,
+    strict: bool,
+    skip_existing: bool = False,
+) -> None:
     """Each shot to its image target (lighthouse.output.targets.Target), written in the background
-    while the next renders (lighthouse/output/writer.py), in order."""
+    while the next renders (lighthouse/output/writer.py), in order; ``explain`` for the first;
+    ``skip_existing``: a frame whose file holds its hash is kept (a sequence resumed)."""
     from lighthouse.output.writer import ImageWriter
     from lighthouse.render.batch import as_error, prepare_scene
 
@@ -128,10 +137,11 @@ def render_images(session, shots: list[Shot], targets, report: Reporter, explain
         with report.progress(list(zip(shots, targets, strict=True)), "rendering frames") as bar:
             for shot, target in bar:
                 scene = resolve(shot.build(), session.resources)
-                prepared = prepare_scene(session, scene, target, explain and shot is shots[0], strict)
+                first = shot is shots[0]
+                prepared = prepare_scene(session, scene, target, explain and first, strict, skip_existing)
                 report.warnings(prepared.warnings)
                 if prepared.explained:
-                    report.warn("\n".join(prepared.explained))
+                    report.echo("\n".join(prepared.explained))
                 writer.submit(scene.file.path, prepared.write)
                 take(writer.finished())
         take(writer.finished(wait=True))

@@ -136,7 +136,9 @@ def test_the_frames_share_the_programs_compiled_for_the_first(tmp_path):
         for count in (1, 8):
             shots = frame_shots(frames, f"0:{count}")
             targets = output_targets(f"{tmp_path}/f{count}/", [f"a.{s.number:04d}" for s in shots], None)
-            render_images(session, shots, targets, Reporter(print, written.append, _no_bar), False, False)
+            render_images(
+                session, shots, targets, Reporter(print, written.append, print, _no_bar), False, False
+            )
             if count == 1:
                 after_one = dict(session.stats)
         assert session.stats["programs_compiled"] == after_one["programs_compiled"] > 0
@@ -297,3 +299,38 @@ def test_the_api_renders_a_frame_or_a_time(tmp_path):
     assert not np.array_equal(lighthouse.render(scene).rgba8(), png)  # frame 0 differs
     with pytest.raises(lighthouse.SceneError, match=r"time: time= needs the scene's time:"):
         lighthouse.render("objects: [{mesh: sphere}]", time=1)
+
+
+def test_array_tasks_split_the_frames_and_a_resumed_sequence_keeps_what_is_done(tmp_path, capsys):
+    scene = write(tmp_path, "  - {key: objects.rig.rotate, keys: [[0, [0, 0, 0]], [2, [0, 90, 0]]]}\n")
+    out = tmp_path / "parts"
+    parts = []
+    for k in range(3):
+        assert run_cli("render", str(scene), "--frames", ":", "-o", str(out), "--shard", f"{k}/3") == 0
+        parts.append([Path(p).name for p in capsys.readouterr().out.split()])
+    assert [len(p) for p in parts] == [3, 3, 2]  # frame i in part i mod 3
+    assert (
+        sorted(name for part in parts for name in part)
+        == sorted(p.name for p in out.iterdir())
+        == [f"anim.{k:04d}.png" for k in range(8)]
+    )
+    stamp = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
+    (out / "anim.0005.png").unlink()
+    assert run_cli("render", str(scene), "--frames", ":", "-o", str(out), "--skip-existing") == 0
+    kept = [n for n, t in stamp.items() if n != "anim.0005.png" and (out / n).stat().st_mtime_ns == t]
+    assert len(kept) == 7 and (out / "anim.0005.png").is_file()
+
+
+def test_explain_prints_the_first_frame_on_stdout_and_odd_sizes_refuse_mp4(tmp_path, capsys):
+    scene = write(tmp_path, "  - {key: objects.rig.rotate, keys: [[0, [0, 0, 0]], [2, [0, 90, 0]]]}\n")
+    assert run_cli("render", str(scene), "--frames", "0:2", "-o", f"{tmp_path}/e/", "--explain") == 0
+    captured = capsys.readouterr()
+    assert captured.out.count("programs") == 1 and captured.err == ""
+    assert (
+        run_cli("render", str(scene), "--frames", ":", "-o", str(tmp_path / "odd.mp4"), "--size", "47x32")
+        == 2
+    )
+    assert capsys.readouterr().err.strip() == (
+        "error: --set render.size: render.size: mp4 video (yuv420p) needs an even width and height, got 47x32"
+    )
+    assert not (tmp_path / "odd.mp4").exists()
