@@ -63,12 +63,23 @@ def command(
         else:
             click.echo(f"error: {outcome.error}", err=True)
             click.echo(outcome.line, err=True)
+        publish(outcome)
+
+    def publish(outcome) -> None:
         if state is not None:
-            state.publish(live.version, live.png if outcome.ok else None, outcome.error, outcome.line)
+            clock = live.clock.message() if live.clock is not None else None
+            state.publish(live.version, live.png if outcome.ok else None, outcome.error, outcome.line, clock)
+
+    def idle() -> None:
+        """An animated scene's playback in the page: the frame due, after what the page asked."""
+        outcome = live.tick(*state.controls.take())
+        if outcome is not None:
+            publish(outcome)
 
     try:
         report(live.update())
-        watch(live, report, ready=lambda: click.echo("watching (Ctrl-C to stop)", err=True))
+        ready = lambda: click.echo("watching (Ctrl-C to stop)", err=True)  # noqa: E731
+        watch(live, report, ready=ready, idle=idle if state is not None else None)
     except KeyboardInterrupt:
         pass
     finally:

@@ -11,7 +11,10 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.errors import LighthouseError, internal_error, written_error
+from lighthouse.live.playback import Clock
 from lighthouse.render import Session
+from lighthouse.scene.load import Frames
+from lighthouse.scene.resolve import resolve
 from lighthouse.shaders import search_path
 
 GLSL_SUFFIXES = (".glsl", ".vert", ".frag")
@@ -40,6 +43,8 @@ class LiveRenderer:
         self.error: str | None = None
         self.last_line = ""
         self.keep_png = False  # the browser page wants the image too
+        self.frames = None  # the last scene read (lighthouse.scene.load.Frames): any time of it
+        self.clock = None  # an animated scene's (lighthouse/live/playback.Clock), else None
         self.traceback = False  # --traceback: an unexpected failure raises instead of being shown
 
     # -- what to watch
@@ -90,7 +95,10 @@ class LiveRenderer:
                 frame.shaders_changed(self._shadowed(glsl))
             # A GLSL-only change keeps the scene as it was: nothing to parse.
             if self.scene is None or data:
-                scene = self.session.load(self.scene_arg, self.overrides)
+                frames = Frames.read(self.scene_arg, self.overrides)
+                clock = self._clock(frames)
+                scene = resolve(frames.at(clock.time if clock else 0.0), self.session.resources)
+                self.frames, self.clock = frames, clock
             else:
                 scene = self.scene
             frame.retain(scene)
@@ -123,6 +131,51 @@ class LiveRenderer:
             self.last_line += f"\nwarning: {w}"
         return Outcome(True, self.last_line)
 
+    def _clock(self, frames: Frames) -> Clock | None:
+        """The clock of an animated scene: the one running, kept across edits (the same fps and
+        length: the time shown stays), else a new one at 0."""
+        timeline = frames.timeline
+        if timeline is None:
+            return None
+        duration = timeline.frames / timeline.fps if timeline.frames else None
+        old = self.clock
+        if old is not None and (old.fps, old.duration) == (timeline.fps, duration):
+            return old
+        return Clock(timeline.fps, duration)
+
+    def tick(self, play: bool | None = None, seek: float | None = None) -> Outcome | None:
+        """The page's play, pause or scrub, and a playing clock moved on: the frame now due, shown
+        in the page (not written to -o); None when the frame shown is still the one due."""
+        if self.clock is None or self.scene is None:
+            return None
+        changed = self.clock.apply(play, seek)
+        if not (self.clock.advance() or changed):
+            return None
+        frame = self.session.frame
+        try:
+            scene = resolve(self.frames.at(self.clock.time), self.session.resources)
+            frame.retain(scene)
+            frame.prepare(scene)
+            t0 = time.perf_counter()
+            image = frame.render(scene)
+            t_render = time.perf_counter() - t0
+            if self.keep_png:
+                self.png = _png(scene, image)
+        except Exception as exc:  # a frame the animation cannot build: shown, the clock paused
+            if not isinstance(exc, LighthouseError) and self.traceback:
+                raise
+            self.clock.playing = False
+            self.error = str(exc) if isinstance(exc, LighthouseError) else internal_error(exc, self.scene_arg)
+            self.version += 1
+            self.last_line = f"t = {self.clock.time:.3f} s: error, paused"
+            return Outcome(False, self.last_line, self.error)
+        self.error = None
+        self.version += 1
+        self.last_line = (
+            f"t = {self.clock.time:.3f} s (frame {self.clock.frame}): render {t_render * 1000:.0f} ms"
+        )
+        return Outcome(True, self.last_line)
+
     def _shadowed(self, glsl: set[Path]) -> set[Path]:
         """The changed files, and the built-in files that a user file of the same name overrides
         (a new override must recompile the programs that included the built-in one)."""
@@ -134,8 +187,7 @@ class LiveRenderer:
         return out
 
     def _write(self, scene, image: np.ndarray) -> None:
-        from lighthouse.output.encode import to_8bit
-        from lighthouse.output.scene_image import has_alpha, write_scene_image
+        from lighthouse.output.scene_image import write_scene_image
 
         suffix = self.out.suffix.lower().lstrip(".")
         path, fmt = write_scene_image(scene, image, self.out, suffix if suffix in ("png", "exr") else None)
@@ -144,13 +196,7 @@ class LiveRenderer:
         if fmt == "png":
             self.png = path.read_bytes()
         else:  # the browser shows EXR output as PNG output would look
-            from PIL import Image
-
-            buf = io.BytesIO()
-            Image.fromarray(to_8bit(image, scene.render.encoding, has_alpha(scene.render))).save(
-                buf, format="PNG", compress_level=1
-            )
-            self.png = buf.getvalue()
+            self.png = _png(scene, image)
 
     def _shown(self, path: Path) -> str:
         for root in (self.scene_path.parent, *(self.glsl_dirs())):
@@ -162,3 +208,17 @@ class LiveRenderer:
 
     def close(self) -> None:
         self.session.close()
+
+
+def _png(scene, image: np.ndarray) -> bytes:
+    """``image`` as the PNG output would look, in memory (fast zlib level: the page's copy)."""
+    from PIL import Image
+
+    from lighthouse.output.encode import to_8bit
+    from lighthouse.output.scene_image import has_alpha
+
+    buf = io.BytesIO()
+    Image.fromarray(to_8bit(image, scene.render.encoding, has_alpha(scene.render))).save(
+        buf, format="PNG", compress_level=1
+    )
+    return buf.getvalue()

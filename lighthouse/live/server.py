@@ -1,5 +1,6 @@
 """The live page: a small HTTP server on 127.0.0.1 serving one page, its script, the current image
-and a server-sent event stream; nothing else of the disk is reachable (exact paths only).
+and a server-sent event stream; nothing else of the disk is reachable (exact paths only). An
+animated scene's page also posts play, pause and scrub to ``/control`` (JSON from this origin).
 
 Loopback in fact, not only in its address: a request whose Host is not this server's loopback
 name and port is refused, so that a web page whose name was re-bound to 127.0.0.1 (DNS
@@ -21,6 +22,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 
 from lighthouse.errors import SceneError
+from lighthouse.live.playback import Controls, parse_control
 
 STATIC = {
     "/": ("index.html", "text/html; charset=utf-8"),
@@ -35,6 +37,7 @@ ACCEPT_BACKOFF_S = (0.05, 1.0)  # out of file descriptors: the accept loop's fir
 HOSTS = ("127.0.0.1", "localhost", "[::1]")
 TEXT_CHUNKS = {b"tEXt", b"iTXt", b"zTXt"}
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+MAX_CONTROL_BYTES = 256  # a control request is {"play": true} or {"seek": 1.25}
 
 log = logging.getLogger(__name__)
 
@@ -65,18 +68,24 @@ class LiveState:
         self.png: bytes | None = None
         self.error: str | None = None
         self.line = ""
+        self.clock: dict | None = None  # an animated scene's clock (lighthouse/live/playback.py)
+        self.controls = Controls()  # what the page asked for: play, pause, a time
         self.closed = False
 
-    def publish(self, version: int, png: bytes | None, error: str | None, line: str) -> None:
+    def publish(
+        self, version: int, png: bytes | None, error: str | None, line: str, clock: dict | None = None
+    ) -> None:
         png = pixels_only(png) if png is not None else None  # once per image, not per request
         with self.cond:
-            self.version, self.error, self.line = version, error, line
+            self.version, self.error, self.line, self.clock = version, error, line, clock
             if png is not None:
                 self.png = png  # on an error the last good image stays
             self.cond.notify_all()
 
     def message(self) -> str:
-        return json.dumps({"version": self.version, "error": self.error, "line": self.line})
+        return json.dumps(
+            {"version": self.version, "error": self.error, "line": self.line, "clock": self.clock}
+        )
 
     def close(self) -> None:
         with self.cond:
@@ -114,11 +123,50 @@ class Handler(BaseHTTPRequestHandler):
         names = {f"{h}:{port}" for h in HOSTS} | (set(HOSTS) if port == 80 else set())  # 80: no port
         return len(hosts) == 1 and hosts[0].strip().lower() in names
 
+    def _refuse_host(self) -> bool:
+        if self._host_ok():
+            return False
+        port = self.server.server_address[1]
+        body = f"misdirected request: this server answers to 127.0.0.1:{port} and localhost:{port}\n"
+        self._send(421, body.encode(), "text/plain; charset=utf-8")
+        return True
+
+    def do_POST(self) -> None:
+        """``/control``: the page's play, pause or scrub. Only JSON (a cross-site form or beacon
+        cannot send it without a preflight, which is never answered) from this server's own page
+        (an Origin, where the browser sends one, naming it)."""
+        if self._refuse_host():
+            return
+        text = "text/plain; charset=utf-8"
+        if self.path.split("?", 1)[0] != "/control":
+            self._send(404, b"not found\n", text)
+            return
+        port = self.server.server_address[1]
+        origin = self.headers.get("Origin")
+        if origin is not None and origin.lower() not in {f"http://{h}:{port}" for h in HOSTS}:
+            self._send(403, b"controls are taken from this server's own page only\n", text)
+            return
+        if (self.headers.get("Content-Type") or "").split(";")[0].strip().lower() != "application/json":
+            self._send(415, b"expected application/json\n", text)
+            return
+        try:
+            length = int(self.headers.get("Content-Length") or "")
+        except ValueError:
+            self._send(411, b"a Content-Length is required\n", text)
+            return
+        if not 0 < length <= MAX_CONTROL_BYTES:
+            self._send(413, f"a control is at most {MAX_CONTROL_BYTES} bytes\n".encode(), text)
+            return
+        try:
+            play, seek = parse_control(json.loads(self.rfile.read(length)))
+        except (ValueError, UnicodeDecodeError) as exc:
+            self._send(400, f"{exc}\n".encode(), text)
+            return
+        self.state.controls.ask(play, seek)
+        self._send(204, b"", text)
+
     def do_GET(self) -> None:
-        if not self._host_ok():
-            port = self.server.server_address[1]
-            body = f"misdirected request: this server answers to 127.0.0.1:{port} and localhost:{port}\n"
-            self._send(421, body.encode(), "text/plain; charset=utf-8")
+        if self._refuse_host():
             return
         path = self.path.split("?", 1)[0]
         if path in STATIC:

@@ -34,9 +34,10 @@ def _unseen(live, folders: set[Path], since_ns: int) -> set[Path]:
     return {f for f in found if _written_since(f, since_ns)}
 
 
-def watch(live, report, stop_event=None, ready=None) -> None:
+def watch(live, report, stop_event=None, ready=None, idle=None) -> None:
     """Call ``report(outcome)`` after every relevant change, until ``stop_event`` or Ctrl-C;
-    ``ready()`` once the folders are being watched (edits from then on are seen)."""
+    ``ready()`` once the folders are being watched (edits from then on are seen); ``idle()`` each
+    time the watcher waits without a change (every 100 ms: an animation's playback)."""
     import watchfiles
 
     def watcher(folders: set[Path]):
@@ -65,6 +66,8 @@ def watch(live, report, stop_event=None, ready=None) -> None:
                 ready()
                 ready = None
             if not changes:
+                if idle is not None:
+                    idle()
                 changes = None
                 continue
             relevant = {p for p in (Path(c[1]).resolve() for c in changes) if live.relevant(p)}
