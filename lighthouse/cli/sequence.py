@@ -39,7 +39,7 @@ def sequence_options(command):
             ),
             click.option(
                 "--turntable",
-                type=click.IntRange(1, 100_000),
+                type=click.IntRange(1, 100_000),  # lighthouse/render/sequence.MAX_FRAMES
                 default=None,
                 metavar="N",
                 help="Render N frames of the camera orbiting the scene's centre (constant distance and "

@@ -20,6 +20,8 @@ from lighthouse.errors import SceneError
 from lighthouse.scene.load import Frames, SceneFile
 from lighthouse.scene.resolve import resolve
 
+MAX_FRAMES = 100_000  # a run's frames at most (--turntable's bound too): each is a pending job
+
 
 def parse_frames(text: str) -> tuple[int, int | None, int]:
     """'START:END[:STEP]' as a Python slice: END excluded, either end may be left out (0, the last)."""
@@ -53,7 +55,12 @@ def frame_shots(frames: Frames, text: str) -> list[Shot]:
                 ("time",), f"--frames {text}: give END, or time.duration or time.frames", at_key=True
             )
         end = frames.timeline.frames
-    return [Shot(k, lambda k=k: frames.frame(k)) for k in range(start, end, step)]
+    numbers = range(start, end, step)
+    if not numbers:
+        raise SceneError(f"--frames {text}: no frames (the scene has {end}, from 0 to {end - 1})")
+    if len(numbers) > MAX_FRAMES:
+        raise SceneError(f"--frames {text}: {len(numbers)} frames, over the limit of {MAX_FRAMES} a run")
+    return [Shot(k, lambda k=k: frames.frame(k)) for k in numbers]
 
 
 def turntable_shots(frames: Frames, count: int, resources) -> list[Shot]:

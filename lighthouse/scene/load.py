@@ -135,7 +135,7 @@ class Frames:
         if self.timeline is None and (time or frame):
             self.need_time(asked)
         data, src = self.data, self.src
-        if copy_data and (self.timeline is not None or extra):
+        if copy_data:  # the build edits the data (inherited keys, defaults): each frame its own copy
             data, src = copy.deepcopy(data), Source(src.name, dict(src.values), dict(src.keys))
         if self.timeline is not None:
             self.timeline.apply(data, src, time)

@@ -334,3 +334,12 @@ def test_explain_prints_the_first_frame_on_stdout_and_odd_sizes_refuse_mp4(tmp_p
         "error: --set render.size: render.size: mp4 video (yuv420p) needs an even width and height, got 47x32"
     )
     assert not (tmp_path / "odd.mp4").exists()
+
+
+def test_an_empty_or_huge_range_is_refused_before_anything_renders(tmp_path, capsys):
+    scene = write(tmp_path, "  - {key: objects.rig.rotate, keys: [[0, [0, 0, 0]], [2, [0, 90, 0]]]}\n")
+    assert run_cli("render", str(scene), "--frames", "10:", "-o", str(tmp_path / "o")) == 2
+    assert capsys.readouterr().err.strip() == "error: --frames 10:: no frames (the scene has 8, from 0 to 7)"
+    assert run_cli("render", str(scene), "--frames", "0:1000000", "-o", str(tmp_path / "o")) == 2
+    assert "1000000 frames, over the limit of 100000" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
