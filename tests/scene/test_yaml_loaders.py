@@ -89,4 +89,4 @@ def test_a_good_document_is_parsed_by_libyaml_alone(monkeypatch):
 
     monkeypatch.setattr(source.LOADERS["python"], "__init__", refuse)
     data, src = source.parse_yaml((ROOT / "scenes" / "world.yaml").read_text(), "world.yaml")
-    assert data["render"]["samples"] == 4 and src.values[("render", "samples")] == (15, 37)
+    assert data["render"]["samples"] == 4 and src.values[("render", "samples")] == (16, 37)
