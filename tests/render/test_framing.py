@@ -117,7 +117,9 @@ def test_render_warns_on_an_empty_image_and_strict_fails_it_writing_nothing(tmp_
     (tmp_path / "fine.yaml").write_text(sphere_scene(1))
     loose = _cli("render", "empty.yaml", "fine.yaml", "-o", "loose/", cwd=tmp_path)
     assert loose.returncode == 0, loose.stderr
-    assert loose.stderr.strip() == "warning: empty.yaml: nothing is visible: every object is behind the camera"
+    assert (
+        loose.stderr.strip() == "warning: empty.yaml: nothing is visible: every object is behind the camera"
+    )
     assert (tmp_path / "loose" / "empty.png").exists()
     strict = _cli("render", "empty.yaml", "fine.yaml", "-o", "strict/", "--strict", cwd=tmp_path)
     assert strict.returncode == 1

@@ -20,8 +20,13 @@ MATERIALS = [
 ]
 FACE_COLORS = [[1, 1, 0], [0, 1, 1], [1, 0, 1], [1, 1, 1], [0.5, 0.5, 0.5], [0, 1, 0]]
 NODES = [
-    {"name": "body", "mesh": 0, "translation": [-1.2, 0, 0], "rotation": [0.2, 0.3, 0, 0.932],
-     "children": [1]},
+    {
+        "name": "body",
+        "mesh": 0,
+        "translation": [-1.2, 0, 0],
+        "rotation": [0.2, 0.3, 0, 0.932],
+        "children": [1],
+    },
     {"name": "wheel", "mesh": 1, "translation": [0, -1.2, 0], "scale": [0.5, 0.5, 0.5]},
     {"name": "paint", "mesh": 2, "translation": [1.2, 0, 0], "rotation": [0, 0.38, 0.2, 0.9]},
 ]
@@ -67,8 +72,9 @@ def test_each_part_shows_its_own_colour(session, tmp_path):
     # The vertex-coloured part: its faces are pure yellow, cyan, magenta, white, grey, green.
     paint = gl[..., :3][mask & (ref.object_index == 2)]
     hue = np.round(paint / paint.max(axis=1, keepdims=True), 2)
-    assert {tuple(h) for h in hue} <= {tuple(map(float, c)) for c in ([1, 1, 0], [0, 1, 1], [1, 0, 1],
-                                                                     [1, 1, 1], [0, 1, 0])}
+    assert {tuple(h) for h in hue} <= {
+        tuple(map(float, c)) for c in ([1, 1, 0], [0, 1, 1], [1, 0, 1], [1, 1, 1], [0, 1, 0])
+    }
 
 
 @pytest.mark.parametrize("precision", ["vertex", "face"])
@@ -84,9 +90,14 @@ def test_vertex_colours_at_every_precision(session, tmp_path, precision):
 
 
 def test_the_scene_colour_wins_over_the_file_and_a_part_over_the_object(session, tmp_path):
-    scene = car(tmp_path, "lambert", overrides=[
-        "objects[0].material.color=[0, 0.5, 0]", "objects[0].parts.wheel.material.color=[0.5, 0, 0]",
-    ])
+    scene = car(
+        tmp_path,
+        "lambert",
+        overrides=[
+            "objects[0].material.color=[0, 0.5, 0]",
+            "objects[0].parts.wheel.material.color=[0.5, 0, 0]",
+        ],
+    )
     gl, ref = session.render(scene), reference_image(scene)
     mask = covered(gl, ref.mask)
     body = gl[..., :3][mask & (ref.object_index == 0)]
@@ -109,9 +120,13 @@ def sticker(tmp_path, image: bytes, wrap: int, uv_scale: float = 1.0):
     mesh = {**quad(2.0), "material": 0}
     mesh["uvs"] = (np.asarray(mesh["uvs"]) * uv_scale).tolist()
     write_gltf(
-        tmp_path / "sticker.glb", [mesh], [{"name": "s", "mesh": 0}],
+        tmp_path / "sticker.glb",
+        [mesh],
+        [{"name": "s", "mesh": 0}],
         [{"name": "m", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
-        images=[image], samplers=[{"wrapS": wrap, "wrapT": wrap}], textures=[{"source": 0, "sampler": 0}],
+        images=[image],
+        samplers=[{"wrapS": wrap, "wrapT": wrap}],
+        textures=[{"source": 0, "sampler": 0}],
     )
     (tmp_path / "s.yaml").write_text(TEXTURED)
     return resolve(load_scene(tmp_path / "s.yaml"))
@@ -124,9 +139,12 @@ def test_an_embedded_textures_colour_appears(session, tmp_path):
     assert inside.sum() == 64 * 64  # the quad fills the frame
     # N.L = 1 and a white factor: the texel decoded from sRGB, within 2 steps (8-bit texture).
     expected = srgb_decode(np.array([200, 40, 30]))
-    np.testing.assert_allclose(img[..., :3][inside], np.broadcast_to(expected, (inside.sum(), 3)), atol=2 * STEP)
+    np.testing.assert_allclose(
+        img[..., :3][inside], np.broadcast_to(expected, (inside.sum(), 3)), atol=2 * STEP
+    )
     assert not (tmp_path / "textures").exists() and sorted(p.name for p in tmp_path.iterdir()) == [
-        "s.yaml", "sticker.glb",
+        "s.yaml",
+        "sticker.glb",
     ]  # nothing written to disk to load it
 
 
