@@ -62,6 +62,9 @@ FIXED: dict[str, str] = {
     "render.gbuffer": _OUTPUT,
 }
 _PER_OBJECT = ("objects[].shading", "objects[].outline")  # the scene's keys, per object
+# The scene is built at every time a key is written for, to check the values there: about 2 ms a
+# time for a small scene (bench/sequence.py), so a hostile animation costs seconds at most.
+MAX_KEY_TIMES = 1000
 
 
 def pattern(path: KeyPath) -> str:
@@ -165,7 +168,12 @@ def read_timeline(data: dict, src: Source) -> Timeline | None:
                 f"{format_path(track.path)} is animated twice (also animate[{seen[track.path]}])",
             )
         seen[track.path] = track.index
-    return Timeline(time.fps, count, tracks)
+    timeline = Timeline(time.fps, count, tracks)
+    if len(timeline.key_times()) > MAX_KEY_TIMES:  # each is a scene built and checked once
+        raise src.error(
+            ("animate",), f"{len(timeline.key_times())} distinct key times, over the limit of {MAX_KEY_TIMES}"
+        )
+    return timeline
 
 
 def _track(data: dict, src: Source, i: int, entry: Animate) -> Track:

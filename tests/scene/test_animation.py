@@ -196,3 +196,10 @@ def test_the_readme_lists_the_fixed_keys_of_the_table():
     readme = (Path(__file__).parents[2] / "README.md").read_text()
     listed = re.search(r"<!-- fixed:start -->(.*?)<!-- fixed:end -->", readme, re.S).group(1)
     assert re.findall(r"`([^`]+)`", listed) == list(FIXED)
+
+
+def test_the_times_checked_are_bounded():
+    keys = ", ".join(f"[{t}, 1]" for t in range(1001))
+    assert _error(f"animate:\n  - {{key: objects.arm.scale, keys: [{keys}]}}\n") == (
+        "anim.yaml:7:3: animate: 1001 distinct key times, over the limit of 1000"
+    )
