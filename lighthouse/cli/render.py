@@ -10,8 +10,10 @@ from pathlib import Path
 
 import click
 
+from lighthouse.cli import sequence
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import glsl_option, progress, set_option
+from lighthouse.cli.sequence import sequence_options
 from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES
 from lighthouse.shards import COUNT_VARIABLE, parse_shard, select
@@ -108,6 +110,7 @@ def default_jobs(scenes: int) -> int:
 @click.option(
     "-v", "--verbose", is_flag=True, help="Report the context, program cache and timings on stderr."
 )
+@sequence_options
 @pass_app
 def command(
     app: App,
@@ -124,11 +127,24 @@ def command(
     skip_existing: bool,
     shard: str | None,
     verbose: bool,
+    frames: str | None = None,
+    at_time: float | None = None,
+    turntable: int | None = None,
 ) -> None:
     """Render SCENES (YAML) to PNG or EXR; a failing scene is reported and the others still render."""
     from lighthouse.batches import output_paths, render_files
 
     overrides = list(sets) + ([f"render.size={parse_size(size)}"] if size else [])
+    if sequence.asked(frames, at_time, turntable):  # an animation: lighthouse/cli/sequence.py
+        from lighthouse.shaders import search_path
+
+        if dask:  # a sequence is one scene's frames in one warm session
+            raise SceneError(f"--dask {dask}: renders batches of scenes, not one scene's frames (use --shard)")
+
+        search = search_path(glsl_dir) if glsl_dir else None
+        asked = dict(frames=frames, at_time=at_time, turntable=turntable, jobs=jobs, shard=shard)
+        asked.update(explain=explain, strict=strict, skip_existing=skip_existing)
+        return sequence.run(app, scenes, out, fmt, overrides, search, asked)
     targets = output_paths(list(scenes), out, fmt, overrides)  # the whole batch's: parts never collide
     part = parse_shard(shard)
     if part is not None:

@@ -357,6 +357,8 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         uniforms=scene_uniforms,
         post_outline=post,
         files=frozenset(res.read),
+        time=file.time,
+        frame=file.frame,
     )
 
 

@@ -59,6 +59,10 @@ REJECTED = {
 # Invalid cases whose data the schema accepts, with why it cannot say what is wrong.
 ACCEPTED = {
     "albedo_without_uvs": "a mesh file's contents (no UVs)",
+    "animate_keys_unsorted": "cross-key: the keys' t ascend (animation.py)",
+    "animate_mesh_file": "a key path's meaning: one that cannot change between frames (animation.py)",
+    "animate_value_invalid": "a value's type is its animated key's, which the path names (animation.py)",
+    "animate_without_time": "cross-key: animate needs time (animation.py)",
     "camera_target_is_position": "cross-key: target != position (validate.py)",
     "canny_low_above_high": "cross-key: low <= high (validate.py)",
     "cel_specular_not_cel": "cross-key: a key the shading model does not read (validate.py)",
@@ -157,6 +161,9 @@ outline: {method: canny, color: [0, 0, 0], width: 2, source: depth, sigma: 1.5, 
           iterations: 64}
 render: {size: [64, 48], samples: 1, background: [0.1, 0.1, 0.1, 0.5], format: exr, encoding: linear, gbuffer: oct16-depth,
          png_compression: 9}
+time: {fps: 12, duration: 1, frames: null}
+animate:
+  - {key: objects.ball.translate, keys: [[0, [1, 0, 0]], [1, [1, 1, 0]]], ease: smooth}
 shaders: glsl_overrides
 uniforms: {u_tint: [1, 0.5, 0.25], u_on: true, u_count: 3, u_map: textures/checker.png}
 """
@@ -224,9 +231,10 @@ def test_a_self_contained_draft_2020_12_schema():
     assert refs and all(r.startswith("#/$defs/") and r[len("#/$defs/") :] in SCHEMA["$defs"] for r in refs)
     assert not any("discriminator" in n for n in _nodes(SCHEMA))  # OpenAPI's, no JSON Schema keyword
     # No "items: false" (draft-07 readers: no items at all), and prefixItems only where the items
-    # differ (every tuple of the model today has one item type, said with "items").
+    # differ (a tuple of one item type is said with "items"; animate's keys, [t, value], differ).
     assert not any(n.get("items") is False for n in _nodes(SCHEMA))
-    assert not any("prefixItems" in n for n in _nodes(SCHEMA))
+    prefixed = [n["prefixItems"] for n in _nodes(SCHEMA) if "prefixItems" in n]
+    assert prefixed == [[{"type": "number"}, {}]]
 
 
 def _properties():
