@@ -139,7 +139,7 @@ def command(
         from lighthouse.shaders import search_path
 
         if dask:  # a sequence is one scene's frames in one warm session
-            raise SceneError(f"--dask {dask}: renders batches of scenes, not one scene's frames (use --shard)")
+            raise SceneError(f"--dask {dask}: renders batches of scenes, not one scene's frames")
 
         search = search_path(glsl_dir) if glsl_dir else None
         asked = dict(frames=frames, at_time=at_time, turntable=turntable, jobs=jobs, shard=shard)
