@@ -65,8 +65,9 @@ def test_4096_lights_match_the_exact_reference(session):
     start = time.perf_counter()
     ref = reference_image(scene)
     took = time.perf_counter() - start
-    # Runs of lights, not one by one: a light at a time costs about 20 ms here (80 s for 4096), runs
-    # take 5 s alone and 12 s on a loaded machine (a 10 s bound failed there): a blow-up guard.
+    # Runs of lights, not one by one: a one-light reference of this scene takes 20 ms here (84 s
+    # for 4096 one at a time), the runs 5 s alone and 12 to 18 s on a loaded machine (a 10 s bound
+    # failed there): a blow-up guard.
     assert took < 40.0, f"the reference took {took:.1f} s for {MANY} lights"
     mask = covered(gl, ref.mask)
     assert mask.mean() > 0.3
