@@ -46,6 +46,7 @@ FIXED: dict[str, str] = {
     "objects[].parts.<name>.material.albedo_map": "the texture is read once",
     "objects[].parts.<name>.material.albedo_wrap": "the texture is read once",
     "shading.model": _PROGRAM,
+    "shading.glsl": _PROGRAM,
     "shading.precision": _PROGRAM,
     "shading.space": _PROGRAM,
     "shading.two_sided": _PROGRAM,

@@ -9,7 +9,7 @@ from lighthouse.errors import SceneError
 from lighthouse.scene import eases
 from lighthouse.scene.animation import FIXED, why_fixed
 from lighthouse.scene.keys import key_rows
-from lighthouse.scene.load import Frames, scene_from_text
+from lighthouse.scene.load import Frames, load_scene, scene_from_text
 from lighthouse.scene.source import parse_yaml
 
 BASE = """\
@@ -203,3 +203,15 @@ def test_the_times_checked_are_bounded():
     assert _error(f"animate:\n  - {{key: objects.arm.scale, keys: [{keys}]}}\n") == (
         "anim.yaml:7:3: animate: 1001 distinct key times, over the limit of 1000"
     )
+
+
+def test_a_custom_models_file_cannot_move(tmp_path):
+    (tmp_path / "m.glsl").write_text("")
+    scene = tmp_path / "s.yaml"
+    scene.write_text(
+        "time: {fps: 4, frames: 4}\n"
+        "animate: [{key: shading.glsl, keys: [[0, m.glsl], [1, n.glsl]]}]\n"
+        "objects: [{mesh: cube}]\nshading: {model: custom, glsl: m.glsl}\n"
+    )
+    with pytest.raises(SceneError, match=r"s\.yaml:2:.*shading\.glsl.*compiled into the programs"):
+        load_scene(scene)
