@@ -7,7 +7,8 @@ triangles are exact as they are: reference_mesh.py casts rays at them and interp
 vertex normals and colours. Cameras, lights, lighting models and the two-sided rule follow
 docs/conventions.md line by line.
 
-The module imports only NumPy, the standard library and reference_mesh.py; an adapter converts the app's scene
+The module imports only NumPy, the standard library, reference_mesh.py and reference_area.py (area
+lights' closed form and quadrature); an adapter converts the app's scene
 into the Ref* types below, so the reference shares no code with the renderer it checks.
 """
 
@@ -20,6 +21,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
+from lighthouse import reference_area
 from lighthouse.reference_mesh import RefMesh, nearest_hits, surface
 
 Vec3 = tuple[float, float, float]
@@ -31,6 +33,9 @@ TERMINATOR_EPS = 1e-5
 # one light at a time, 3.2 s at 2^14, 3.7 s at 2^16, 6.7 s at 2^21; the arithmetic is the cost).
 RUN_VALUES = 2**14
 MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
+AREA_LIGHTS = ("rect", "disk")
+# The models whose diffuse is max(0, N.L): an area light is cut to their horizon (conventions.md).
+HORIZON_CLIPPED = ("lambert", "phong", "blinn-phong")
 
 
 @dataclass(frozen=True)
@@ -93,6 +98,9 @@ class RefLight:
     inner: float = 15.0
     outer: float = 25.0
     range: float | None = None  # point and spot: the window's zero (docs/conventions.md); None: unbounded
+    up: Vec3 = (0.0, 0.0, -1.0)  # rect and disk: the height edge's direction (direction: the normal)
+    size: tuple[float, float] = (1.0, 1.0)  # rect: width, height
+    radius: float = 0.5  # disk
 
 
 @dataclass(frozen=True, eq=False)
@@ -214,6 +222,21 @@ def _lights(lights: Sequence[RefLight], P: np.ndarray) -> tuple[np.ndarray, np.n
     return L, radiance
 
 
+def _area_lights(lights: Sequence[RefLight], P: np.ndarray, N: np.ndarray, clip: bool):
+    """Each area light as conventions.md defines it for every model: one direction F/|F| and the
+    radiance L |F|, F its vector irradiance per unit radiance at P (clipped to N's horizon for the
+    models whose diffuse is max(0, N.L)); both (k, ..., 3)."""
+    flat_p = P.reshape(-1, 3)
+    flat_n = np.broadcast_to(N, P.shape).reshape(-1, 3) if clip else None
+    L, radiance = [], []
+    for li in lights:
+        F = reference_area.vector_irradiance(flat_p, flat_n, li).reshape(P.shape)
+        f = np.linalg.norm(F, axis=-1, keepdims=True)
+        L.append(np.divide(F, f, out=np.zeros_like(F), where=f > 0))
+        radiance.append(np.asarray(li.color, dtype=np.float64) * li.intensity * f)
+    return np.array(L), np.array(radiance)
+
+
 def _batches(lights: Sequence[RefLight], points: int):
     """The lights in runs of one type, each at most as long as keeps a run's arrays near 2^21 values:
     thousands of lights are shaded a run at a time, not one by one."""
@@ -254,7 +277,10 @@ def shade(
     a = max(float(material.shininess), 0.0)
     points = math.prod(shape[:-1])
     for run in _batches(lights, points):
-        L, radiance = _lights(run, P)  # (k, ..., 3): the sums below add over the run's axis 0
+        if run[0].type in AREA_LIGHTS:
+            L, radiance = _area_lights(run, P, N, model in HORIZON_CLIPPED)
+        else:
+            L, radiance = _lights(run, P)  # (k, ..., 3): the sums below add over the run's axis 0
         NL = _dot(N, L)
         out += _direct(model, N, V, L, NL, radiance, albedo, material, a, blinn_exponent, npr).sum(axis=0)
     return out

@@ -6,10 +6,21 @@
 // and the loop sums RE_Direct over every light of the scene (in screen space, over the point and
 // spot lights listed for the pixel's tile), then adds RE_Ambient. A light whose
 // radiance is zero here (beyond its range, outside its cone) adds nothing and is skipped.
+//
+// An area light (rect, disk: NUM_RECT_LIGHTS, NUM_DISK_LIGHTS) is not a direction and a radiance,
+// so it has its own hook, as three.js's RE_Direct_RectArea:
+//   void RE_Direct_Area(AreaLight light, Surface s, inout Reflected r)  -- adds one area light
+// which integrates the light over its area itself. A model may define it (and #define
+// RE_Direct_Area to its name); every model that does not gets area_lights.glsl's default: the
+// exact clipped irradiance F handed to RE_Direct as one direction F/|F| with radiance L |F|
+// (exact for the Lambert diffuse; the other models' meanings are in docs/conventions.md). Area
+// lights are unbounded, so screen space's tiles do not list them: every pixel loops over all.
 
 void add_direct(Incident light, Surface s, inout Reflected r) {
     if (light.radiance != vec3(0.0)) RE_Direct(light, s, r);
 }
+
+#include "area_lights.glsl"
 
 #if defined(USE_LIGHT_TILES) && NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS > 0
 #include "light_tiles.glsl"
@@ -48,6 +59,12 @@ vec3 shade(Surface s) {
 #endif
 #if NUM_DIR_LIGHTS > 0
     for (int i = 0; i < NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
+#endif
+#if NUM_RECT_LIGHTS > 0
+    for (int i = 0; i < NUM_RECT_LIGHTS; ++i) RE_Direct_Area(rect_light(i), s, r);
+#endif
+#if NUM_DISK_LIGHTS > 0
+    for (int i = 0; i < NUM_DISK_LIGHTS; ++i) RE_Direct_Area(disk_light(i), s, r);
 #endif
     return r.diffuse + r.specular + RE_Ambient(s);
 }

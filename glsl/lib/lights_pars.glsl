@@ -10,6 +10,9 @@
 //   point:       (position, 1/range), (radiance, 0), (attenuation, 0)
 //   directional: (direction the light travels, 0), (radiance, 0)
 //   spot:        (position, 1/range), (radiance, cos inner), (attenuation, cos outer), (axis, 0)
+//   rect, disk:  (centre, edges), (radiance, 0), (normal of the emitting side, 0),
+//                (width half-axis, 0), (height half-axis, 0); a disk's half-axes are its radius
+//                along the two axes, edges the polygon it is integrated as (lib/area_lights.glsl)
 // radiance = colour * intensity; attenuation = (constant, linear, quadratic) over world distances;
 // 1/range is 0 for an unbounded light.
 
@@ -25,8 +28,12 @@ const int DIR_TEXELS = 2;
 const int SPOT_TEXELS = 4;
 const int DIR_BASE = NUM_POINT_LIGHTS * POINT_TEXELS;
 const int SPOT_BASE = DIR_BASE + NUM_DIR_LIGHTS * DIR_TEXELS;
+const int RECT_TEXELS = 5;
+const int DISK_TEXELS = 5;  // the rect's fields: area_light reads both
+const int RECT_BASE = SPOT_BASE + NUM_SPOT_LIGHTS * SPOT_TEXELS;
+const int DISK_BASE = RECT_BASE + NUM_RECT_LIGHTS * RECT_TEXELS;
 
-#if NUM_POINT_LIGHTS + NUM_DIR_LIGHTS + NUM_SPOT_LIGHTS > 0
+#if NUM_POINT_LIGHTS + NUM_DIR_LIGHTS + NUM_SPOT_LIGHTS + NUM_RECT_LIGHTS + NUM_DISK_LIGHTS > 0
 uniform sampler2D u_lights;
 
 vec4 light_texel(int k) {
@@ -78,4 +85,31 @@ Incident spot_light(int i, vec3 position) {
     float cone = safe_smoothstep(att_outer.w, radiance_inner.w, dot(-L, light_texel(k + 3 * n).xyz));
     return Incident(L, radiance_inner.rgb * cone * attenuate(att_outer.xyz, d, p.w));
 }
+#endif
+
+#if NUM_RECT_LIGHTS + NUM_DISK_LIGHTS > 0
+// An emitter with an area is not a direction and a radiance: the loop hands it whole to the model's
+// RE_Direct_Area (lib/light_loop.glsl), which integrates over it (lib/area_lights.glsl).
+struct AreaLight {
+    vec3 center;
+    vec3 normal;    // unit: the side that emits (the other emits nothing)
+    vec3 axis_x;    // width half-axis (disk: radius along x)
+    vec3 axis_y;    // height half-axis (disk: radius along up)
+    vec3 radiance;  // colour * intensity, uniform over the area
+    int edges;      // 4: a rectangle; more: the disk's polygon
+};
+
+AreaLight area_light(int k, int n) {
+    vec4 c = light_texel(k);
+    return AreaLight(c.xyz, light_texel(k + 2 * n).xyz, light_texel(k + 3 * n).xyz,
+                     light_texel(k + 4 * n).xyz, light_texel(k + n).rgb, int(c.w + 0.5));
+}
+#endif
+
+#if NUM_RECT_LIGHTS > 0
+AreaLight rect_light(int i) { return area_light(RECT_BASE + i, NUM_RECT_LIGHTS); }
+#endif
+
+#if NUM_DISK_LIGHTS > 0
+AreaLight disk_light(int i) { return area_light(DISK_BASE + i, NUM_DISK_LIGHTS); }
 #endif

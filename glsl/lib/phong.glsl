@@ -1,5 +1,6 @@
 // Phong: k_d N.L + k_s (V.R)^alpha per light, plus k_a; specular only on the lit side.
 #ifdef MODEL_PHONG
+#define AREA_CLIP_HORIZON  // diffuse max(0, N.L): an area light is cut to the horizon
 void RE_Direct(Incident light, Surface s, inout Reflected r) {
     float NL = dot(s.normal, light.direction);
     if (NL <= TERMINATOR_EPS) return;

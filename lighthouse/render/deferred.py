@@ -199,7 +199,7 @@ class LightingPass:
             lights = light_texture(self.ctx, pack_lights(scene.lights, view))
             owned.append(lights)
             shared_textures.append((lights, LIGHTS_UNIT))
-        if any(li.type != "directional" for li in scene.lights):
+        if any(li.type in ("point", "spot") for li in scene.lights):  # tiles list only these
             tiles, tile_values = self._tiles(scene, view, proj)
             owned.append(tiles)
             shared_textures.append((tiles, TILES_UNIT))

@@ -85,8 +85,34 @@ class SpotLight(_Light, tag="spot"):
     range: Range = None
 
 
-Light = Union[PointLight, DirectionalLight, SpotLight]
-LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": SpotLight}
+class _AreaLight(_Light):
+    """A one-sided emitter of uniform radiance color * intensity over its area (docs/conventions.md:
+    its diffuse is the exact irradiance of the shape, clipped to the surface's horizon)."""
+
+    position: doc(Vec3, "centre of the emitter") = (0.0, 3.0, 0.0)
+    direction: doc(Vec3, "normal of the emitting side (non-zero); the back emits nothing") = (0.0, -1.0, 0.0)
+    up: doc(
+        Vec3, "direction of the height edge (rect) or of the disk's second axis; not parallel to direction"
+    ) = (0.0, 0.0, -1.0)
+
+
+class RectLight(_AreaLight, tag="rect"):
+    size: doc(tuple[Pos, Pos], "[width, height], each > 0: width across up, height along up") = (1.0, 1.0)
+
+
+class DiskLight(_AreaLight, tag="disk"):
+    radius: doc(Pos, "radius of the disk, > 0") = 0.5
+
+
+Light = Union[PointLight, DirectionalLight, SpotLight, RectLight, DiskLight]
+LIGHT_TYPES = {
+    "point": PointLight,
+    "directional": DirectionalLight,
+    "spot": SpotLight,
+    "rect": RectLight,
+    "disk": DiskLight,
+}
+AREA_LIGHTS = ("rect", "disk")
 
 
 class Material(_Struct):

@@ -9,7 +9,7 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.scene import gbuffer_layouts, shading_models
-from lighthouse.scene.model import POST_OUTLINES, DirectionalLight, Scene, SpotLight
+from lighthouse.scene.model import AREA_LIGHTS, POST_OUTLINES, DirectionalLight, Scene, SpotLight
 from lighthouse.scene.source import Source
 
 
@@ -69,6 +69,16 @@ def _frame_extras(scene: Scene) -> tuple[int, str | None]:
     return (gbuffer_layouts.TABLE["f32"].normal[0] * 4 if post else 0), post
 
 
+def _check_area_light(light, path: tuple, src: Source) -> None:
+    """An area light's frame: a normal, and an up that gives the height edge a direction."""
+    for key in ("direction", "up"):
+        if _length(getattr(light, key)) == 0:
+            raise src.error(path + (key,), "must not be zero-length")
+    d, up = light.direction, light.up
+    if _length(np.cross(d, up)) <= 1e-6 * _length(d) * _length(up):
+        raise src.error(path + ("up",), "must not be parallel to direction (the light's normal)")
+
+
 def check_scene(scene: Scene, src: Source) -> None:
     _check_values(scene, src)
     cam = scene.camera
@@ -86,6 +96,8 @@ def check_scene(scene: Scene, src: Source) -> None:
     for i, light in enumerate(scene.lights or ()):
         if isinstance(light, (DirectionalLight, SpotLight)) and _length(light.direction) == 0:
             raise src.error(("lights", i, "direction"), "must not be zero-length")
+        if light.type in AREA_LIGHTS:
+            _check_area_light(light, ("lights", i), src)
         if isinstance(light, SpotLight) and light.inner > light.outer:
             raise src.error(
                 ("lights", i, "inner"), f"inner ({light.inner:g}) must not exceed outer ({light.outer:g})"

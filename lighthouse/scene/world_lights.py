@@ -136,10 +136,83 @@ class SpotWorldLight(WorldLight, kind="spot", texels=4):
         return rec
 
 
+def _frame(light, parent: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """An area light's world frame: unit normal, unit up perpendicular to it, and the parent's stretch
+    of the width and height axes (1, 1 without a parent). The normal is the carried plane's (the
+    cross product of the carried axes), so it stays perpendicular to the light's plane."""
+    n = maths.normalize(np.array(light.direction, dtype=np.float64))
+    up = np.array(light.up, dtype=np.float64)
+    up = maths.normalize(up - np.dot(up, n) * n)
+    if parent is None:
+        return n, up, 1.0, 1.0
+    x, y = maths.transform_direction(parent, np.cross(up, n)), maths.transform_direction(parent, up)
+    n = maths.normalize(np.cross(x, y))
+    return n, maths.normalize(y - np.dot(y, n) * n), float(np.linalg.norm(x)), float(np.linalg.norm(y))
+
+
+def _area_texels(group: Sequence, world_to_space: np.ndarray, texels: int, half: np.ndarray) -> np.ndarray:
+    """(centre, edges), (radiance, 0), (normal, 0), (width half-axis, 0), (height half-axis, 0) in the
+    lighting space; ``half`` is (n, 2), the half-axes' world lengths (a disk's: its radius)."""
+    rec = np.zeros((len(group), texels, 4))
+    rec[:, 0, :3] = _rows(world_to_space, np.array([li.position for li in group]), 1.0)
+    rec[:, 0, 3] = [li.EDGES for li in group]
+    rec[:, 1, :3] = [li.radiance for li in group]
+    rec[:, 2, :3] = _axes(group, world_to_space)
+    ups = np.array([li.up for li in group])
+    widths = np.cross(ups, np.array([li.direction for li in group]))
+    rec[:, 3, :3] = _rows(world_to_space, widths * half[:, :1], 0.0)
+    rec[:, 4, :3] = _rows(world_to_space, ups * half[:, 1:], 0.0)
+    return rec
+
+
+# lights_pars.glsl's DISK_EDGES: the polygon a disk is integrated as (docs/conventions.md: its error).
+DISK_EDGES = 32
+
+
+@dataclass(frozen=True, eq=False)
+class RectWorldLight(WorldLight, kind="rect", texels=5):
+    position: np.ndarray
+    direction: np.ndarray  # unit normal of the emitting side
+    up: np.ndarray  # unit, perpendicular to direction: the height edge
+    size: tuple[float, float]  # world width and height
+    EDGES: ClassVar[int] = 4
+
+    @classmethod
+    def from_scene(cls, light, parent: np.ndarray | None) -> RectWorldLight:
+        n, up, sx, sy = _frame(light, parent)
+        w, h = light.size
+        return cls(_radiance(light), _point(light, parent), n, up, (w * sx, h * sy))
+
+    @classmethod
+    def texels(cls, group: Sequence[RectWorldLight], world_to_space: np.ndarray) -> np.ndarray:
+        return _area_texels(group, world_to_space, cls.TEXELS, 0.5 * np.array([li.size for li in group]))
+
+
+@dataclass(frozen=True, eq=False)
+class DiskWorldLight(WorldLight, kind="disk", texels=5):
+    position: np.ndarray
+    direction: np.ndarray
+    up: np.ndarray
+    radius: float  # world radius (under a parent's scale: the geometric mean of the two axes')
+    EDGES: ClassVar[int] = DISK_EDGES
+
+    @classmethod
+    def from_scene(cls, light, parent: np.ndarray | None) -> DiskWorldLight:
+        n, up, sx, sy = _frame(light, parent)
+        return cls(_radiance(light), _point(light, parent), n, up, light.radius * float(np.sqrt(sx * sy)))
+
+    @classmethod
+    def texels(cls, group: Sequence[DiskWorldLight], world_to_space: np.ndarray) -> np.ndarray:
+        r = np.array([[li.radius, li.radius] for li in group])
+        return _area_texels(group, world_to_space, cls.TEXELS, r)
+
+
 # Keyed by the scene's light type names (model.LIGHT_TYPES), in the light texture's order: point,
-# directional, spot. lights_pars.glsl counts DIR_BASE and SPOT_BASE from it, so it must not change.
+# directional, spot, rect, disk. lights_pars.glsl counts the *_BASE offsets from it, so it must not
+# change.
 WORLD_LIGHTS: dict[str, type[WorldLight]] = {
-    cls.type: cls for cls in (PointWorldLight, DirectionalWorldLight, SpotWorldLight)
+    cls.type: cls
+    for cls in (PointWorldLight, DirectionalWorldLight, SpotWorldLight, RectWorldLight, DiskWorldLight)
 }
 
 

@@ -37,6 +37,8 @@ class Features:
     num_spot_lights: int
     two_sided: bool
     orthographic: bool
+    num_rect_lights: int = 0  # area lights: each a polygon the model's RE_Direct_Area integrates
+    num_disk_lights: int = 0
     albedo_map: bool = False
     vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
@@ -61,6 +63,8 @@ class Features:
             "NUM_POINT_LIGHTS": str(self.num_point_lights),
             "NUM_DIR_LIGHTS": str(self.num_dir_lights),
             "NUM_SPOT_LIGHTS": str(self.num_spot_lights),
+            "NUM_RECT_LIGHTS": str(self.num_rect_lights),
+            "NUM_DISK_LIGHTS": str(self.num_disk_lights),
             "LIGHT_TEXTURE_WIDTH": str(LIGHT_TEXTURE_WIDTH),
             "POSITION_LOC": str(POSITION_LOC),
             "NORMAL_LOC": str(NORMAL_LOC),
@@ -133,6 +137,8 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         num_point_lights=counts["point"],
         num_dir_lights=counts["directional"],
         num_spot_lights=counts["spot"],
+        num_rect_lights=counts["rect"],
+        num_disk_lights=counts["disk"],
         # Back faces of a closed mesh never show: two-sided lighting there would be wasted work.
         two_sided=s.two_sided and not node.mesh.closed,
         orthographic=scene.view.camera.projection == "orthographic",

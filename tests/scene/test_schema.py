@@ -36,6 +36,8 @@ VALIDATORS = [jsonschema.Draft202012Validator(SCHEMA), jsonschema.Draft7Validato
 REJECTED = {
     "bad_background": "minItems",
     "bad_light_type": "the tag's enum (no branch of lights[] matches)",
+    "rect_size_zero": "exclusiveMinimum",
+    "disk_radius_negative": "exclusiveMinimum",
     "bad_model": "enum",
     "bad_object_precision": "enum",
     "empty_objects": "minItems",
@@ -84,6 +86,8 @@ ACCEPTED = {
     "zero_direction": "non-zero length (validate.py)",
     "zero_scale": "each scale > 0: validate.py, as msgspec 0.23 cannot constrain Scale's union",
     "zero_spot_direction": "non-zero length (validate.py)",
+    "disk_zero_direction": "non-zero length (validate.py)",
+    "rect_up_parallel": "cross-key: up against the light's direction (validate.py)",
     "gltf_without_bin": "a mesh file's contents (its buffer file is missing)",
     "truncated_glb": "a mesh file's contents",
     "normals_file_without_normals": "a mesh file's contents (normals: file on a file without normals)",
@@ -117,6 +121,10 @@ lights:
   - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1]}
   - {type: spot, color: [1, 1, 1], intensity: 1, parent: ball, position: [0, 3, 0], direction: [0, -1, 0], inner: 10, outer: 20,
      attenuation: [1, 0, 0], range: 5}
+  - {type: rect, color: [1, 1, 1], intensity: 1, parent: rig, position: [0, 2, 0], direction: [0, -1, 0], up: [0, 0, -1],
+     size: [1, 0.5]}
+  - {type: disk, color: [1, 1, 1], intensity: 1, parent: null, position: [0, 2, 1], direction: [0, -1, 0], up: [0, 0, 1],
+     radius: 0.3}
 objects:
   - {name: rig, mesh: null, rotate: [0, 30, 0]}
   - name: ball
@@ -246,7 +254,7 @@ def test_every_key_has_a_description_and_every_optional_key_a_default():
             assert valid_for(prop, prop["default"]), prop
     assert SCHEMA["$defs"]["Render"]["properties"]["background"]["default"] == [0.0, 0.0, 0.0]  # a factory's
     assert SCHEMA["$defs"]["SpotLight"]["properties"]["type"]["enum"] == ["spot"]
-    assert "point, directional or spot" in SCHEMA["$defs"]["SpotLight"]["properties"]["type"]["description"]
+    assert "point, directional, spot, rect or disk" in SCHEMA["$defs"]["SpotLight"]["properties"]["type"]["description"]
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])

@@ -14,16 +14,18 @@ from lighthouse.scene import model, resolve, scene_from_text
 from lighthouse.scene.world_lights import (
     WORLD_LIGHTS,
     DirectionalWorldLight,
+    DiskWorldLight,
     PointWorldLight,
+    RectWorldLight,
     SpotWorldLight,
 )
 
 LIGHTS_PARS = Path(__file__).parents[2] / "glsl" / "lib" / "lights_pars.glsl"
-GLSL_NAMES = {"point": "POINT", "directional": "DIR", "spot": "SPOT"}
+GLSL_NAMES = {"point": "POINT", "directional": "DIR", "spot": "SPOT", "rect": "RECT", "disk": "DISK"}
 
 
 def test_the_table_is_the_scenes_light_types_in_the_textures_order():
-    assert list(WORLD_LIGHTS) == list(model.LIGHT_TYPES) == ["point", "directional", "spot"]
+    assert list(WORLD_LIGHTS) == list(model.LIGHT_TYPES) == ["point", "directional", "spot", "rect", "disk"]
     assert all(cls.type == t for t, cls in WORLD_LIGHTS.items())
 
 
@@ -33,6 +35,8 @@ def test_each_type_has_exactly_its_own_fields():
         "point": {"radiance", "position", "attenuation", "range"},
         "directional": {"radiance", "direction"},
         "spot": {"radiance", "position", "direction", "attenuation", "inner", "outer", "range"},
+        "rect": {"radiance", "position", "direction", "up", "size"},
+        "disk": {"radiance", "position", "direction", "up", "radius"},
     }
     # The scene's keys of the type, colour and intensity made one radiance, the parent applied.
     for t, cls in model.LIGHT_TYPES.items():
@@ -100,3 +104,45 @@ def test_a_types_fields_are_runs_of_one_texel_a_light():
     texels = pack_lights([a, b], np.eye(4))
     expected = [[1, 2, 3, 0], [4, 5, 6, 0.5], [1, 0, 0, 0], [0, 1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0]]
     np.testing.assert_allclose(texels[:6], expected)
+
+
+def test_pack_area_lights_by_hand():
+    """rect and disk: (centre, edges), (radiance, 0), (normal, 0), (width half-axis, 0), (height
+    half-axis, 0), into a space that scales by 2: the half-axes keep the scale, the normal is unit."""
+    to_space = np.array([[2.0, 0, 0, 1], [0, 2, 0, 2], [0, 0, 2, 3], [0, 0, 0, 1]])
+    n, up = np.array([0.0, -1, 0]), np.array([0.0, 0, -1])
+    rect = RectWorldLight(np.array([1.0, 1, 1]), np.array([0.0, 1, 0]), n, up, (2.0, 1.0))
+    disk = DiskWorldLight(np.array([0.5, 0.5, 0.5]), np.array([0.0, 0, 0]), n, up, 0.25)
+    expected = [
+        [1, 4, 3, 4],  # rect: 2 (0, 1, 0) + (1, 2, 3); 4 edges
+        [1, 1, 1, 0],
+        [0, -1, 0, 0],
+        [-2, 0, 0, 0],  # the width axis up x n = (-1, 0, 0), times 2 (the space) * 1 (half the width)
+        [0, 0, -1, 0],  # height half-axis 2 * 0.5 * up
+        [1, 2, 3, DiskWorldLight.EDGES],
+        [0.5, 0.5, 0.5, 0],
+        [0, -1, 0, 0],
+        [-0.5, 0, 0, 0],  # the radius along both axes
+        [0, 0, -0.5, 0],
+    ]
+    texels = pack_lights([disk, rect], to_space)
+    np.testing.assert_allclose(texels[:10], expected, atol=1e-7)
+    assert texels_needed({"rect": 2, "disk": 1}) == 15
+
+
+def test_an_area_light_follows_its_parent():
+    """Forward kinematics: a parent turned 90 degrees about x and scaled by 2 turns the normal and
+    the up, moves the centre and doubles the size (and a disk's radius)."""
+    text = """
+lights:
+  - {type: rect, parent: rig, position: [0, 1, 0], direction: [0, -1, 0], up: [0, 0, -1], size: [1, 0.5]}
+  - {type: disk, parent: rig, position: [0, 1, 0], direction: [0, -1, 0], up: [0, 0, -1], radius: 0.5}
+objects: [{name: rig, mesh: null, rotate: [90, 0, 0], scale: 2}, {mesh: sphere}]
+"""
+    rect, disk = resolve(scene_from_text(text)).lights
+    for li in (rect, disk):
+        np.testing.assert_allclose(li.position, [0, 0, 2], atol=1e-12)
+        np.testing.assert_allclose(li.direction, [0, 0, -1], atol=1e-12)
+        np.testing.assert_allclose(li.up, [0, 1, 0], atol=1e-12)
+    np.testing.assert_allclose(rect.size, (2, 1))
+    assert abs(disk.radius - 1.0) < 1e-12
