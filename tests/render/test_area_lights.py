@@ -75,12 +75,16 @@ def _light(kind: str, **kw):
     return SimpleNamespace(type=kind, **{**base, **kw})
 
 
-@pytest.mark.parametrize("light", [_light("rect", size=(1.2, 0.8)), _light("disk", radius=0.5)], ids=["rect", "disk"])
+@pytest.mark.parametrize(
+    "light", [_light("rect", size=(1.2, 0.8)), _light("disk", radius=0.5)], ids=["rect", "disk"]
+)
 def test_closed_form_matches_quadrature_over_the_emitter(light):
     """N.F against a 64 x 64 stratified grid of cells on the emitter, at points near it, far from it,
     tilted and cut by the horizon: within 0.2% of the largest value (the grid's own error)."""
     rng = np.random.default_rng(7)
-    P = np.column_stack([rng.uniform(-1.5, 1.5, 300), rng.uniform(-0.4, 0.3, 300), rng.uniform(-1.5, 1.5, 300)])
+    P = np.column_stack(
+        [rng.uniform(-1.5, 1.5, 300), rng.uniform(-0.4, 0.3, 300), rng.uniform(-1.5, 1.5, 300)]
+    )
     N = rng.normal(size=(300, 3)) + [0, 2.0, 0]
     N /= np.linalg.norm(N, axis=1, keepdims=True)
     closed = np.sum(reference_area.vector_irradiance(P, N, light) * N, axis=1)
@@ -105,7 +109,9 @@ def test_reference_disk_on_its_axis_is_the_exact_disk():
 SMALL = "{{type: {kind}, position: [0.3, 2.5, -0.4], direction: [0.3, -1, 0.5], up: [0, 0, -1], {extent}, intensity: {i}}}"
 
 
-@pytest.mark.parametrize("kind,extent,area", [("rect", "size: [0.02, 0.01]", 2e-4), ("disk", "radius: 0.01", math.pi * 1e-4)])
+@pytest.mark.parametrize(
+    "kind,extent,area", [("rect", "size: [0.02, 0.01]", 2e-4), ("disk", "radius: 0.01", math.pi * 1e-4)]
+)
 def test_a_small_far_light_is_a_point_light_of_its_area(session, kind, extent, area):
     """albedo * L * A cos(light) cos(surface) / d^2, GL and reference, on the tilted floor."""
     sc = scene(SMALL.format(kind=kind, extent=extent, i=round(1.0 / area)), 20, px=96)
@@ -129,3 +135,28 @@ def test_the_back_of_the_emitter_is_dark(session):
     up = RECT.replace("direction: [0, -1, 0.3]", "direction: [0, 1, 0.3]")
     img = session.render(scene(up, 0))
     assert img[..., 3].sum() > 1000 and np.all(img[..., :3][img[..., 3] > 0] == 0.0)
+
+
+@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("model", ["half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch"])
+def test_every_model_under_an_area_light_is_its_defined_meaning(session, model, case):
+    """docs/conventions.md: the light is one direction F/|F| of radiance L |F| (F cut to the horizon
+    for the max(0, N.L) models, whole for the others), so each model's formula reads its I' from F;
+    the reference evaluates that definition in NumPy."""
+    tilt, light, _ = CASES[case]
+    sc = scene(light, tilt, model=model)
+    img, ref = session.render(sc), reference_image(sc)
+    assert ref.rgba[..., :3][ref.mask].max() > 0.5
+    assert_close(f"area-{model}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+
+
+def test_per_face_and_per_vertex_under_an_area_light(session):
+    """Per face: the fragment path with the face's flat normal, so a floor is exact. Per vertex: the
+    closed form at the vertices, interpolated (Gouraud): on a fine floor facing the light within a
+    quarter step RMSE (measured 0.08 at detail 64; 1.3 at 16); where the light touches the surface
+    it fails (tests/stability/test_area_light_gouraud.py)."""
+    for precision, detail, rmse in (("face", 16, 0.25), ("vertex", 64, 0.25)):
+        text = FLOOR.format(light=RECT, tilt=0, model="lambert", space="world", precision=precision, px=128)
+        sc = resolve(scene_from_text(text.replace("detail: 16", f"detail: {detail}")))
+        img, ref = session.render(sc), reference_image(sc)
+        assert_close(f"area-{precision}", img, ref.rgba, covered(img, ref.mask), rmse=rmse * STEP, frac=0.01)
