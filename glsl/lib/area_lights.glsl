@@ -65,12 +65,14 @@ vec3 area_vector_irradiance(AreaLight l, vec3 P, vec3 N, bool clip) {
     return 0.5 * F;
 }
 
+#include "area_specular.glsl"
+
 // The default hook: the light as a directional one along F with radiance L |F|. For the models
 // whose diffuse is max(0, N.L) (they define AREA_CLIP_HORIZON) F is the clipped polygon's, so their
 // diffuse, L |F| max(0, N.F/|F|) = L N.F, is exact; the others (half-Lambert, cel, Gooch, custom:
 // coefficients defined below the horizon too) see the whole polygon, which is their point-light
-// formula in the small-light limit. The specular lobes see one direction, F's, unless the model's
-// area method replaces it (lib/area_specular.glsl).
+// formula in the small-light limit. The Phong family's specular is shading.area_method's
+// (lib/area_specular.glsl); other lobes (cel's band) see F's direction.
 #ifndef RE_Direct_Area
 #ifdef AREA_CLIP_HORIZON
 const bool AREA_CLIP = true;
@@ -80,7 +82,15 @@ const bool AREA_CLIP = false;
 void RE_Direct_Area_default(AreaLight light, Surface s, inout Reflected r) {
     vec3 F = area_vector_irradiance(light, s.position, s.normal, AREA_CLIP);
     float f = length(F);
-    if (f > 0.0) RE_Direct(Incident(F / f, light.radiance * f), s, r);
+    if (f <= 0.0) return;  // behind the emitter, or all of it below the horizon
+#ifdef AREA_SPECULAR_METHOD
+    Reflected part = Reflected(vec3(0.0), vec3(0.0));
+    RE_Direct(Incident(F / f, light.radiance * f), s, part);
+    r.diffuse += part.diffuse;
+    r.specular += area_specular(light, s);
+#else
+    RE_Direct(Incident(F / f, light.radiance * f), s, r);
+#endif
 }
 #define RE_Direct_Area RE_Direct_Area_default
 #endif

@@ -12,6 +12,7 @@ from typing import Annotated, ClassVar, Literal, Union
 import msgspec
 from msgspec import Meta
 
+from lighthouse.scene.area_methods import NAMES as AREA_METHODS
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 
@@ -197,6 +198,15 @@ class Shading(_Struct):
         "cel and cel-gooch: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
     ) = None
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
+    area_method: doc(
+        Literal[AREA_METHODS],
+        "phong and blinn-phong under rect and disk lights: the specular by representative (Karis's "
+        "representative point) or sampled (area_samples point lights); the diffuse is exact either way",
+    ) = "representative"
+    area_samples: doc(
+        Annotated[int, Meta(ge=1, le=1024)],
+        "area_method: sampled: point lights per area light, a square (4, 16, 64, ...): an n x n grid",
+    ) = 16
     glsl: doc(
         str | None,
         "custom: the GLSL file defining custom_direct(N, L, V, radiance, albedo) and "

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 
 import msgspec
 import numpy as np
@@ -69,6 +70,16 @@ def _frame_extras(scene: Scene) -> tuple[int, str | None]:
     return (gbuffer_layouts.TABLE["f32"].normal[0] * 4 if post else 0), post
 
 
+def _check_area_samples(shading, path: tuple, src: Source) -> None:
+    n = shading.area_samples
+    if math.isqrt(n) ** 2 != n:
+        root = math.isqrt(n)
+        raise src.error(
+            path + ("area_samples",),
+            f"{n} is not a square (an n x n grid): {root * root} or {(root + 1) ** 2}",
+        )
+
+
 def _check_area_light(light, path: tuple, src: Source) -> None:
     """An area light's frame: a normal, and an up that gives the height edge a direction."""
     for key in ("direction", "up"):
@@ -93,6 +104,9 @@ def check_scene(scene: Scene, src: Source) -> None:
         if _length(np.cross(view, cam.up)) <= 1e-9 * _length(view) * _length(cam.up):
             raise src.error(("camera", "up"), "must not be parallel to the view direction")
     names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
+    _check_area_samples(scene.shading, ("shading",), src)
+    for i, o in enumerate(scene.objects):
+        _check_area_samples(o.shading, ("objects", i, "shading"), src)
     for i, light in enumerate(scene.lights or ()):
         if isinstance(light, (DirectionalLight, SpotLight)) and _length(light.direction) == 0:
             raise src.error(("lights", i, "direction"), "must not be zero-length")

@@ -3,10 +3,11 @@ and the program cache key are both derived from the result, never written out tw
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from lighthouse.scene import gbuffer_layouts
+from lighthouse.scene import area_methods, gbuffer_layouts
 from lighthouse.scene.custom_model import ModelFile
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
@@ -49,6 +50,8 @@ class Features:
     gbuffer_layout: str | None = None  # the frame's geometry-buffer layout, where it has one
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
     model_file: ModelFile | None = None  # shading.model: custom's file (assembled into the program)
+    area_method: str | None = None  # the Phong family's area-light specular, where it has area lights
+    area_samples: int = 0  # area_method: sampled: point lights an area light
 
     @property
     def model_path(self) -> Path | None:
@@ -91,6 +94,10 @@ class Features:
         d.update({k: None for k, on in flags.items() if on})
         if self.gbuffer_layout is not None:
             d[gbuffer_layouts.TABLE[self.gbuffer_layout].macro] = None
+        if self.area_method is not None:
+            d[area_methods.TABLE[self.area_method].macro] = None
+            if area_methods.TABLE[self.area_method].samples:
+                d["AREA_SAMPLES_SIDE"] = str(math.isqrt(self.area_samples))
         return d
 
     def _surface_keys(self) -> set[str]:
@@ -152,7 +159,16 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         gbuffer_layout=None if layout is None else layout.name,
         skip_renormalize=not s.renormalize and s.precision == "fragment",
         model_file=node.model_file,
+        area_method=area if (area := _area_method(scene, node)) else None,
+        area_samples=s.area_samples if area == "sampled" else 0,
     )
+
+
+def _area_method(scene: ResolvedScene, node: Node) -> str | None:
+    """shading.area_method where it matters: a Phong-family model lit by a rect or disk light."""
+    counts = scene.light_counts
+    has_lobe = SHADING_MODELS[node.shading.model].specular in ("phong", "blinn")
+    return node.shading.area_method if has_lobe and counts["rect"] + counts["disk"] else None
 
 
 def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:

@@ -88,6 +88,7 @@ ACCEPTED = {
     "zero_spot_direction": "non-zero length (validate.py)",
     "disk_zero_direction": "non-zero length (validate.py)",
     "rect_up_parallel": "cross-key: up against the light's direction (validate.py)",
+    "area_samples_not_square": "a square count (validate.py)",
     "gltf_without_bin": "a mesh file's contents (its buffer file is missing)",
     "truncated_glb": "a mesh file's contents",
     "normals_file_without_normals": "a mesh file's contents (normals: file on a file without normals)",
@@ -137,7 +138,7 @@ objects:
     scale: [1, 2, 1]
     material: {color: [0.8, 0.2, 0.2], ka: 0.1, kd: 0.7, ks: 0.4, shininess: 16, albedo_map: textures/checker.png,
                albedo_wrap: clamp}
-    shading: {model: cel, ramp: {stops: [[0, 0.2], [0.5, 1]]}}
+    shading: {model: cel, ramp: {stops: [[0, 0.2], [0.5, 1]]}, area_method: sampled, area_samples: 64}
     outline: {method: hull, color: [0, 0, 0], width: 0.05, units: world}
     normals: smooth
     crease_angle: 45

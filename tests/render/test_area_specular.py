@@ -1,0 +1,82 @@
+"""The area-light specular methods (shading.area_method) in GL against NumPy evaluations of the
+same definitions (lighthouse/reference_area_specular.py), and the brute-force reference itself
+against the small-light limit. Their error against the reference is measured in tests/stability/
+and bench/area_lights.py."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from lighthouse import reference_area_specular as ras
+from lighthouse.benchmark import area_lights as al
+from lighthouse.reference_scene import reference_image
+from lighthouse.scene import resolve, scene_from_text
+from lighthouse.shaders.features import program_features
+from tests.helpers import STEP, assert_close, covered
+
+CASE = al.SCENE.replace("model: phong", "model: {model}")
+
+
+@pytest.mark.parametrize("model", ["phong", "blinn-phong"])
+@pytest.mark.parametrize("method", ["representative", "sampled-4", "sampled-16"])
+@pytest.mark.parametrize("case", ["near", "grazing"])
+def test_each_method_is_its_definition(session, model, method, case):
+    camera, light, half, a = al.CASES[case]
+    m, n = al.METHODS[method]
+    text = CASE.format(camera=camera, light=light, half=half, a=a, method=m, samples=n, px=64, model=model)
+    sc = resolve(scene_from_text(text))
+    img, ref = session.render(sc), reference_image(sc)
+    mask = ref.mask
+    P, N = ref.position[mask], ref.normal[mask]
+    V = ras._unit(np.asarray(sc.view.position) - P)
+    li = sc.lights[0]
+    if m == "sampled":
+        spec = ras.sampled(model, P, N, V, li, a, 4.0, n)
+    else:
+        spec = ras.representative(model, P, N, V, li, a, 4.0)
+    want = np.zeros(ref.rgba.shape)
+    want[mask, :3] = (spec * li.radiance[0])[:, None]
+    want[..., 3] = mask
+    assert want[..., 0].max() > 0.05
+    assert_close(f"area-{model}-{method}-{case}", img, want, covered(img, mask), rmse=0.25 * STEP, frac=0.002)
+
+
+def test_the_brute_force_specular_of_a_small_light_is_a_point_lights():
+    """A 1 cm light 2.5 away: ks L A cos(light) / d^2 times the lobe toward it (the point light's
+    specular, conventions.md), within 0.1%; and the grid converges (64 against 128 cells a side)."""
+    light = SimpleNamespace(
+        type="rect", position=(0.3, 2.5, -0.4), direction=(0.3, -1, 0.5), up=(0, 0, -1), size=(0.01, 0.01)
+    )
+    rng = np.random.default_rng(3)
+    P = np.column_stack([rng.uniform(-1, 1, 50), np.zeros(50), rng.uniform(-1, 1, 50)])
+    N = np.tile([0.0, 1.0, 0.0], (50, 1))
+    V = ras._unit(np.array([0.6, 2.0, 0.2]) - P)
+    d = np.asarray(light.position) - P
+    d2 = np.sum(d * d, axis=1)
+    n = np.asarray(light.direction) / np.linalg.norm(light.direction)
+    W = d / np.sqrt(d2)[:, None]
+    point = ras.lobe("phong", N, V, W, 8.0) * 1e-4 * np.maximum(-(W @ n), 0) / d2
+    got = ras.exact("phong", P, N, V, light, 8.0, n=64)
+    assert point.max() > 1e-6
+    np.testing.assert_allclose(got, point, rtol=1e-3, atol=1e-3 * point.max())
+    big = SimpleNamespace(**{**vars(light), "size": (1.2, 0.8), "position": (0, 0.6, 0)})
+    coarse, fine = (ras.exact("phong", P, N, V, big, 16.0, n=k) for k in (64, 128))
+    np.testing.assert_allclose(coarse, fine, atol=2e-3 * fine.max())
+
+
+def test_area_method_reaches_only_the_phong_family_lit_by_area_lights():
+    base = "lights: [{light}]\nobjects: [{{mesh: plane}}]\nshading: {{model: {model}, area_method: sampled, area_samples: 64}}"
+    rect = "{type: rect}"
+
+    def defines(model: str, light: str) -> dict:
+        sc = resolve(scene_from_text(base.format(light=light, model=model)))
+        return program_features(sc, sc.nodes[0]).defines()
+
+    assert defines("phong", rect)["AREA_SAMPLES_SIDE"] == "8" and "AREA_SPECULAR_SAMPLED" in defines(
+        "phong", rect
+    )
+    assert not any(k.startswith("AREA_") for k in defines("lambert", rect))
+    assert not any(k.startswith("AREA_") for k in defines("phong", "{type: point}"))
