@@ -23,7 +23,7 @@ def chart(result: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(8.5, 5.2))
+    fig, ax = plt.subplots(figsize=(10.5, 5.2))
     ms = result["ms"]
     for (case, errs), marker in zip(result["errors"].items(), "osD^", strict=False):
         sampled = [m for m in errs if m.startswith("sampled")]
@@ -52,7 +52,7 @@ def chart(result: dict, path: Path) -> None:
     ax.set_ylabel("specular RMSE against brute-force quadrature, 8-bit steps")
     ax.set_title("area-light specular: error against cost, per failure case")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="lower left", ncol=2)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
