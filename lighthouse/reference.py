@@ -7,8 +7,9 @@ triangles are exact as they are: reference_mesh.py casts rays at them and interp
 vertex normals and colours. Cameras, lights, lighting models and the two-sided rule follow
 docs/conventions.md line by line.
 
-The module imports only NumPy, the standard library, reference_mesh.py and reference_area.py (area
-lights' closed form and quadrature); an adapter converts the app's scene
+The module imports only NumPy, the standard library, reference_mesh.py, reference_area.py (area
+lights' closed form and quadrature) and reference_area_specular.py (their specular methods, in
+NumPy); an adapter converts the app's scene
 into the Ref* types below, so the reference shares no code with the renderer it checks.
 """
 
@@ -21,7 +22,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from lighthouse import reference_area
+from lighthouse import reference_area, reference_area_specular
 from lighthouse.reference_mesh import RefMesh, nearest_hits, surface
 
 Vec3 = tuple[float, float, float]
@@ -85,6 +86,7 @@ class RefObject:
     two_sided: bool = True
     npr: RefNPR | None = None
     mesh: RefMesh | None = None  # shape "mesh": its triangles (reference_mesh.py)
+    area: tuple[str, int] = ("representative", 16)  # shading.area_method and area_samples
 
 
 @dataclass(frozen=True)
@@ -237,6 +239,20 @@ def _area_lights(lights: Sequence[RefLight], P: np.ndarray, N: np.ndarray, clip:
     return np.array(L), np.array(radiance)
 
 
+def _area_specular(model, P, N, V, lights, a: float, blinn_exponent: float, area: tuple[str, int]):
+    """sum over area lights of L times the method's specular per unit ks L (conventions.md)."""
+    flat = [np.broadcast_to(x, P.shape).reshape(-1, 3) for x in (P, N, V)]
+    method, samples = area
+    out = np.zeros(P.shape)
+    for li in lights:
+        if method == "sampled":
+            s = reference_area_specular.sampled(model, *flat, li, a, blinn_exponent, samples)
+        else:
+            s = reference_area_specular.representative(model, *flat, li, a, blinn_exponent)
+        out += s.reshape(P.shape[:-1] + (1,)) * (np.asarray(li.color, dtype=np.float64) * li.intensity)
+    return out
+
+
 def _batches(lights: Sequence[RefLight], points: int):
     """The lights in runs of one type, each at most as long as keeps a run's arrays near 2^21 values:
     thousands of lights are shaded a run at a time, not one by one."""
@@ -260,8 +276,10 @@ def shade(
     lights: Sequence[RefLight],
     blinn_exponent: float = 4.0,
     npr: RefNPR | None = None,
+    area: tuple[str, int] = ("representative", 16),
 ) -> np.ndarray:
-    """Linear rgb (..., 3) of a lighting model of conventions.md at points P, normals N, views V."""
+    """Linear rgb (..., 3) of a lighting model of conventions.md at points P, normals N, views V;
+    ``area``: the Phong family's specular method under area lights (shading.area_method, samples)."""
     if model not in MODELS:
         raise ValueError(f"unknown lighting model {model!r}")
     P = np.asarray(P, dtype=np.float64)
@@ -279,6 +297,14 @@ def shade(
     for run in _batches(lights, points):
         if run[0].type in AREA_LIGHTS:
             L, radiance = _area_lights(run, P, N, model in HORIZON_CLIPPED)
+            if model in ("phong", "blinn-phong"):  # the diffuse exact, the specular by the method
+                NL = _dot(N, L)
+                diffuse = replace(material, ks=0.0)
+                out += _direct(model, N, V, L, NL, radiance, albedo, diffuse, a, blinn_exponent, npr).sum(
+                    axis=0
+                )
+                out += material.ks * _area_specular(model, P, N, V, run, a, blinn_exponent, area)
+                continue
         else:
             L, radiance = _lights(run, P)  # (k, ..., 3): the sums below add over the run's axis 0
         NL = _dot(N, L)
@@ -412,7 +438,7 @@ def render_reference(
         if obj.shape == "mesh" and obj.two_sided:  # GL's gl_FrontFacing: the winding, not the normal
             n = np.where(back[:, None], -n, n)
         v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
-        rgb[sel] = shade(obj.model, p, n, v, material, lights, obj.blinn_exponent, obj.npr)
+        rgb[sel] = shade(obj.model, p, n, v, material, lights, obj.blinn_exponent, obj.npr, obj.area)
         P[sel], N[sel] = p, n
     rgba = np.empty((w * h, 4))
     rgba[:] = np.asarray(background, dtype=np.float64)

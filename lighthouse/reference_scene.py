@@ -76,6 +76,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 node.shading.two_sided and not node.mesh.closed,
                 _npr(node),
                 None if mesh in ANALYTIC else _triangles(node),
+                (node.shading.area_method, node.shading.area_samples),
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]
