@@ -12,6 +12,7 @@ from typing import Annotated, Any, ClassVar, Literal, Union
 import msgspec
 from msgspec import Meta
 
+from lighthouse.scene.area_methods import NAMES as AREA_METHODS
 from lighthouse.scene.eases import NAMES as EASES
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -86,8 +87,34 @@ class SpotLight(_Light, tag="spot"):
     range: Range = None
 
 
-Light = Union[PointLight, DirectionalLight, SpotLight]
-LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": SpotLight}
+class _AreaLight(_Light):
+    """A one-sided emitter of uniform radiance color * intensity over its area (docs/conventions.md:
+    its diffuse is the exact irradiance of the shape, clipped to the surface's horizon)."""
+
+    position: doc(Vec3, "centre of the emitter") = (0.0, 3.0, 0.0)
+    direction: doc(Vec3, "normal of the emitting side (non-zero); the back emits nothing") = (0.0, -1.0, 0.0)
+    up: doc(
+        Vec3, "direction of the height edge (rect) or of the disk's second axis; not parallel to direction"
+    ) = (0.0, 0.0, -1.0)
+
+
+class RectLight(_AreaLight, tag="rect"):
+    size: doc(tuple[Pos, Pos], "[width, height], each > 0: width across up, height along up") = (1.0, 1.0)
+
+
+class DiskLight(_AreaLight, tag="disk"):
+    radius: doc(Pos, "radius of the disk, > 0") = 0.5
+
+
+Light = Union[PointLight, DirectionalLight, SpotLight, RectLight, DiskLight]
+LIGHT_TYPES = {
+    "point": PointLight,
+    "directional": DirectionalLight,
+    "spot": SpotLight,
+    "rect": RectLight,
+    "disk": DiskLight,
+}
+AREA_LIGHTS = ("rect", "disk")
 
 
 class Material(_Struct):
@@ -172,6 +199,15 @@ class Shading(_Struct):
         "cel and cel-gooch: a hard-edged specular band where (N.H)^(b alpha) exceeds this; none by default",
     ) = None
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
+    area_method: doc(
+        Literal[AREA_METHODS],
+        "phong and blinn-phong under rect and disk lights: the specular by representative (Karis's "
+        "representative point) or sampled (area_samples point lights); the diffuse is exact either way",
+    ) = "representative"
+    area_samples: doc(
+        Annotated[int, Meta(ge=1, le=1024)],
+        "area_method: sampled: point lights per area light, a square (4, 16, 64, ...): an n x n grid",
+    ) = 16
     glsl: doc(
         str | None,
         "custom: the GLSL file defining custom_direct(N, L, V, radiance, albedo) and "
