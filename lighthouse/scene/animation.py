@@ -47,6 +47,8 @@ FIXED: dict[str, str] = {
     "objects[].parts.<name>.material.albedo_wrap": "the texture is read once",
     "shading.model": _PROGRAM,
     "shading.glsl": _PROGRAM,
+    "shading.area_method": _PROGRAM,
+    "shading.area_samples": _PROGRAM,
     "shading.precision": _PROGRAM,
     "shading.space": _PROGRAM,
     "shading.two_sided": _PROGRAM,
