@@ -42,6 +42,11 @@ FLOAT_SHEET_BYTES_PER_PIXEL, FLOAT_REFERENCE_BYTES_PER_PIXEL = 32, 16
 TARGET_POOL_BYTES = 64 * 2**20  # framebuffers of sizes not in use (the one in use is always kept)
 GPU_MESH_BYTES = 128 * 2**20  # vertex and index buffers (on llvmpipe, in the process's memory)
 TEXTURE_BYTES = 256 * 2**20  # albedo maps and ramps on the GPU
+# Shadow-map views of one scene (a point light's cube: 6): the length of the shaders' uniform arrays
+# (mat4 + 3 vec4 a view: 28 of llvmpipe's 4096 fragment uniform components) and the atlas's cells.
+SHADOW_VIEWS = 24
+# The shadow atlas (render/shadows.py): 4-byte depth texels, estimated before it is made.
+MAX_SHADOW_ATLAS_BYTES = 512 * 2**20
 PROGRAMS_KEPT = 256  # compiled programs (llvmpipe's JIT code: about 0.2 MiB each)
 MESH_CACHE_BYTES = 128 * 2**20  # built primitives on the CPU (mesh files: one version each)
 MAX_MESSAGE_VALUE = 80  # characters of a value quoted in an error message

@@ -93,6 +93,7 @@ class RefLight:
     inner: float = 15.0
     outer: float = 25.0
     range: float | None = None  # point and spot: the window's zero (docs/conventions.md); None: unbounded
+    shadow: bool = False  # cast shadows: ray-cast from each surface point toward the light
 
 
 @dataclass(frozen=True, eq=False)
@@ -337,6 +338,31 @@ def _roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
     raise ValueError(f"unknown shape {obj.shape!r}")
 
 
+# A shadow ray starts this far along (relative to the point's distance from the origin, at least
+# 1e-6 world units): past the surface it leaves, whose own root is at t = 0 up to rounding.
+SHADOW_T_MIN = 1e-6
+
+
+def visible(objects: Sequence[RefObject], inverses, p: np.ndarray, light: RefLight) -> np.ndarray:
+    """(n,) whether each point of ``p`` sees ``light``: no object's surface on the segment toward a
+    point or spot light, or on the ray against a directional light's travel (exact: analytic roots)."""
+    if light.type == "directional":
+        d = np.broadcast_to(-_normalize(light.direction), p.shape)
+        t_max = np.full(len(p), np.inf)
+    else:
+        delta = np.asarray(light.position, dtype=np.float64) - p
+        t_max = np.linalg.norm(delta, axis=-1)
+        d = _normalize(delta)
+    t_min = SHADOW_T_MIN * np.maximum(1.0, np.linalg.norm(p, axis=-1))
+    seen = np.ones(len(p), dtype=bool)
+    for obj, inv in zip(objects, inverses, strict=True):
+        o, dd = p @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
+        for t in _roots(obj, o, dd):
+            with np.errstate(invalid="ignore"):
+                seen &= ~((t > t_min) & (t < t_max))
+    return seen
+
+
 def render_reference(
     camera: RefCamera,
     objects: Sequence[RefObject],
@@ -386,7 +412,14 @@ def render_reference(
         if obj.shape == "mesh" and obj.two_sided:  # GL's gl_FrontFacing: the winding, not the normal
             n = np.where(back[:, None], -n, n)
         v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
-        rgb[sel] = shade(obj.model, p, n, v, material, lights, obj.blinn_exponent, obj.npr)
+        plain = [li for li in lights if not li.shadow]
+        rgb[sel] = shade(obj.model, p, n, v, material, plain, obj.blinn_exponent, obj.npr)
+        # A shadowed light's term alone (no ambient: ka 0) times its visibility, 0 or 1, per point.
+        alone = replace(material, ka=0.0)
+        for light in (li for li in lights if li.shadow):
+            seen = visible(objects, inverses, p, light)
+            term = shade(obj.model, p, n, v, alone, [light], obj.blinn_exponent, obj.npr)
+            rgb[sel] += np.where(seen[:, None], term, 0.0)
         P[sel], N[sel] = p, n
     rgba = np.empty((w * h, 4))
     rgba[:] = np.asarray(background, dtype=np.float64)

@@ -23,6 +23,7 @@ from lighthouse.reference import (
 )
 from lighthouse.reference_mesh import RefMesh
 from lighthouse.scene.meshes import is_file_mesh
+from lighthouse.scene.model import shadow_of
 from lighthouse.scene.resolve import ResolvedScene
 
 ANALYTIC = {"sphere": "sphere", "icosphere": "sphere", "plane": "plane"}
@@ -42,13 +43,13 @@ def _triangles(node) -> RefMesh:
     return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors)
 
 
-def _ref_light(li) -> RefLight:
+def _ref_light(li, shadow: bool = False) -> RefLight:
     """A world light as the reference's record: the fields its type has, by name; RefLight's defaults
     stand for the rest (a directional light's position, a point light's cone), which the
     reference's formula for that type never reads."""
     given = {f.name: getattr(li, f.name) for f in fields(li) if f.name != "radiance"}
     given = {k: tuple(map(float, v)) if isinstance(v, np.ndarray) else v for k, v in given.items()}
-    return RefLight(li.type, tuple(li.radiance), 1.0, **given)
+    return RefLight(li.type, tuple(li.radiance), 1.0, **given, shadow=shadow)
 
 
 def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], list[RefLight]]:
@@ -78,7 +79,9 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 None if mesh in ANALYTIC else _triangles(node),
             )
         )
-    return camera, objects, [_ref_light(li) for li in scene.lights]
+    given = scene.file.scene.lights
+    shadows = [False] * len(scene.lights) if given is None else [shadow_of(li) is not None for li in given]
+    return camera, objects, [_ref_light(li, s) for li, s in zip(scene.lights, shadows, strict=True)]
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:

@@ -28,14 +28,23 @@ def capacity(ctx) -> int:
     return WIDTH * int(ctx.info["GL_MAX_TEXTURE_SIZE"])
 
 
-def pack_lights(lights, world_to_space: np.ndarray) -> np.ndarray:
+# The field of each type's record whose spare w holds its shadow slot (the first of its views in the
+# shadow atlas, plus 1; 0: unshadowed), read by glsl/lib/light_loop.glsl's *_SLOT under USE_SHADOWS.
+SLOT_FIELD = {"point": 1, "directional": 1, "spot": 3}
+
+
+def pack_lights(lights, world_to_space: np.ndarray, slots=None) -> np.ndarray:
     """The texels, (rows * WIDTH, 4) float32, of world lights carried into a lighting space: each
-    type's block in WORLD_LIGHTS's order, each packed by its own type (scene/world_lights.py)."""
+    type's block in WORLD_LIGHTS's order, each packed by its own type (scene/world_lights.py).
+    ``slots``: per light (in ``lights``' order), its first shadow view + 1, 0 where it casts none."""
     blocks = []
     for t, kind in WORLD_LIGHTS.items():
-        group = [li for li in lights if li.type == t]
+        index = [k for k, li in enumerate(lights) if li.type == t]
+        group = [lights[k] for k in index]
         if group:
             rec = kind.texels(group, world_to_space)
+            if slots is not None and t in SLOT_FIELD:
+                rec[:, SLOT_FIELD[t], 3] = [slots[k] for k in index]
             blocks.append(rec.transpose(1, 0, 2).reshape(-1, 4))  # field-major: field f of light i at f*n + i
     flat = np.concatenate(blocks) if blocks else np.zeros((0, 4))
     rows = max(1, -(-len(flat) // WIDTH))

@@ -18,7 +18,6 @@ import numpy as np
 
 from lighthouse import maths
 from lighthouse.errors import RenderError
-from lighthouse.gpu.lights import light_texture, pack_lights
 from lighthouse.render import user_uniforms
 from lighthouse.render.forward import (
     ALBEDO_UNIT,
@@ -26,12 +25,14 @@ from lighthouse.render.forward import (
     Draw,
     builtin_values,
     draw_objects,
+    scene_light_texture,
     shading_values,
     surface_values,
     transform_values,
 )
 from lighthouse.render.light_tiles import TILE_SIZE, listed_lights, tile_lists
 from lighthouse.render.plans import Plans
+from lighthouse.render.shadows import SHADOW_UNIT, shadow_values
 from lighthouse.render.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind, overridden
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders import GEOMETRY_STAGES, LIGHTING_STAGES
@@ -138,6 +139,7 @@ class LightingPass:
 
     def __init__(self, ctx, programs, textures) -> None:
         self.ctx, self.programs, self.textures = ctx, programs, textures
+        self.shadows = None  # the frame's shadow pass (as ForwardPass.shadows)
         self.plans = Plans(16, release=_release)
         self._vaos: dict[int, object] = {}
         self.supplied: dict[int, tuple[object, set[str]]] = {}  # as GeometryPass.supplied
@@ -196,7 +198,7 @@ class LightingPass:
         )
         shared_textures = []
         if scene.lights:
-            lights = light_texture(self.ctx, pack_lights(scene.lights, view))
+            lights = scene_light_texture(self.ctx, scene, view)
             owned.append(lights)
             shared_textures.append((lights, LIGHTS_UNIT))
         if any(li.type != "directional" for li in scene.lights):
@@ -213,6 +215,7 @@ class LightingPass:
                 **builtin_values(scene),
                 **shared,
                 "u_object": _index(i),
+                **shadow_values(scene, np.linalg.inv(view)),
             }
             self.supplied.setdefault(id(program), (program, set()))[1].update(values)
             what = " + ".join(LIGHTING_STAGES)
@@ -242,6 +245,8 @@ class LightingPass:
         target.albedo_texture.use(ALBEDO_OBJECT_UNIT)
         if target.depth_texture is not None:
             target.depth_texture.use(DEPTH_UNIT)
+        if self.shadows is not None and self.shadows.wanted(scene):
+            self.shadows.atlas(scene).use(SHADOW_UNIT)
         ctx.enable_only(0)  # no depth test: the geometry pass decided what each pixel shows
         try:
             for draw in draws:

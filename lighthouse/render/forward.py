@@ -14,6 +14,8 @@ from lighthouse import maths
 from lighthouse.gpu.lights import light_texture, pack_lights
 from lighthouse.render import user_uniforms
 from lighthouse.render.plans import Plans
+from lighthouse.render.shadow_fit import shadow_layout
+from lighthouse.render.shadows import SHADOW_UNIT, shadow_values
 from lighthouse.render.space import lighting_space
 from lighthouse.render.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.scene.ramps import ramp_bands
@@ -95,12 +97,21 @@ def surface_values(node) -> dict[str, bytes]:
 
 
 def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:
+    to_space = lighting_space(scene, node, view).world_to_space
     return {
         **transform_values(scene, node, view, proj),
         **shading_values(scene, node, view),
         **surface_values(node),
         **builtin_values(scene),
+        **shadow_values(scene, np.linalg.inv(to_space)),
     }
+
+
+def scene_light_texture(ctx, scene: ResolvedScene, world_to_space: np.ndarray):
+    """The light texture of ``scene`` in a lighting space, with its lights' shadow slots."""
+    layout = shadow_layout(scene)
+    slots = None if layout is None else layout.slots
+    return light_texture(ctx, pack_lights(scene.lights, world_to_space, slots))
 
 
 def _release(plan: list[Draw]) -> None:
@@ -118,6 +129,7 @@ def supplied_uniforms(scene: ResolvedScene, node) -> dict[str, bytes]:
 
 class ForwardPass:
     def __init__(self, programs, meshes, textures, keep: int = 16) -> None:
+        self.shadows = None  # the frame's shadow pass, whose maps a shadowed scene's lighting reads
         self.programs = programs
         self.meshes = meshes
         self.textures = textures
@@ -149,7 +161,7 @@ class ForwardPass:
             to_space = lighting_space(scene, node, view).world_to_space
             key = np.asarray(to_space, np.float64).tobytes()
             if key not in light_textures and scene.lights:
-                light_textures[key] = light_texture(self.programs.ctx, pack_lights(scene.lights, to_space))
+                light_textures[key] = scene_light_texture(self.programs.ctx, scene, to_space)
             stages = " + ".join(FORWARD_STAGES)
             # A custom model is user GLSL too: it may leave out what the light loop reads.
             user = overridden(self.programs) or features.model_file is not None
@@ -186,7 +198,10 @@ class ForwardPass:
         # The geometry buffer too where a post-process outline reads it (USE_GBUFFER), else colour:
         # a screen-space frame's target has a geometry buffer these programs do not write.
         (target.fbo if scene.post_outline is not None else target.color_only).use()
-        draw_objects(ctx, self.plan(scene))
+        plan = self.plan(scene)
+        if self.shadows is not None and self.shadows.wanted(scene):
+            self.shadows.atlas(scene).use(SHADOW_UNIT)
+        draw_objects(ctx, plan)
 
 
 def draw_objects(ctx, draws: list[Draw]) -> None:

@@ -26,6 +26,7 @@ from lighthouse.render.outlines import OutlinePass
 from lighthouse.render.passes import pass_label, pass_types
 from lighthouse.render.plans import Plans
 from lighthouse.render.post import PostPass
+from lighthouse.render.shadows import ShadowPass
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders.features import frame_gbuffer
 
@@ -56,13 +57,16 @@ class Frame:
         self.meshes = MeshBuffers(self.ctx)
         self.targets = TargetPool(self.ctx)
         self.textures = TextureCache(self.ctx)
+        self.shadows = ShadowPass(self.ctx, self.programs, self.meshes)
         self.geometry = GeometryPass(self.programs, self.meshes, self.textures)
         self.lighting = LightingPass(self.ctx, self.programs, self.textures)
         self.forward = ForwardPass(self.programs, self.meshes, self.textures)
         self.outlines = OutlinePass(self.programs, self.meshes)
         self.post = PostPass(self.ctx, self.programs)
+        self.forward.shadows = self.lighting.shadows = self.shadows  # they read its maps
         self.encoder = EncodePass(self.ctx, self.programs)  # not a scene's pass: a caller's request
-        by_type = {type(p): p for p in (self.geometry, self.lighting, self.forward, self.outlines, self.post)}
+        passes = (self.shadows, self.geometry, self.lighting, self.forward, self.outlines, self.post)
+        by_type = {type(p): p for p in passes}
         self.passes = tuple(by_type[t] for t in pass_types())  # in the order they run
         self.last: FrameResult | None = None  # the latest render's (Session.nothing_visible reads it)
         self._timer = None

@@ -17,10 +17,11 @@ def pass_types() -> tuple:
     from lighthouse.render.forward import ForwardPass
     from lighthouse.render.outlines import OutlinePass
     from lighthouse.render.post import PostPass
+    from lighthouse.render.shadows import ShadowPass
 
-    # Screen space first, so that objects lit in other spaces and the outlines test against its
+    # The shadow maps before anything is lit (the lighting passes read them); screen space next, so that objects lit in other spaces and the outlines test against its
     # depth; the post-process last, over everything.
-    return (GeometryPass, LightingPass, ForwardPass, OutlinePass, PostPass)
+    return (ShadowPass, GeometryPass, LightingPass, ForwardPass, OutlinePass, PostPass)
 
 
 def pass_label(p, scene: ResolvedScene) -> str:

@@ -13,6 +13,7 @@ import msgspec
 from msgspec import Meta
 
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
+from lighthouse.scene import shadow_filters as sf
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 
 Num = Annotated[float, Meta(description="number")]
@@ -58,6 +59,36 @@ class _Light(_Struct, tag_field="type"):
         return self.__struct_config__.tag
 
 
+class Shadow(_Struct):
+    """A light's shadow map (render/shadows.py): ``shadow: true`` is this with every default."""
+
+    filter: doc(
+        Literal[sf.NAMES], "none (one texel: a hard edge) or pcf (the mean of kernel x kernel comparisons)"
+    ) = sf.DEFAULT_FILTER
+    kernel: doc(Annotated[int, Meta(ge=1, le=9)], "pcf: texels across the kernel, odd, 1 to 9") = (
+        sf.DEFAULT_KERNEL
+    )
+    resolution: doc(
+        Annotated[int, Meta(ge=16, le=8192)], "texels a side of the map (a point light: of each cube face)"
+    ) = sf.DEFAULT_RESOLUTION
+    bias: doc(NonNeg, "constant depth bias, in texels of the map at the receiver (against acne)") = (
+        sf.DEFAULT_BIAS
+    )
+    slope_bias: doc(
+        NonNeg, "depth bias times tan(angle between the light and the normal), texels (clamped at 10)"
+    ) = sf.DEFAULT_SLOPE_BIAS
+    normal_offset: doc(NonNeg, "the lookup moved off the surface along its normal, texels") = (
+        sf.DEFAULT_NORMAL_OFFSET
+    )
+
+
+ShadowKey = doc(
+    bool | Shadow,
+    "cast shadows from a shadow map: true (the defaults) or {filter, kernel, resolution, bias, slope_bias, "
+    "normal_offset}; false: none",
+)
+
+
 Attenuation = doc(tuple[NonNeg, NonNeg, NonNeg], "[constant, linear, quadratic]: 1 / (c + l d + q d^2)")
 Range = doc(
     Pos | None,
@@ -70,10 +101,12 @@ class PointLight(_Light, tag="point"):
     position: doc(Vec3, "light position") = (2.0, 2.0, 3.0)
     attenuation: Attenuation = (1.0, 0.0, 0.0)
     range: Range = None
+    shadow: ShadowKey = False
 
 
 class DirectionalLight(_Light, tag="directional"):
     direction: doc(Vec3, "direction the light travels (non-zero)") = (-1.0, -1.0, -1.0)
+    shadow: ShadowKey = False
 
 
 class SpotLight(_Light, tag="spot"):
@@ -83,10 +116,22 @@ class SpotLight(_Light, tag="spot"):
     outer: doc(Annotated[float, Meta(gt=0, lt=90)], "half-angle where the light reaches 0, degrees") = 25.0
     attenuation: Attenuation = (1.0, 0.0, 0.0)
     range: Range = None
+    shadow: ShadowKey = False
+
+
+def shadow_of(light) -> Shadow | None:
+    """A scene light's shadow settings, None where it casts none (``shadow: false``, or a type
+    without the key)."""
+    given = getattr(light, "shadow", False)
+    if given is False:
+        return None
+    return Shadow() if given is True else given
 
 
 Light = Union[PointLight, DirectionalLight, SpotLight]
 LIGHT_TYPES = {"point": PointLight, "directional": DirectionalLight, "spot": SpotLight}
+# The views of a shadowed light's map: a point light's cube has six faces (render/shadows.py).
+SHADOW_VIEWS = {"point": 6, "directional": 1, "spot": 1}
 
 
 class Material(_Struct):

@@ -9,7 +9,7 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.scene import gbuffer_layouts, shading_models
-from lighthouse.scene.model import POST_OUTLINES, DirectionalLight, Scene, SpotLight
+from lighthouse.scene.model import POST_OUTLINES, SHADOW_VIEWS, DirectionalLight, Scene, SpotLight, shadow_of
 from lighthouse.scene.source import Source
 
 
@@ -94,6 +94,7 @@ def check_scene(scene: Scene, src: Source) -> None:
             raise src.error(("lights", i, "attenuation"), "must not be all zero")
         if light.parent is not None and light.parent not in names:
             raise src.error(("lights", i, "parent"), _unknown_parent(light.parent, names))
+    _check_shadows(scene, src)
     if cam.parent is not None and cam.parent not in names:
         raise src.error(("camera", "parent"), _unknown_parent(cam.parent, names))
     _check_objects(scene, src, names)
@@ -182,6 +183,24 @@ def _unknown_parent(name: str, names: dict) -> str:
 
     hint = difflib.get_close_matches(name, [n for n in names], n=1)
     return f"no object is named '{name}'" + (f" (did you mean '{hint[0]}'?)" if hint else "")
+
+
+def _check_shadows(scene: Scene, src: Source) -> None:
+    """A PCF kernel is centred on the lookup (odd); the shadow views fit the shader's arrays."""
+    views = 0
+    for i, light in enumerate(scene.lights or ()):
+        shadow = shadow_of(light)
+        if shadow is None:
+            continue
+        if shadow.kernel % 2 == 0:
+            raise src.error(("lights", i, "shadow", "kernel"), f"must be odd (centred), got {shadow.kernel}")
+        views += SHADOW_VIEWS[light.type]
+        if views > limits.SHADOW_VIEWS:
+            raise src.error(
+                ("lights", i, "shadow"),
+                f"more than {limits.SHADOW_VIEWS} shadow-map views (a point light takes 6, a spot or "
+                "directional light 1): cast fewer shadows",
+            )
 
 
 def _check_objects(scene: Scene, src: Source, names: dict) -> None:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from lighthouse.scene import gbuffer_layouts
 from lighthouse.scene.custom_model import ModelFile
+from lighthouse.scene.model import SHADOW_VIEWS, shadow_of
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -47,6 +48,7 @@ class Features:
     gbuffer_layout: str | None = None  # the frame's geometry-buffer layout, where it has one
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
     model_file: ModelFile | None = None  # shading.model: custom's file (assembled into the program)
+    shadow_views: int = 0  # views of the scene's shadow maps (lights[].shadow; render/shadow_fit.py)
 
     @property
     def model_path(self) -> Path | None:
@@ -68,6 +70,8 @@ class Features:
         }
         if self.model_file is not None:  # its digest: two files (or one edited) are two programs
             d["CUSTOM_MODEL_FILE"] = self.model_file.define
+        if self.shadow_views:  # only then: a scene without shadows keeps its programs (and keys)
+            d.update({"USE_SHADOWS": None, "NUM_SHADOW_VIEWS": str(self.shadow_views)})
         if self.vertex_color:  # only then: every other program keeps its define block (and key)
             d["COLOR_LOC"] = str(COLOR_LOC)
         if self.cel_method == "ramp":
@@ -146,7 +150,14 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         gbuffer_layout=None if layout is None else layout.name,
         skip_renormalize=not s.renormalize and s.precision == "fragment",
         model_file=node.model_file,
+        shadow_views=shadow_views(scene),
     )
+
+
+def shadow_views(scene: ResolvedScene) -> int:
+    """The views of the scene's shadow maps: one a directional or spot light, six a point light."""
+    given = scene.file.scene.lights or ()
+    return sum(SHADOW_VIEWS[li.type] for li in given if shadow_of(li) is not None)
 
 
 def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:

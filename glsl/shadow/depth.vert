@@ -1,0 +1,12 @@
+// Shadow pass, vertex stage: one object into one view of a light's shadow map (render/shadows.py).
+layout(location = POSITION_LOC) in vec3 a_position;
+
+uniform mat4 u_model;         // object to world
+uniform mat4 u_light_matrix;  // world to the view's clip space
+out vec3 v_world;
+
+void main() {
+    vec4 world = u_model * vec4(a_position, 1.0);
+    v_world = world.xyz;
+    gl_Position = u_light_matrix * world;
+}

@@ -1,0 +1,170 @@
+"""Where each shadowed light's map looks: its views (one for a directional or spot light, six cube
+faces for a point light), each fitted to the objects' bounding boxes, and their tiles in the atlas.
+
+Directional: an orthographic box along the light, fitted to the bounding boxes of every object
+(casters and receivers) in light space, widened by the PCF kernel's reach so that a lookup at the
+edge stays inside. It fits the whole scene, not only what the camera sees: a huge scene spreads the
+texels thin (tests/stability/test_shadow_huge_scene.py measures the texel size). Spot: a
+perspective view over the cone (its outer angle, widened by the kernel's reach). Point: six 90
+degree faces. The spot and point views keep the distance to the light (radial depth, shadow/
+depth.frag), so near and far only clip: far reaches the farthest bounding box, near is a fixed
+fraction of it (NEAR_FRACTION; tests/stability/test_shadow_cube_planes.py).
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+
+from lighthouse import maths
+from lighthouse.scene.model import shadow_of
+from lighthouse.scene.resolve import ResolvedScene
+from lighthouse.scene.shadow_filters import kernel_width
+
+NEAR_FRACTION = 1e-4  # of far: radial depth keeps precision, so near may be small (it only clips)
+FAR_MARGIN = 1.01
+# Cube faces +X, -X, +Y, -Y, +Z, -Z (glsl/lib/shadows.glsl shadow_cube picks them in this order).
+CUBE_FACES = (
+    ((1, 0, 0), (0, 1, 0)),
+    ((-1, 0, 0), (0, 1, 0)),
+    ((0, 1, 0), (0, 0, 1)),
+    ((0, -1, 0), (0, 0, 1)),
+    ((0, 0, 1), (0, 1, 0)),
+    ((0, 0, -1), (0, 1, 0)),
+)
+
+
+@dataclass(frozen=True, eq=False)
+class ShadowView:
+    """One view of a light's map: the matrix from world to its clip space and what a lookup needs."""
+
+    light: int  # index of the light in the scene's lights
+    matrix: np.ndarray  # 4x4 world -> clip
+    origin: tuple[float, float, float, float]  # shadows.glsl u_shadow_origin
+    texel: float  # world units a texel (directional), per unit distance (radial)
+    resolution: int
+    kernel: int  # texels across the lookup (1: filter none)
+    bias: tuple[float, float, float]  # (bias, slope bias, normal offset), texels
+    rect: tuple[int, int] = (0, 0)  # its tile's corner in the atlas, texels
+
+
+@dataclass(frozen=True, eq=False)
+class ShadowLayout:
+    views: tuple[ShadowView, ...]
+    size: tuple[int, int]  # the atlas, texels
+    slots: tuple[int, ...]  # per scene light: its first view + 1, 0 where unshadowed
+
+
+def _corners(scene: ResolvedScene) -> np.ndarray:
+    """(8 n, 3) world corners of every object's bounding box."""
+    out = []
+    for node in scene.nodes:
+        p = node.mesh.positions
+        if len(p) == 0:
+            continue
+        lo, hi = p.min(axis=0).astype(np.float64), p.max(axis=0).astype(np.float64)
+        c = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+        out.append(c @ node.matrix[:3, :3].T + node.matrix[:3, 3])
+    return np.concatenate(out) if out else np.zeros((1, 3))
+
+
+def _up(axis: np.ndarray) -> np.ndarray:
+    return np.array([1.0, 0.0, 0.0]) if abs(axis[1]) > 0.99 else np.array([0.0, 1.0, 0.0])
+
+
+def _ortho(l: float, r: float, b: float, t: float, n: float, f: float) -> np.ndarray:  # noqa: E741
+    m = np.eye(4)
+    m[0, 0], m[1, 1], m[2, 2] = 2 / (r - l), 2 / (t - b), -2 / (f - n)
+    m[:3, 3] = -(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n)
+    return m
+
+
+def _pad(resolution: int, kernel: int) -> float:
+    """The factor widening a map so that a kernel centred on its edge stays inside."""
+    return 1.0 + 2.0 * (kernel // 2 + 1) / resolution
+
+
+def directional_view(k: int, direction, corners: np.ndarray, res: int, kernel: int, bias) -> ShadowView:
+    d = maths.normalize(np.asarray(direction, dtype=np.float64))
+    centre = 0.5 * (corners.min(axis=0) + corners.max(axis=0))
+    view = maths.look_at(centre - d, centre, _up(d))
+    p = corners @ view[:3, :3].T + view[:3, 3]
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    half = 0.5 * (hi[:2] - lo[:2]).max() * _pad(res, kernel)  # square texels
+    half = max(half, 1e-6)
+    mid = 0.5 * (lo[:2] + hi[:2])
+    depth = max(hi[2] - lo[2], 1e-6)
+    near, far = -hi[2] - 0.01 * depth, -lo[2] + 0.01 * depth
+    proj = _ortho(mid[0] - half, mid[0] + half, mid[1] - half, mid[1] + half, near, far)
+    origin = (*map(float, d), -1.0 / (far - near))
+    return ShadowView(k, proj @ view, origin, 2 * half / res, res, kernel, bias)
+
+
+def _radial(k: int, position, axis, up, fov: float, far: float, res: int, kernel: int, bias) -> ShadowView:
+    p = np.asarray(position, dtype=np.float64)
+    view = maths.look_at(p, p + axis, up)
+    proj = maths.perspective(fov, 1.0, far * NEAR_FRACTION, far)
+    texel = 2.0 * math.tan(math.radians(fov) / 2.0) / res
+    return ShadowView(k, proj @ view, (*map(float, p), 1.0 / far), texel, res, kernel, bias)
+
+
+def _far(position, corners: np.ndarray) -> float:
+    return max(float(np.linalg.norm(corners - position, axis=1).max()) * FAR_MARGIN, 1e-6)
+
+
+def light_views(k: int, light, shadow, corners: np.ndarray) -> list[ShadowView]:
+    """The views of scene light ``k`` (a world light) with its shadow settings."""
+    kernel = kernel_width(shadow.filter, shadow.kernel)
+    res, bias = shadow.resolution, (shadow.bias, shadow.slope_bias, shadow.normal_offset)
+    if light.type == "directional":
+        return [directional_view(k, light.direction, corners, res, kernel, bias)]
+    far = _far(light.position, corners)
+    if light.type == "spot":
+        half = math.atan(math.tan(math.radians(light.outer)) * _pad(res, kernel))
+        axis = maths.normalize(light.direction)
+        return [_radial(k, light.position, axis, _up(axis), 2 * math.degrees(half), far, res, kernel, bias)]
+    # 90 degrees, widened by the kernel's reach, so that a face's lookups stay in its tile.
+    fov = 2 * math.degrees(math.atan(_pad(res, kernel)))
+    return [
+        _radial(k, light.position, np.array(a, float), np.array(u, float), fov, far, res, kernel, bias)
+        for a, u in CUBE_FACES
+    ]
+
+
+def shadow_casters(scene: ResolvedScene) -> list[tuple[int, object]]:
+    """(index in scene.lights, its Shadow settings) of every light that casts shadows."""
+    given = scene.file.scene.lights
+    if given is None:
+        return []
+    return [(k, s) for k, s in ((k, shadow_of(li)) for k, li in enumerate(given)) if s is not None]
+
+
+_layouts: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def shadow_layout(scene: ResolvedScene) -> ShadowLayout | None:
+    """The scene's shadow views and atlas (None without a shadowed light), computed once a scene."""
+    if scene in _layouts:
+        return _layouts[scene]
+    casters = shadow_casters(scene)
+    layout = None
+    if casters:
+        corners = _corners(scene)
+        views: list[ShadowView] = []
+        slots = [0] * len(scene.lights)
+        for k, shadow in casters:
+            slots[k] = len(views) + 1
+            views += light_views(k, scene.lights[k], shadow, corners)
+        cell = max(v.resolution for v in views)
+        cols = math.ceil(math.sqrt(len(views)))
+        rows = math.ceil(len(views) / cols)
+        placed = tuple(
+            ShadowView(**{**v.__dict__, "rect": ((i % cols) * cell, (i // cols) * cell)})
+            for i, v in enumerate(views)
+        )
+        layout = ShadowLayout(placed, (cols * cell, rows * cell), tuple(slots))
+    _layouts[scene] = layout
+    return layout

@@ -1,0 +1,133 @@
+"""The shadow pass: each shadowed light's depth map, drawn before the lighting passes.
+
+One depth texture (the atlas) holds every view of the scene's shadow maps in a tile of its own
+(render/shadow_fit.py fits and places them): a directional or spot light one view, a point light
+its six cube faces. Every object is drawn into every view (both faces: an open mesh casts from
+either side) with shadow/depth.vert + shadow/depth.frag. The forward pass and screen space's
+lighting pass bind the atlas (SHADOW_UNIT) and read it in glsl/lib/shadows.glsl with the views'
+uniforms from ``shadow_values``. A scene with no shadowed light runs no shadow pass and compiles
+no shadow code (USE_SHADOWS is absent from its programs).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lighthouse import limits, maths
+from lighthouse.render.plans import Plans
+from lighthouse.render.shadow_fit import ShadowLayout, shadow_layout
+from lighthouse.scene.resolve import ResolvedScene
+from lighthouse.shaders.features import POSITION_LOC
+
+SHADOW_STAGES = ("shadow/depth.vert", "shadow/depth.frag")
+SHADOW_UNIT = 7  # below the user samplers' 8; the forward pass uses 0-2, the lighting pass 2-6
+DEFINES = {"POSITION_LOC": str(POSITION_LOC)}
+
+
+def _floats(value) -> bytes:
+    return np.ascontiguousarray(value, dtype=np.float32).tobytes()
+
+
+def shadow_values(scene: ResolvedScene, space_to_world: np.ndarray) -> dict[str, bytes]:
+    """The lookup's uniforms (lib/shadows.glsl) for a program lighting in a space whose points go
+    to world by ``space_to_world``; empty without shadows."""
+    layout = shadow_layout(scene)
+    if layout is None:
+        return {}
+    v = layout.views
+    return {
+        "u_shadow_atlas": np.int32(SHADOW_UNIT).tobytes(),
+        "u_shadow_matrix": b"".join(maths.gl_bytes(view.matrix) for view in v),
+        "u_shadow_origin": _floats([view.origin for view in v]),
+        "u_shadow_rect": _floats([(*view.rect, view.resolution, view.kernel) for view in v]),
+        "u_shadow_bias": _floats([(*view.bias, view.texel) for view in v]),
+        "u_space_to_world": maths.gl_bytes(space_to_world),
+        "u_normal_space_to_world": maths.gl_bytes(maths.normal_matrix(space_to_world)),
+    }
+
+
+def atlas_bytes(layout: ShadowLayout) -> int:
+    return layout.size[0] * layout.size[1] * 4
+
+
+@dataclass(frozen=True, eq=False)
+class ShadowPlan:
+    layout: ShadowLayout
+    fbo: object
+    atlas: object
+    draws: tuple[tuple[object, bytes], ...]  # (vertex array, u_model) per object
+
+    def release(self) -> None:
+        self.fbo.release()
+        self.atlas.release()
+
+
+class ShadowPass:
+    name = "shadow"
+    covers = False  # it draws into its own maps, not the frame
+
+    def __init__(self, ctx, programs, meshes) -> None:
+        self.ctx, self.programs, self.meshes = ctx, programs, meshes
+        # An atlas is large (a point light's six 2048^2 faces: 100 MB): keep the latest two.
+        self.plans = Plans(2, release=lambda plan: plan[0].release())
+
+    @staticmethod
+    def wanted(scene: ResolvedScene) -> bool:
+        return shadow_layout(scene) is not None
+
+    def plan(self, scene: ResolvedScene) -> list[ShadowPlan]:
+        return self.plans.get(scene, self._build)
+
+    def atlas(self, scene: ResolvedScene):
+        """The scene's shadow atlas (planned by this frame's shadow pass, which runs first)."""
+        return self.plan(scene)[0].atlas
+
+    def _build(self, scene: ResolvedScene) -> list[ShadowPlan]:
+        layout = shadow_layout(scene)
+        need = atlas_bytes(layout)
+        room = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])
+        if need > limits.MAX_SHADOW_ATLAS_BYTES or max(layout.size) > room:
+            k = layout.views[-1].light
+            raise scene.file.source.error(
+                ("lights", k, "shadow"),
+                f"the shadow maps need a {layout.size[0]}x{layout.size[1]} atlas ({need / 2**20:.0f} MiB; "
+                f"at most {limits.MAX_SHADOW_ATLAS_BYTES / 2**20:.0f} MiB and {room} a side): lower "
+                "shadow.resolution or cast fewer shadows",
+            )
+        program = self.programs.get(SHADOW_STAGES, DEFINES)
+        atlas = self.ctx.depth_texture(layout.size)
+        atlas.compare_func = ""  # read as depth values: lib/shadows.glsl compares them itself
+        atlas.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+        atlas.repeat_x = atlas.repeat_y = False
+        fbo = self.ctx.framebuffer(depth_attachment=atlas)
+        draws = tuple(
+            (self.meshes.get(n.mesh, flat=False).vao(program), maths.gl_bytes(n.matrix)) for n in scene.nodes
+        )
+        return [ShadowPlan(layout, fbo, atlas, draws)]
+
+    def run(self, ctx, scene: ResolvedScene, target) -> None:
+        plan = self.plan(scene)[0]
+        program = self.programs.get(SHADOW_STAGES, DEFINES)
+        viewport = ctx.viewport
+        plan.fbo.use()
+        plan.fbo.clear(depth=1.0)
+        ctx.enable_only(ctx.DEPTH_TEST)  # no culling: both faces cast
+        for view in plan.layout.views:
+            ctx.viewport = (*view.rect, view.resolution, view.resolution)
+            program["u_light_matrix"].write(maths.gl_bytes(view.matrix))
+            program["u_origin"].write(_floats(view.origin))
+            for vao, model in plan.draws:
+                program["u_model"].write(model)
+                vao.render()
+        ctx.viewport = viewport
+
+    def forget(self, keep: ResolvedScene | None = None) -> None:
+        self.plans.forget(keep)
+
+    def drop_program(self, program) -> None:
+        pass  # its vertex arrays are the mesh cache's
+
+    def release(self) -> None:
+        self.plans.forget()
