@@ -19,8 +19,9 @@ def pass_types() -> tuple:
     from lighthouse.render.post import PostPass
     from lighthouse.render.shadows import ShadowPass
 
-    # The shadow maps before anything is lit (the lighting passes read them); screen space next, so that objects lit in other spaces and the outlines test against its
-    # depth; the post-process last, over everything.
+    # The shadow maps before anything is lit (the lighting passes read them); screen space next,
+    # so that objects lit in other spaces and the outlines test against its depth; the
+    # post-process last, over everything.
     return (ShadowPass, GeometryPass, LightingPass, ForwardPass, OutlinePass, PostPass)
 
 

@@ -12,8 +12,8 @@ from typing import Annotated, ClassVar, Literal, Union
 import msgspec
 from msgspec import Meta
 
-from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene import shadow_filters as sf
+from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 
 Num = Annotated[float, Meta(description="number")]

@@ -81,7 +81,7 @@ def test_suggestions_and_choices_follow_the_method():
     )
     # Lights keep their valid-keys list, picked by their own tag field (type).
     assert error("objects: [{}]\nlights: [{type: directional, positon: [0, 1, 0]}]\n").endswith(
-        "unknown key 'positon'; valid keys: color, intensity, parent, direction"
+        "unknown key 'positon'; valid keys: color, intensity, parent, direction, shadow"
     )
 
 

@@ -113,10 +113,11 @@ camera: {position: [0, 1, 6], target: [0, 0, 0], up: [0, 1, 0], fov: 40, near: 0
          projection: orthographic, height: 4, parent: rig}
 lights:
   - {type: point, color: [1, 0.9, 0.8], intensity: 2, parent: rig, position: [2, 2, 3], attenuation: [1, 0.1, 0.01],
-     range: 8}
-  - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1]}
+     range: 8, shadow: true}
+  - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1],
+     shadow: {filter: pcf, kernel: 5, resolution: 1024, bias: 0.5, slope_bias: 1, normal_offset: 1}}
   - {type: spot, color: [1, 1, 1], intensity: 1, parent: ball, position: [0, 3, 0], direction: [0, -1, 0], inner: 10, outer: 20,
-     attenuation: [1, 0, 0], range: 5}
+     attenuation: [1, 0, 0], range: 5, shadow: false}
 objects:
   - {name: rig, mesh: null, rotate: [0, 30, 0]}
   - name: ball

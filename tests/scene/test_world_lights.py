@@ -34,9 +34,10 @@ def test_each_type_has_exactly_its_own_fields():
         "directional": {"radiance", "direction"},
         "spot": {"radiance", "position", "direction", "attenuation", "inner", "outer", "range"},
     }
-    # The scene's keys of the type, colour and intensity made one radiance, the parent applied.
+    # The scene's keys of the type, colour and intensity made one radiance, the parent applied; the
+    # shadow settings stay the scene light's (render/shadow_fit.py reads them there).
     for t, cls in model.LIGHT_TYPES.items():
-        keys = set(cls.__struct_fields__) - {"color", "intensity", "parent"}
+        keys = set(cls.__struct_fields__) - {"color", "intensity", "parent", "shadow"}
         assert names[t] == keys | {"radiance"}, t
 
 
@@ -49,7 +50,11 @@ lights:
 objects: [{mesh: sphere}]
 """
     point, directional, spot = resolve(scene_from_text(text)).lights
-    assert (type(point), type(directional), type(spot)) == (PointWorldLight, DirectionalWorldLight, SpotWorldLight)
+    assert (type(point), type(directional), type(spot)) == (
+        PointWorldLight,
+        DirectionalWorldLight,
+        SpotWorldLight,
+    )
     assert not any(hasattr(directional, k) for k in ("position", "attenuation", "range"))
     assert not any(hasattr(point, k) for k in ("inner", "outer", "direction"))
     np.testing.assert_array_equal(directional.direction, [0, -1, 0])  # unit

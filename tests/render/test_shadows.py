@@ -1,0 +1,102 @@
+"""Shadow maps against the exact reference's shadow rays: a sphere over a floor at 512x512.
+
+Aims (issue 15), with the defaults (pcf 3, 2048 texels, bias 0.5, slope 1, normal offset 1): the
+shadowed floor's IoU against the exact one >= 0.93 for directional and spot lights, and at most
+0.5% of exactly lit floor pixels more than two 8-bit steps too dark (no acne). Measured here on
+llvmpipe: IoU 0.996 (directional), 0.996 (spot), 0.996 (point); acne 0.08%, 0.08%, 0.06%.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from lighthouse.reference_scene import reference_image
+from lighthouse.render.passes import passes_for
+from lighthouse.scene import resolve, scene_from_text
+from lighthouse.shaders import program_features
+from tests.helpers import STEP, assert_close, covered
+from tests.shadow_helpers import measure, scene_text
+
+
+@pytest.mark.parametrize("light", ["directional", "spot", "point"])
+def test_the_shadow_matches_the_exact_one(session, light):
+    m = measure(session, scene_text(light))
+    assert m.shadowed > 5000  # a shadow that could be missed
+    assert m.iou >= 0.93, m.iou
+    assert m.acne <= 0.005, m.acne
+
+
+@pytest.mark.parametrize("space", ["object", "world", "eye", "screen"])
+@pytest.mark.parametrize("light", ["directional", "spot", "point"])
+def test_every_lighting_space_casts_the_same_shadow(session, light, space):
+    # The lookup carries the point back to world space (u_space_to_world) in every space.
+    m = measure(session, scene_text(light, space=space, size=192))
+    assert m.shadowed > 600
+    assert m.iou >= 0.93, m.iou
+    assert m.acne <= 0.005, m.acne
+
+
+def test_per_vertex_lighting_shadows_at_the_vertices(session):
+    # Gouraud: the visibility is the vertex's, interpolated with its colour, so the edge follows the
+    # floor's 32x32 grid of vertices: coarser (IoU 0.91 measured), still the shadow.
+    m = measure(session, scene_text(precision="vertex"))
+    assert 0.85 <= m.iou < 0.97, m.iou
+    face = measure(session, scene_text(precision="face"))
+    assert face.iou >= 0.93, face.iou
+
+
+def _off_the_edges(scene, img, ref, light: int = 0) -> np.ndarray:
+    """The pixels both cover, less those within 2 of an exact shadow's edge of light ``light`` (the
+    floor's, and on the sphere the terminator: the sphere shadows its own far side), where the
+    map's texels decide."""
+    from scipy.ndimage import binary_dilation, binary_erosion
+
+    from lighthouse.reference import visible
+    from lighthouse.reference_scene import reference_inputs
+
+    _, objects, lights = reference_inputs(scene)
+    inverses = [np.linalg.inv(o.matrix) for o in objects]
+    seen = np.zeros(ref.mask.shape, bool)
+    seen[ref.mask] = visible(objects, inverses, ref.position[ref.mask], lights[light])
+    assert (ref.mask & ~seen).sum() > 1000  # a shadow to get wrong
+    edge = binary_dilation(seen, iterations=2) & ~binary_erosion(seen, iterations=2)
+    return covered(img, ref.mask, erode=2) & ~edge
+
+
+@pytest.mark.parametrize("model", ["phong", "blinn-phong", "half-lambert", "gooch", "cel"])
+def test_every_model_is_shadowed_as_the_reference(session, model):
+    # The whole image against the reference: ambient in the shadow, the model's terms outside.
+    text = scene_text("spot", size=256, model=model).replace(
+        "ka: 0, kd: 1, ks: 0", "ka: 0.1, kd: 0.7, ks: 0.5"
+    )
+    scene = resolve(scene_from_text(text))
+    img = session.render(scene)
+    ref = reference_image(scene)
+    mask = _off_the_edges(scene, img, ref)
+    assert_close(f"shadow-{model}", img, ref.rgba, mask, rmse=1.0 * STEP, frac=0.01, pixel_tol=3 * STEP)
+
+
+def test_shadows_are_compiled_only_where_asked():
+    plain = resolve(scene_from_text(scene_text(shadow="false", size=64)))
+    cast = resolve(scene_from_text(scene_text(shadow="true", size=64)))
+    assert "shadow" not in passes_for(plain) and passes_for(cast)[0] == "shadow"
+    assert "USE_SHADOWS" not in program_features(plain, plain.nodes[0]).defines()
+    d = program_features(cast, cast.nodes[0]).defines()
+    assert "USE_SHADOWS" in d and d["NUM_SHADOW_VIEWS"] == "1"
+    point = resolve(scene_from_text(scene_text("point", size=64)))
+    assert program_features(point, point.nodes[0]).defines()["NUM_SHADOW_VIEWS"] == "6"
+
+
+def test_a_shadow_darkens_exactly_to_the_unshadowed_lights(session):
+    # Two lights, one casting: in its shadow the other light's term alone remains (the reference's
+    # split of the terms), so the sum's parts are tested and not only the dark.
+    two = scene_text("directional", size=192).replace(
+        "lights: [", "lights: [{type: point, position: [-2, 3, 2], intensity: 0.5}, "
+    )
+    scene = resolve(scene_from_text(two))
+    img, ref = session.render(scene), reference_image(scene)
+    mask = _off_the_edges(scene, img, ref, light=1)
+    m = measure(session, scene_text("directional", size=192))
+    assert img[..., 0][m.ref_shadow & mask].min() > 0.05  # the other light still lights it
+    assert_close("two-lights", img, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01, pixel_tol=3 * STEP)
