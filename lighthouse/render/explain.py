@@ -37,6 +37,37 @@ def _unused_file_features(scene: ResolvedScene) -> list[str]:
     return [f"  not drawn from mesh files (no lighting model uses them): {said}"]
 
 
+def shadow_lines(scene: ResolvedScene) -> list[str]:
+    """Each shadowed light's map: its views, texels, filter and what a texel is in the scene."""
+    from lighthouse.render.shadow_fit import shadow_casters, shadow_layout
+
+    layout = shadow_layout(scene)
+    if layout is None:
+        return []
+    lines = [f"  shadow maps: one {layout.size[0]}x{layout.size[1]} depth atlas"]
+    for k, shadow in shadow_casters(scene):
+        light = scene.lights[k]
+        views = [v for v in layout.views if v.light == k]
+        v = views[0]
+        shape = {
+            "directional": "orthographic, fitted to every object's bounds",
+            "spot": "perspective over the cone",
+        }
+        shape = shape.get(light.type, "a cube of six 90-degree faces")
+        texel = (
+            f"{v.texel:.3g} world units a texel"
+            if light.type == "directional"
+            else (f"{v.texel:.3g} world units a texel per unit of distance")
+        )
+        filt = "none" if v.kernel == 1 else f"pcf {v.kernel}x{v.kernel}"
+        lines.append(
+            f"    lights[{k}] ({light.type}): {len(views)} view{'s' if len(views) > 1 else ''} of "
+            f"{v.resolution}^2, {shape}; {filt}; bias {shadow.bias:g}, slope {shadow.slope_bias:g}, "
+            f"normal offset {shadow.normal_offset:g} texels; {texel}"
+        )
+    return lines
+
+
 def explain(scene: ResolvedScene) -> list[str]:
     lines = [f"{scene.file.path}:", _camera_line(scene), "  objects:"]
     for node in scene.nodes:
@@ -76,6 +107,7 @@ def explain(scene: ResolvedScene) -> list[str]:
         lines.append(f"    {k}. {stage}: {', '.join(users)}: {shown}")
     passes = passes_for(scene)
     lines.append(f"  passes: {', '.join(passes)}")
+    lines += shadow_lines(scene)
     layout = frame_gbuffer(scene)
     if scene.screen_lit:
         lines.append(

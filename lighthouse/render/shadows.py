@@ -19,11 +19,11 @@ from lighthouse import limits, maths
 from lighthouse.render.plans import Plans
 from lighthouse.render.shadow_fit import ShadowLayout, shadow_layout
 from lighthouse.scene.resolve import ResolvedScene
-from lighthouse.shaders.features import POSITION_LOC
+from lighthouse.shaders import SHADOW_STAGES
+from lighthouse.shaders.features import shadow_defines
 
-SHADOW_STAGES = ("shadow/depth.vert", "shadow/depth.frag")
 SHADOW_UNIT = 7  # below the user samplers' 8; the forward pass uses 0-2, the lighting pass 2-6
-DEFINES = {"POSITION_LOC": str(POSITION_LOC)}
+DEFINES = shadow_defines()
 
 
 def _floats(value) -> bytes:

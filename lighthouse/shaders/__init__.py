@@ -9,6 +9,8 @@ FORWARD_STAGES = ("forward.vert", "forward.frag")
 # Screen space: the geometry pass (the surface alone) and the lighting pass (the model and lights).
 GEOMETRY_STAGES = ("forward.vert", "deferred/geometry.frag")
 LIGHTING_STAGES = ("fullscreen.vert", "deferred/lighting.frag")
+# The shadow pass (render/shadows.py): every object's depth into each view of a light's map.
+SHADOW_STAGES = ("shadow/depth.vert", "shadow/depth.frag")
 
 
 def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str], Path | None]]:
@@ -17,8 +19,12 @@ def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str], P
     --explain`` and ``lighthouse shaders`` list these (an object in screen space has two, the
     geometry and the lighting pass's)."""
     from lighthouse.shaders.assemble import defines_key
+    from lighthouse.shaders.features import shadow_defines, shadow_views
 
     programs: dict[tuple, tuple] = {}
+    if shadow_views(scene):  # one depth program draws every object into every shadow view
+        names = [node.name for node in scene.nodes]
+        programs[("shadow",)] = ("shadow", SHADOW_STAGES, shadow_defines(), names, None)
     for node in scene.nodes:
         f = program_features(scene, node)
         if node.shading.space == "screen":
@@ -68,6 +74,7 @@ __all__ = [
     "FORWARD_STAGES",
     "GEOMETRY_STAGES",
     "LIGHTING_STAGES",
+    "SHADOW_STAGES",
     "Assembled",
     "Features",
     "assemble",

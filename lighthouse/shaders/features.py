@@ -168,6 +168,11 @@ def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:
     return gbuffer_layouts.TABLE["f32"] if scene.post_outline is not None else None
 
 
+def shadow_defines() -> dict[str, str | None]:
+    """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position alone."""
+    return {"POSITION_LOC": str(POSITION_LOC)}
+
+
 def outline_features(node: Node) -> dict[str, str | None]:
     """Defines of a node's outline program (hull or wireframe)."""
     d: dict[str, str | None] = {"POSITION_LOC": str(POSITION_LOC), "NORMAL_LOC": str(NORMAL_LOC)}

@@ -37,14 +37,21 @@ MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot"
 
 
 def scene(
-    model="blinn-phong", precision="fragment", space="world", lights=MIXES[0], shading="", extra="", render=""
+    model="blinn-phong",
+    precision="fragment",
+    space="world",
+    lights=MIXES[0],
+    shading="",
+    extra="",
+    render="",
+    shadow=False,
 ):
     if (
         model == "custom" and "glsl:" not in shading
     ):  # a Blinn-Phong of the user's: it reads every material uniform
         shading += f", glsl: {CUSTOM}"
     text = (
-        f"lights: [{', '.join(LIGHTS[t] for t in lights)}]\n"
+        f"lights: [{', '.join(_light(t, shadow) for t in lights)}]\n"
         f"shading: {{model: {model}, precision: {precision}, space: {space}{shading}}}\n"
         f"render: {{size: [16, 16]{render}}}\n"
         f"{extra}"
@@ -52,6 +59,10 @@ def scene(
     if "objects:" not in extra:
         text += "objects: [{mesh: sphere, detail: 4}]\n"
     return resolve(scene_from_text(text, "s.yaml"))
+
+
+def _light(t: str, shadow: bool) -> str:
+    return LIGHTS[t].replace("}", ", shadow: true}") if shadow else LIGHTS[t]
 
 
 def car_for(tmp_path: Path, model: str, precision: str, overrides=()):
@@ -98,6 +109,12 @@ def forward_variants(tmp_path: Path):
     for model in ("gooch", "cel-gooch"):
         yield scene(model, shading=", gooch: {reserialize: false}")
     yield scene("custom", shading=f", glsl: {BUILTINS}")  # the built-ins of user GLSL
+    # USE_SHADOWS: every model and precision in world space, the other spaces, each light alone.
+    for model, precision in itertools.product(MODELS, ("face", "vertex", "fragment")):
+        yield scene(model, precision, shadow=True)
+    for space, lights in itertools.product(("object", "eye"), MIXES[:4]):
+        yield scene(space=space, lights=lights, shadow=True)
+    yield scene(shadow=True, extra="objects: [{mesh: plane}]\n")
 
 
 def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
@@ -124,6 +141,7 @@ def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
         "USE_TWO_SIDED",
         "SKIP_RENORMALIZE",
         "GOOCH_RESERIALIZE",
+        "USE_SHADOWS",
     }
     defined = {name for k in seen for name, _ in k}
     assert flags <= defined, f"flags no variant set: {flags - defined}; keys: {keys[:1]}"
@@ -159,6 +177,8 @@ def screen_variants(tmp_path: Path):
     for model in ("gooch", "cel-gooch"):
         yield scene(model, space="screen", shading=", gooch: {reserialize: false}")
     yield scene("custom", space="screen", shading=f", glsl: {BUILTINS}")
+    for model, lights in itertools.product(MODELS, MIXES[:4]):
+        yield scene(model, space="screen", lights=lights, shadow=True)
 
 
 def test_every_screen_space_variant_shakes_hands(session, tmp_path, monkeypatch):
