@@ -39,6 +39,7 @@ bench: setup
 	$(BIN)/python bench/run.py
 	$(BIN)/python bench/watch_latency.py
 	$(BIN)/python bench/screen_space.py
+	$(BIN)/python bench/shadows.py
 	$(BIN)/python bench/memory.py
 	$(BIN)/python bench/dask_batch.py
 	$(BIN)/lighthouse bench -o bench/results

@@ -55,9 +55,12 @@ REJECTED = {
     "uniform_bad_value": "maxItems (of the vector branch)",
     "bad_normals": "enum",
     "crease_angle_too_wide": "maximum",
+    "shadow_bad_filter": "enum (of the shadow mapping's branch)",
 }
 # Invalid cases whose data the schema accepts, with why it cannot say what is wrong.
 ACCEPTED = {
+    "shadow_even_kernel": "an odd integer (validate.py): JSON Schema has multipleOf, not odd",
+    "shadow_too_many_views": "a count across the lights (validate.py)",
     "albedo_without_uvs": "a mesh file's contents (no UVs)",
     "camera_target_is_position": "cross-key: target != position (validate.py)",
     "canny_low_above_high": "cross-key: low <= high (validate.py)",

@@ -1,0 +1,3 @@
+# error: shadow_too_many_views.yaml:3:147: lights[4].shadow: more than 24 shadow-map views (a point light takes 6, a spot or directional light 1): cast fewer shadows
+objects: [{mesh: sphere}]
+lights: [{type: point, shadow: true}, {type: point, shadow: true}, {type: point, shadow: true}, {type: point, shadow: true}, {type: spot, shadow: true}]
