@@ -23,7 +23,6 @@ from lighthouse.shaders import SHADOW_STAGES
 from lighthouse.shaders.features import shadow_defines
 
 SHADOW_UNIT = 7  # below the user samplers' 8; the forward pass uses 0-2, the lighting pass 2-6
-DEFINES = shadow_defines()
 
 
 def _floats(value) -> bytes:
@@ -59,7 +58,7 @@ class ShadowPlan:
     layout: ShadowLayout
     fbo: object
     atlas: object
-    draws: tuple[tuple[object, bytes], ...]  # (vertex array, u_model) per object
+    draws: dict[bool, tuple[tuple[object, bytes], ...]]  # radial or not: (vertex array, u_model) per object
 
     def release(self) -> None:
         self.fbo.release()
@@ -98,29 +97,34 @@ class ShadowPass:
                 f"at most {limits.MAX_SHADOW_ATLAS_BYTES / 2**20:.0f} MiB and {room} a side): lower "
                 "shadow.resolution or cast fewer shadows",
             )
-        program = self.programs.get(SHADOW_STAGES, DEFINES)
         atlas = self.ctx.depth_texture(layout.size)
         atlas.compare_func = ""  # read as depth values: lib/shadows.glsl compares them itself
         atlas.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
         atlas.repeat_x = atlas.repeat_y = False
         fbo = self.ctx.framebuffer(depth_attachment=atlas)
-        draws = tuple(
-            (self.meshes.get(n.mesh, flat=False).vao(program), maths.gl_bytes(n.matrix)) for n in scene.nodes
-        )
+        draws = {}
+        for radial in {v.origin[3] > 0 for v in layout.views}:
+            program = self.programs.get(SHADOW_STAGES, shadow_defines(radial))
+            draws[radial] = tuple(
+                (self.meshes.get(n.mesh, flat=False).vao(program), maths.gl_bytes(n.matrix))
+                for n in scene.nodes
+            )
         return [ShadowPlan(layout, fbo, atlas, draws)]
 
     def run(self, ctx, scene: ResolvedScene, target) -> None:
         plan = self.plan(scene)[0]
-        program = self.programs.get(SHADOW_STAGES, DEFINES)
         viewport = ctx.viewport
         plan.fbo.use()
         plan.fbo.clear(depth=1.0)
         ctx.enable_only(ctx.DEPTH_TEST)  # no culling: both faces cast
         for view in plan.layout.views:
             ctx.viewport = (*view.rect, view.resolution, view.resolution)
+            radial = view.origin[3] > 0
+            program = self.programs.get(SHADOW_STAGES, shadow_defines(radial))
             program["u_light_matrix"].write(maths.gl_bytes(view.matrix))
-            program["u_origin"].write(_floats(view.origin))
-            for vao, model in plan.draws:
+            if radial:
+                program["u_origin"].write(_floats(view.origin))
+            for vao, model in plan.draws[radial]:
                 program["u_model"].write(model)
                 vao.render()
         ctx.viewport = viewport

@@ -19,12 +19,15 @@ def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str], P
     --explain`` and ``lighthouse shaders`` list these (an object in screen space has two, the
     geometry and the lighting pass's)."""
     from lighthouse.shaders.assemble import defines_key
-    from lighthouse.shaders.features import shadow_defines, shadow_views
+    from lighthouse.shaders.features import shadow_defines
 
     programs: dict[tuple, tuple] = {}
-    if shadow_views(scene):  # one depth program draws every object into every shadow view
+    # The shadow pass's depth programs: every object into every view (radial: spot and point lights).
+    given = scene.file.scene.lights or ()
+    kinds = {li.type != "directional" for li in given if getattr(li, "shadow", False) is not False}
+    for radial in sorted(kinds):
         names = [node.name for node in scene.nodes]
-        programs[("shadow",)] = ("shadow", SHADOW_STAGES, shadow_defines(), names, None)
+        programs[("shadow", radial)] = ("shadow", SHADOW_STAGES, shadow_defines(radial), names, None)
     for node in scene.nodes:
         f = program_features(scene, node)
         if node.shading.space == "screen":

@@ -168,9 +168,10 @@ def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:
     return gbuffer_layouts.TABLE["f32"] if scene.post_outline is not None else None
 
 
-def shadow_defines() -> dict[str, str | None]:
-    """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position alone."""
-    return {"POSITION_LOC": str(POSITION_LOC)}
+def shadow_defines(radial: bool) -> dict[str, str | None]:
+    """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position, and
+    SHADOW_RADIAL for a spot or point light's views (the distance to the light as the depth)."""
+    return {"POSITION_LOC": str(POSITION_LOC), **({"SHADOW_RADIAL": None} if radial else {})}
 
 
 def outline_features(node: Node) -> dict[str, str | None]:
