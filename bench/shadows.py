@@ -55,6 +55,7 @@ def chart(result: dict, path: Path) -> None:
         cx.plot(result["slopes"], [100 * a for a in rows], "o-", label=method)
     cx.axhline(0.5, color="grey", ls=":", label="the aim: 0.5%")
     cx.set_yscale("symlog", linthresh=0.01)
+    cx.set_ylim(0, 150)
     cx.set_xlabel("shadow.slope_bias (texels x tan; bias 0.5, normal offset 1)")
     cx.set_ylabel("acne: lit floor pixels darkened, %")
     cx.set_title("acne against the slope bias (light 66 degrees from the normal)")
