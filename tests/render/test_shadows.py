@@ -8,6 +8,8 @@ llvmpipe: IoU 0.996 (directional), 0.996 (spot), 0.996 (point); acne 0.08%, 0.08
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -100,3 +102,32 @@ def test_a_shadow_darkens_exactly_to_the_unshadowed_lights(session):
     m = measure(session, scene_text("directional", size=192))
     assert img[..., 0][m.ref_shadow & mask].min() > 0.05  # the other light still lights it
     assert_close("two-lights", img, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01, pixel_tol=3 * STEP)
+
+
+def test_a_custom_model_is_shadowed_as_its_formula(session):
+    # The light loop shadows the radiance before RE_Direct, so user GLSL gets it unasked: a
+    # Blinn-Phong of the user's against the reference's Blinn-Phong, shadow and all.
+    glsl = Path(__file__).parent / "data" / "custom_blinn_phong.glsl"
+    text = scene_text("spot", size=192, model="blinn-phong").replace(
+        "ka: 0, kd: 1, ks: 0", "ka: 0.1, kd: 0.7, ks: 0.5"
+    )
+    custom = resolve(scene_from_text(text.replace("model: blinn-phong", f"model: custom, glsl: {glsl}")))
+    img = session.render(custom)
+    builtin = resolve(scene_from_text(text))
+    ref = reference_image(builtin)
+    mask = _off_the_edges(builtin, img, ref)
+    assert_close("shadow-custom", img, ref.rgba, mask, rmse=1.0 * STEP, frac=0.01, pixel_tol=3 * STEP)
+
+
+def test_explain_and_shaders_show_the_shadow_pass():
+    from lighthouse.render.explain import explain
+    from lighthouse.shaders import SHADOW_STAGES, scene_programs
+
+    scene = resolve(
+        scene_from_text(scene_text("point", size=64).replace("shadow: true", "shadow: {filter: none}"))
+    )
+    lines = explain(scene)
+    assert "  passes: shadow, forward" in lines
+    assert any("lights[0] (point): 6 views of 2048^2" in line and "; none;" in line for line in lines)
+    shadow = [p for p in scene_programs(scene) if p[0] == "shadow"]
+    assert [(p[1], p[2]) for p in shadow] == [(SHADOW_STAGES, {"POSITION_LOC": "0", "SHADOW_RADIAL": None})]
