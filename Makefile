@@ -70,6 +70,8 @@ readme-images: setup
 		set={'shading.model': 'phong', 'objects[0].material.shininess': 64}).save('docs/images/api_sphere.png')"
 	$(LH) compare scenes/world.yaml --vary shading.space=object,world,eye,screen --set render.samples=1 \
 		--baseline shading.space=eye --diff --size 240x180 -o docs/images/sheet_spaces.png
+	$(LH) compare scenes/shadows.yaml --vary 'lights[1].shadow={filter: none, resolution: 128},{filter: pcf, kernel: 5, resolution: 128},true' \
+		--size 240x180 -o docs/images/sheet_shadows.png
 	$(LH) compare scenes/toon_sphere.yaml --vary shading.model=cel,gooch,cel-gooch,blinn-phong \
 		--size 176x176 -o docs/images/sheet_npr.png
 	$(LH) compare scenes/outline_hull.yaml --vary outline.method=hull,wireframe,sobel,canny \
