@@ -22,7 +22,7 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.scene.model import shadow_of
 from lighthouse.scene.resolve import ResolvedScene
-from lighthouse.scene.shadow_filters import kernel_width
+from lighthouse.scene.shadow_filters import kernel_width, resolution
 
 NEAR_FRACTION = 1e-4  # of far: radial depth keeps precision, so near may be small (it only clips)
 FAR_MARGIN = 1.01
@@ -118,7 +118,7 @@ def _far(position, corners: np.ndarray) -> float:
 def light_views(k: int, light, shadow, corners: np.ndarray) -> list[ShadowView]:
     """The views of scene light ``k`` (a world light) with its shadow settings."""
     kernel = kernel_width(shadow.filter, shadow.kernel)
-    res, bias = shadow.resolution, (shadow.bias, shadow.slope_bias, shadow.normal_offset)
+    res, bias = resolution(shadow, light.type), (shadow.bias, shadow.slope_bias, shadow.normal_offset)
     if light.type == "directional":
         return [directional_view(k, light.direction, corners, res, kernel, bias)]
     far = _far(light.position, corners)

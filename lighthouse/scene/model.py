@@ -69,8 +69,9 @@ class Shadow(_Struct):
         sf.DEFAULT_KERNEL
     )
     resolution: doc(
-        Annotated[int, Meta(ge=16, le=8192)], "texels a side of the map (a point light: of each cube face)"
-    ) = sf.DEFAULT_RESOLUTION
+        Annotated[int, Meta(ge=16, le=8192)] | None,
+        "texels a side of the map (a point light: of each cube face); none: 2048, a point light's faces 1024",
+    ) = None
     bias: doc(NonNeg, "constant depth bias, in texels of the map at the receiver (against acne)") = (
         sf.DEFAULT_BIAS
     )

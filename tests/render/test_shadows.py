@@ -1,9 +1,10 @@
 """Shadow maps against the exact reference's shadow rays: a sphere over a floor at 512x512.
 
-Aims (issue 15), with the defaults (pcf 3, 2048 texels, bias 0.5, slope 1, normal offset 1): the
-shadowed floor's IoU against the exact one >= 0.93 for directional and spot lights, and at most
-0.5% of exactly lit floor pixels more than two 8-bit steps too dark (no acne). Measured here on
-llvmpipe: IoU 0.996 (directional), 0.996 (spot), 0.996 (point); acne 0.08%, 0.08%, 0.06%.
+Aims (issue 15), with the defaults (pcf 3, 2048 texels (a point light's faces 1024), bias 0.5,
+slope 1, normal offset 1): the shadowed floor's IoU against the exact one >= 0.93 for directional
+and spot lights, and at most 0.5% of exactly lit floor pixels more than two 8-bit steps too dark
+(no acne). Measured here on llvmpipe: IoU 0.996 (directional), 0.996 (spot), 0.992 (point); acne
+0.08%, 0.08%, 0.12%.
 """
 
 from __future__ import annotations
@@ -128,6 +129,6 @@ def test_explain_and_shaders_show_the_shadow_pass():
     )
     lines = explain(scene)
     assert "  passes: shadow, forward" in lines
-    assert any("lights[0] (point): 6 views of 2048^2" in line and "; none;" in line for line in lines)
+    assert any("lights[0] (point): 6 views of 1024^2" in line and "; none;" in line for line in lines)
     shadow = [p for p in scene_programs(scene) if p[0] == "shadow"]
     assert [(p[1], p[2]) for p in shadow] == [(SHADOW_STAGES, {"POSITION_LOC": "0", "SHADOW_RADIAL": None})]
