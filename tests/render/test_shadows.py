@@ -132,3 +132,16 @@ def test_explain_and_shaders_show_the_shadow_pass():
     assert any("lights[0] (point): 6 views of 1024^2" in line and "; none;" in line for line in lines)
     shadow = [p for p in scene_programs(scene) if p[0] == "shadow"]
     assert [(p[1], p[2]) for p in shadow] == [(SHADOW_STAGES, {"POSITION_LOC": "0", "SHADOW_RADIAL": None})]
+
+
+def test_an_atlas_too_large_is_a_located_error(session):
+    from lighthouse.errors import SceneError
+
+    big = "{type: spot, position: [0, 3, 0], shadow: {resolution: 8192}}"
+    text = scene_text(big, size=32).replace("lights: [", f"lights: [{big}, {big}, ")
+    with pytest.raises(
+        SceneError, match=r"<scene>:\d+:\d+: lights\[2\]\.shadow: the shadow maps need a 16384x16384"
+    ):
+        session.render(resolve(scene_from_text(text)))
+    small = text.replace("resolution: 8192", "resolution: 512")
+    assert session.render(resolve(scene_from_text(small))).shape == (32, 32, 4)  # the same lights, smaller
