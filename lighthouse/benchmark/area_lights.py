@@ -8,9 +8,9 @@ the error is the method's. bench/area_lights.py charts these; tests/stability/ a
 
 from __future__ import annotations
 
-import statistics
-
 import numpy as np
+
+from lighthouse.benchmark.measure import interleaved_ms
 
 # name: (camera position, light, floor half-size, shininess), each a way the methods fail.
 CASES: dict[str, tuple[str, str, float, float]] = {
@@ -105,10 +105,4 @@ def costs(session, size: int = 512, rounds: int = 5) -> dict[str, float]:
         camera=camera, light=light, half=half, a=a, method="representative", samples=16, px=size
     )
     scenes["diffuse only"] = resolve(scene_from_text(text.replace("model: phong", "model: lambert")))
-    for sc in scenes.values():
-        session.draw(sc)
-    times: dict[str, list[float]] = {k: [] for k in scenes}
-    for _ in range(rounds):
-        for k, sc in scenes.items():
-            times[k].append(session.draw(sc, timing=True).draw_s * 1000)
-    return {k: statistics.median(v) for k, v in times.items()}
+    return interleaved_ms(session, scenes, rounds)

@@ -81,3 +81,17 @@ class Measurer:
             m.frac_over_step, m.coverage_mismatch = s.frac_over_step, s.coverage_mismatch
         self.session.frame.retain(scene)  # long sweeps must not keep every mesh
         return m
+
+
+def interleaved_ms(session, scenes: dict, rounds: int) -> dict[str, float]:
+    """Median synced draw time (ms) of each resolved scene, compiled first, the scenes interleaved
+    round by round so that drift on a shared machine hits every one alike."""
+    import statistics
+
+    for sc in scenes.values():  # compile and JIT outside the timing
+        session.draw(sc)
+    times: dict[str, list[float]] = {k: [] for k in scenes}
+    for _ in range(rounds):
+        for k, sc in scenes.items():
+            times[k].append(session.draw(sc, timing=True).draw_s * 1000)
+    return {k: statistics.median(v) for k, v in times.items()}

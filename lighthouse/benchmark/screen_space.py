@@ -9,11 +9,11 @@ the median of interleaved rounds, so drift on a shared machine hits every varian
 from __future__ import annotations
 
 import math
-import statistics
 
 import numpy as np
 
 from lighthouse.benchmark.extras import light_scene
+from lighthouse.benchmark.measure import interleaved_ms
 from lighthouse.metrics import error_stats
 from lighthouse.reference_scene import reference_image
 from lighthouse.scene import gbuffer_layouts, resolve, scene_from_text
@@ -33,17 +33,6 @@ def in_space(text: str, space: str, layout: str | None = None) -> str:
     if layout is not None:
         text = text.replace("render: {", f"render: {{gbuffer: {layout}, ", 1)
     return text
-
-
-def _timed(session, scenes: dict, rounds: int) -> dict[str, float]:
-    """Median synced draw time (ms) of each scene, the scenes interleaved round by round."""
-    for sc in scenes.values():  # compile and JIT outside the timing
-        session.draw(sc)
-    times: dict[str, list[float]] = {k: [] for k in scenes}
-    for _ in range(rounds):
-        for k, sc in scenes.items():
-            times[k].append(session.draw(sc, timing=True).draw_s * 1000)
-    return {k: statistics.median(v) for k, v in times.items()}
 
 
 def crossing(counts, forward_ms, screen_ms) -> float | None:
@@ -68,7 +57,7 @@ def light_counts(session, counts=(1, 4, 16, 64, 256, 1024, 4096), size: int = 51
         scenes = {
             s: resolve(scene_from_text(in_space(text, s)), session.resources) for s in ("eye", "screen")
         }
-        ms = _timed(session, scenes, rounds)
+        ms = interleaved_ms(session, scenes, rounds)
         images = {s: session.render(sc) for s, sc in scenes.items()}
         out["forward_ms"].append(ms["eye"])
         out["screen_ms"].append(ms["screen"])
@@ -112,8 +101,8 @@ def layouts(session, size: int = 512, rounds: int = 9, lights: int = 16) -> dict
         eye,
         resolve(scene_from_text(in_space(light_scene(lights, size), "eye")), session.resources),
     )
-    ms = _timed(session, scenes, rounds)
-    ms_many = _timed(session, many, rounds)
+    ms = interleaved_ms(session, scenes, rounds)
+    ms_many = interleaved_ms(session, many, rounds)
     eye_many = session.render(many["eye"])
     for name, lay in gbuffer_layouts.TABLE.items():
         drawn = session.draw(scenes[name], coverage=True)
@@ -151,7 +140,7 @@ def tile_sizes(session, sizes=(8, 16, 32, 64), count: int = 1024, size: int = 51
         for t in sizes:
             lighting.tile_size = t
             lighting.forget()  # the lists are planned per scene
-            out[str(t)] = _timed(session, {"s": scene}, rounds)["s"]
+            out[str(t)] = interleaved_ms(session, {"s": scene}, rounds)["s"]
     finally:
         lighting.tile_size = kept
         lighting.forget()

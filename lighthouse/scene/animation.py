@@ -34,6 +34,7 @@ FIXED: dict[str, str] = {
     "camera.parent": _TREE,
     "lights[].type": "the number of lights of each type is compiled into the programs",
     "lights[].parent": _TREE,
+    "lights[].shadow": "a light's shadow maps (their views, size and filter) are compiled into the programs",
     "objects[].name": "names tie the hierarchy together",
     "objects[].parent": _TREE,
     "objects[].mesh": _MESH,

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from lighthouse.scene import area_methods, gbuffer_layouts
 from lighthouse.scene.custom_model import ModelFile
+from lighthouse.scene.model import SHADOW_VIEWS, shadow_of
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -52,6 +53,7 @@ class Features:
     model_file: ModelFile | None = None  # shading.model: custom's file (assembled into the program)
     area_method: str | None = None  # the Phong family's area-light specular, where it has area lights
     area_samples: int = 0  # area_method: sampled: point lights an area light
+    shadow_views: int = 0  # views of the scene's shadow maps (lights[].shadow; render/shadow_fit.py)
 
     @property
     def model_path(self) -> Path | None:
@@ -75,6 +77,8 @@ class Features:
         }
         if self.model_file is not None:  # its digest: two files (or one edited) are two programs
             d["CUSTOM_MODEL_FILE"] = self.model_file.define
+        if self.shadow_views:  # only then: a scene without shadows keeps its programs (and keys)
+            d.update({"USE_SHADOWS": None, "NUM_SHADOW_VIEWS": str(self.shadow_views)})
         if self.vertex_color:  # only then: every other program keeps its define block (and key)
             d["COLOR_LOC"] = str(COLOR_LOC)
         if self.cel_method == "ramp":
@@ -161,6 +165,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         model_file=node.model_file,
         area_method=area if (area := _area_method(scene, node)) else None,
         area_samples=s.area_samples if area == "sampled" else 0,
+        shadow_views=shadow_views(scene),
     )
 
 
@@ -171,12 +176,24 @@ def _area_method(scene: ResolvedScene, node: Node) -> str | None:
     return node.shading.area_method if has_lobe and counts["rect"] + counts["disk"] else None
 
 
+def shadow_views(scene: ResolvedScene) -> int:
+    """The views of the scene's shadow maps: one a directional or spot light, six a point light."""
+    given = scene.file.scene.lights or ()
+    return sum(SHADOW_VIEWS[li.type] for li in given if shadow_of(li) is not None)
+
+
 def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:
     """The frame's geometry-buffer layout: screen space's (render.gbuffer), f32 where only a
     post-process outline reads one (the forward pass writes it), None where nothing does."""
     if scene.screen_lit:
         return gbuffer_layouts.chosen(scene.render.gbuffer, len(scene.screen_lit))
     return gbuffer_layouts.TABLE["f32"] if scene.post_outline is not None else None
+
+
+def shadow_defines(radial: bool) -> dict[str, str | None]:
+    """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position, and
+    SHADOW_RADIAL for a spot or point light's views (the distance to the light as the depth)."""
+    return {"POSITION_LOC": str(POSITION_LOC), **({"SHADOW_RADIAL": None} if radial else {})}
 
 
 def outline_features(node: Node) -> dict[str, str | None]:

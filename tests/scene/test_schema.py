@@ -57,9 +57,12 @@ REJECTED = {
     "uniform_bad_value": "maxItems (of the vector branch)",
     "bad_normals": "enum",
     "crease_angle_too_wide": "maximum",
+    "shadow_bad_filter": "enum (of the shadow mapping's branch)",
 }
 # Invalid cases whose data the schema accepts, with why it cannot say what is wrong.
 ACCEPTED = {
+    "shadow_even_kernel": "an odd integer (validate.py): JSON Schema has multipleOf, not odd",
+    "shadow_too_many_views": "a count across the lights (validate.py)",
     "albedo_without_uvs": "a mesh file's contents (no UVs)",
     "animate_keys_unsorted": "cross-key: the keys' t ascend (animation.py)",
     "animate_mesh_file": "a key path's meaning: one that cannot change between frames (animation.py)",
@@ -122,10 +125,11 @@ camera: {position: [0, 1, 6], target: [0, 0, 0], up: [0, 1, 0], fov: 40, near: 0
          projection: orthographic, height: 4, parent: rig}
 lights:
   - {type: point, color: [1, 0.9, 0.8], intensity: 2, parent: rig, position: [2, 2, 3], attenuation: [1, 0.1, 0.01],
-     range: 8}
-  - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1]}
+     range: 8, shadow: true}
+  - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1],
+     shadow: {filter: pcf, kernel: 5, resolution: 1024, bias: 0.5, slope_bias: 1, normal_offset: 1}}
   - {type: spot, color: [1, 1, 1], intensity: 1, parent: ball, position: [0, 3, 0], direction: [0, -1, 0], inner: 10, outer: 20,
-     attenuation: [1, 0, 0], range: 5}
+     attenuation: [1, 0, 0], range: 5, shadow: false}
   - {type: rect, color: [1, 1, 1], intensity: 1, parent: rig, position: [0, 2, 0], direction: [0, -1, 0], up: [0, 0, -1],
      size: [1, 0.5]}
   - {type: disk, color: [1, 1, 1], intensity: 1, parent: null, position: [0, 2, 1], direction: [0, -1, 0], up: [0, 0, 1],
