@@ -405,6 +405,11 @@ def visible(objects: Sequence[RefObject], inverses, p: np.ndarray, light: RefLig
         delta = np.asarray(light.position, dtype=np.float64) - p
         t_max = np.linalg.norm(delta, axis=-1)
         d = _normalize(delta)
+    return _clear(objects, inverses, p, d, t_max)
+
+
+def _clear(objects: Sequence[RefObject], inverses, p: np.ndarray, d: np.ndarray, t_max) -> np.ndarray:
+    """(n,) whether no object's surface lies on each ray p + t d, t in (t_min, t_max)."""
     t_min = SHADOW_T_MIN * np.maximum(1.0, np.linalg.norm(p, axis=-1))
     seen = np.ones(len(p), dtype=bool)
     for obj, inv in zip(objects, inverses, strict=True):
@@ -413,6 +418,36 @@ def visible(objects: Sequence[RefObject], inverses, p: np.ndarray, light: RefLig
             with np.errstate(invalid="ignore"):
                 seen &= ~((t > t_min) & (t < t_max))
     return seen
+
+
+def area_visibility(
+    objects: Sequence[RefObject], inverses, p: np.ndarray, n: np.ndarray, light: RefLight, cells: int = 8
+) -> np.ndarray:
+    """(m,) the share of a rect or disk light's irradiance at each point of ``p`` (normals ``n``)
+    that reaches it unoccluded: the emitter sampled at cells x cells stratified points (the cells of
+    reference_area.quadrature), each weighted by cos at the surface x cos at the light / d^2 and
+    counted where its segment is clear. lighthouse draws area lights unshadowed; this measures
+    what that leaves out (tests/stability/test_area_unshadowed.py)."""
+    from lighthouse.reference_area import frame
+
+    nrm, x, y = frame(light.direction, light.up)
+    c = np.asarray(light.position, dtype=np.float64)
+    s = (np.arange(cells) + 0.5) / cells
+    a, b = (g.ravel() for g in np.meshgrid(s, s))
+    if light.type == "rect":
+        q = c + ((a - 0.5) * light.size[0])[:, None] * x + ((b - 0.5) * light.size[1])[:, None] * y
+    else:  # equal-area polar cells
+        r, t = light.radius * np.sqrt(a), 2.0 * np.pi * b
+        q = c + (r * np.cos(t))[:, None] * x + (r * np.sin(t))[:, None] * y
+    total, lit = np.zeros(len(p)), np.zeros(len(p))
+    for point in q:
+        delta = point - p
+        dist = np.linalg.norm(delta, axis=-1)
+        d = delta / dist[:, None]
+        w = np.maximum(np.sum(d * n, axis=-1), 0.0) * np.maximum(-(d @ nrm), 0.0) / dist**2
+        total += w
+        lit += np.where(_clear(objects, inverses, p, d, dist), w, 0.0)
+    return np.divide(lit, total, out=np.ones(len(p)), where=total > 0)
 
 
 def render_reference(
