@@ -1,10 +1,12 @@
 """Where each shadowed light's map looks: its views (one for a directional or spot light, six cube
 faces for a point light), each fitted to the objects' bounding boxes, and their tiles in the atlas.
 
-Directional: an orthographic box along the light, fitted to the bounding boxes of every object
-(casters and receivers) in light space, widened by the PCF kernel's reach so that a lookup at the
-edge stays inside. It fits the whole scene, not only what the camera sees: a huge scene spreads the
-texels thin (tests/stability/test_shadow_huge_scene.py measures the texel size). Spot: a
+Directional: an orthographic box along the light, fitted in light space to the receivers in view
+(the objects' bounding boxes that meet the camera's frustum, cut to the frustum's own box) and to
+every caster over them (any object whose box overlaps that region along the light, in view or
+not), widened by the PCF kernel's reach so that a lookup at the edge stays inside. One map still
+covers all the view holds: a huge floor seen out to the far plane spreads the texels thin
+(tests/stability/test_shadow_huge_scene.py measures the texel size; cascades are the cure). Spot: a
 perspective view over the cone (its outer angle, widened by the kernel's reach). Point: six 90
 degree faces. The spot and point views keep the distance to the light (radial depth, shadow/
 depth.frag), so near and far only clip: far reaches the farthest bounding box, near is a fixed
@@ -58,8 +60,8 @@ class ShadowLayout:
     slots: tuple[int, ...]  # per scene light: its first view + 1, 0 where unshadowed
 
 
-def _corners(scene: ResolvedScene) -> np.ndarray:
-    """(8 n, 3) world corners of every object's bounding box."""
+def _boxes(scene: ResolvedScene) -> list[np.ndarray]:
+    """(8, 3) world corners of each object's bounding box."""
     out = []
     for node in scene.nodes:
         p = node.mesh.positions
@@ -68,7 +70,29 @@ def _corners(scene: ResolvedScene) -> np.ndarray:
         lo, hi = p.min(axis=0).astype(np.float64), p.max(axis=0).astype(np.float64)
         c = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
         out.append(c @ node.matrix[:3, :3].T + node.matrix[:3, 3])
-    return np.concatenate(out) if out else np.zeros((1, 3))
+    return out
+
+
+def _corners(scene: ResolvedScene) -> np.ndarray:
+    """(8 n, 3) world corners of every object's bounding box."""
+    boxes = _boxes(scene)
+    return np.concatenate(boxes) if boxes else np.zeros((1, 3))
+
+
+def frustum(scene: ResolvedScene) -> np.ndarray:
+    """(8, 3) world corners of the camera's view volume (its near and far planes)."""
+    w, h = scene.render.size
+    clip = scene.view.projection_matrix(w / h) @ scene.view.view_matrix()
+    ndc = np.array([[x, y, z, 1.0] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    world = ndc @ np.linalg.inv(clip).T
+    return world[:, :3] / world[:, 3:]
+
+
+def _in_view(box: np.ndarray, clip: np.ndarray) -> bool:
+    """Whether a bounding box may meet the view volume: not all its corners beyond one clip plane."""
+    c = np.c_[box, np.ones(8)] @ clip.T
+    w = c[:, 3]
+    return not any((c[:, i] > w).all() or (c[:, i] < -w).all() for i in range(3))
 
 
 def _up(axis: np.ndarray) -> np.ndarray:
@@ -87,12 +111,35 @@ def _pad(resolution: int, kernel: int) -> float:
     return 1.0 + 2.0 * (kernel // 2 + 1) / resolution
 
 
-def directional_view(k: int, direction, corners: np.ndarray, res: int, kernel: int, bias) -> ShadowView:
+def _region(scene: ResolvedScene, view: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(lo, hi): light-space boxes of the map's region across the light (x, y) and of the objects
+    over it along the light (z). Across: the receivers in view, cut to the frustum's box (all
+    objects where none is in view). Along: every object whose box overlaps that region, whether in
+    view or not, since any of them may cast into it."""
+    w, h = scene.render.size
+    clip = scene.view.projection_matrix(w / h) @ scene.view.view_matrix()
+    world = _boxes(scene)
+    boxes = [b @ view[:3, :3].T + view[:3, 3] for b in world]
+    seen = [b for b, wb in zip(boxes, world, strict=True) if _in_view(wb, clip)] or boxes
+    f = frustum(scene) @ view[:3, :3].T + view[:3, 3]
+    lo = np.maximum(np.min([b.min(axis=0) for b in seen], axis=0)[:2], f[:, :2].min(axis=0))
+    hi = np.minimum(np.max([b.max(axis=0) for b in seen], axis=0)[:2], f[:, :2].max(axis=0))
+    if (hi <= lo).any():  # the receivers' boxes meet the view only past its box's corners
+        lo, hi = (
+            np.min([b.min(axis=0) for b in seen], axis=0)[:2],
+            np.max([b.max(axis=0) for b in seen], axis=0)[:2],
+        )
+    over = [b for b in boxes if (b[:, :2].min(axis=0) <= hi).all() and (b[:, :2].max(axis=0) >= lo).all()]
+    depth = np.concatenate(over or boxes)[:, 2]
+    return np.r_[lo, depth.min()], np.r_[hi, depth.max()]
+
+
+def directional_view(k: int, direction, scene: ResolvedScene, res: int, kernel: int, bias) -> ShadowView:
     d = maths.normalize(np.asarray(direction, dtype=np.float64))
+    corners = _corners(scene)
     centre = 0.5 * (corners.min(axis=0) + corners.max(axis=0))
     view = maths.look_at(centre - d, centre, _up(d))
-    p = corners @ view[:3, :3].T + view[:3, 3]
-    lo, hi = p.min(axis=0), p.max(axis=0)
+    lo, hi = _region(scene, view)
     half = 0.5 * (hi[:2] - lo[:2]).max() * _pad(res, kernel)  # square texels
     half = max(half, 1e-6)
     mid = 0.5 * (lo[:2] + hi[:2])
@@ -115,13 +162,13 @@ def _far(position, corners: np.ndarray) -> float:
     return max(float(np.linalg.norm(corners - position, axis=1).max()) * FAR_MARGIN, 1e-6)
 
 
-def light_views(k: int, light, shadow, corners: np.ndarray) -> list[ShadowView]:
+def light_views(k: int, light, shadow, scene: ResolvedScene) -> list[ShadowView]:
     """The views of scene light ``k`` (a world light) with its shadow settings."""
     kernel = kernel_width(shadow.filter, shadow.kernel)
     res, bias = resolution(shadow, light.type), (shadow.bias, shadow.slope_bias, shadow.normal_offset)
     if light.type == "directional":
-        return [directional_view(k, light.direction, corners, res, kernel, bias)]
-    far = _far(light.position, corners)
+        return [directional_view(k, light.direction, scene, res, kernel, bias)]
+    far = _far(light.position, _corners(scene))
     if light.type == "spot":
         half = math.atan(math.tan(math.radians(light.outer)) * _pad(res, kernel))
         axis = maths.normalize(light.direction)
@@ -152,12 +199,11 @@ def shadow_layout(scene: ResolvedScene) -> ShadowLayout | None:
     casters = shadow_casters(scene)
     layout = None
     if casters:
-        corners = _corners(scene)
         views: list[ShadowView] = []
         slots = [0] * len(scene.lights)
         for k, shadow in casters:
             slots[k] = len(views) + 1
-            views += light_views(k, scene.lights[k], shadow, corners)
+            views += light_views(k, scene.lights[k], shadow, scene)
         cell = max(v.resolution for v in views)
         cols = math.ceil(math.sqrt(len(views)))
         rows = math.ceil(len(views) / cols)

@@ -164,3 +164,31 @@ def test_an_area_light_beside_a_shadowed_light(session, light):
     shadow_only = measure(session, scene_text(light, size=192))
     assert img[..., 0][shadow_only.ref_shadow & mask].mean() > 0.02  # the rect lights the shadow
     assert_close(f"area-beside-{light}", img, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01, pixel_tol=3 * STEP)
+
+
+def test_a_directional_map_is_fitted_to_what_the_view_holds(session):
+    """An object out of view (a large plate far to the side) does not spread the map's texels, and
+    a caster out of view (a plate between the light and the floor, above the frame) still casts
+    into it: the receivers in view, and every caster over them."""
+    from lighthouse.render.shadow_fit import shadow_layout
+
+    base = scene_text(size=192)
+    far_side = base.replace(
+        "objects:\n", "objects:\n  - {mesh: plane, scale: 20, translate: [400, 0, -400]}\n"
+    )
+    texel = lambda text: shadow_layout(resolve(scene_from_text(text))).views[0].texel  # noqa: E731
+    assert texel(far_side) == pytest.approx(texel(base), rel=1e-9)
+    whole_scene = 2 * 420 / 2048  # the plate's far edge from the floor's, at least, had it counted
+    assert texel(far_side) < whole_scene / 20
+    # A plate 7 above the floor, out of the frame (70 degrees off the view's axis), its shadow on
+    # the floor in view: a caster the map must hold though the camera does not see it.
+    above = base.replace(
+        "shading:",
+        "  - {mesh: plane, scale: 0.8, translate: [3, 7, 1.5], material: {color: [1, 1, 1]}}\nshading:",
+    )
+    m = measure(session, above)
+    assert (m.ref.object_index == 2).sum() == 0  # out of view
+    assert (
+        m.ref_shadow.sum() > 1.1 * measure(session, base).ref_shadow.sum()
+    )  # its shadow is in view (1508 vs 1324)
+    assert m.iou >= 0.93, m.iou
