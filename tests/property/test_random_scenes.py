@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, example, given, settings
 from hypothesis import strategies as st
 
 from lighthouse import maths
@@ -510,6 +510,22 @@ def outline(camera, objects, scene, k: int = 3) -> np.ndarray:
     return hit.any(axis=(1, 3)) & ~hit.all(axis=(1, 3))
 
 
+def _sagitta(node) -> float:
+    """1 - the nearest face centroid's distance from the centre of the unit sphere the mesh
+    approximates (0 for the plane): how far the mesh's surface strays from the exact one."""
+    p, f = node.mesh.positions.astype(np.float64), node.mesh.faces
+    if np.ptp(p[:, 1]) == 0:  # the plane (y = 0)
+        return 0.0
+    return 1.0 - float(np.linalg.norm(p[f].mean(axis=1), axis=1).min())
+
+
+def position_error(node) -> float:
+    """How far (world units) the renderer's surface point may lie from the exact one on this node:
+    the sagitta through the node's largest scale, plus float32 rounding."""
+    sv = np.linalg.svd(node.matrix[:3, :3], compute_uv=False)
+    return _sagitta(node) * float(sv[0]) + 1e-6
+
+
 def normal_margin(node) -> float:
     """How far (in N.L) the renderer's normal may stray from the exact one on this node. The mesh's
     sagitta s (1 - the nearest face centroid's distance from the centre of the unit sphere it
@@ -517,10 +533,7 @@ def normal_margin(node) -> float:
     per vertex or face (an interpolated value, a face's normal) by O(h), the facet's angular size
     h = sqrt(8 s); times the condition number of the node's 3x3 part (the inverse transpose turns
     an angle into at most that much), plus float32 rounding."""
-    p, f = node.mesh.positions.astype(np.float64), node.mesh.faces
-    sagitta = 0.0
-    if np.ptp(p[:, 1]) > 0:  # not the plane (y = 0)
-        sagitta = 1.0 - float(np.linalg.norm(p[f].mean(axis=1), axis=1).min())
+    sagitta = _sagitta(node)
     sv = np.linalg.svd(node.matrix[:3, :3], compute_uv=False)
     error = NORMAL_K * sagitta if node.shading.precision == "fragment" else FLAT_K * math.sqrt(8.0 * sagitta)
     return error * float(sv[0] / sv[-1]) + FLOAT_MARGIN
@@ -556,7 +569,7 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
         sel = ref.mask & (ref.object_index == k)
         if not sel.any():
             continue
-        m, sh, mat = normal_margin(node), node.shading, node.material
+        m0, sh, mat = normal_margin(node), node.shading, node.material
         P, N = ref.position[sel], ref.normal[sel]
         if ortho:
             V = np.broadcast_to(maths.normalize(eye - scene.view.target), P.shape)
@@ -569,9 +582,17 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
             albedo * max(mat.kd, 1.0) + mat.ks + g.b * np.asarray(g.cool) + g.y * np.asarray(g.warm) + albedo
         )
         near = np.zeros(len(P), dtype=bool)
-        for li, L, radiance in _to_lights(scene, P):
+        # The renderer's points lie within e of the exact ones (along the normal): near a light its
+        # direction turns (widening every margin in N.L by what the points either side give) and its
+        # radiance may change steeply (a short range's window, 1/d^2): a jump in all but name.
+        pos = position_error(node)
+        beside = [list(_to_lights(scene, P + s * pos * N)) for s in (-1.0, 1.0)]
+        for j, (li, L, radiance) in enumerate(_to_lights(scene, P)):
             NL = np.sum(N * L, axis=1)
-            here = np.zeros(len(P), dtype=bool)
+            (_, L0, r0), (_, L1, r1) = beside[0][j], beside[1][j]
+            m = m0 + np.maximum(np.abs(np.sum(N * L0, axis=1) - NL), np.abs(np.sum(N * L1, axis=1) - NL))
+            here = (np.abs(r1 - r0) * most).max(axis=1) > STEP
+            radiance = np.maximum(np.maximum(radiance, r0), r1)  # the bound: the most either side
             if sh.model in ("phong", "blinn-phong") or (
                 sh.model in ("cel", "cel-gooch") and sh.cel_specular is not None
             ):
@@ -754,7 +775,14 @@ def strip_dir(tmp_path_factory):
     return tmp_path_factory.mktemp("ramps")
 
 
+# Found by a fresh CI venv's draws: a point light of range 1 on o2's surface, whose mesh points
+# lie off the exact sphere's where the window is steep (the oracle and the reference's comparison
+# now widen their margins by what the points either side of the exact one give).
+LIGHT_ON_SURFACE = Path(__file__).parent / "data" / "ramp_light_on_surface.yaml"
+
+
 @settings(REF_SETTINGS, max_examples=100)
+@example(drawn=(yaml.safe_load(LIGHT_ON_SURFACE.read_text()), [{"steps": 1}] * 3, {}))
 @given(drawn=ramp_scene_data())
 def test_random_cel_ramps_match_the_reference_and_their_definition(session, strip_dir, drawn):
     from PIL import Image
@@ -779,12 +807,21 @@ def test_random_cel_ramps_match_the_reference_and_their_definition(session, stri
         albedo, ka = np.asarray(node.material.color), node.material.ka
         margin = normal_margin(node) / 2 + TABLE_STEP
         value, ok = np.broadcast_to(ka * albedo, P.shape).copy(), np.ones(len(P), dtype=bool)
-        for _, L, radiance in _to_lights(scene, P):  # no spots here: the radiance is exact
+        # The mesh's points lie within e of the exact ones, along the normal: where a light is near
+        # (its range's window steep, its direction turning fast), that moves the radiance and I'
+        # by what the points either side give, which the oracle's point cannot know.
+        e = position_error(node)
+        near = [list(_to_lights(scene, P + s * e * N)) for s in (-1.0, 1.0)]
+        for j, (_, L, radiance) in enumerate(_to_lights(scene, P)):  # no spots here: the radiance is exact
             i = np.clip(0.5 * np.sum(N * L, axis=1) + 0.5, 0.0, 1.0)
             ramp, edges = ramp_oracle(ramps[node.index], strips.get(ramps[node.index].get("image")), i)
             value += radiance * albedo * ramp
+            (_, L0, r0), (_, L1, r1) = near[0][j], near[1][j]
+            moved = [np.clip(0.5 * np.sum(N * Lk, axis=1) + 0.5, 0.0, 1.0) for Lk in (L0, L1)]
+            turn = np.maximum(np.abs(moved[0] - i), np.abs(moved[1] - i))
+            ok &= (np.abs(r1 - r0) * albedo * ramp).max(axis=1) <= ORACLE_MAX
             if len(edges):
-                ok &= np.abs(i[:, None] - edges[None, :]).min(axis=1) > margin
+                ok &= np.abs(i[:, None] - edges[None, :]).min(axis=1) > margin + turn
         expected[sel], clear[sel] = value, ok
     assume(clear.sum() >= MIN_PIXELS)
     err = np.abs(gl[..., :3][clear] - expected[clear]).max(axis=1)
