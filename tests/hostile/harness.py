@@ -15,9 +15,11 @@ from pathlib import Path
 ROOT = Path(__file__).parents[2]
 CORPUS = Path(__file__).parent / "corpus"
 # A hostile scene's whole batch may take this many times a batch of the same good scenes without
-# it, measured in the same run (about 1 s alone here; a shared machine slows both alike): a
-# blow-up (minutes) fails, a loaded machine does not (an absolute 10 s once failed at 10.7 s).
-TIME_FACTOR = 10.0
+# it, measured in the same run (0.7 s alone here; a shared machine slows both alike): a blow-up
+# (minutes) fails, a loaded machine does not. The slowest case, a list of 2 million values stopped
+# at the value limit, takes 8 s here against a 0.7 s baseline (11x): 10x failed it in CI, as an
+# absolute 10 s had failed another case at 10.7 s under load.
+TIME_FACTOR = 30.0
 MEMORY_BOUND = (
     4 * 2**30
 )  # address space of the process: a good render runs in 4 GiB, not in 3 (Mesa maps much)
