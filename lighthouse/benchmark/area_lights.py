@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from lighthouse.benchmark.measure import interleaved_ms
+from lighthouse.metrics import erode_mask
 
 # name: (camera position, light, floor half-size, shininess), each a way the methods fail.
 CASES: dict[str, tuple[str, str, float, float]] = {
@@ -86,10 +87,8 @@ def error_steps(
     session, case: str, method: str, expected: np.ndarray, mask: np.ndarray, px: int = 64
 ) -> float:
     """RMSE in 8-bit steps of the method's render against the exact specular, on the floor."""
-    from scipy.ndimage import binary_erosion
-
     img = session.render(scene(case, method, px))
-    both = binary_erosion((img[..., 3] > 0) & mask)
+    both = erode_mask((img[..., 3] > 0) & mask)
     e = img[..., :3][both] - expected[..., :3][both]
     return float(np.sqrt(np.mean(e**2)) * 255.0)
 

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lighthouse.benchmark.measure import interleaved_ms
+from lighthouse.metrics import erode_mask
 from lighthouse.output.encode import to_8bit
 from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
@@ -76,8 +77,6 @@ def unshadowed_text(text: str) -> str:
 
 
 def measure(session, text: str, floor_index: int = 1) -> Measured:
-    from scipy.ndimage import binary_erosion
-
     scene = resolve(scene_from_text(text))
     img = session.render(scene)
     ref = reference_image(scene)
@@ -88,7 +87,7 @@ def measure(session, text: str, floor_index: int = 1) -> Measured:
     iou = (ref_shadow & gl_shadow).sum() / max((ref_shadow | gl_shadow).sum(), 1)
     lit = floor & (ref.rgba[..., 0] == unshadowed[..., 0])
     dark = lit & ((_srgb8(img) < _srgb8(ref.rgba) - 2).any(axis=-1))
-    boundary = ref_shadow & ~binary_erosion(ref_shadow)
+    boundary = ref_shadow & ~erode_mask(ref_shadow)
     edge = (ref_shadow ^ gl_shadow).sum() / max(int(boundary.sum()), 1)
     return Measured(
         float(iou),

@@ -47,10 +47,10 @@ def client_for(address: str):
     file's path, as ``dask scheduler --scheduler-file`` and dask-jobqueue write); a one-line error
     where the extra is missing or the scheduler does not answer."""
     try:
+        import dask
         from distributed import Client
-    except ImportError as exc:
+    except ImportError as exc:  # either: the extra installs both
         raise SceneError(f"--dask {address}: the Dask extra is not installed ({EXTRA})") from exc
-    import dask
 
     # Dask's own setting (DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT, default 30s), as every Dask
     # tool waits for a scheduler.

@@ -61,21 +61,19 @@ class ShadowLayout:
 
 
 def _boxes(scene: ResolvedScene) -> list[np.ndarray]:
-    """(8, 3) world corners of each object's bounding box."""
+    """(8, 3) world corners of each object's bounding box (its mesh's bounds, kept by the mesh)."""
     out = []
     for node in scene.nodes:
-        p = node.mesh.positions
-        if len(p) == 0:
+        if len(node.mesh.positions) == 0:
             continue
-        lo, hi = p.min(axis=0).astype(np.float64), p.max(axis=0).astype(np.float64)
+        lo, hi = node.mesh.bounds
         c = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
         out.append(c @ node.matrix[:3, :3].T + node.matrix[:3, 3])
     return out
 
 
-def _corners(scene: ResolvedScene) -> np.ndarray:
-    """(8 n, 3) world corners of every object's bounding box."""
-    boxes = _boxes(scene)
+def _corners(boxes: list[np.ndarray]) -> np.ndarray:
+    """(8 n, 3) every box's corners."""
     return np.concatenate(boxes) if boxes else np.zeros((1, 3))
 
 
@@ -111,14 +109,13 @@ def _pad(resolution: int, kernel: int) -> float:
     return 1.0 + 2.0 * (kernel // 2 + 1) / resolution
 
 
-def _region(scene: ResolvedScene, view: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _region(scene: ResolvedScene, view: np.ndarray, world: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """(lo, hi): light-space boxes of the map's region across the light (x, y) and of the objects
     over it along the light (z). Across: the receivers in view, cut to the frustum's box (all
     objects where none is in view). Along: every object whose box overlaps that region, whether in
     view or not, since any of them may cast into it."""
     w, h = scene.render.size
     clip = scene.view.projection_matrix(w / h) @ scene.view.view_matrix()
-    world = _boxes(scene)
     boxes = [b @ view[:3, :3].T + view[:3, 3] for b in world]
     seen = [b for b, wb in zip(boxes, world, strict=True) if _in_view(wb, clip)] or boxes
     f = frustum(scene) @ view[:3, :3].T + view[:3, 3]
@@ -134,12 +131,14 @@ def _region(scene: ResolvedScene, view: np.ndarray) -> tuple[np.ndarray, np.ndar
     return np.r_[lo, depth.min()], np.r_[hi, depth.max()]
 
 
-def directional_view(k: int, direction, scene: ResolvedScene, res: int, kernel: int, bias) -> ShadowView:
+def directional_view(
+    k: int, direction, scene: ResolvedScene, boxes: list[np.ndarray], res: int, kernel: int, bias
+) -> ShadowView:
     d = maths.normalize(np.asarray(direction, dtype=np.float64))
-    corners = _corners(scene)
+    corners = _corners(boxes)
     centre = 0.5 * (corners.min(axis=0) + corners.max(axis=0))
     view = maths.look_at(centre - d, centre, _up(d))
-    lo, hi = _region(scene, view)
+    lo, hi = _region(scene, view, boxes)
     half = 0.5 * (hi[:2] - lo[:2]).max() * _pad(res, kernel)  # square texels
     half = max(half, 1e-6)
     mid = 0.5 * (lo[:2] + hi[:2])
@@ -162,13 +161,13 @@ def _far(position, corners: np.ndarray) -> float:
     return max(float(np.linalg.norm(corners - position, axis=1).max()) * FAR_MARGIN, 1e-6)
 
 
-def light_views(k: int, light, shadow, scene: ResolvedScene) -> list[ShadowView]:
+def light_views(k: int, light, shadow, scene: ResolvedScene, boxes: list[np.ndarray]) -> list[ShadowView]:
     """The views of scene light ``k`` (a world light) with its shadow settings."""
     kernel = kernel_width(shadow.filter, shadow.kernel)
     res, bias = resolution(shadow, light.type), (shadow.bias, shadow.slope_bias, shadow.normal_offset)
     if light.type == "directional":
-        return [directional_view(k, light.direction, scene, res, kernel, bias)]
-    far = _far(light.position, _corners(scene))
+        return [directional_view(k, light.direction, scene, boxes, res, kernel, bias)]
+    far = _far(light.position, _corners(boxes))
     if light.type == "spot":
         half = math.atan(math.tan(math.radians(light.outer)) * _pad(res, kernel))
         axis = maths.normalize(light.direction)
@@ -199,11 +198,12 @@ def shadow_layout(scene: ResolvedScene) -> ShadowLayout | None:
     casters = shadow_casters(scene)
     layout = None
     if casters:
+        boxes = _boxes(scene)  # once a scene, for every light
         views: list[ShadowView] = []
         slots = [0] * len(scene.lights)
         for k, shadow in casters:
             slots[k] = len(views) + 1
-            views += light_views(k, scene.lights[k], shadow, scene)
+            views += light_views(k, scene.lights[k], shadow, scene, boxes)
         cell = max(v.resolution for v in views)
         cols = math.ceil(math.sqrt(len(views)))
         rows = math.ceil(len(views) / cols)

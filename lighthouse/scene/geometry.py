@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -44,7 +45,10 @@ class MeshData:
     def triangles(self) -> int:
         return len(self.faces)
 
+    @cached_property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) of the positions, float64: once a mesh (its arrays are read-only), not once a
+        frame for every shadow map fitted to it."""
         return self.positions.min(axis=0).astype(np.float64), self.positions.max(axis=0).astype(np.float64)
 
 

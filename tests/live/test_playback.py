@@ -188,42 +188,28 @@ def test_watch_serve_plays_the_world_scenes_rig_as_the_page_asks(tmp_path):
 
 
 def test_the_page_plays_pauses_and_scrubs_in_a_real_browser(tmp_path):
-    from playwright.sync_api import sync_playwright
-
-    from tests.live.test_serve import CHROMIUM, WAIT_MS
+    from tests.live.browser import need_chromium, page_at
     from tests.live.watcher import Watcher
 
-    if CHROMIUM is None:
-        pytest.fail("the browser test needs Debian's chromium: run ./scripts/ensure-browser", pytrace=False)
+    need_chromium()
     with Watcher(tmp_path, "--serve", "0", scene="world.yaml") as w:
         address = w.wait_line(lambda s: s.startswith("serving http://127.0.0.1:")).split()[1]
         w.rendered()
         w.watching()
-        with sync_playwright() as p:
-            browser = p.chromium.launch(
-                executable_path=CHROMIUM, args=["--no-sandbox", "--headless=new"], timeout=WAIT_MS
+        with page_at(address) as page:
+            page.wait_for_selector("#controls:not([hidden])")  # an animated scene: the controls show
+            assert page.inner_text("#play") == "play" and page.get_attribute("#scrub", "max") == "4"
+            page.click("#play")
+            page.wait_for_function("document.getElementById('play').textContent === 'pause'")
+            page.wait_for_function("Number(document.getElementById('controls').dataset.time) > 0.2")
+            page.click("#play")
+            page.wait_for_function("document.getElementById('play').textContent === 'play'")
+            before = page.eval_on_selector("#render", "e => e.dataset.version")
+            page.eval_on_selector("#scrub", "e => { e.value = '2.5'; e.dispatchEvent(new Event('input')); }")
+            page.wait_for_function("document.getElementById('controls').dataset.time === '2.5'")
+            assert "frame 60" in page.inner_text("#time")
+            page.wait_for_function(  # the frame at 2.5 s asked for and loaded
+                f"(e => e.dataset.version !== '{before}' && e.complete && e.naturalWidth > 0)"
+                "(document.getElementById('render'))"
             )
-            try:
-                page = browser.new_page()
-                page.set_default_timeout(WAIT_MS)
-                page.goto(address, timeout=WAIT_MS)
-                page.wait_for_selector("#controls:not([hidden])")  # an animated scene: the controls show
-                assert page.inner_text("#play") == "play" and page.get_attribute("#scrub", "max") == "4"
-                page.click("#play")
-                page.wait_for_function("document.getElementById('play').textContent === 'pause'")
-                page.wait_for_function("Number(document.getElementById('controls').dataset.time) > 0.2")
-                page.click("#play")
-                page.wait_for_function("document.getElementById('play').textContent === 'play'")
-                before = page.eval_on_selector("#render", "e => e.dataset.version")
-                page.eval_on_selector(
-                    "#scrub", "e => { e.value = '2.5'; e.dispatchEvent(new Event('input')); }"
-                )
-                page.wait_for_function("document.getElementById('controls').dataset.time === '2.5'")
-                assert "frame 60" in page.inner_text("#time")
-                page.wait_for_function(  # the frame at 2.5 s asked for and loaded
-                    f"(e => e.dataset.version !== '{before}' && e.complete && e.naturalWidth > 0)"
-                    "(document.getElementById('render'))"
-                )
-            finally:
-                browser.close()
         assert w.stop() == 0

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import http.client
 import json
-import shutil
 import socket
 from pathlib import Path
 
@@ -14,10 +13,9 @@ import pytest
 
 from lighthouse.errors import SceneError
 from lighthouse.live.server import LiveState, serve
+from tests.live.browser import WAIT_MS, need_chromium, page_at
 from tests.live.watcher import TIMEOUT, Watcher
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-WAIT_MS = int(TIMEOUT * 1000)  # the browser's waits: only a real failure reaches them
 TRAVERSALS = [
     "/../pyproject.toml",
     "/%2e%2e/%2e%2e/etc/passwd",
@@ -79,44 +77,32 @@ def test_a_taken_port_is_a_clear_error():
 
 
 def test_the_page_updates_live_and_shows_errors_in_a_real_browser(tmp_path):
-    from playwright.sync_api import sync_playwright
-
-    if CHROMIUM is None:
-        pytest.fail("the browser test needs Debian's chromium: run ./scripts/ensure-browser", pytrace=False)
+    need_chromium()
     with Watcher(tmp_path, "--serve", "0") as w:
         address = w.wait_line(lambda s: s.startswith("serving http://127.0.0.1:")).split()[1]
         w.rendered()
         w.watching()
         shader = Path(w.dir / "glsl" / "lib" / "blinn_phong.glsl")
-        with sync_playwright() as p:
-            browser = p.chromium.launch(
-                executable_path=CHROMIUM, args=["--no-sandbox", "--headless=new"], timeout=WAIT_MS
+        with page_at(address) as page:
+            page.wait_for_function(
+                "document.getElementById('render').dataset.version !== undefined", timeout=WAIT_MS
             )
-            try:
-                page = browser.new_page()
-                page.set_default_timeout(WAIT_MS)
-                page.goto(address, timeout=WAIT_MS)
-                page.wait_for_function(
-                    "document.getElementById('render').dataset.version !== undefined", timeout=WAIT_MS
-                )
-                page.evaluate("window.__same_page = true")  # gone if the page reloads
-                first = page.eval_on_selector("#render", "e => e.dataset.version")
-                w.edit(shader, "    vec3 H = ", "    vec3 H = 0.5 * ")
-                # The version changes when the new image is asked for; wait for it to have loaded too.
-                page.wait_for_function(
-                    f"(e => e.dataset.version !== '{first}' && e.complete && e.naturalWidth > 0)"
-                    "(document.getElementById('render'))",
-                    timeout=WAIT_MS,
-                )
-                assert page.evaluate("window.__same_page") is True
-                assert page.eval_on_selector("#render", "e => e.naturalWidth") == 96
-                w.edit(shader, "    vec3 H = 0.5 * ", "    vec3 H = oops ")
-                page.wait_for_selector("#error.shown", timeout=WAIT_MS)
-                assert "blinn_phong.glsl" in page.inner_text("#error")
-                w.edit(shader, "    vec3 H = oops ", "    vec3 H = ")
-                page.wait_for_selector("#error.shown", state="hidden", timeout=WAIT_MS)
-                for path in TRAVERSALS[:3]:
-                    assert page.request.get(address.rstrip("/") + path, timeout=WAIT_MS).status == 404
-            finally:
-                browser.close()
+            page.evaluate("window.__same_page = true")  # gone if the page reloads
+            first = page.eval_on_selector("#render", "e => e.dataset.version")
+            w.edit(shader, "    vec3 H = ", "    vec3 H = 0.5 * ")
+            # The version changes when the new image is asked for; wait for it to have loaded too.
+            page.wait_for_function(
+                f"(e => e.dataset.version !== '{first}' && e.complete && e.naturalWidth > 0)"
+                "(document.getElementById('render'))",
+                timeout=WAIT_MS,
+            )
+            assert page.evaluate("window.__same_page") is True
+            assert page.eval_on_selector("#render", "e => e.naturalWidth") == 96
+            w.edit(shader, "    vec3 H = 0.5 * ", "    vec3 H = oops ")
+            page.wait_for_selector("#error.shown", timeout=WAIT_MS)
+            assert "blinn_phong.glsl" in page.inner_text("#error")
+            w.edit(shader, "    vec3 H = oops ", "    vec3 H = ")
+            page.wait_for_selector("#error.shown", state="hidden", timeout=WAIT_MS)
+            for path in TRAVERSALS[:3]:
+                assert page.request.get(address.rstrip("/") + path, timeout=WAIT_MS).status == 404
         assert w.stop() == 0

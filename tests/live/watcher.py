@@ -41,7 +41,9 @@ class Watcher:
         self.out = tmp / "out.png"
         self.lines: queue.Queue[str | None] = queue.Queue()
         self.seen: list[str] = []
-        env = dict(os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=str(Path(__file__).parents[2]))  # this checkout
+        env = dict(
+            os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=str(Path(__file__).parents[2])
+        )  # this checkout
         # One pipe for stdout and stderr: the lines arrive in the order the watcher printed them
         # ("serving" and "watching" go to stderr, renders to stdout; two pipes read by two threads
         # could swap them, and a wait would then skip the line it waits for).
