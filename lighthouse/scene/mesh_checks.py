@@ -16,6 +16,7 @@ from urllib.parse import unquote
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.scene.mesh_headers import check_obj_cost, check_ply
 
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
 
@@ -68,8 +69,10 @@ def _glb_binary(data: bytes) -> bytes | None:
 
 
 def _json(text: str, shown: str) -> dict:
+    from lighthouse.scene.gltf_shapes import parse_json
+
     try:
-        doc = json.loads(text)
+        doc = parse_json(text, shown)
     except json.JSONDecodeError as exc:
         # Cut short: the parser ran into the end, or into it inside a string that never closes.
         if exc.pos >= len(text.rstrip(" \t\r\n\x00")) or exc.msg.startswith("Unterminated string"):
@@ -151,6 +154,9 @@ def _check_textures(doc: dict, binary: bytes | None, base: Path, shown: str) -> 
 
 
 def _check_gltf(doc: dict, base: Path, shown: str, facts: FileFacts, binary: bytes | None = None) -> None:
+    from lighthouse.scene.gltf_shapes import check_shapes
+
+    check_shapes(doc, shown, binary)  # every field below is then of the schema's type and in range
     _check_textures(doc, binary, base, shown)
     for kind, items in (("buffer", doc.get("buffers") or []), ("texture", doc.get("images") or [])):
         for item in items:
@@ -237,7 +243,10 @@ def check_mesh_file(path: Path, shown: str) -> FileFacts:
         doc = _json(path.read_text(encoding="utf-8", errors="replace"), shown)
         _check_gltf(doc, path.parent, shown, facts)
     elif suffix == ".obj":
+        check_obj_cost(path, shown)
         _check_obj(path, shown, facts)
+    elif suffix == ".ply":
+        check_ply(path, shown)
     elif suffix == ".stl":
         _check_stl(path.read_bytes(), shown)
     return facts
