@@ -42,6 +42,22 @@ def _overrides(set: Mapping[str, Any] | Sequence[str] | None, size) -> list[str]
     return out
 
 
+def _folders(allow_read) -> tuple[Path, ...]:
+    """``allow_read=`` as folders: each an existing folder (an error names the one that is not)."""
+    if isinstance(allow_read, (str, Path)):
+        allow_read = [allow_read]
+    out = []
+    for folder in allow_read:
+        try:
+            ok = Path(folder).is_dir()
+        except (OSError, TypeError, ValueError):
+            ok = False
+        if not ok:
+            raise SceneError(f"allow_read: {str(folder)[:80]!r} is not an existing folder")
+        out.append(Path(folder))
+    return tuple(out)
+
+
 def _mark_written(data, src, path: tuple) -> None:
     """Every key a dict gives marked as written (as a file's marks do, without a line): the rules
     that ask what a scene wrote (a mesh file's material under the object's) read them."""
@@ -179,12 +195,14 @@ def _settings(resolved) -> dict:
 
 class Session:
     """Renders many scenes warm: one context, one program cache and one mesh cache. Use it as a
-    context manager (or call ``close``) to free the context."""
+    context manager (or call ``close``) to free the context. ``allow_read``: folders its scenes
+    may read files from beyond their own folder and the working directory (every call's
+    ``allow_read=`` adds to them; see the README's file-access policy)."""
 
-    def __init__(self, backend: str | None = None) -> None:
+    def __init__(self, backend: str | None = None, *, allow_read: Sequence[str | Path] = ()) -> None:
         from lighthouse.render.session import Session as _Session
 
-        self._session = _Session(backend)
+        self._session = _Session(backend, allow_read=_folders(allow_read))
 
     def render(
         self,
@@ -195,20 +213,27 @@ class Session:
         base_dir: str | Path | None = None,
         frame=None,
         time=None,
+        allow_read: Sequence[str | Path] = (),
     ) -> Image:
         """Render ``scene`` (a path, a YAML string or a dict) with ``set`` overrides (a mapping of key
         paths to values, or "key=value" strings) and ``size`` (width, height); ``frame`` or ``time``:
-        that frame of its animation (``load``)."""
-        resolved = self._resolve(scene, set, size, base_dir, frame, time)
+        that frame of its animation (``load``); ``allow_read``: more folders it may read."""
+        resolved = self._resolve(scene, set, size, base_dir, frame, time, allow_read)
         image = self._session.render(resolved)  # as render's: the same floats the PNG encodes
         settings = _settings(resolved)
         return Image(np.ascontiguousarray(image), settings, resolved, self)
 
-    def _resolve(self, scene: SceneLike, set, size, base_dir, frame=None, time=None):
+    def _resolve(self, scene: SceneLike, set, size, base_dir, frame=None, time=None, allow_read=()):
         from lighthouse.scene.resolve import resolve
 
         file = load(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
-        return resolve(file, self._session.resources)
+        res = self._session.resources
+        kept = res.allow
+        res.allow = kept + _folders(allow_read)  # this call's folders, for this call alone
+        try:
+            return resolve(file, res)
+        finally:
+            res.allow = kept
 
     def _encode(self, array: np.ndarray, encoding: str, alpha: bool) -> np.ndarray:
         """``array`` encoded to 8 bits by the GPU pass the PNG output uses: the same bytes."""
@@ -232,12 +257,13 @@ class Session:
         base_dir: str | Path | None = None,
         frame=None,
         time=None,
+        allow_read: Sequence[str | Path] = (),
     ) -> Image:
         """The exact NumPy reference of ``scene`` (lighthouse.reference) at ``frame`` or ``time``:
         what every render is measured against; ``coverage`` is its object mask."""
         from lighthouse.reference_scene import reference_image
 
-        resolved = self._resolve(scene, set, size, base_dir, frame, time)
+        resolved = self._resolve(scene, set, size, base_dir, frame, time, allow_read)
         ref = reference_image(resolved)
         image = Image(
             np.ascontiguousarray(ref.rgba, np.float32),
@@ -350,18 +376,36 @@ def _session() -> Session:
 
 
 def render(
-    scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None, frame=None, time=None
+    scene: SceneLike,
+    *,
+    set=None,
+    size=None,
+    base_dir: str | Path | None = None,
+    frame=None,
+    time=None,
+    allow_read: Sequence[str | Path] = (),
 ) -> Image:
     """Render ``scene`` (a path, a YAML string or a dict) in this process's warm session, at
     ``frame`` or ``time`` of its animation; see ``Session.render``."""
-    return _session().render(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
+    return _session().render(
+        scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time, allow_read=allow_read
+    )
 
 
 def reference(
-    scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None, frame=None, time=None
+    scene: SceneLike,
+    *,
+    set=None,
+    size=None,
+    base_dir: str | Path | None = None,
+    frame=None,
+    time=None,
+    allow_read: Sequence[str | Path] = (),
 ) -> Image:
     """The exact reference of ``scene``; see ``Session.reference``."""
-    return _session().reference(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
+    return _session().reference(
+        scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time, allow_read=allow_read
+    )
 
 
 __all__ = [

@@ -18,6 +18,8 @@ from lighthouse.errors import SceneError
 
 MAX_SCENE_BYTES = 16 * 2**20  # a scene file; real ones are a few KiB
 MAX_MESH_FILE_BYTES = 2**30  # a mesh file (1 GiB); what it names beside it is read by its loader
+# A GLSL file (a custom model, an include): real ones are a few KiB; the compiler holds it whole.
+MAX_GLSL_BYTES = 2**20
 MAX_YAML_DEPTH = 64  # nested mappings and lists; the model itself nests under 10 deep
 MAX_YAML_NODES = 100_000  # values (keys too) after expanding aliases: bounds alias bombs, huge lists
 MAX_YAML_ALIASES = 10_000  # *alias references in one document

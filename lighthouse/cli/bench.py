@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import jobs_option, progress
+from lighthouse.cli.options import allow_read_option, jobs_option, progress
 from lighthouse.errors import SceneError
 
 
@@ -29,6 +29,7 @@ def _bar(items, label: str):
 
 
 @click.command("bench")
+@allow_read_option
 @click.argument("scenes", nargs=-1, type=click.Path(path_type=Path, dir_okay=False))
 @click.option(
     "-o",

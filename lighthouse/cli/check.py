@@ -9,11 +9,12 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import set_option
+from lighthouse.cli.options import allow_read_option, set_option
 from lighthouse.errors import RenderError, SceneError
 
 
 @click.command("check")
+@allow_read_option
 @click.argument("scene", type=click.Path(path_type=Path, dir_okay=False))
 @click.option(
     "--spaces",

@@ -9,12 +9,13 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import jobs_option, progress, set_option
+from lighthouse.cli.options import allow_read_option, jobs_option, progress, set_option
 from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES, format_of_suffix
 
 
 @click.command("compare")
+@allow_read_option
 @click.argument("inputs", nargs=-1, required=True, type=click.Path(path_type=Path, dir_okay=False))
 @click.option(
     "--vary",

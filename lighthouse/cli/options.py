@@ -25,6 +25,31 @@ glsl_option = click.option(
 )
 
 
+def _allow_read(ctx: click.Context, param: click.Parameter, folders: tuple[Path, ...]) -> None:
+    """Each folder added to LIGHTHOUSE_ALLOW_READ of this process: the one setting every Session
+    reads (lighthouse/scene/access.py), so worker processes (--jobs) inherit it and a Dask batch
+    sends it with each task, without each command handing it down."""
+    import os
+
+    from lighthouse.scene.access import ENV
+
+    if folders:
+        given = [p for p in os.environ.get(ENV, "").split(os.pathsep) if p]
+        os.environ[ENV] = os.pathsep.join([*given, *(str(f.resolve()) for f in folders)])
+
+
+allow_read_option = click.option(
+    "--allow-read",
+    type=click.Path(path_type=Path, file_okay=False, exists=True),
+    multiple=True,
+    expose_value=False,
+    callback=_allow_read,
+    metavar="DIR",
+    help="A folder the scene may read files from beyond its own folder and the working directory "
+    "(repeatable; env LIGHTHOUSE_ALLOW_READ, a path list). Scenes read nothing else.",
+)
+
+
 @contextmanager
 def progress(items, label: str, show=None):
     """Iterate ``items`` with a progress bar on stderr when it is a terminal and there is more than

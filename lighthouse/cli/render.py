@@ -12,7 +12,7 @@ import click
 
 from lighthouse.cli import sequence
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import glsl_option, progress, set_option
+from lighthouse.cli.options import allow_read_option, glsl_option, progress, set_option
 from lighthouse.cli.sequence import sequence_options
 from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES
@@ -42,6 +42,7 @@ def default_jobs(scenes: int) -> int:
 
 
 @click.command("render")
+@allow_read_option
 @click.argument("scenes", nargs=-1, required=True, type=click.Path(path_type=Path, dir_okay=False))
 @click.option(
     "-o",

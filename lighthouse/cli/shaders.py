@@ -7,10 +7,11 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import glsl_option, set_option
+from lighthouse.cli.options import allow_read_option, glsl_option, set_option
 
 
 @click.command("shaders")
+@allow_read_option
 @click.argument("scene", type=click.Path(path_type=Path, dir_okay=False))
 @set_option
 @glsl_option
@@ -21,7 +22,7 @@ from lighthouse.cli.options import glsl_option, set_option
 def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None, only_list: bool) -> None:
     """Print the assembled vertex and fragment sources of each distinct program SCENE compiles."""
     from lighthouse.scene import load_scene, resolve
-    from lighthouse.shaders import assemble, scene_glsl_dir, scene_programs, search_path
+    from lighthouse.shaders import assemble, scene_programs, search_path
 
     resolved = resolve(load_scene(scene, sets))
     for number, (name, stages, defines, users, model) in enumerate(scene_programs(resolved), start=1):
@@ -30,7 +31,7 @@ def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None,
         if only_list:
             continue
         for stage in stages:
-            folder = glsl_dir or scene_glsl_dir(resolved.file)  # checked like a render's roots
+            folder = glsl_dir or resolved.glsl_dir  # checked like a render's roots
             src = assemble(stage, defines, search_path(folder), model)
             click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
             click.echo(src.source)

@@ -8,10 +8,11 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import glsl_option, set_option
+from lighthouse.cli.options import allow_read_option, glsl_option, set_option
 
 
 @click.command("watch")
+@allow_read_option
 @click.argument("scene", type=click.Path(path_type=Path, dir_okay=False))
 @click.option(
     "-o",

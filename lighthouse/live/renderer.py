@@ -62,13 +62,7 @@ class LiveRenderer:
             return self.glsl_dir
         if self.scene is None:
             return None
-        from lighthouse.errors import SceneError
-        from lighthouse.shaders import scene_glsl_dir  # the one rule, as a render uses it
-
-        try:
-            return scene_glsl_dir(self.scene.file)
-        except SceneError:
-            return None  # the render reports it; nothing to watch there
+        return self.scene.glsl_dir  # resolved by the one rule, as a render uses it
 
     def glsl_dirs(self) -> set[Path]:
         user = self.user_glsl()

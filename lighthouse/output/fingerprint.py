@@ -49,12 +49,12 @@ def scene_hash(scene, search=None) -> str:
     import msgspec
 
     from lighthouse import __version__
-    from lighthouse.shaders import scene_glsl_dir, scene_programs, search_path
+    from lighthouse.shaders import scene_programs, search_path
 
     h = hashlib.sha256()
     h.update(__version__.encode())
     h.update(msgspec.json.encode(scene.file.scene, order="sorted"))
-    roots = search if search is not None else search_path(scene_glsl_dir(scene.file))
+    roots = search if search is not None else search_path(scene.glsl_dir)
     for _, stages, defines, _, model in scene_programs(scene):
         for stage in stages:
             h.update(_source_digest(stage, defines, roots, model))

@@ -27,6 +27,7 @@ from pathlib import Path
 
 from lighthouse.errors import RenderError, SceneError
 from lighthouse.render.batch import Outcome, work
+from lighthouse.scene.access import env_roots
 
 try:
     from distributed import WorkerPlugin
@@ -92,11 +93,14 @@ class SessionPlugin(WorkerPlugin):
         if self.session is None:
             self.session = Session(self.backend, self.search)
 
-    def run(self, tasks: list[tuple], cwd: str) -> list[Outcome]:
-        return [self.thread.submit(self._run, task, cwd).result() for task in tasks]
+    def run(self, tasks: list[tuple], cwd: str, allow: tuple[str, ...] = ()) -> list[Outcome]:
+        return [self.thread.submit(self._run, task, cwd, allow).result() for task in tasks]
 
-    def _run(self, task: tuple, cwd: str) -> Outcome:
+    def _run(self, task: tuple, cwd: str, allow: tuple[str, ...] = ()) -> Outcome:
         self._start()
+        # The client's --allow-read folders, for its scenes alone (the plugin outlives batches); the
+        # worker's own LIGHTHOUSE_ALLOW_READ adds to them (lighthouse/scene/access.py).
+        self.session.resources.allow = tuple(Path(p) for p in allow)
         try:
             os.chdir(cwd)  # the scene's relative paths, as the client's command line gave them
         except OSError as exc:
@@ -115,11 +119,11 @@ class SessionPlugin(WorkerPlugin):
             self.thread.shutdown(wait=True)
 
 
-def render_on_worker(name: str, tasks: list[tuple], cwd: str) -> list[Outcome]:
+def render_on_worker(name: str, tasks: list[tuple], cwd: str, allow: tuple[str, ...] = ()) -> list[Outcome]:
     """The task a few scenes are: run by this worker's SessionPlugin (``name``)."""
     from distributed import get_worker
 
-    return get_worker().plugins[name].run(tasks, cwd)
+    return get_worker().plugins[name].run(tasks, cwd, allow)
 
 
 def chunk_size(scenes: int, workers: int) -> int:
@@ -157,13 +161,14 @@ def run_on_cluster(
     window = max(4, 2 * workers)  # tasks in flight: enough queued that no worker waits
     size = chunk_size(len(tasks), workers)
     cwd = os.getcwd()
+    allow = tuple(str(p) for p in env_roots())  # --allow-read: the folders these scenes may read
     numbered = [(index, *task, traceback) for index, task in enumerate(tasks)]
     chunks = iter([numbered[i : i + size] for i in range(0, len(numbered), size)])
     pending: deque = deque()  # (its tasks, its future), in the batch's order
     retried: set[int] = set()  # scenes of a task whose workers died, sent again one by one
 
     def submit(chunk: list[tuple]) -> None:
-        pending.append((chunk, client.submit(render_on_worker, name, chunk, cwd, pure=False)))
+        pending.append((chunk, client.submit(render_on_worker, name, chunk, cwd, allow, pure=False)))
 
     try:
         while True:
@@ -178,7 +183,7 @@ def run_on_cluster(
                 pending.popleft()
                 for task in reversed(chunk):
                     pending.appendleft(
-                        ([task], client.submit(render_on_worker, name, [task], cwd, pure=False))
+                        ([task], client.submit(render_on_worker, name, [task], cwd, allow, pure=False))
                     )
                 continue
             pending.popleft()

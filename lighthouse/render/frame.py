@@ -109,12 +109,12 @@ class Frame:
             )
 
     def _use_roots(self, scene: ResolvedScene) -> None:
-        from lighthouse.shaders import scene_glsl_dir, search_path
+        from lighthouse.shaders import search_path
 
         if self.search is not None or scene.file.scene.shaders is None:  # --glsl wins over shaders:
             self.programs.search = self.search
             return
-        self.programs.search = search_path(scene_glsl_dir(scene.file))
+        self.programs.search = search_path(scene.glsl_dir)
 
     def check_uniforms(self, scene: ResolvedScene) -> None:
         """The scene's uniforms: against the user GLSL of its programs (render/user_uniforms.py),

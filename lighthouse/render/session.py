@@ -13,10 +13,18 @@ from lighthouse.scene.resolve import Resources
 
 
 class Session:
-    def __init__(self, backend: str | None = None, search: tuple[Path, ...] | None = None) -> None:
+    """``search``: the GLSL roots (a --glsl folder over the built-in glsl/), None for the built-in
+    alone; ``allow_read``: folders its scenes may read beyond their own and the working directory
+    (lighthouse/scene/access.py)."""
+
+    def __init__(
+        self, backend: str | None = None, search: tuple[Path, ...] | None = None, allow_read=()
+    ) -> None:
+        from lighthouse.shaders import builtin_glsl_dir
+
         self.backend = backend
         self.search = search
-        self.resources = Resources()
+        self.resources = Resources(allow_read, search or (builtin_glsl_dir(),))
         self._gpu: GpuContext | None = None
         self._frame: Frame | None = None
 

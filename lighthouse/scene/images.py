@@ -9,6 +9,7 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.meshes import shown
 
 
@@ -60,12 +61,13 @@ class ImageCache:
         self._images: dict[tuple[str, int | None], np.ndarray] = {}
         self.read = read if read is not None else set()  # every file asked for, found or not (watch)
 
-    def get(self, name: str, base: Path) -> np.ndarray:
+    def get(self, name: str, access: ReadAccess, what: str = "image") -> np.ndarray:
+        """The image ``name`` names, read only under ``access`` (lighthouse/scene/access.py)."""
+        path = access.path(name, what)  # before anything looks at the file
         try:
-            path = (base / name).resolve()
             stamp = path.stat().st_mtime_ns
-        except (OSError, RuntimeError, ValueError):  # RuntimeError: a symlink loop (Python < 3.13)
-            path, stamp = base / name, None
+        except (OSError, ValueError):
+            stamp = None
         self.read.add(path)
         key = (str(path), stamp)
         if key not in self._images:

@@ -16,6 +16,7 @@ from urllib.parse import unquote
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.mesh_headers import check_obj_cost, check_ply
 
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
@@ -108,8 +109,9 @@ def _gltf_material(m: dict, doc: dict) -> GltfMaterial:
     return GltfMaterial(None if factor is None else tuple(float(c) for c in factor[:3]), wrap, tuple(unused))
 
 
-def _image_bytes(item: dict, doc: dict, binary: bytes | None, base: Path) -> bytes | None:
-    """A glTF image's encoded bytes: from the GLB's binary chunk, a data: URI, or a file beside it."""
+def _image_bytes(item: dict, doc: dict, binary: bytes | None, beside: dict[str, Path]) -> bytes | None:
+    """A glTF image's encoded bytes (its header, for a file): from the GLB's binary chunk, a data:
+    URI, or a file beside it (``beside``: each URI's file, already held to the access policy)."""
     if "bufferView" in item and binary is not None:
         views = doc.get("bufferViews") or []
         view = views[item["bufferView"]] if 0 <= item["bufferView"] < len(views) else {}
@@ -124,11 +126,14 @@ def _image_bytes(item: dict, doc: dict, binary: bytes | None, base: Path) -> byt
             return base64.b64decode(uri.split(",", 1)[1], validate=False)
         except (binascii.Error, ValueError):
             return None
-    path = base / unquote(uri) if uri else None
-    return path.read_bytes()[:65536] if path is not None and path.is_file() else None  # the header
+    path = beside.get(uri)
+    if path is None:
+        return None
+    with open(path, "rb") as f:
+        return f.read(65536)  # the header is enough to tell its size
 
 
-def _check_textures(doc: dict, binary: bytes | None, base: Path, shown: str) -> None:
+def _check_textures(doc: dict, binary: bytes | None, beside: dict[str, Path], shown: str) -> None:
     """Each texture's size from its header, against the pixel budget, before anything decodes it
     (trimesh decodes every image of the file while loading)."""
     import io
@@ -136,7 +141,7 @@ def _check_textures(doc: dict, binary: bytes | None, base: Path, shown: str) -> 
     from PIL import Image, UnidentifiedImageError
 
     for k, item in enumerate(doc.get("images") or []):
-        data = _image_bytes(item, doc, binary, base)
+        data = _image_bytes(item, doc, binary, beside)
         if not data:
             continue
         try:
@@ -153,26 +158,33 @@ def _check_textures(doc: dict, binary: bytes | None, base: Path, shown: str) -> 
             raise SceneError(f"mesh file {shown}: its texture '{limits.cut(name)}' is {problem}")
 
 
-def _check_gltf(doc: dict, base: Path, shown: str, facts: FileFacts, binary: bytes | None = None) -> None:
+def _check_gltf(
+    doc: dict, access: ReadAccess, shown: str, facts: FileFacts, binary: bytes | None = None
+) -> None:
     from lighthouse.scene.gltf_shapes import check_shapes
 
     check_shapes(doc, shown, binary)  # every field below is then of the schema's type and in range
-    _check_textures(doc, binary, base, shown)
+    beside: dict[str, Path] = {}
     for kind, items in (("buffer", doc.get("buffers") or []), ("texture", doc.get("images") or [])):
         for item in items:
             uri = item.get("uri")
             if uri is None or uri.startswith("data:"):
                 continue  # in the GLB's binary chunk, or embedded
-            path = base / unquote(uri)
+            # The policy first: a file outside the roots is not looked at, so no fact about it is told.
+            path = access.path(unquote(uri), f"mesh file {shown}: its {kind}")
             if not path.is_file():
                 raise SceneError(f"mesh file {shown}: the {kind} '{unquote(uri)}' it names is missing")
+            size = limits.check_regular_file(
+                path, f"the {kind} of mesh file {shown}", limits.MAX_MESH_FILE_BYTES
+            )
             facts.files.append(path)
+            beside[uri] = path
             want = item.get("byteLength", 0)
-            if kind == "buffer" and path.stat().st_size < want:
+            if kind == "buffer" and size < want:
                 raise SceneError(
-                    f"mesh file {shown}: its buffer '{unquote(uri)}' is truncated: "
-                    f"{path.stat().st_size} of its {want} bytes"
+                    f"mesh file {shown}: its buffer '{unquote(uri)}' is truncated: {size} of its {want} bytes"
                 )
+    _check_textures(doc, binary, beside, shown)
     for m in doc.get("materials") or []:
         if "name" in m:
             facts.materials[m["name"]] = _gltf_material(m, doc)
@@ -190,20 +202,33 @@ def _obj_names(line: str, keyword: str) -> list[str]:
     return [rest] if rest else []
 
 
-def _check_obj(path: Path, shown: str, facts: FileFacts) -> None:
+def _beside(access: ReadAccess, name: str, what: str) -> Path | None:
+    """The file an OBJ or MTL names, held to the access policy, or None where none is there."""
+    path = access.path(name, what)
+    try:
+        return path if path.is_file() else None
+    except (OSError, ValueError):
+        return None
+
+
+def _check_obj(path: Path, shown: str, facts: FileFacts, access: ReadAccess) -> None:
     text = path.read_text(encoding="utf-8", errors="replace")
     for line in text.splitlines():
         if not line.startswith("mtllib"):
             continue
         names = _obj_names(line, "mtllib")
         pieces = names[0].split() if names else []
-        here = [(path.parent / n).is_file() for n in pieces]
-        if names and not (path.parent / names[0]).is_file() and any(here):
+        what = f"mesh file {shown}: its material library"
+        several = names and len(pieces) > 1 and _beside(access, names[0], what) is None
+        if several and any(_beside(access, n, what) for n in pieces):
             names = pieces  # several libraries on one line (else one name with spaces)
         for name in names:
-            lib = path.parent / name
-            if not lib.is_file():
+            lib = _beside(access, name, what)
+            if lib is None:
                 raise SceneError(f"mesh file {shown}: the material library '{name}' it names is missing")
+            limits.check_regular_file(
+                lib, f"the material library of mesh file {shown}", limits.MAX_MESH_FILE_BYTES
+            )
             facts.files.append(lib)
             material = ""
             for mline in lib.read_text(encoding="utf-8", errors="replace").splitlines():
@@ -211,8 +236,10 @@ def _check_obj(path: Path, shown: str, facts: FileFacts) -> None:
                     material = mline.strip()[len("newmtl") :].strip()
                 if mline.strip().startswith("map_Kd"):
                     for tex in _obj_names(mline.strip(), "map_Kd"):
-                        tpath = lib.parent / tex.replace("\\", "/")
-                        if not tpath.is_file():
+                        tpath = _beside(
+                            access.at(lib.parent), tex.replace("\\", "/"), f"mesh file {shown}: its texture"
+                        )
+                        if tpath is None:
                             raise SceneError(
                                 f"mesh file {shown}: the texture '{tex}' (map_Kd in {name}) is missing"
                             )
@@ -231,20 +258,22 @@ def _check_stl(data: bytes, shown: str) -> None:
         raise _truncated(shown, len(data), 84 + 50 * count)
 
 
-def check_mesh_file(path: Path, shown: str) -> FileFacts:
-    """Raise SceneError (without location) for what would make trimesh fail or drop data silently."""
+def check_mesh_file(path: Path, shown: str, access: ReadAccess) -> FileFacts:
+    """Raise SceneError (without location) for what would make trimesh fail or drop data silently;
+    every file it names is held to ``access`` (relative to the mesh file's folder)."""
     facts = FileFacts(shown)
+    access = access.at(path.parent)
     suffix = path.suffix.lower()
     if suffix == ".glb":
         data = path.read_bytes()
         doc = _glb_json(data, shown)
-        _check_gltf(doc, path.parent, shown, facts, _glb_binary(data))
+        _check_gltf(doc, access, shown, facts, _glb_binary(data))
     elif suffix == ".gltf":
         doc = _json(path.read_text(encoding="utf-8", errors="replace"), shown)
-        _check_gltf(doc, path.parent, shown, facts)
+        _check_gltf(doc, access, shown, facts)
     elif suffix == ".obj":
         check_obj_cost(path, shown)
-        _check_obj(path, shown, facts)
+        _check_obj(path, shown, facts, access)
     elif suffix == ".ply":
         check_ply(path, shown)
     elif suffix == ".stl":

@@ -18,6 +18,7 @@ import numpy as np
 
 from lighthouse.errors import SceneError
 from lighthouse.output.encode import srgb_to_linear
+from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.geometry import MeshData, face_normals, is_closed, normalize_rows
 from lighthouse.scene.mesh_checks import FileFacts, check_mesh_file
 
@@ -167,19 +168,22 @@ def _named(found: list[tuple[str, FilePart]], order: list[str], path: Path, gltf
     return out
 
 
-def load_mesh_file(path: Path, shown: str) -> MeshFile:
-    """Read a mesh file's parts; raises SceneError (without location) on failure."""
+def load_mesh_file(path: Path, shown: str, access: ReadAccess) -> MeshFile:
+    """Read a mesh file's parts, and what it names only under ``access``; raises SceneError
+    (without location) on failure."""
     from lighthouse import limits
 
     limits.check_regular_file(path, "mesh file", limits.MAX_MESH_FILE_BYTES)
-    facts = check_mesh_file(path, shown)
+    facts = check_mesh_file(path, shown, access)
     import trimesh  # heavy (about 0.4 s): only scenes with mesh files pay for it
+
+    from lighthouse.scene.mesh_resolver import PolicyResolver
 
     gltf = path.suffix.lower() in (".glb", ".gltf")
     fmt = path.suffix[1:].upper()
     with _quiet():
         try:
-            scene = trimesh.load_scene(str(path), process=False)
+            scene = trimesh.load_scene(str(path), process=False, resolver=PolicyResolver(path, access))
         except Exception:  # trimesh raises many types for unreadable files; none of it is for the user
             raise SceneError(
                 f"mesh file {shown} is not a readable {fmt} file (truncated or corrupt)"

@@ -12,6 +12,7 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.geometry import MeshData, creased_normals, face_normals
 from lighthouse.scene.mesh_files import MeshFile, load_mesh_file
 from lighthouse.scene.primitives import PRIMITIVES
@@ -85,13 +86,14 @@ class MeshCache:
         self._sidecars: dict[Path, tuple[Path, ...]] = {}  # each file's files read, as last loaded
         self.read = read if read is not None else set()  # every file asked for, found or not (watch)
 
-    def file(self, name: str, base: Path, normals: str = "auto", crease: float = 30.0) -> MeshFile:
-        """A mesh file's parts with the shading normals ``normals:`` asks for."""
+    def file(self, name: str, access: ReadAccess, normals: str = "auto", crease: float = 30.0) -> MeshFile:
+        """A mesh file's parts with the shading normals ``normals:`` asks for; the file and what
+        it names are read only under ``access`` (lighthouse/scene/access.py)."""
+        path = access.path(name, "mesh file")  # before anything looks at the file
         try:
-            path = (base / name).resolve()
             found = path.is_file()
-        except (OSError, RuntimeError, ValueError):  # RuntimeError: a symlink loop (Python < 3.13)
-            path, found = base / name, False
+        except (OSError, ValueError):
+            found = False
         self.read.add(path)  # a missing file too: watch sees it appear
         if not found:
             raise SceneError(f"mesh file not found: {shown(path)}")
@@ -99,7 +101,7 @@ class MeshCache:
         stamp = _stamps(self._sidecars.get(path, (path,)))
         raw_key = ("file", str(path), stamp)
         if raw_key not in self._files:
-            loaded = load_mesh_file(path, shown(path))
+            loaded = load_mesh_file(path, shown(path), access)
             # One version per file: an edited file replaces its old parts (long watch runs).
             for old in [k for k in self._files if k[1] == raw_key[1]]:
                 del self._files[old]
@@ -121,10 +123,10 @@ class MeshCache:
             self._files[key] = replace(loaded, parts=parts)
         return self._files[key]
 
-    def get(self, name: str, detail: int | None, base: Path, normals: str = "auto") -> MeshData:
+    def get(self, name: str, detail: int | None, access: ReadAccess, normals: str = "auto") -> MeshData:
         """A primitive; ``normals`` flat or smooth recompute its normals, auto and file keep its own."""
         if is_file_mesh(name):
-            return self.file(name, base, normals).parts[0].mesh
+            return self.file(name, access, normals).parts[0].mesh
         if "." in name.lstrip("."):
             suffix = name[name.rindex(".") :]
             raise SceneError(

@@ -78,7 +78,7 @@ def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMateria
     located SceneError (the mesh key for the file's own, the key that asked for the rest)."""
     obj, src = file.scene.objects[i], file.source
     try:
-        mesh: MeshFile = res.meshes.file(obj.mesh, file.base, obj.normals, obj.crease_angle)
+        mesh: MeshFile = res.meshes.file(obj.mesh, res.access(file), obj.normals, obj.crease_angle)
     except NormalsError as exc:
         raise src.error(("objects", i, "normals"), str(exc)) from None
     except SceneError as exc:
@@ -101,7 +101,7 @@ def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMateria
                 whose = f"its mesh '{obj.mesh}'" if len(names) == 1 else f"part '{part.name}' of '{obj.mesh}'"
                 raise src.error(where, f"{name}: {whose} has no UVs to sample an albedo map with")
             try:
-                image = res.images.get(pm.material.albedo_map, file.base)
+                image = res.images.get(pm.material.albedo_map, res.access(file))
             except SceneError as exc:
                 raise src.error(where, str(exc)) from None
         out.append((part, pm, image))

@@ -3,6 +3,7 @@ parent hierarchy (forward kinematics), camera framed and lights placed in world 
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -13,7 +14,9 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.errors import SceneError
 from lighthouse.scene import framing
-from lighthouse.scene.custom_model import ModelFile, model_file
+from lighthouse.scene.access import ENV as ACCESS_ENV
+from lighthouse.scene.access import ReadAccess
+from lighthouse.scene.custom_model import ModelFile, model_file, shaders_folder
 from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.images import ImageCache
 from lighthouse.scene.load import SceneFile
@@ -68,10 +71,21 @@ class Resources:
     resolve asked them for (mesh files and what they bring in, images; missing ones too): what
     the caches read is what a scene depends on, so watch watches exactly that."""
 
-    def __init__(self) -> None:
+    def __init__(self, allow=(), glsl=()) -> None:
         self.read: set[Path] = set()
         self.meshes = MeshCache(self.read)
         self.images = ImageCache(self.read)
+        self.allow = tuple(allow)  # folders a scene may read beyond its own and the working directory
+        self.glsl = tuple(glsl)  # GLSL roots (a --glsl folder, the built-in glsl/): GLSL may come from them
+        self._access: tuple[tuple, ReadAccess] | None = None
+
+    def access(self, file: SceneFile) -> ReadAccess:
+        """Where ``file`` may read (lighthouse/scene/access.py): its folder, the working directory
+        and the allowed folders, worked out once per scene and directory."""
+        key = (str(file.path), os.getcwd(), self.allow, self.glsl, os.environ.get(ACCESS_ENV))
+        if self._access is None or self._access[0] != key:
+            self._access = (key, ReadAccess.for_scene(file.path, self.allow, self.glsl))
+        return self._access[1]
 
 
 @dataclass(frozen=True, eq=False)
@@ -112,6 +126,7 @@ class ResolvedScene:
     files: frozenset = frozenset()  # every file resolving it read (Resources.read)
     time: float = 0.0
     frame: int = 0
+    glsl_dir: Path | None = None  # the scene's shaders: folder, resolved (lighthouse/scene/custom_model.py)
 
     @property
     def render(self) -> Render:
@@ -237,7 +252,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
                 src, ("objects", i, "shading", "ramp", "image"), ("shading", "ramp", "image")
             )
             try:
-                strip = res.images.get(obj.shading.ramp.image, file.base)
+                strip = res.images.get(obj.shading.ramp.image, res.access(file))
             except SceneError as exc:
                 raise src.error(where, str(exc)) from None
         ramp = ramp_table(obj.shading.ramp, strip)
@@ -275,7 +290,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
         # detail: auto needs the view, which needs the meshes' bounds: the default detail stands in
         # (a primitive's bounds do not depend on its detail) until _auto_details picks.
         detail = None if obj.detail == "auto" else obj.detail
-        mesh = res.meshes.get(obj.mesh, detail, file.base, obj.normals)
+        mesh = res.meshes.get(obj.mesh, detail, res.access(file), obj.normals)
     except SceneError as exc:
         raise src.error(("objects", i, "mesh" if "detail" not in str(exc) else "detail"), str(exc)) from None
     albedo = None
@@ -284,7 +299,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
         if mesh.uvs is None:
             raise src.error(where, f"{name}: its mesh '{obj.mesh}' has no UVs to sample an albedo map with")
         try:
-            albedo = res.images.get(obj.material.albedo_map, file.base)
+            albedo = res.images.get(obj.material.albedo_map, res.access(file))
         except SceneError as exc:
             raise src.error(where, str(exc)) from None
     return [
@@ -303,7 +318,9 @@ def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Nod
     choice = choose(obj.mesh, obj.shading.precision, exponent, radius, obj.auto_tolerance)
     if choice is None:
         return replace(node, auto=None)  # no table for this mesh: its default detail, and explain says so
-    return replace(node, mesh=res.meshes.get(obj.mesh, choice.detail, file.base, obj.normals), auto=choice)
+    return replace(
+        node, mesh=res.meshes.get(obj.mesh, choice.detail, res.access(file), obj.normals), auto=choice
+    )
 
 
 def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScene:
@@ -348,6 +365,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     warnings += invisible_outlines(scene, src, nodes)
     post = scene.outline if scene.outline is not None and scene.outline.method in POST_OUTLINES else None
     scene_uniforms = given_uniforms(file, None, res)
+    glsl_dir = shaders_folder(file, res)
     return ResolvedScene(
         file,
         tuple(nodes),
@@ -359,6 +377,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         files=frozenset(res.read),
         time=file.time,
         frame=file.frame,
+        glsl_dir=glsl_dir,
     )
 
 

@@ -93,7 +93,7 @@ def given_uniforms(file, i: int | None, res) -> tuple[GivenUniform, ...]:
             image = None
             if isinstance(value, str):
                 try:
-                    image = res.images.get(value, file.base)
+                    image = res.images.get(value, res.access(file))
                 except SceneError as exc:
                     raise file.source.error(path + (name,), str(exc)) from None
             shown = tuple(value) if isinstance(value, list) else value

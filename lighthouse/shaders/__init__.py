@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from lighthouse.shaders.assemble import Assembled, assemble, builtin_glsl_dir, shown_name
+from lighthouse.shaders.assemble import Assembled, assemble, builtin_glsl_dir
 from lighthouse.shaders.features import Features, program_features
 
 FORWARD_STAGES = ("forward.vert", "forward.frag")
@@ -49,30 +49,6 @@ def search_path(user_dir=None) -> tuple:
     return ((Path(user_dir).resolve(),) if user_dir else ()) + (builtin_glsl_dir(),)
 
 
-def scene_glsl_dir(file) -> Path | None:
-    """A scene's ``shaders:`` folder (resolved, relative to the scene), or None where it names none;
-    a located error at the key where it is not an existing folder, or is a file system's root
-    (every file would be inside the include sandbox)."""
-    name = file.scene.shaders
-    if name is None:
-        return None
-    shown = shown_name(name)
-    try:
-        folder = (file.base / name).resolve()
-        is_dir = folder.is_dir()
-    except (OSError, ValueError, RuntimeError) as exc:  # a NUL, a name too long, a symlink loop
-        why = exc.strerror if isinstance(exc, OSError) else str(exc).split(" from ")[0]
-        raise file.source.error(("shaders",), f"{shown!r} cannot be used as a folder: {why}") from None
-    if not is_dir:
-        what = "is not a folder" if folder.exists() else "does not exist"
-        raise file.source.error(("shaders",), f"{shown!r} {what} (resolved to {shown_name(str(folder))})")
-    if folder == folder.parent:
-        raise file.source.error(
-            ("shaders",), f"{shown!r} is the file system's root; name the folder of the GLSL files"
-        )
-    return folder
-
-
 __all__ = [
     "FORWARD_STAGES",
     "GEOMETRY_STAGES",
@@ -83,7 +59,6 @@ __all__ = [
     "assemble",
     "builtin_glsl_dir",
     "program_features",
-    "scene_glsl_dir",
     "scene_programs",
     "search_path",
 ]

@@ -18,7 +18,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from lighthouse.errors import ShaderError
+from lighthouse import limits
+from lighthouse.errors import SceneError, ShaderError
 
 VERSION = "#version 330 core"
 # Mesa ignores the source-string number of ``#line`` in its messages, so the file is encoded in
@@ -164,8 +165,13 @@ def assemble(
             return  # each file once, like an include guard
         files.append(path)
         file_id = len(files) - 1
-        try:
+        try:  # a regular file within the GLSL bound, checked before it is opened (a FIFO blocks)
+            limits.check_regular_file(path, "GLSL file", limits.MAX_GLSL_BYTES)
             lines = path.read_text(encoding="utf-8").splitlines()
+        except SceneError as exc:
+            raise ShaderError(
+                f"{where}: {str(exc).replace(str(path), display_path(path, shown_roots))}"
+            ) from None
         except (OSError, UnicodeDecodeError) as exc:
             raise ShaderError(f"{where}: cannot read {display_path(path, shown_roots)}: {exc}") from None
         out.append(line_directive(file_id, 1))

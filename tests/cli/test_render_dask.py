@@ -75,6 +75,28 @@ def test_relative_paths_and_failures_as_a_local_batch_reports_them(cluster, tmp_
     assert (tmp_path / "out" / "good.png").read_bytes() == (tmp_path / "local.png").read_bytes()
 
 
+def test_a_worker_holds_the_clients_read_policy(cluster, tmp_path):
+    """A scene naming a file outside its folder and the client's working directory is refused on
+    the worker as locally, its contents never printed; the client's --allow-read travels with
+    the tasks (for those scenes alone: the next batch without it is refused again)."""
+    secret = tmp_path / "secret"
+    secret.mkdir()
+    token = "TOKEN-not-to-be-printed"
+    (secret / "s.obj").write_text(f"# {token}\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "thief.yaml").write_text("objects: [{mesh: ../secret/s.obj}]\n")
+    args = ("render", "thief.yaml", "-o", "out/", "--size", "32x32", "--dask", cluster.address)
+    refused = run(*args, cwd=work)
+    assert refused.returncode == 2, refused.stderr
+    assert "is outside the folders this scene may read" in refused.stderr and token not in refused.stderr
+    allowed = run(*args, "--allow-read", str(secret), cwd=work)
+    assert allowed.returncode == 0 and (work / "out" / "thief.png").is_file(), allowed.stderr
+    (work / "out" / "thief.png").unlink()
+    again = run(*args, cwd=work)
+    assert again.returncode == 2 and not (work / "out" / "thief.png").exists(), again.stderr
+
+
 def test_skip_existing_and_explain_on_the_cluster(cluster, tmp_path):
     args = (
         "render",

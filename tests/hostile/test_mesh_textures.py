@@ -59,10 +59,10 @@ def test_an_embedded_texture_past_the_budget_is_refused_from_its_header(tmp_path
     glb(tmp_path / "part.glb", png.read_bytes())
     start = time.perf_counter()
     with pytest.raises(SceneError) as exc:
-        resolve(scene_from_text(f"objects: [{{mesh: '{tmp_path / 'part.glb'}'}}]", "s.yaml"))
+        resolve(scene_from_text("objects: [{mesh: part.glb}]", str(tmp_path / "s.yaml")))
     assert time.perf_counter() - start < 5
     text = str(exc.value)
-    assert text.startswith("s.yaml:1:18: objects[0].mesh: mesh file ") and "its texture 'huge' is" in text, (
+    assert text.startswith(f"{tmp_path / 's.yaml'}:1:18: objects[0].mesh: mesh file ") and "its texture 'huge' is" in text, (
         text
     )
     assert "over the limit" in text and (
@@ -73,10 +73,12 @@ def test_an_embedded_texture_past_the_budget_is_refused_from_its_header(tmp_path
 def test_an_embedded_texture_at_the_budget_passes_the_check(tmp_path):
     """8192 x 8192 exactly is within the budget: the check lets it through (the claimed pixels
     never come, so what fails after is the decoding, worded by the loader path, not the budget)."""
+    from lighthouse.scene.access import ReadAccess
     from lighthouse.scene.mesh_checks import check_mesh_file
 
     side = int(limits.MAX_IMAGE_PIXELS**0.5)
     png = tmp_path / "edge.png"
     png_header(png, side, side)
     glb(tmp_path / "part.glb", png.read_bytes())
-    check_mesh_file(tmp_path / "part.glb", "part.glb")  # no SceneError
+    access = ReadAccess.for_scene(tmp_path / "s.yaml")
+    check_mesh_file(tmp_path / "part.glb", "part.glb", access)  # no SceneError

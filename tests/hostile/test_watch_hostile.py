@@ -14,6 +14,7 @@ from tests.live.watcher import Watcher
 ALIAS_BOMB = "a: &a [1,1,1,1,1,1,1,1,1]\n" + "".join(
     f"{n}: &{n} [{','.join([f'*{p}'] * 9)}]\n" for p, n in zip("abcdefgh", "bcdefghi", strict=True)
 )
+SHADING = "shading: {model: blinn-phong, precision: fragment, space: world}"
 HOSTILE = {
     "nesting": ("x: " + "[" * 1000 + "]" * 1000 + "\n", "invalid YAML: nested deeper than 64 levels"),
     "control character": ("x: \x01\n", "control character #x0001 is not allowed"),
@@ -65,6 +66,35 @@ def test_hostile_files_a_save_names_keep_the_last_image_and_the_watch(watcher):
         watcher.write(watcher.scene, good_text.replace(sphere, replacement))
         error = watcher.wait_line(lambda s: s.startswith(("error: ", "internal error")))
         assert error.startswith("error: s.yaml:") and f" {where}: " in error, (name, error)
+        watcher.wait_line(lambda s: "keeping the last good image" in s)
+        assert watcher.out.read_bytes() == good_png, name
+    watcher.write(watcher.scene, good_text.replace("ka: 0.1", "ka: 0.4"))
+    watcher.rendered("s.yaml")
+    assert watcher.proc.poll() is None
+
+
+def test_hostile_glsl_files_keep_the_last_image_and_the_watch(watcher):
+    """A custom model's file that is a FIFO (it blocked the watch for good), /dev/zero (it grew
+    without end), a file over the GLSL bound, or a file outside the folders the scene may read:
+    each is one located error at shading.glsl, before it is opened; the next good save renders."""
+    from lighthouse import limits
+
+    os.mkfifo(watcher.dir / "pipe.glsl")
+    (watcher.dir / "huge.glsl").write_bytes(b"// " + b"x" * limits.MAX_GLSL_BYTES)
+    good_text, good_png = watcher.scene.read_text(), watcher.out.read_bytes()
+    assert SHADING in good_text
+    cases = {
+        "fifo": ("pipe.glsl", "it is a FIFO, not a regular file"),
+        "device": ("/dev/zero", "is outside the folders this scene may read"),
+        "huge": ("huge.glsl", f"over the limit of {limits.MAX_GLSL_BYTES}"),
+        "outside": ("../secret.glsl", "is outside the folders this scene may read"),
+    }
+    for name, (glsl, fragment) in cases.items():
+        custom = f"shading: {{model: custom, glsl: '{glsl}', precision: fragment, space: world}}"
+        watcher.write(watcher.scene, good_text.replace(SHADING, custom))
+        error = watcher.wait_line(lambda s: s.startswith(("error: ", "internal error")))
+        assert error.startswith("error: s.yaml:") and " shading.glsl: " in error, (name, error)
+        assert fragment in error, (name, error)
         watcher.wait_line(lambda s: "keeping the last good image" in s)
         assert watcher.out.read_bytes() == good_png, name
     watcher.write(watcher.scene, good_text.replace("ka: 0.1", "ka: 0.4"))

@@ -72,7 +72,7 @@ objects: [{{mesh: cube, material: {{color: [0.4, 0.6, 0.8]}}}}]
 shading: {{model: custom, glsl: {f}, space: {space}, precision: {precision}}}
 render: {{size: [64, 64], background: [0, 0, 0, 0]}}
 """
-        image = session.render(resolve(scene_from_text(text)))
+        image = session.render(resolve(scene_from_text(text, str(tmp_path / "s.yaml"))))
         mask = image[..., 3] > 0
         expected = 0.25 * (np.array([1, 0.5, 0.25]) + 2.0) + np.array([0.4, 0.6, 0.8]) * (0.5, 0.25, 1.0)
         assert mask.sum() > 500

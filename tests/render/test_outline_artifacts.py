@@ -87,7 +87,8 @@ def test_wireframe_draws_no_lines_of_back_faces_seen_through_a_hole(session, tmp
     the rim (an open edge) and the two side silhouettes are outlines."""
     up = np.radians(60)
     mesh = open_tube(tmp_path / "tube.obj")
-    scene = resolve(scene_from_text(TUBE.format(y=5 * np.sin(up), z=5 * np.cos(up), mesh=mesh, red=RED)))
+    text = TUBE.format(y=5 * np.sin(up), z=5 * np.cos(up), mesh=mesh, red=RED)
+    scene = resolve(scene_from_text(text, str(tmp_path / "s.yaml")))
     img = session.render(scene)
     _, outline, _ = classes(img)
     phi = np.linspace(0, 2 * np.pi, 720, endpoint=False)

@@ -149,22 +149,28 @@ def test_a_scene_include_escaping_through_its_shaders_folder_fails_and_shows_no_
     [
         ("nope", r"'nope' does not exist"),
         ("s.yaml", r"'s.yaml' is not a folder"),
-        ("/", r"'/' is the file system's root"),
+        ("/", r"the shaders: folder '/' is outside the folders this scene may read"),
     ],
 )
 def test_the_shaders_folder_must_exist_and_be_a_folder(tmp_path, session, shaders, expected):
-    scene = session.load(scene_with(tmp_path, shaders))
     line = SCENE.count("\n") + 1
     with pytest.raises(SceneError, match=rf"(^|/)s\.yaml:{line}:10: shaders: {expected}"):
-        session.frame.prepare(scene)
+        session.load(scene_with(tmp_path, shaders))  # resolving the scene finds it, before any render
+
+
+def test_the_shaders_folder_may_be_the_root_only_where_allowed_and_is_refused_then(tmp_path):
+    from lighthouse.render import Session
+
+    with Session(allow_read=(Path("/"),)) as allowed:
+        with pytest.raises(SceneError, match=r"shaders: '/' is the file system's root"):
+            allowed.load(scene_with(tmp_path, "/"))
 
 
 def test_a_shaders_symlink_loop_is_a_located_error(tmp_path, session):
     (tmp_path / "loop").symlink_to(tmp_path / "loop2")
     (tmp_path / "loop2").symlink_to(tmp_path / "loop")
-    scene = session.load(scene_with(tmp_path, "loop"))
-    with pytest.raises(SceneError, match=r"s\.yaml:\d+:10: shaders: 'loop' cannot be used as a folder: "):
-        session.frame.prepare(scene)
+    with pytest.raises(SceneError, match=r"s\.yaml:\d+:10: shaders: 'loop' does not exist"):
+        session.load(scene_with(tmp_path, "loop"))
 
 
 def test_an_existing_shaders_folder_renders(tmp_path, session):

@@ -119,6 +119,7 @@ def forward_variants(tmp_path: Path):
 
 def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
     monkeypatch.chdir(ROOT / "scenes")  # the albedo map's path
+    monkeypatch.setenv("LIGHTHOUSE_ALLOW_READ", str(CUSTOM.parent))  # the custom models, named absolutely
     frame = session.frame
     frame.gpu.use()
     seen: dict[tuple, tuple[set[str], set[str]]] = {}
@@ -183,6 +184,7 @@ def screen_variants(tmp_path: Path):
 
 def test_every_screen_space_variant_shakes_hands(session, tmp_path, monkeypatch):
     monkeypatch.chdir(ROOT / "scenes")  # the albedo map's path
+    monkeypatch.setenv("LIGHTHOUSE_ALLOW_READ", str(CUSTOM.parent))  # the custom models, named absolutely
     frame = session.frame
     for sc in screen_variants(tmp_path):
         frame.render(sc)
