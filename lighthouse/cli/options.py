@@ -16,10 +16,19 @@ set_option = click.option(
     help="Override any scene key, e.g. --set shading.model=phong (repeatable).",
 )
 
+def _folder(ctx: click.Context, param: click.Parameter, value):
+    """An existing folder: click's ``file_okay=False`` lets a device (/dev/null) through."""
+    for folder in value if isinstance(value, tuple) else (value,) * (value is not None):
+        if not folder.is_dir():
+            raise click.BadParameter(f"'{folder}' is not a folder", ctx, param)
+    return value
+
+
 glsl_option = click.option(
     "--glsl",
     "glsl_dir",
     type=click.Path(path_type=Path, file_okay=False, exists=True),
+    callback=_folder,
     default=None,
     help="A folder of GLSL files that override or add to the built-in glsl/ by name.",
 )
@@ -33,6 +42,7 @@ def _allow_read(ctx: click.Context, param: click.Parameter, folders: tuple[Path,
 
     from lighthouse.scene.access import ENV
 
+    _folder(ctx, param, folders)
     if folders:
         given = [p for p in os.environ.get(ENV, "").split(os.pathsep) if p]
         os.environ[ENV] = os.pathsep.join([*given, *(str(f.resolve()) for f in folders)])

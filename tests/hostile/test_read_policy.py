@@ -280,3 +280,12 @@ def test_a_missing_file_outside_is_told_as_an_existing_one(layout, session, monk
             session.load(path)
         messages.append(str(err.value).replace(name, "NAME"))
     assert messages[0] == messages[1]
+
+
+@pytest.mark.parametrize("option", ["--glsl", "--allow-read"])
+def test_a_folder_option_refuses_a_device(tmp_path, option):
+    """click's file_okay=False let /dev/null through as --glsl: a render went on without it."""
+    (tmp_path / "s.yaml").write_text("render: {size: [16, 16]}\nobjects: [{mesh: sphere}]\n")
+    run = lighthouse("render", "s.yaml", option, "/dev/null", "-o", "out.png", cwd=tmp_path)
+    assert run.code == 2 and f"Invalid value for '{option}': '/dev/null' is not a folder" in run.err[-1]
+    assert not (tmp_path / "out.png").exists()
