@@ -1,6 +1,7 @@
 """``render --frames / --time / --turntable``: one scene's animation to a folder of images or one
 video, in one warm session. The options are defined here and joined to ``render`` by one
-decorator; the work is lighthouse/render/sequence.py's (imported when used: no numpy at start-up)."""
+decorator; the work is lighthouse/render/sequence.py's (imported when used: no numpy at start-up).
+Every option and the target are checked before the session starts: a refused run renders nothing."""
 
 from __future__ import annotations
 
@@ -11,8 +12,7 @@ import click
 from lighthouse.cli.app import App
 from lighthouse.cli.options import progress
 from lighthouse.errors import SceneError
-
-VIDEO_SUFFIXES = (".mp4", ".webm", ".gif")  # lighthouse/output/video.py's table (a test holds them equal)
+from lighthouse.output.video import SUFFIXES as VIDEO_SUFFIXES  # the writer's table (no numpy)
 
 
 def sequence_options(command):
@@ -27,7 +27,8 @@ def sequence_options(command):
                 help="Render frames START to END (excluded, as a Python slice; either may be left out: "
                 "0, the scene's last) at the scene's time.fps: into -o's folder as "
                 "<stem>.<frame:04d>.<format>, or into one video where -o ends in "
-                f"{', '.join(VIDEO_SUFFIXES)}.",
+                f"{', '.join(VIDEO_SUFFIXES)} (any other suffix is an error; a trailing slash, "
+                "a folder).",
             ),
             click.option(
                 "--time",
@@ -70,7 +71,7 @@ def run(
     options: dict,
 ) -> None:
     """One scene's --frames, --time or --turntable (``options``: the render command's keywords)."""
-    from lighthouse.output.targets import output_targets
+    from lighthouse.output.targets import output_targets, sequence_target
     from lighthouse.render import Session
     from lighthouse.render import sequence as seq
     from lighthouse.scene.load import Frames
@@ -83,33 +84,34 @@ def run(
     if (options["jobs"] or 1) > 1:
         raise SceneError(f"{option} renders in one session, whose programs every frame shares: drop --jobs")
     scene_path = Path(scenes[0])
-    video = out is not None and Path(out).suffix.lower() in VIDEO_SUFFIXES
-    if video and (at_time is not None or fmt is not None):
+    # -o before the scene: a video's target is otherwise met only once its last frame is drawn.
+    where = sequence_target(out) if at_time is None else None
+    video = where.video if where is not None else None
+    named_video = out is not None and Path(out).suffix.lower() in VIDEO_SUFFIXES
+    if (at_time is not None and named_video) or (video is not None and fmt is not None):
         raise SceneError(f"-o {out}: a video takes --frames or --turntable, without --format")
     part = parse_shard(options["shard"])
-    if part is not None and (video or at_time is not None):
+    if part is not None and (where is None or video is not None):
         raise SceneError(
             f"--shard {part.index}/{part.count}: a video or one frame is one file; --shard splits "
             "the frames written to a folder"
         )
+    animation = Frames.read(scene_path, overrides)
+    if at_time is not None:
+        shots = [seq.time_shot(animation, at_time)]
+        targets = output_targets(out, [scene_path.stem], fmt)
+    elif frames is not None:
+        shots = seq.frame_shots(animation, frames)
     report = seq.Reporter(app.warn, lambda p: click.echo(str(p)), click.echo, progress)
     with Session(app.backend, search) as session:
-        animation = Frames.read(scene_path, overrides)
-        if at_time is not None:
-            animation.need_time("--time")
-            shots = [seq.Shot(animation.timeline.frame_of(at_time), lambda: animation.at(at_time))]
-            targets = output_targets(out, [scene_path.stem], fmt)
-        else:
-            shots = (
-                seq.frame_shots(animation, frames)
-                if frames is not None
-                else seq.turntable_shots(animation, turntable, session.resources)
-            )
-            if video:
-                seq.render_video(session, shots, Path(out), seq.fps_of(animation), report, options["strict"])
-                return
+        if turntable is not None:  # its centre is the resolved scene's, through the session's caches
+            shots = seq.turntable_shots(animation, turntable, session.resources)
+        if video is not None:
+            seq.render_video(session, shots, video, seq.fps_of(animation), report, options["strict"])
+            return
+        if where is not None:
             names = [f"{scene_path.stem}.{s.number:04d}" for s in shots]
-            targets = output_targets(_folder(out), names, fmt)
+            targets = output_targets(where.folder, names, fmt)
             if part is not None:  # an array task's frames: rank mod N of the frames' names
                 chosen = select(names, part)
                 if options["explain"]:
@@ -118,17 +120,3 @@ def run(
         seq.render_images(
             session, shots, targets, report, options["explain"], options["strict"], options["skip_existing"]
         )
-
-
-def _folder(out: str | None) -> str:
-    """-o as the folder a sequence of images goes to (a trailing slash: a folder even for one frame)."""
-    from lighthouse.output.formats import format_of_suffix
-
-    if out is None:
-        return "./"
-    if format_of_suffix(Path(out).suffix) and not Path(out).is_dir():
-        raise SceneError(
-            f"-o {out}: a sequence of images is written to a folder (-o {Path(out).with_suffix('')}/) "
-            f"or a video ({', '.join(VIDEO_SUFFIXES)})"
-        )
-    return out if out.endswith(("/", "\\")) else out + "/"

@@ -5,12 +5,16 @@ animated scene's page also posts play, pause and scrub to ``/control`` (JSON fro
 Loopback in fact, not only in its address: a request whose Host is not this server's loopback
 name and port is refused, so that a web page whose name was re-bound to 127.0.0.1 (DNS
 rebinding) reads nothing. The image carries pixels alone (the scene text a PNG written by render
-keeps is stripped). Every connection has a timeout and a thread, and both their number and the
-event streams' are bounded; a client that goes away is a debug line, never a traceback."""
+keeps is stripped). Every connection has a timeout on each read and a thread; each request a
+deadline for all it reads (lighthouse/live/connections.py), so a client trickling its headers is
+dropped with a 408; the connections in all, from each address, and the event streams are
+bounded; a client that goes away or is dropped is a debug line, never a traceback."""
 
 from __future__ import annotations
 
+import contextlib
 import errno
+import io
 import json
 import logging
 import socket
@@ -22,6 +26,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 
 from lighthouse.errors import SceneError
+from lighthouse.live.connections import ConnectionSlots, DeadlineReader
 from lighthouse.live.playback import Controls, parse_control
 
 STATIC = {
@@ -29,8 +34,14 @@ STATIC = {
     "/app.js": ("app.js", "text/javascript; charset=utf-8"),
 }
 CLIENT_TIMEOUT_S = 5.0  # a client silent (or not reading) this long is dropped
+# A request's line, headers and /control body, all together, from when the server waits for it:
+# a browser sends them in one packet; a client trickling them is cut here (408), not at 5 s a byte.
+REQUEST_DEADLINE_S = 10.0
 MAX_EVENT_CLIENTS = 32  # open event streams (one per open page); more get a 503
 MAX_CONNECTIONS = 64  # connections at once, each a thread; more get a 503 from the accept loop
+# From one client address (all of 127.0.0.0/8 is loopback): room for the 32 pages' streams and a
+# browser's 6 fetches at once, and 16 of the 64 always left to the other addresses.
+MAX_CONNECTIONS_PER_ADDRESS = 48
 BACKLOG = 1024  # connections the kernel queues before accept (capped by net.core.somaxconn)
 KEEPALIVE_S = 10.0  # an event stream's comment line when nothing changed, so a dead peer shows
 ACCEPT_BACKOFF_S = (0.05, 1.0)  # out of file descriptors: the accept loop's first and longest pause
@@ -104,6 +115,25 @@ class Handler(BaseHTTPRequestHandler):
 
     def log_message(self, fmt, *args) -> None:  # quiet: the watcher prints its own lines
         log.debug("live page %s: " + fmt, self.client_address[1], *args)
+
+    def setup(self) -> None:
+        super().setup()
+        self.rfile.close()  # the socket's own reader, replaced by one that keeps the deadline
+        self.reader = DeadlineReader(self.connection, CLIENT_TIMEOUT_S)
+        self.rfile = io.BufferedReader(self.reader)
+
+    def handle_one_request(self) -> None:
+        """One request under REQUEST_DEADLINE_S for all it reads. The base class discards a
+        connection whose read timed out (logged at debug level); one cut at the deadline is
+        told so first, without waiting on a client that may not read."""
+        self.reader.start(REQUEST_DEADLINE_S)
+        try:
+            super().handle_one_request()
+        finally:
+            self.reader.stop()
+        if self.reader.expired:
+            body = f"the request was not complete within {REQUEST_DEADLINE_S:g} s\n"
+            _send_now(self.connection, 408, "Request Timeout", body)
 
     def _send(self, code: int, body: bytes, ctype: str, extra: dict | None = None) -> None:
         self.send_response(code)
@@ -215,14 +245,14 @@ class Handler(BaseHTTPRequestHandler):
 
 class LiveServer(ThreadingHTTPServer):
     """The threading server with its limits: a larger backlog, a bounded number of connections
-    and event streams, an accept loop that pauses when out of file descriptors, and clients that
-    go away logged at debug level instead of printed as tracebacks."""
+    (in all and from each address) and event streams, an accept loop that pauses when out of file
+    descriptors, and clients that go away logged at debug level instead of printed as tracebacks."""
 
     request_queue_size = BACKLOG
     daemon_threads = True
 
     def __init__(self, address, handler) -> None:
-        self.connections = threading.BoundedSemaphore(MAX_CONNECTIONS)
+        self.connections = ConnectionSlots(MAX_CONNECTIONS, MAX_CONNECTIONS_PER_ADDRESS)
         self.event_slots = threading.BoundedSemaphore(MAX_EVENT_CLIENTS)
         self._pause = 0.0
         super().__init__(address, handler)
@@ -242,21 +272,22 @@ class LiveServer(ThreadingHTTPServer):
         return request
 
     def process_request(self, request, client_address) -> None:
-        if not self.connections.acquire(blocking=False):
-            _refuse_busy(request)
+        refused = self.connections.take(client_address[0])
+        if refused is not None:
+            _send_now(request, 503, "Service Unavailable", refused + "\n", {"Retry-After": "5"})
             self.shutdown_request(request)
             return
         try:
             super().process_request(request, client_address)
         except BaseException:
-            self.connections.release()  # no thread started to release it
+            self.connections.give(client_address[0])  # no thread started to give it back
             raise
 
     def process_request_thread(self, request, client_address) -> None:
         try:
             super().process_request_thread(request, client_address)
         finally:
-            self.connections.release()
+            self.connections.give(client_address[0])
 
     def handle_error(self, request, client_address) -> None:
         exc = sys.exc_info()[1]
@@ -266,13 +297,20 @@ class LiveServer(ThreadingHTTPServer):
             log.error("live page: %s: %s", type(exc).__name__, exc)
 
 
-def _refuse_busy(request: socket.socket) -> None:
-    """A 503 written without waiting (the accept loop must not block on a client)."""
-    body = f"too many connections ({MAX_CONNECTIONS} at most)\n".encode()
-    head = f"HTTP/1.0 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: {len(body)}\r\n"
+def _send_now(sock: socket.socket, code: int, reason: str, body: str, extra: dict | None = None) -> None:
+    """A short response written without waiting (neither the accept loop nor a thread dropping a
+    slow client may block on it): what the socket's buffer takes, then the connection closes.
+    What the client sent and nobody read is discarded first: closing over unread input makes the
+    kernel reset the connection, and the client may lose the response."""
+    data = body.encode()
+    head = f"HTTP/1.0 {code} {reason}\r\nContent-Type: text/plain; charset=utf-8\r\n"
+    head += "".join(f"{k}: {v}\r\n" for k, v in (extra or {}).items())
+    head += f"Content-Length: {len(data)}\r\nConnection: close\r\n\r\n"
     try:
-        request.setblocking(False)
-        request.send(head.encode() + b"Retry-After: 5\r\n\r\n" + body)
+        sock.setblocking(False)
+        with contextlib.suppress(BlockingIOError):
+            sock.recv(65536)
+        sock.send(head.encode() + data)
     except OSError:
         pass
 

@@ -8,16 +8,25 @@ apply to ``-o`` and ``--format``.
   ``<name>.<format>`` for each name, the suffix always added: ``x.png.yaml`` gives ``x.png.png``.
 - The target must be a regular file or not exist: the image is written to a temporary file beside
   it and renamed over it, which a device (``/dev/null``), a pipe or a folder cannot take.
+- A sequence (``--frames``, ``--turntable``) goes to one video where ``-o`` has a video suffix
+  (lighthouse/output/video.py's table), else to a folder of frames: a trailing slash, an existing
+  folder or a name without a suffix. Any other suffix is an error, and so is a video name that is
+  a folder or a place where no file can be made: all checked before the first frame renders,
+  since a video's target is otherwise met only after its last frame.
 """
 
 from __future__ import annotations
 
+import os
+import secrets
 import stat
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from lighthouse.errors import SceneError
+from lighthouse.output import video
 from lighthouse.output.formats import FORMATS, NAMES, format_of_suffix
+from lighthouse.signals import held
 
 _KINDS = (
     (stat.S_ISDIR, "a folder"),
@@ -102,3 +111,64 @@ def output_targets(
             f"(e.g. -o {out.with_suffix('')}/)"
         )
     return [Target(out / name, fmt, append=True) for name in names]
+
+
+@dataclass(frozen=True)
+class SequenceTarget:
+    """Where a sequence goes: one video file, or (``video`` None) the folder ``folder`` of frames,
+    as ``-o`` would be typed with its trailing slash."""
+
+    video: Path | None = None
+    folder: str = "./"
+
+
+def sequence_target(text: str | None) -> SequenceTarget:
+    """``-o`` of ``--frames`` or ``--turntable`` (None: the current folder), its place checked."""
+    if text is None:
+        check_writable(Path("."), "the current folder")
+        return SequenceTarget()
+    path, shown = Path(text), f"-o {text}"
+    slash = text.endswith(("/", "\\"))  # a folder, whatever its name looks like
+    if not slash and video.video_kind(path) is not None:
+        if path.is_dir():
+            raise SceneError(f"{shown}: a folder, not a video file (-o {text}/ writes the frames into it)")
+        check_replaceable(path, shown)
+        check_writable(path.parent, shown)
+        return SequenceTarget(video=path)
+    if not (slash or path.is_dir()):
+        if path.suffix and format_of_suffix(path.suffix):
+            raise SceneError(
+                f"{shown}: a sequence of images is written to a folder (-o {path.with_suffix('')}/) "
+                f"or a video ({', '.join(video.SUFFIXES)})"
+            )
+        if path.suffix:
+            raise SceneError(
+                f"{shown}: {path.suffix} is not a video format ({', '.join(video.NAMES)}); "
+                f"a folder of frames is -o {text}/"
+            )
+        if path.exists():
+            raise SceneError(f"{shown}: a file, not a folder: a sequence of images is written to a folder")
+    check_writable(path, shown)
+    return SequenceTarget(folder=text if slash else text + "/")
+
+
+def check_writable(folder: Path, shown: str) -> None:
+    """An error unless a file can be made in ``folder``: the nearest part of it that exists (the
+    rest is made on writing) must be a folder that takes a new file. Tried for real with an empty
+    file made and removed at once: permissions (root ignores them), read-only mounts and /proc all
+    answer the same way then."""
+    for place in (folder, *folder.parents):
+        try:
+            mode = place.stat().st_mode
+        except (FileNotFoundError, NotADirectoryError):
+            continue
+        if not stat.S_ISDIR(mode):
+            raise SceneError(f"{shown}: {place} is not a folder")
+        probe = place / f".lighthouse-probe-{secrets.token_hex(4)}"
+        try:
+            with held():  # a signal between the two calls would leave the probe
+                os.close(os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+                os.unlink(probe)
+        except OSError as exc:
+            raise SceneError(f"{shown}: cannot write in {place} ({exc.strerror or exc})") from None
+        return

@@ -1,6 +1,8 @@
 """A sequence of frames straight into one video file, its kinds one table: MP4 (H.264) and WebM
 (VP9) through PyAV (the FFmpeg libraries), GIF through Pillow. Written to a temporary file and
-renamed once the last frame is in (lighthouse/output/atomic.py): a failure leaves no half video."""
+renamed once the last frame is in (lighthouse/output/atomic.py): a failure leaves no half video.
+Importing it is cheap (numpy, PyAV and Pillow load when a video is written): the command line and
+lighthouse/output/targets.py read the table to check ``-o`` before anything renders."""
 
 from __future__ import annotations
 
@@ -8,11 +10,13 @@ import contextlib
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from lighthouse.errors import SceneError
 from lighthouse.output.atomic import atomic_stream
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 @dataclass(frozen=True)
@@ -35,6 +39,7 @@ TABLE: dict[str, VideoKind] = {
     )
 }
 SUFFIXES = tuple(TABLE)
+NAMES = tuple(k.name for k in TABLE.values())
 
 
 def video_kind(path: Path) -> VideoKind | None:
@@ -66,6 +71,8 @@ class VideoWriter:
             self._stream.pix_fmt = "yuv420p"
 
     def add(self, pixels: np.ndarray) -> None:
+        import numpy as np
+
         rgb = np.ascontiguousarray(pixels[..., :3])
         if self._container is None:
             from PIL import Image
@@ -115,7 +122,7 @@ def write_video(path: Path, fps: float, size: tuple[int, int], frames) -> int:
     """Every frame of the iterable ``frames`` into the video ``path``; returns how many."""
     kind = video_kind(path)
     if kind is None:
-        raise SceneError(f"-o {path}: not a video ({', '.join(SUFFIXES)})")
+        raise SceneError(f"-o {path}: {path.suffix} is not a video format ({', '.join(NAMES)})")
     with atomic_stream(path) as tmp:
         writer = VideoWriter(tmp, kind, fps, size)
         try:

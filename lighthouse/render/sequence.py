@@ -8,6 +8,7 @@ Each frame's scene is built as --set would build it, from the scene file read on
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -17,24 +18,33 @@ import numpy as np
 
 from lighthouse import maths
 from lighthouse.errors import SceneError
+from lighthouse.limits import FLOAT32_MAX, cut
 from lighthouse.scene.load import Frames, SceneFile
 from lighthouse.scene.resolve import resolve
 
 MAX_FRAMES = 100_000  # a run's frames at most (--turntable's bound too): each is a pending job
+MAX_FRAME_NUMBER = 2**31 - 1  # the shaders' u_frame is an int32 (lighthouse/render/forward.py)
+_DIGITS = 12  # digits of a number in --frames: past MAX_FRAME_NUMBER's 10, short of int()'s 4300
 
 
 def parse_frames(text: str) -> tuple[int, int | None, int]:
     """'START:END[:STEP]' as a Python slice: END excluded, either end may be left out (0, the last)."""
     m = re.fullmatch(r"\s*(\d*)\s*:\s*(\d*)\s*(?::\s*(\d+)\s*)?", text)
     if not m:
-        raise SceneError(f"--frames {text}: expected START:END or START:END:STEP (END excluded), e.g. 0:48")
+        raise SceneError(
+            f"--frames {cut(text)}: expected START:END or START:END:STEP (END excluded), e.g. 0:48"
+        )
+    if any(len(g.lstrip("0")) > _DIGITS for g in m.groups() if g):
+        raise SceneError(f"--frames {cut(text)}: frame numbers are at most {MAX_FRAME_NUMBER}")
     start = int(m.group(1) or 0)
     end = int(m.group(2)) if m.group(2) else None
     step = int(m.group(3) or 1)
     if step < 1:
-        raise SceneError(f"--frames {text}: STEP must be at least 1")
+        raise SceneError(f"--frames {cut(text)}: STEP must be at least 1")
     if end is not None and end <= start:
-        raise SceneError(f"--frames {text}: END ({end}) is excluded and must be greater than START ({start})")
+        raise SceneError(
+            f"--frames {cut(text)}: END ({end}) is excluded and must be greater than START ({start})"
+        )
     return start, end, step
 
 
@@ -52,15 +62,33 @@ def frame_shots(frames: Frames, text: str) -> list[Shot]:
     if end is None:
         if frames.timeline.frames is None:
             raise frames.src.error(
-                ("time",), f"--frames {text}: give END, or time.duration or time.frames", at_key=True
+                ("time",), f"--frames {cut(text)}: give END, or time.duration or time.frames", at_key=True
             )
         end = frames.timeline.frames
     numbers = range(start, end, step)
     if not numbers:
-        raise SceneError(f"--frames {text}: no frames (the scene has {end}, from 0 to {end - 1})")
+        raise SceneError(f"--frames {cut(text)}: no frames (the scene has {end}, from 0 to {end - 1})")
     if len(numbers) > MAX_FRAMES:
-        raise SceneError(f"--frames {text}: {len(numbers)} frames, over the limit of {MAX_FRAMES} a run")
+        raise SceneError(f"--frames {cut(text)}: {len(numbers)} frames, over the limit of {MAX_FRAMES} a run")
+    if numbers[-1] > MAX_FRAME_NUMBER:
+        raise SceneError(f"--frames {cut(text)}: frame numbers are at most {MAX_FRAME_NUMBER}")
     return [Shot(k, lambda k=k: frames.frame(k)) for k in numbers]
+
+
+def time_shot(frames: Frames, seconds: float) -> Shot:
+    """``--time SECONDS``: the one frame at that time on the scene's clock. The time must be a
+    number the GPU can take (u_time is a float32) whose frame number fits u_frame (an int32);
+    before 0 is allowed, as a key may be (the first key's value holds there)."""
+    frames.need_time("--time")
+    if not math.isfinite(seconds) or abs(seconds) > FLOAT32_MAX:
+        raise SceneError(f"--time {seconds:g}: expected a finite number of seconds (within float32)")
+    at = seconds * frames.timeline.fps  # the frame's number before rounding down (inf past 1e308)
+    if not (math.isfinite(at) and -MAX_FRAME_NUMBER - 1 <= math.floor(at + 1e-9) <= MAX_FRAME_NUMBER):
+        raise SceneError(
+            f"--time {seconds:g}: its frame ({at:.0f} at {frames.timeline.fps:g} fps) is outside the "
+            f"32-bit frame numbers ({-MAX_FRAME_NUMBER - 1} to {MAX_FRAME_NUMBER})"
+        )
+    return Shot(frames.timeline.frame_of(seconds), lambda: frames.at(seconds))
 
 
 def turntable_shots(frames: Frames, count: int, resources) -> list[Shot]:
@@ -157,8 +185,10 @@ def render_images(
 
 
 def render_video(session, shots: list[Shot], path: Path, fps: float, report: Reporter, strict: bool) -> None:
-    """Each shot's 8-bit pixels (the PNG's encoding, alpha dropped) into the video ``path``."""
-    from lighthouse.errors import RenderError
+    """Each shot's 8-bit pixels (the PNG's encoding, alpha dropped) into the video ``path``, whose
+    place lighthouse.output.targets.sequence_target checked before; a write that fails all the
+    same (a full disk) is one line, as an image's is."""
+    from lighthouse.errors import RenderError, written_error
     from lighthouse.output.video import check_size, video_kind, write_video
 
     first = resolve(shots[0].build(), session.resources)
@@ -178,5 +208,8 @@ def render_video(session, shots: list[Shot], path: Path, fps: float, report: Rep
                     raise RenderError(f"{path}: frame {shot.number} has pixels that are not finite")
                 yield drawn.pixels
 
-    write_video(path, fps, size, pixels())
+    try:
+        write_video(path, fps, size, pixels())
+    except OSError as exc:
+        raise RenderError(f"{path}: cannot write the video: {written_error(exc)}") from None
     report.written(path)

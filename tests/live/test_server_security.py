@@ -1,8 +1,9 @@
 """The live page is loopback in fact: a request naming any other host (DNS rebinding) is refused
 and learns nothing; the image served carries pixels alone; a silent client is dropped after the
-stated timeout; the event streams and connections are bounded, with a clear 503 past the bound
-that frees when clients leave; a client that goes away mid-download prints nothing; the accept
-loop pauses instead of spinning when out of file descriptors.
+stated timeout, and one trickling its request (headers or a /control body) at its deadline; the
+event streams and connections, in all and from one address, are bounded, with a clear 503 past
+the bound that frees when clients leave; a client that goes away mid-download prints nothing; the
+accept loop pauses instead of spinning when out of file descriptors.
 
 Against a real ``lighthouse watch --serve 0`` where the page's contents matter (the scene text in
 the PNG, the paths in the event stream), in process where a limit is counted."""
@@ -12,6 +13,7 @@ from __future__ import annotations
 import io
 import logging
 import os
+import select
 import socket
 import struct
 import subprocess
@@ -26,7 +28,15 @@ import pytest
 from PIL import Image
 
 from lighthouse.live import server as live_server
-from lighthouse.live.server import CLIENT_TIMEOUT_S, MAX_CONNECTIONS, MAX_EVENT_CLIENTS, LiveState, serve
+from lighthouse.live.server import (
+    CLIENT_TIMEOUT_S,
+    MAX_CONNECTIONS,
+    MAX_CONNECTIONS_PER_ADDRESS,
+    MAX_EVENT_CLIENTS,
+    REQUEST_DEADLINE_S,
+    LiveState,
+    serve,
+)
 from tests.live.watcher import ROOT, TIMEOUT, Watcher
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -48,8 +58,18 @@ def chunks(png: bytes) -> list[tuple[bytes, bytes]]:
     return out
 
 
-def connect(port: int, timeout: float = TIMEOUT) -> socket.socket:
-    return socket.create_connection(("127.0.0.1", port), timeout=timeout)
+def connect(port: int, timeout: float = TIMEOUT, source: str = "127.0.0.1") -> socket.socket:
+    """A client of the server, from ``source``: any of 127.0.0.0/8 is loopback on Linux, so the
+    server sees as many client addresses as the test binds."""
+    return socket.create_connection(("127.0.0.1", port), timeout=timeout, source_address=(source, 0))
+
+
+def read_all(s: socket.socket) -> bytes:
+    """What the server sends until it closes (bounded by the socket's timeout)."""
+    data = b""
+    while chunk := s.recv(65536):
+        data += chunk
+    return data
 
 
 def request(path: str, host: str | None) -> bytes:
@@ -231,16 +251,103 @@ def test_event_streams_are_bounded_and_the_bound_frees_when_one_leaves(server, g
 
 def test_connections_are_bounded_with_a_503_past_the_bound(server):
     _, _, port = server
-    held = [connect(port) for _ in range(MAX_CONNECTIONS)]  # each silent: held until the timeout
+    # each silent: held until the timeout; from two addresses, as one may hold 48 of the 64
+    rest = MAX_CONNECTIONS - MAX_CONNECTIONS_PER_ADDRESS
+    held = [connect(port) for _ in range(MAX_CONNECTIONS_PER_ADDRESS)]
+    held += [connect(port, source="127.0.0.2") for _ in range(rest)]
     try:
-        with connect(port) as extra:
-            response = b""
-            while chunk := extra.recv(4096):
-                response += chunk
-        assert response.startswith(b"HTTP/1.0 503") and b"too many connections" in response
+        with connect(port, source="127.0.0.3") as extra:  # an address with none open
+            response = read_all(extra)
+        assert response.startswith(b"HTTP/1.0 503")
+        assert f"too many connections ({MAX_CONNECTIONS} at most)".encode() in response
     finally:
         for s in held:
             s.close()
+
+
+def test_one_address_cannot_take_every_connection(server, capfd):
+    """The cap per client address. All of 127.0.0.0/8 is loopback, so the test connects from
+    127.0.0.1 and 127.0.0.2 and the server sees two addresses; a browser is one address (the
+    page's own), which the cap leaves room for: 32 streams and its fetches."""
+    _, srv, port = server
+    host = f"127.0.0.1:{port}"
+    held = [connect(port) for _ in range(MAX_CONNECTIONS_PER_ADDRESS)]  # silent until CLIENT_TIMEOUT_S
+    try:
+        with connect(port) as extra:
+            response = read_all(extra)
+        assert response.startswith(b"HTTP/1.0 503")
+        assert (
+            f"too many connections from 127.0.0.1 ({MAX_CONNECTIONS_PER_ADDRESS} at most)".encode()
+            in response
+        )
+        with connect(port, source="127.0.0.2") as other:  # another address is served meanwhile
+            other.sendall(request("/", host))
+            assert read_all(other).startswith(b"HTTP/1.0 200")
+        held.pop().close()  # one leaves: its slot is the same address's again
+        deadline = time.monotonic() + CLIENT_TIMEOUT_S / 2
+        while srv.connections.counts()[0] >= MAX_CONNECTIONS_PER_ADDRESS and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert exchange(port, "/", host)[0] == 200
+    finally:
+        for s in held:
+            s.close()
+    assert capfd.readouterr().err == ""
+
+
+TRICKLERS = 12  # the issue's "few dozen such clients deny the page", one address's share of them
+
+
+def test_trickling_requests_are_dropped_at_the_deadline_while_a_normal_client_is_served(
+    server, capfd, caplog
+):
+    """The issue's case: one header byte a second never lets the 5 s read timeout fire, so each
+    trickler held its connection for as long as it kept trickling. Now each request has
+    REQUEST_DEADLINE_S for its line and headers, and a /control body counts within it: all are
+    dropped with a 408 at the deadline, and a normal client is served all along. The real
+    deadline, waited for once: its margin is a loop step (1 s) and the threads' scheduling."""
+    state, _, port = server
+    host = f"127.0.0.1:{port}"
+    caplog.set_level(logging.DEBUG, logger="lighthouse.live.server")
+    heads = [connect(port) for _ in range(TRICKLERS)]
+    body = connect(port)
+    start = time.monotonic()
+    for s in heads:
+        s.sendall(f"GET / HTTP/1.1\r\nHost: {host}\r\nX-Slow: ".encode())  # a header never ended
+    head = f"POST /control HTTP/1.1\r\nHost: {host}\r\nContent-Type: application/json\r\n"
+    body.sendall(f'{head}Content-Length: 64\r\n\r\n{{"seek": 1.'.encode())  # a body never ended
+    pending, dropped, served = heads + [body], {}, []
+    next_byte = start + 0.5  # between the deadline's whole seconds, never at the instant it falls
+    try:
+        while pending and time.monotonic() - start < REQUEST_DEADLINE_S + 3:
+            ready, _, _ = select.select(pending, [], [], max(0.0, next_byte - time.monotonic()))
+            for s in ready:
+                dropped[s] = (time.monotonic() - start, read_all(s))
+                pending.remove(s)
+            if time.monotonic() >= next_byte:
+                for s in pending:
+                    s.send(b"1")  # one byte a second: never silent for CLIENT_TIMEOUT_S
+                asked = time.monotonic()
+                served.append((exchange(port, "/", host)[0], time.monotonic() - asked))
+                next_byte += 1.0
+    finally:
+        for s in heads + [body]:
+            s.close()
+    assert not pending, f"{len(pending)} trickling clients still held after {REQUEST_DEADLINE_S + 3} s"
+    for seconds, response in dropped.values():
+        assert REQUEST_DEADLINE_S - 0.5 <= seconds <= REQUEST_DEADLINE_S + 1.5, seconds
+        assert response.startswith(b"HTTP/1.0 408 Request Timeout"), response
+        assert response.endswith(f"not complete within {REQUEST_DEADLINE_S:g} s\n".encode()), response
+    # the normal client, every second of the trickle: served, not queued behind the tricklers
+    assert [code for code, _ in served] == [200] * len(served) and len(served) >= REQUEST_DEADLINE_S - 1
+    assert max(t for _, t in served) < 1.0, served
+    assert state.controls.take() == (None, None)  # the cut body asked for nothing
+    with connect(port) as s:  # a whole control, sent at once, is taken
+        s.sendall(f'{head}Content-Length: 13\r\n\r\n{{"seek": 2.5}}'.encode())
+        assert read_all(s).startswith(b"HTTP/1.0 204")
+    assert state.controls.take() == (None, 2.5)
+    timed_out = [r for r in caplog.records if "timed out" in r.getMessage()]
+    assert len(timed_out) == TRICKLERS + 1 and {r.levelno for r in timed_out} == {logging.DEBUG}
+    assert capfd.readouterr().err == ""  # dropped without a traceback
 
 
 def test_a_client_gone_mid_download_is_one_debug_line_and_nothing_on_stderr(server, gone, capfd):
@@ -306,3 +413,7 @@ def test_out_of_file_descriptors_the_accept_loop_pauses_instead_of_spinning(monk
 
 def test_the_limits_are_the_documented_numbers():
     assert (CLIENT_TIMEOUT_S, MAX_EVENT_CLIENTS, MAX_CONNECTIONS, live_server.BACKLOG) == (5.0, 32, 64, 1024)
+    assert (REQUEST_DEADLINE_S, MAX_CONNECTIONS_PER_ADDRESS) == (10.0, 48)
+    # a deadline shorter than the read timeout would make "silent for 5 s" untrue; a browser's 32
+    # pages and its fetches must fit one address's share
+    assert REQUEST_DEADLINE_S > CLIENT_TIMEOUT_S and MAX_EVENT_CLIENTS + 6 <= MAX_CONNECTIONS_PER_ADDRESS

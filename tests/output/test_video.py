@@ -1,8 +1,17 @@
 """Videos of a sequence: MP4 and WebM decode (PyAV) to the frames asked for at the scene's fps and
-size, near the PNG frames; a GIF has the frames and their delays; a failed frame or a size the
-codec cannot take leaves no video and an old one untouched."""
+size, near the PNG frames; a GIF has the frames and their delays; a failed frame, a size the
+codec cannot take or a disk that fills leaves no video and an old one untouched; the command line
+takes every kind of the writer's table. (Targets refused before the first frame:
+tests/hostile/test_sequence_targets.py.)"""
 
 from __future__ import annotations
+
+import os
+import resource
+import signal
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,6 +19,8 @@ from PIL import Image
 
 from tests.helpers import run_cli
 from tests.render.sequences import render_frame, write
+
+ROOT = Path(__file__).parents[2]
 
 
 @pytest.mark.parametrize("suffix", [".mp4", ".webm"])
@@ -77,8 +88,46 @@ def test_a_size_the_codec_cannot_take_is_an_error_at_the_key(tmp_path, capsys):
     assert not (tmp_path / "odd.mp4").exists()
 
 
-def test_the_cli_lists_the_video_suffixes_of_the_writer():
-    from lighthouse.cli.sequence import VIDEO_SUFFIXES
+def test_every_video_of_the_writers_table_is_a_target_and_named_in_the_help(tmp_path):
+    """The command line reads the writer's table: a kind added there is taken by -o and listed."""
+    from lighthouse.cli import render
+    from lighthouse.output.targets import sequence_target
     from lighthouse.output.video import SUFFIXES
 
-    assert VIDEO_SUFFIXES == SUFFIXES
+    (frames,) = [p for p in render.command.params if p.name == "frames"]
+    for suffix in SUFFIXES:
+        name = tmp_path / f"v{suffix.upper()}"  # any case, as a still's suffix
+        assert sequence_target(str(name)).video == name
+        assert suffix in frames.help
+    assert sorted(tmp_path.iterdir()) == []  # checking the place leaves nothing in it
+
+
+FSIZE = 4096  # bytes a file may reach: the 8-frame GIF of 256x192 renders does not fit
+
+
+def _no_room() -> None:
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # kept across exec: the write fails with EFBIG
+    resource.setrlimit(resource.RLIMIT_FSIZE, (FSIZE, FSIZE))
+
+
+def test_a_video_that_does_not_fit_is_one_error_and_the_old_one_survives(tmp_path):
+    """A full disk, made real with RLIMIT_FSIZE (tests/hostile/test_disk_full.py does it for images):
+    the place was fine before the first frame, the write fails after; one line, exit 1."""
+    scene = write(tmp_path, "  - {key: objects.rig.rotate, keys: [[0, [0, 0, 0]], [2, [0, 90, 0]]]}\n")
+    out = tmp_path / "turn.gif"
+    out.write_bytes(b"the previous video")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
+    run = subprocess.run(
+        [sys.executable, "-m", "lighthouse", "render", scene.name, "--frames", ":", "-o", out.name]
+        + ["--size", "256x192"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
+        preexec_fn=_no_room,
+    )
+    assert run.returncode == 1, run.stderr
+    assert run.stderr.splitlines() == ["error: turn.gif: cannot write the video: File too large"], run.stderr
+    assert out.read_bytes() == b"the previous video"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["anim.yaml", "turn.gif"]  # no temporary left

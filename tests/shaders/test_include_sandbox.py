@@ -161,9 +161,11 @@ def test_the_shaders_folder_must_exist_and_be_a_folder(tmp_path, session, shader
 def test_the_shaders_folder_may_be_the_root_only_where_allowed_and_is_refused_then(tmp_path):
     from lighthouse.render import Session
 
-    with Session(allow_read=(Path("/"),)) as allowed:
-        with pytest.raises(SceneError, match=r"shaders: '/' is the file system's root"):
-            allowed.load(scene_with(tmp_path, "/"))
+    with (
+        Session(allow_read=(Path("/"),)) as allowed,
+        pytest.raises(SceneError, match=r"shaders: '/' is the file system's root"),
+    ):
+        allowed.load(scene_with(tmp_path, "/"))
 
 
 def test_a_shaders_symlink_loop_is_a_located_error(tmp_path, session):
