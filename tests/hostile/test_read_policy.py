@@ -211,12 +211,7 @@ def test_every_file_a_mesh_file_names_is_held_to_the_roots(layout, session, monk
     secret, work, scene_dir = layout
     monkeypatch.chdir(work)
     files_of, name, what = MESH_PATHS[kind]
-    ref = _ref(way, secret, scene_dir, name)
-    files = files_of(ref)
-    for file, text in files.items():
-        (scene_dir / file).write_bytes(text if isinstance(text, bytes) else text.encode())
-    mesh = next(f for f in files if f.startswith("m.") and f.endswith(("gltf", "obj")))
-    path = _write_scene(scene_dir, f"objects: [{{mesh: {mesh}}}]")
+    path = _write_scene(scene_dir, _mesh_scene(scene_dir, files_of(_ref(way, secret, scene_dir, name))))
     with pytest.raises(SceneError) as err:
         session.render(session.load(path))
     message = str(err.value)
@@ -226,15 +221,44 @@ def test_every_file_a_mesh_file_names_is_held_to_the_roots(layout, session, monk
     _clean(out + errors)
 
 
-def test_the_cli_refuses_in_one_line_and_the_batch_goes_on(layout):
+def _mesh_scene(scene_dir: Path, files: dict) -> str:
+    for file, text in files.items():
+        (scene_dir / file).write_bytes(text if isinstance(text, bytes) else text.encode())
+    mesh = next(f for f in files if f.startswith("m.") and f.endswith(("gltf", "obj")))
+    return f"objects: [{{mesh: {mesh}}}]"
+
+
+CLI_CASES = {**{k: ("scene", k) for k in SCENE_PATHS}, **{k: ("mesh", k) for k in MESH_PATHS}}
+
+
+@pytest.mark.parametrize("case", sorted(CLI_CASES))
+def test_the_cli_refuses_in_one_line_and_the_batch_goes_on(layout, case):
+    """Through the CLI, between two good scenes of one batch: exit 2, one located line, both good
+    images written, within the time and memory bounds, and no output stream holds the secret."""
+    secret, work, scene_dir = layout
+    table, kind = CLI_CASES[case]
+    if table == "scene":
+        scene_of, name, key = SCENE_PATHS[kind]
+        body = scene_of(_ref("dotdot", secret, scene_dir, name))
+    else:
+        files_of, name, _ = MESH_PATHS[kind]
+        body, key = (
+            _mesh_scene(scene_dir, files_of(_ref("dotdot", secret, scene_dir, name))),
+            "objects[0].mesh",
+        )
+    path = _write_scene(scene_dir, body)
+    run = batch(work, path.relative_to(work))
+    line = assert_one_located_error(run, work, 2, OUTSIDE, "hostile/scene.yaml:")
+    assert f" {key}: " in line and "--allow-read DIR" in line, line
+    _clean("\n".join(run.out + run.err))
+
+
+def test_lighthouse_shaders_prints_no_file_outside(layout):
+    """``lighthouse shaders`` prints every source it assembles: never a file outside the roots."""
     secret, work, scene_dir = layout
     path = _write_scene(scene_dir, f"shading: {{model: custom, glsl: '{secret / 'secret.glsl'}'}}\n"
                         "objects: [{mesh: sphere}]")  # fmt: skip
-    run = batch(work, path.relative_to(work))
-    line = assert_one_located_error(run, work, 2, OUTSIDE, "hostile/scene.yaml:")
-    assert "shading.glsl" in line and "--allow-read DIR" in line
-    _clean("\n".join(run.out + run.err))
-    shaders = lighthouse("shaders", str(path.relative_to(work)), cwd=work)  # prints sources: not this one
+    shaders = lighthouse("shaders", str(path.relative_to(work)), cwd=work)
     assert shaders.code == 2 and OUTSIDE in "\n".join(shaders.err)
     _clean("\n".join(shaders.out + shaders.err))
 
