@@ -9,66 +9,61 @@ A scene is a path to a YAML file, a YAML string, or a dict of the same keys (no 
 relative paths in a string or a dict resolve against ``base_dir``, default the working directory).
 ``lighthouse.render`` uses one warm session per process; ``lighthouse.Session()`` holds its own
 (a context, the program and mesh caches), as a context manager. Errors are ``LighthouseError``s
-with the CLI's texts; a ``SceneError`` also carries ``path``, ``line``, ``col`` and ``key``.
+with the CLI's texts; a ``SceneError`` also carries ``path``, ``line``, ``col`` and ``key``. A bad
+argument value is an ``ArgumentError`` (a ``SceneError``, and a TypeError and ValueError) naming
+the argument, raised before anything renders (lighthouse/api_arguments.py).
 """
 
 from __future__ import annotations
 
 import io
 import json
+import math
+import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from lighthouse.errors import LighthouseError, SceneError
+from lighthouse import api_arguments as args
+from lighthouse import limits
+from lighthouse.errors import ArgumentError, LighthouseError, RenderError, SceneError
 
 SceneLike = str | Path | Mapping[str, Any]
 
 
+def _json(value) -> str:
+    """Plain data as YAML text (JSON is YAML); non-ASCII kept as it is (YAML reads it as written)."""
+    return json.dumps(value, ensure_ascii=False, allow_nan=False)
+
+
 def _overrides(set: Mapping[str, Any] | Sequence[str] | None, size) -> list[str]:
-    """``set`` as --set assignments: "key=value" strings, or a mapping of key paths to values."""
+    """``set`` as --set assignments: "key=value" strings, or a mapping of key paths to plain data
+    (every value under one budget of values, as one file's); ``size`` as render.size's."""
     out: list[str] = []
     if isinstance(set, Mapping):
-        out += [f"{key}={json.dumps(value)}" for key, value in set.items()]  # JSON is YAML
+        values = args.PlainData("set")
+        for key, value in args.items_of("set", set.items(), "a mapping"):
+            out.append(f"{args.key_path('set', key)}={_json(values.copy(value, (key,)))}")
     elif set is not None:
-        if isinstance(set, str):
-            raise TypeError('set= takes a mapping or a list of "key=value" strings, not one string')
-        out += list(set)
-    if size is not None:
-        w, h = size
-        out.append(f"render.size=[{int(w)}, {int(h)}]")
+        what = 'a mapping of key paths to values or a list of "key=value" strings'
+        for item in args.items_of("set", set, what):
+            if not isinstance(item, str):
+                raise ArgumentError("set", f'each item is a "key=value" string, not {args.shown(item)}')
+            out.append(item)
+    pixels = args.size(size)
+    if pixels is not None:
+        out.append(f"render.size=[{pixels[0]}, {pixels[1]}]")
     return out
 
 
 def _folders(allow_read) -> tuple[Path, ...]:
     """``allow_read=`` as folders: each an existing folder (an error names the one that is not)."""
-    if isinstance(allow_read, (str, Path)):
+    if isinstance(allow_read, (str, os.PathLike)):
         allow_read = [allow_read]
-    out = []
-    for folder in allow_read:
-        try:
-            ok = Path(folder).is_dir()
-        except (OSError, TypeError, ValueError):
-            ok = False
-        if not ok:
-            raise SceneError(f"allow_read: {str(folder)[:80]!r} is not an existing folder")
-        out.append(Path(folder))
-    return tuple(out)
-
-
-def _mark_written(data, src, path: tuple) -> None:
-    """Every key a dict gives marked as written (as a file's marks do, without a line): the rules
-    that ask what a scene wrote (a mesh file's material under the object's) read them."""
-    src.values[path] = "<dict>"
-    if isinstance(data, Mapping):
-        for key, value in data.items():
-            src.keys[path + (key,)] = "<dict>"
-            _mark_written(value, src, path + (key,))
-    elif isinstance(data, list):
-        for i, value in enumerate(data):
-            _mark_written(value, src, path + (i,))
+    given = args.items_of("allow_read", allow_read, "a folder or a list of folders")
+    return tuple(args.folder("allow_read", folder) for folder in given)
 
 
 def _names_a_file(text: str) -> bool:
@@ -83,37 +78,59 @@ def _names_a_file(text: str) -> bool:
         return False
 
 
+def _scene_data(scene: SceneLike, base: Path):
+    """The scene's plain data, its marks and the path it is known by (a file's own, or ``base``
+    joined to <dict> or <string>: what its relative paths resolve against)."""
+    from lighthouse.scene.source import Source, parse_yaml, read_yaml
+
+    if isinstance(scene, Mapping):
+        src = Source("<dict>")
+        return args.PlainData("scene", src).copy(scene), src, base / "<dict>"
+    if isinstance(scene, Path) or (isinstance(scene, str) and _names_a_file(scene)):
+        path = args.path_text("scene", scene)
+        return (*read_yaml(path), path)
+    if isinstance(scene, str):
+        if len(scene) > limits.MAX_SCENE_BYTES:  # as a file's: the parser holds the text whole
+            raise ArgumentError(
+                "scene",
+                f"a YAML string of {len(scene)} characters, over the limit of {limits.MAX_SCENE_BYTES}",
+            )
+        return (*parse_yaml(scene, "<string>"), base / "<string>")
+    raise ArgumentError("scene", f"a path, a YAML string or a dict, not {type(scene).__name__}")
+
+
 def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None = None, frame=None, time=None):
     """The validated scene file (lighthouse.scene.SceneFile) of a path, a YAML string or a dict;
     ``frame`` (a number at the scene's fps) or ``time`` (seconds): that frame of its animation
     (its time: and animate: keys), built as render --frames builds it (default: time 0)."""
     from lighthouse.scene.load import Frames
     from lighthouse.scene.overrides import apply_overrides
-    from lighthouse.scene.source import Source, parse_yaml, read_yaml
 
-    overrides = _overrides(set, size)
-    base = Path(base_dir) if base_dir is not None else Path.cwd()
-    if isinstance(scene, Mapping):
-        import copy
-
-        data = copy.deepcopy(dict(scene))
-        src = Source("<dict>")
-        _mark_written(data, src, ())
-        path = base / "<dict>"
-    elif isinstance(scene, Path) or (isinstance(scene, str) and _names_a_file(scene)):
-        path = Path(scene)
-        data, src = read_yaml(path)
-    elif isinstance(scene, str):
-        data, src = parse_yaml(scene, "<string>")
-        path = base / "<string>"
-    else:
-        raise TypeError(f"a scene is a path, a YAML string or a dict, not {type(scene).__name__}")
     if frame is not None and time is not None:
-        raise TypeError("give frame= or time=, not both")
+        raise ArgumentError("frame", "give frame= or time=, not both")
+    number, seconds = args.frame(frame), args.seconds(time)
+    overrides = _overrides(set, size)
+    base = args.folder("base_dir", base_dir) if base_dir is not None else Path.cwd()
+    data, src, path = _scene_data(scene, base)
     frames = Frames(apply_overrides(data, overrides, src), src, path)
-    if frame is not None:
-        return frames.frame(int(frame))
-    return frames.at(float(time or 0.0), copy_data=False, asked="time=")
+    if number is not None:
+        return frames.frame(number)
+    if seconds and frames.timeline is not None:
+        _check_frame_of(seconds, frames.timeline.fps)
+    return frames.at(seconds or 0.0, copy_data=False, asked="time=")
+
+
+def _check_frame_of(seconds: float, fps: float) -> None:
+    """``time=``'s frame must fit the shaders' u_frame (an int32), as --time's."""
+    from lighthouse.render.sequence import MAX_FRAME_NUMBER
+
+    at = seconds * fps
+    if not (math.isfinite(at) and -MAX_FRAME_NUMBER - 1 <= math.floor(at + 1e-9) <= MAX_FRAME_NUMBER):
+        raise ArgumentError(
+            "time",
+            f"{seconds:g}: its frame ({at:.0f} at {fps:g} fps) is outside the 32-bit frame numbers "
+            f"({-MAX_FRAME_NUMBER - 1} to {MAX_FRAME_NUMBER})",
+        )
 
 
 class Image:
@@ -123,8 +140,14 @@ class Image:
     encoded by the same GPU pass (lighthouse/render/encode.py)."""
 
     def __init__(self, array: np.ndarray, settings: dict | None = None, scene=None, session=None) -> None:
-        self.array = array
-        self.settings = settings or {}
+        # ``scene`` and ``session`` are the API's own (what encodes and saves it); made by hand,
+        # an image is its array and settings alone.
+        self.array = _rgba_array(array)
+        if settings is not None and not isinstance(settings, Mapping):
+            raise ArgumentError(
+                "settings", f"a mapping (the validated scene's data), not {args.shown(settings)}"
+            )
+        self.settings = dict(settings or {})
         self._scene, self._session = scene, session
         self._coverage: np.ndarray | None = None
         self._pixels: np.ndarray | None = None
@@ -168,22 +191,52 @@ class Image:
     def save(self, path: str | Path, format: str | None = None) -> Path:
         """Write the image as ``render`` does: the format from the suffix (or ``format``), atomically
         (a temporary file renamed over the target), PNG with the scene's settings; returns the path."""
+        from lighthouse.errors import written_error
+        from lighthouse.output.formats import NAMES
         from lighthouse.output.scene_image import write_scene_image, write_scene_pixels
         from lighthouse.output.targets import file_target
 
+        path = args.path_text("path", path)
+        if format is not None and (not isinstance(format, str) or format.lower() not in NAMES):
+            raise ArgumentError(
+                "format", f"{args.shown(format)} is not an output format ({', '.join(NAMES)})"
+            )
         if self._scene is None:
             raise LighthouseError("this image has no scene to save with (made by hand)")
-        target, chosen = file_target(Path(path), format, option=None).final(self._scene.render.format)
-        if chosen == "png":
-            write_scene_pixels(self._scene, self.rgba8(), target)
-            return target
-        return write_scene_image(self._scene, self.array, target, chosen)[0]
+        try:
+            target, chosen = file_target(path, format and format.lower(), option=None).final(
+                self._scene.render.format
+            )
+            if chosen == "png":
+                write_scene_pixels(self._scene, self.rgba8(), target)
+                return target
+            return write_scene_image(self._scene, self.array, target, chosen)[0]
+        except SceneError as exc:  # what is at the path cannot be replaced (a folder, a device)
+            raise ArgumentError("path", str(exc)) from None
+        except OSError as exc:  # a name too long, a read-only folder, a full disk
+            raise RenderError(
+                f"cannot write the image {args.shown(str(path))}: {written_error(exc)}"
+            ) from None
 
     def _repr_png_(self) -> bytes:
         """What a notebook shows."""
         buffer = io.BytesIO()
         self.to_pil().save(buffer, format="PNG")
         return buffer.getvalue()
+
+
+def _rgba_array(array) -> np.ndarray:
+    """An image's array: numbers, (H, W, 4), at least one pixel; float32 as every render's."""
+    try:
+        out = np.asarray(array)
+    except Exception:  # a ragged list, an object NumPy cannot hold
+        out = None
+    if out is None or out.dtype.kind not in "biuf" or out.ndim != 3 or out.shape[2] != 4 or 0 in out.shape:
+        shape = getattr(out, "shape", None)
+        raise ArgumentError(
+            "array", f"an (H, W, 4) array of numbers, not {type(array).__name__} of shape {shape}"
+        )
+    return out if out.dtype == np.float32 else out.astype(np.float32)
 
 
 def _settings(resolved) -> dict:
@@ -200,8 +253,11 @@ class Session:
     ``allow_read=`` adds to them; see the README's file-access policy)."""
 
     def __init__(self, backend: str | None = None, *, allow_read: Sequence[str | Path] = ()) -> None:
+        from lighthouse.gpu.context import BACKENDS
         from lighthouse.render.session import Session as _Session
 
+        if backend is not None and (not isinstance(backend, str) or backend.lower() not in BACKENDS):
+            raise ArgumentError("backend", f"{args.shown(backend)} is not one of {', '.join(BACKENDS)}")
         self._session = _Session(backend, allow_read=_folders(allow_read))
 
     def render(
@@ -226,10 +282,11 @@ class Session:
     def _resolve(self, scene: SceneLike, set, size, base_dir, frame=None, time=None, allow_read=()):
         from lighthouse.scene.resolve import resolve
 
+        more = _folders(allow_read)  # checked first, as every argument: before the scene is read
         file = load(scene, set=set, size=size, base_dir=base_dir, frame=frame, time=time)
         res = self._session.resources
         kept = res.allow
-        res.allow = kept + _folders(allow_read)  # this call's folders, for this call alone
+        res.allow = kept + more  # this call's folders, for this call alone
         try:
             return resolve(file, res)
         finally:
@@ -289,8 +346,9 @@ class Sheet:
     cells' settings, times and errors (its --json), ``warnings`` the cells' warnings (each once),
     ``save(path)`` (PNG, or EXR where the cells' floats were kept), ``_repr_png_``."""
 
-    def __init__(self, sheet, table: dict, warnings: Sequence[str] = ()) -> None:
+    def __init__(self, sheet, table: dict, warnings: Sequence[str] = (), floats: bool = True) -> None:
         self._sheet, self.table, self.warnings = sheet, table, list(warnings)
+        self._floats = floats  # whether the cells' float images were kept (what an EXR sheet holds)
         self._image: np.ndarray | None = None
 
     @property
@@ -304,8 +362,15 @@ class Sheet:
     def save(self, path: str | Path) -> Path:
         from lighthouse.output.sheet_file import write_sheet
 
-        path = Path(path)
-        write_sheet(self._sheet, path, "exr" if path.suffix.lower() == ".exr" else "png")
+        path = args.path_text("path", path)
+        suffix = path.suffix.lower()
+        if suffix not in ("", ".png", ".exr"):
+            raise ArgumentError("path", f"a sheet is a .png or an .exr file, not {args.shown(path.suffix)}")
+        if suffix == ".exr" and not self._floats:
+            raise ArgumentError(
+                "path", "an EXR sheet needs the cells' float images: compare(keep_floats=True)"
+            )
+        write_sheet(self._sheet, path, "exr" if suffix == ".exr" else "png")
         return path
 
     def _repr_png_(self) -> bytes:
@@ -341,25 +406,56 @@ def compare(
     from lighthouse.render.comparison import sweep_sheet
     from lighthouse.render.sweep import sweep
 
-    if not isinstance(scene, Path) and not (isinstance(scene, str) and _names_a_file(scene)):
-        raise TypeError("compare takes a scene file's path (render takes strings and dicts)")
-    if isinstance(vary, Mapping):
-        varies = [f"{key}={','.join(json.dumps(v) for v in values)}" for key, values in vary.items()]
-    else:
-        varies = list(vary)
-    base = (
-        baseline
-        if baseline is None or isinstance(baseline, str)
-        else f"{baseline[0]}={json.dumps(baseline[1])}"
-    )
+    path, varies, base = _compare_arguments(scene, vary, baseline)
+    reference, diff = args.flag("reference", reference), args.flag("diff", diff)
+    keep_floats, raise_errors = args.flag("keep_floats", keep_floats), args.flag("raise_errors", raise_errors)
+    if session is not None and not isinstance(session, Session):
+        raise ArgumentError("session", f"a lighthouse.Session, not {args.shown(session)}")
+    jobs = args.whole("jobs", jobs, "a number of worker processes", 1, 256)  # --jobs's range
+    if progress is not None and not callable(progress):
+        raise ArgumentError(
+            "progress", f"a callable wrapping an iterable (a progress bar), not {args.shown(progress)}"
+        )
+    overrides = _overrides(set, size)
     inner = (session or _session())._session
     result = sweep(
-        inner, Path(scene), varies, _overrides(set, size), reference, diff, base, progress, raise_errors,
-        keep_floats, jobs,
+        inner, path, varies, overrides, reference, diff, base, progress, raise_errors, keep_floats, jobs,
     )  # fmt: skip
-    sheet, table = sweep_sheet(result, inner.gpu_info(), Path(scene), "analytic" if reference else None)
+    sheet, table = sweep_sheet(result, inner.gpu_info(), path, "analytic" if reference else None)
     warnings = dict.fromkeys(w for c in result.cells.values() for w in c.warnings)
-    return Sheet(sheet, table, warnings)
+    return Sheet(sheet, table, warnings, keep_floats)
+
+
+def _compare_arguments(scene, vary, baseline) -> tuple[Path, list[str], str | None]:
+    """compare's scene path, its --vary strings and its --baseline string, each argument checked."""
+    from lighthouse.scene.vary import _text as vary_text  # the text a --vary value is known by
+
+    if not isinstance(scene, Path) and not (isinstance(scene, str) and _names_a_file(scene)):
+        raise ArgumentError("scene", "compare takes a scene file's path (render takes strings and dicts)")
+    path = args.path_text("scene", scene)
+    values = args.PlainData("vary")
+    if isinstance(vary, Mapping):
+        varies = []
+        for key, given in args.items_of("vary", vary.items(), "a mapping"):
+            listed = args.items_of("vary", given, f"{args.key_path('vary', key)}: a list of values")
+            texts = [_json(values.copy(v, (key, i))) for i, v in enumerate(listed)]
+            varies.append(f"{key}={','.join(texts)}")
+    else:
+        varies = args.items_of(
+            "vary", vary, 'a mapping of key paths to lists of values, or "key=v1,v2" strings'
+        )
+        if not all(isinstance(v, str) for v in varies):
+            raise ArgumentError("vary", f'each item is a "key=v1,v2" string, not {args.shown(varies)}')
+    if not varies:
+        raise ArgumentError("vary", "give at least one key to vary")
+    if baseline is not None and not isinstance(baseline, str):
+        pair = args.items_of("baseline", baseline, 'a (key, value) pair or a "key=value" string')
+        if len(pair) != 2:
+            raise ArgumentError("baseline", f"a (key, value) pair, not {len(pair)} items")
+        baseline = (
+            f"{args.key_path('baseline', pair[0])}={vary_text(args.PlainData('baseline').copy(pair[1]))}"
+        )
+    return path, varies, baseline
 
 
 _default: Session | None = None
@@ -409,6 +505,7 @@ def reference(
 
 
 __all__ = [
+    "ArgumentError",
     "Image",
     "LighthouseError",
     "SceneError",

@@ -29,6 +29,21 @@ class SceneError(LighthouseError):
         self.path, self.line, self.col, self.key = path, line, col, key
 
 
+class ArgumentError(SceneError, TypeError, ValueError):
+    """A bad argument of a Python API call (lighthouse/api.py), refused before any work starts: bad
+    input (exit 2) whose message begins with the argument's name, also ``argument``; ``key`` is the
+    key path inside it, where there is one (``set``'s ``camera.fov``, a dict scene's
+    ``objects[0].scale``). It is also the TypeError or ValueError Python code expects of a bad
+    argument, so ``except TypeError`` written against the API's first version still catches it."""
+
+    def __init__(self, argument: str, problem: str, *, key: str | None = None) -> None:
+        super().__init__(f"{argument}: {problem}", key=key)
+        self.argument, self.problem = argument, problem
+
+    def __reduce__(self):  # rebuilt from its own arguments: a worker process's error pickles
+        return type(self), (self.argument, self.problem), {"key": self.key}
+
+
 class ShaderError(LighthouseError):
     """A GLSL program failed to compile or link; the message names glsl/file:line."""
 

@@ -2,7 +2,9 @@
 
 The reference knows analytic spheres (``sphere``, ``icosphere``: both approximate the unit sphere)
 and planes, and a mesh file's parts as their own triangles (with their vertex colours, materials
-and matrices); any other primitive has no exact answer and is an error.
+and matrices); any other primitive has no exact answer and is an error, and so is a custom
+model: the reference has a formula for each built-in model, none for your own GLSL. Both are
+refused here, before a ray is cast.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import numpy as np
 
 from lighthouse.errors import SceneError
 from lighthouse.reference import (
+    MODELS,
     RefCamera,
     RefImage,
     RefLight,
@@ -65,6 +68,13 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
             raise SceneError(
                 f"{node.name}: no exact reference for mesh '{mesh}' (only {', '.join(ANALYTIC)} "
                 "and mesh files)"
+            )
+        model = node.shading.model  # the object's own, else the scene's
+        if model not in MODELS:  # custom: a GLSL file of yours, which no NumPy formula mirrors
+            mine = f" ({node.model_file.path.name}), your own GLSL" if node.model_file else ""
+            raise SceneError(
+                f"{node.name}: no exact reference for shading.model {model}{mine}: the reference has "
+                f"formulas for the built-in models alone ({', '.join(MODELS)})"
             )
         m = node.material
         objects.append(
