@@ -9,7 +9,7 @@ __version__ = "0.1.0"
 
 _API = ("Image", "Session", "Sheet", "compare", "load", "reference", "render")
 _BATCHES = ("Batch", "render_files")
-_ERRORS = ("LighthouseError", "SceneError", "ShaderError", "ContextError", "RenderError")
+_ERRORS = ("LighthouseError", "SceneError", "ArgumentError", "ShaderError", "ContextError", "RenderError")
 __all__ = [*_API, *_BATCHES, *_ERRORS, "__version__"]
 
 

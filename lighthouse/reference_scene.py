@@ -1,4 +1,4 @@
-"""The exact reference of a resolved scene: its spheres and planes handed to ``reference.py``.
+"""The exact reference of a resolved scene: its spheres and planes handed to ``reference_rays.py``.
 
 The reference knows analytic spheres (``sphere``, ``icosphere``: both approximate the unit sphere)
 and planes, and a mesh file's parts as their own triangles (with their vertex colours, materials
@@ -14,7 +14,8 @@ from dataclasses import fields
 import numpy as np
 
 from lighthouse.errors import SceneError
-from lighthouse.reference import (
+from lighthouse.reference_mesh import RefMesh
+from lighthouse.reference_rays import (
     MODELS,
     RefCamera,
     RefImage,
@@ -24,7 +25,6 @@ from lighthouse.reference import (
     RefObject,
     render_reference,
 )
-from lighthouse.reference_mesh import RefMesh
 from lighthouse.scene.meshes import is_file_mesh
 from lighthouse.scene.model import shadow_of
 from lighthouse.scene.resolve import ResolvedScene

@@ -109,6 +109,21 @@ def test_lighthouse_render_works_whether_or_not_the_package_was_imported():
     assert out.stdout.strip() == "(8, 8)"
 
 
+def test_lighthouse_reference_works_twice():
+    """The exact reference's module was lighthouse/reference.py: its first import (by the first
+    call) made ``lighthouse.reference`` the module, and the second call failed. It is
+    reference_rays.py now, and no module shares an API function's name but the callable render."""
+    code = (
+        "import lighthouse\n"
+        "s = 'objects: [{mesh: sphere}]\\nrender: {size: [8, 8]}\\n'\n"
+        "print(lighthouse.reference(s).size, lighthouse.reference(s).size)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert out.stdout.strip() == "(8, 8) (8, 8)", out.stderr
+    modules = {p.stem for p in (ROOT / "lighthouse").iterdir()}
+    assert modules & set(lighthouse.__all__) == {"render"}
+
+
 def test_the_command_line_does_not_import_the_api():
     code = "import sys; from lighthouse.cli import main; print('lighthouse.api' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)

@@ -66,7 +66,7 @@ def _fail(cell: CellResult, exc: Exception, traceback: bool) -> None:
 
 def no_reference(scene) -> str | None:
     """Why the exact reference has no image of ``scene``: it knows the built-in models, not yours
-    (reference.py shares no code with the renderer, GLSL least of all)."""
+    (reference_rays.py shares no code with the renderer, GLSL least of all)."""
     custom = [n.name for n in scene.nodes if n.model_file is not None]
     if not custom:
         return None

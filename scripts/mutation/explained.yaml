@@ -15,7 +15,7 @@
   after: const float TERMINATOR_EPS = 2e-05;
   why: 'A margin, not a formula: any bound between the float noise it guards against (N.L of 3e-8 for
     a light in a surface''s plane, tests/stability/test_light_on_surface.py) and a visible shift of the
-    terminator (about 1e-3) gives the same images; reference.py uses the same constant.'
+    terminator (about 1e-3) gives the same images; reference_rays.py uses the same constant.'
 - module: lighthouse.scene.resolve
   before: points = [n.mesh.positions.astype(np.float64) @ n.matrix[:3, :3].T + n.matrix[:3, 3] for n in
     nodes]

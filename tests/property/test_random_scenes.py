@@ -11,7 +11,7 @@ cases the GLSL guards exist for (a light inside a sphere, in a plane, on a surfa
 directional light toward the eye). Small (32x32) so that many programs compile and render in a few
 seconds. It asks for finiteness only: an all-black renderer passes it, and the next ones fail it.
 
-2. Against the exact reference (lighthouse/reference.py; section below): spheres, icospheres and
+2. Against the exact reference (lighthouse/reference_rays.py; section below): spheres, icospheres and
 planes, randomly transformed (and parented), under random point (attenuated), directional and spot
 (inner/outer, hard-edged too) lights, coloured, of any intensity, with random materials and every
 model; per fragment at 0.35 of an 8-bit step RMSE, per vertex and per face at the looser bounds
@@ -39,7 +39,7 @@ from hypothesis import strategies as st
 
 from lighthouse import maths
 from lighthouse.errors import SceneError
-from lighthouse.reference import TERMINATOR_EPS, render_reference
+from lighthouse.reference_rays import TERMINATOR_EPS, render_reference
 from lighthouse.reference_scene import reference_image, reference_inputs
 from lighthouse.scene import model, resolve, scene_from_text
 from lighthouse.scene.load import build_scene
@@ -257,7 +257,7 @@ render: {size: [32, 32]}
 
 # --- Against the exact reference ------------------------------------------------------------------
 # Random scenes of the primitives the reference knows (sphere, icosphere, plane) under every light
-# type and every model, rendered and ray-cast (lighthouse/reference.py) and compared where both
+# type and every model, rendered and ray-cast (lighthouse/reference_rays.py) and compared where both
 # are defined to agree. An all-black or otherwise wrong renderer fails here; the property above only
 # asks for finite values (and covers meshes the reference cannot do).
 #

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from lighthouse.reference import (
+from lighthouse.reference_rays import (
     RefCamera,
     RefLight,
     RefMaterial,

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.reference import RefCamera, RefLight, RefMaterial, RefObject, render_reference
+from lighthouse.reference_rays import RefCamera, RefLight, RefMaterial, RefObject, render_reference
 from lighthouse.reference_mesh import RefMesh, nearest_hits, surface
 
 TRI = RefMesh(

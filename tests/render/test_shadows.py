@@ -55,7 +55,7 @@ def _off_the_edges(scene, img, ref, light: int = 0) -> np.ndarray:
     map's texels decide."""
     from scipy.ndimage import binary_dilation, binary_erosion
 
-    from lighthouse.reference import visible
+    from lighthouse.reference_rays import visible
     from lighthouse.reference_scene import reference_inputs
 
     _, objects, lights = reference_inputs(scene)
