@@ -106,7 +106,7 @@ def test_an_edit_while_the_watcher_takes_on_a_new_folder_is_seen(tmp_path):
     tri = meshes / "tri.obj"
     tri.write_text(TRIANGLE)
     os.utime(tri, (time.time() - 3600,) * 2)  # long saved (else re-read as written meanwhile)
-    with Watcher(tmp_path) as w:
+    with Watcher(tmp_path, "--allow-read", str(meshes)) as w:  # outside the scene's folder
         w.rendered()
         w.watching()
         w.edit(w.scene, "mesh: sphere, detail: 64", f"mesh: ../{meshes.name}/tri.obj")

@@ -22,7 +22,7 @@ def test_every_file_a_resolve_reads_is_recorded_missing_ones_too(tmp_path):
         f"          {{mesh: '{tmp_path / 'missing.obj'}'}}]"
     )
     with pytest.raises(SceneError, match=r"missing\.obj"):  # what the failed resolve tried is recorded
-        resolve(scene_from_text(text), res)
+        resolve(scene_from_text(text, str(tmp_path / "s.yaml")), res)
     assert {p.name for p in res.read} >= {"ramp.png", "missing.obj"}
 
 
