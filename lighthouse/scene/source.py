@@ -191,7 +191,10 @@ def _walk(loader, node: yaml.Node, path: KeyPath, src: Source, budget: _Budget) 
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_walk(loader, n, path + (i,), src, budget) for i, n in enumerate(node.value)]
-    value = loader.construct_object(node, deep=True)
+    try:
+        value = loader.construct_object(node, deep=True)
+    except ValueError:  # an integer of more than 4300 digits: Python's own bound on int('...')
+        raise src.error(path, f"expected a number within float32, got {limits.cut(node.value)}") from None
     if isinstance(value, float) and not math.isfinite(value):
         raise src.error(path, f"expected a finite number, got {limits.cut(node.value)}")
     return value
