@@ -100,6 +100,7 @@ def render_files(
     backend: str | None = None,
     raise_errors: bool = False,
     targets: Sequence[Target] | None = None,
+    allow_read: Sequence[str | Path] = (),
 ) -> Batch:
     """Render each of ``scenes`` (YAML files) into ``output`` (a file for one scene, else a folder;
     None: the working directory) with ``set`` (a mapping of key paths to values, or "key=value"
@@ -110,10 +111,18 @@ def render_files(
     images, so they must see the same folders). ``on_result`` gets each scene's Outcome in order,
     with signals held, so an interrupt never falls between an image written and its report.
     ``raise_errors``: a scene's exception propagates (in this process; from workers, its
-    traceback is the Outcome's error). ``targets``: the outputs already worked out (output_paths)."""
-    from lighthouse.api import _overrides
+    traceback is the Outcome's error). ``targets``: the outputs already worked out (output_paths).
+    ``allow_read``: folders the scenes may read beyond their own and the working directory, in
+    this process, in workers and on a cluster alike. A bad argument is an ArgumentError."""
+    from lighthouse.api import _folders, _overrides
+    from lighthouse.api_arguments import flag
+    from lighthouse.batch_arguments import check_batch
 
-    scenes = [Path(s) for s in scenes]
+    scenes = check_batch(scenes, output, format, glsl, jobs, dask, backend, on_result, targets)
+    allow = _folders(allow_read)
+    for name, value in (("skip_existing", skip_existing), ("strict", strict), ("explain", explain)):
+        flag(name, value)
+    flag("raise_errors", raise_errors)
     overrides = _overrides(set, size)
     if targets is None:
         targets = output_paths(scenes, None if output is None else str(output), format, overrides)
@@ -132,17 +141,17 @@ def render_files(
         from lighthouse.render.cluster import client_for, run_on_cluster
 
         with client_for(dask) as client:
-            run_on_cluster(client, tasks, backend, search, emit, raise_errors)
+            run_on_cluster(client, tasks, backend, search, emit, raise_errors, allow)
     elif jobs > 1:
         from lighthouse.render.batch import run_in_workers
 
-        run_in_workers(jobs, tasks, backend, search, emit, raise_errors)
+        run_in_workers(jobs, tasks, backend, search, emit, raise_errors, allow)
     else:
-        _in_this_process(tasks, backend, search, emit, raise_errors, batch)
+        _in_this_process(tasks, backend, search, emit, raise_errors, batch, allow)
     return batch
 
 
-def _in_this_process(tasks, backend, search, emit, raise_errors: bool, batch: Batch) -> None:
+def _in_this_process(tasks, backend, search, emit, raise_errors: bool, batch: Batch, allow=()) -> None:
     """The batch in one Session; each image compressed and written in a background thread while
     the next renders, a bounded few waiting (lighthouse/output/writer.py). A scene that fails goes
     through the writer's queue too (a job that raises), so every report keeps the batch's order."""
@@ -175,7 +184,7 @@ def _in_this_process(tasks, backend, search, emit, raise_errors: bool, batch: Ba
                 emit(outcome(*d.key, d.value, d.error))
 
     writer = ImageWriter()
-    with Session(backend, search) as session:
+    with Session(backend, search, allow) as session:
         try:
             for index, (scene_path, target, overrides, explain, strict, skip_existing) in enumerate(tasks):
                 try:

@@ -105,13 +105,13 @@ class Outcome:
 _session = None  # the worker's own
 
 
-def _start_worker(backend, search) -> None:
+def _start_worker(backend, search, allow=()) -> None:
     global _session
     import atexit
 
     from lighthouse.render import Session
 
-    _session = Session(backend, search)
+    _session = Session(backend, search, allow)
     atexit.register(_session.close)
 
 
@@ -142,7 +142,14 @@ def work(session, task) -> Outcome:
 
 
 def in_workers(
-    jobs: int, work: Callable, tasks: list[tuple], backend, search, emit: Callable, traceback: bool = False
+    jobs: int,
+    work: Callable,
+    tasks: list[tuple],
+    backend,
+    search,
+    emit: Callable,
+    traceback: bool = False,
+    allow: tuple = (),
 ) -> None:
     """``work(index, *task, traceback)`` for each of ``tasks`` in one of ``jobs`` worker processes
     (each with its own Session), ``emit`` getting the results in the tasks' order. At most
@@ -157,7 +164,7 @@ def in_workers(
 
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(
-        jobs, mp_context=context, initializer=_start_worker, initargs=(backend, search)
+        jobs, mp_context=context, initializer=_start_worker, initargs=(backend, search, allow)
     )
     pending: deque = deque()
     todo = iter(enumerate(tasks))
@@ -190,11 +197,18 @@ def in_workers(
 
 
 def run_in_workers(
-    jobs: int, tasks: list[tuple], backend, search, emit: Callable[[Outcome], None], traceback: bool = False
+    jobs: int,
+    tasks: list[tuple],
+    backend,
+    search,
+    emit: Callable[[Outcome], None],
+    traceback: bool = False,
+    allow: tuple = (),
 ) -> None:
     """Each of ``tasks`` (scene path, target, overrides, explain, strict) rendered and written by
-    one of ``jobs`` worker processes; ``emit`` gets the outcomes in the tasks' order."""
-    in_workers(jobs, _work, tasks, backend, search, emit, traceback)
+    one of ``jobs`` worker processes; ``emit`` gets the outcomes in the tasks' order. ``allow``:
+    folders the scenes may read beyond their own (lighthouse/scene/access.py)."""
+    in_workers(jobs, _work, tasks, backend, search, emit, traceback, allow)
 
 
 def worker_session():

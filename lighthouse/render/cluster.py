@@ -147,6 +147,7 @@ def run_on_cluster(
     search,
     emit: Callable[[Outcome], None],
     traceback: bool = False,
+    allow: tuple = (),
 ) -> None:
     """``tasks`` (as batch.run_in_workers takes them) on ``client``'s cluster; ``emit`` gets the
     outcomes in the tasks' order. A few tasks per worker are submitted at a time, so that the
@@ -161,7 +162,8 @@ def run_on_cluster(
     window = max(4, 2 * workers)  # tasks in flight: enough queued that no worker waits
     size = chunk_size(len(tasks), workers)
     cwd = os.getcwd()
-    allow = tuple(str(p) for p in env_roots())  # --allow-read: the folders these scenes may read
+    # --allow-read and allow_read=: the folders these scenes may read, sent with each task
+    allow = tuple(str(Path(p).resolve()) for p in (*allow, *env_roots()))
     numbered = [(index, *task, traceback) for index, task in enumerate(tasks)]
     chunks = iter([numbered[i : i + size] for i in range(0, len(numbered), size)])
     pending: deque = deque()  # (its tasks, its future), in the batch's order

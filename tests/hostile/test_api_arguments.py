@@ -488,3 +488,55 @@ def test_the_reference_of_a_custom_model_says_it_has_no_formula_for_it():
         built_in = CUSTOM_TWO.replace("{model: custom, glsl: custom_wrap.glsl}", "{model: lambert}")
         plain = session.reference(built_in.replace("uniforms: {u_wrap: 0.6}\n", ""), base_dir=ROOT / "scenes")
         assert plain.size == (8, 8) and plain.coverage.sum() > 0
+
+
+# render_files (lighthouse/batches.py): each bad argument named before any scene is read or written.
+BATCH_CASES = [
+    ({"scenes": 5}, "scenes", "a list of scene files' paths"),
+    ({"scenes": "a.yaml"}, "scenes", "a list of scene files' paths"),  # was iterated by character
+    ({"scenes": [5]}, "scenes", "scene files' paths"),
+    ({"output": 5}, "output", "a path"),  # wrote 5.png in the working directory
+    ({"format": "jpg"}, "format", "is not one of png, exr"),  # was a KeyError
+    ({"jobs": 0}, "jobs", "is below 1"),
+    ({"jobs": math.nan}, "jobs", "a whole number of worker processes"),
+    ({"jobs": 10**6}, "jobs", "is above 256"),
+    ({"backend": 5}, "backend", "is not one of"),
+    ({"dask": 5}, "dask", "a scheduler's address"),
+    ({"glsl": "/no/such/folder"}, "glsl", "is not an existing folder"),
+    ({"strict": "yes"}, "strict", "True or False"),
+    ({"on_result": 5}, "on_result", "a function of one Outcome"),
+    ({"allow_read": ["/no/such/folder"]}, "allow_read", "is not an existing folder"),
+]
+
+
+@pytest.mark.parametrize(("kwargs", "argument", "fragment"), BATCH_CASES, ids=[c[1] for c in BATCH_CASES])
+def test_render_files_names_its_bad_argument_before_any_work(
+    tmp_path, monkeypatch, kwargs, argument, fragment
+):
+    import lighthouse
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "s.yaml").write_text("render: {size: [8, 8]}\nobjects: [{mesh: sphere}]\n")
+    given = {"scenes": ["s.yaml"], "output": "out/", **kwargs}
+    with pytest.raises(ArgumentError) as err:
+        lighthouse.render_files(given.pop("scenes"), given.pop("output"), **given)
+    assert str(err.value).startswith(f"{argument}: ") and fragment in str(err.value), str(err.value)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.yaml"]  # nothing written
+
+
+def test_render_files_allow_read_reaches_every_way_of_running(tmp_path, monkeypatch):
+    """allow_read= in this process and in worker processes alike (the Dask path: test_render_dask)."""
+    import lighthouse
+
+    secret = tmp_path / "secret"
+    secret.mkdir()
+    (secret / "t.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    work = tmp_path / "work"
+    work.mkdir()
+    (work / "s.yaml").write_text("render: {size: [8, 8]}\nobjects: [{mesh: ../secret/t.obj}]\n")
+    monkeypatch.chdir(work)
+    for jobs in (1, 2):
+        refused = lighthouse.render_files(["s.yaml"], f"out{jobs}/", jobs=jobs)
+        assert refused.exit_code == 2 and "is outside the folders" in refused.failed[0].error
+        allowed = lighthouse.render_files(["s.yaml"], f"out{jobs}/", jobs=jobs, allow_read=[secret])
+        assert allowed.exit_code == 0 and (work / f"out{jobs}" / "s.png").is_file()
