@@ -32,6 +32,11 @@ FLOAT32_TINY = float(np.finfo(np.float32).tiny)  # about 1.2e-38, the smallest n
 MIN_WORLD_AXIS = FLOAT32_TINY**0.5
 MAX_IMAGE_PIXELS = 8192 * 8192  # an albedo map, a ramp strip, a texture, an image compared
 MAX_RENDER_BYTES = 4 * 2**30  # framebuffers of one render, estimated before any is made
+# The exact reference (NumPy, one ray a pixel, every pixel at once): peak traced memory measured at
+# 320-363 bytes a pixel on the world, area-light and shadow scenes from 256 to 768 square (a mesh
+# file adds a fixed few hundred MB); 4 GiB at 400 a pixel is about 3270 x 3270.
+EXACT_REFERENCE_BYTES_PER_PIXEL = 400
+MAX_REFERENCE_BYTES = 4 * 2**30
 # A comparison keeps every cell until the sheet is drawn: for a PNG sheet its 8-bit tile (3 bytes a
 # pixel) and its place on the sheet (3), a half-float difference map (2) and the first column's
 # 8-bit reference (3) where asked; for an EXR sheet the float image (16, and the sheet's float copy
@@ -144,6 +149,18 @@ def render_problem(
         return (
             f"{width}x{height} at {samples} sample(s) needs about {need / 2**30:.1f} GiB of framebuffers "
             f"and images ({per} bytes a pixel), over the limit of {MAX_RENDER_BYTES / 2**30:.0f} GiB"
+        )
+    return None
+
+
+def reference_problem(width: int, height: int) -> str | None:
+    """Why the exact reference of an image this size is not computed (its memory, estimated)."""
+    need = width * height * EXACT_REFERENCE_BYTES_PER_PIXEL
+    if need > MAX_REFERENCE_BYTES:
+        return (
+            f"the exact reference of {width}x{height} needs about {need / 2**30:.1f} GiB "
+            f"({EXACT_REFERENCE_BYTES_PER_PIXEL} bytes a pixel), over the limit of "
+            f"{MAX_REFERENCE_BYTES / 2**30:.0f} GiB: give a smaller size"
         )
     return None
 

@@ -96,5 +96,10 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:
+    from lighthouse.limits import reference_problem
+
+    problem = reference_problem(*scene.render.size)  # before a ray is cast
+    if problem:
+        raise scene.file.source.error(("render", "size"), problem)
     camera, objects, lights = reference_inputs(scene)
     return render_reference(camera, objects, lights, tuple(scene.render.size), scene.render.background_rgba())

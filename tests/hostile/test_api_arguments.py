@@ -540,3 +540,21 @@ def test_render_files_allow_read_reaches_every_way_of_running(tmp_path, monkeypa
         assert refused.exit_code == 2 and "is outside the folders" in refused.failed[0].error
         allowed = lighthouse.render_files(["s.yaml"], f"out{jobs}/", jobs=jobs, allow_read=[secret])
         assert allowed.exit_code == 0 and (work / f"out{jobs}" / "s.png").is_file()
+
+
+def test_the_reference_is_refused_past_its_memory_budget_before_a_ray_is_cast():
+    """Measured at 320-363 bytes a pixel (lighthouse/limits.py); 4096 square would take about 6.2 GiB."""
+    import time
+
+    from lighthouse.limits import EXACT_REFERENCE_BYTES_PER_PIXEL, MAX_REFERENCE_BYTES, reference_problem
+
+    side = int((MAX_REFERENCE_BYTES / EXACT_REFERENCE_BYTES_PER_PIXEL) ** 0.5)
+    assert reference_problem(side, side) is None and reference_problem(side + 1, side + 1) is not None
+    start = time.perf_counter()
+    with pytest.raises(
+        SceneError, match=r"render\.size: the exact reference of 4096x4096 needs about 6\.2 GiB"
+    ):
+        api.reference("objects: [{mesh: sphere}]", size=(4096, 4096))
+    small = time.perf_counter()
+    api.reference("objects: [{mesh: sphere}]", size=(64, 64))
+    assert small - start < 2 * (time.perf_counter() - small) + 0.5  # refused without the work
