@@ -253,11 +253,9 @@ class Session:
     ``allow_read=`` adds to them; see the README's file-access policy)."""
 
     def __init__(self, backend: str | None = None, *, allow_read: Sequence[str | Path] = ()) -> None:
-        from lighthouse.gpu.context import BACKENDS
         from lighthouse.render.session import Session as _Session
 
-        if backend is not None and (not isinstance(backend, str) or backend.lower() not in BACKENDS):
-            raise ArgumentError("backend", f"{args.shown(backend)} is not one of {', '.join(BACKENDS)}")
+        args.backend(backend)
         self._session = _Session(backend, allow_read=_folders(allow_read))
 
     def render(

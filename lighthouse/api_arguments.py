@@ -219,6 +219,15 @@ def frame(value: Any) -> int | None:
     return whole("frame", value, "a whole frame number", low, high, " (the shaders' u_frame is 32-bit)")
 
 
+def backend(value: Any) -> str | None:
+    """``backend=``: None (auto) or one of the context factory's names."""
+    from lighthouse.gpu.context import BACKENDS
+
+    if value is not None and (not isinstance(value, str) or value.lower() not in BACKENDS):
+        raise ArgumentError("backend", f"{shown(value)} is not one of {', '.join(BACKENDS)}")
+    return value
+
+
 def flag(argument: str, value: Any) -> bool:
     if not isinstance(value, (bool, np.bool_)):
         raise ArgumentError(argument, f"True or False, not {_kind(value)}")

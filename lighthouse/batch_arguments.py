@@ -14,7 +14,6 @@ from lighthouse.errors import ArgumentError
 
 def check_batch(scenes: Any, output, format, glsl, jobs, dask, backend, on_result, targets) -> list[Path]:
     """The scenes as paths, after every argument of render_files is checked."""
-    from lighthouse.gpu.context import BACKENDS
     from lighthouse.output.formats import NAMES
 
     items = args.items_of("scenes", scenes, "a list of scene files' paths")
@@ -28,8 +27,7 @@ def check_batch(scenes: Any, output, format, glsl, jobs, dask, backend, on_resul
     args.whole("jobs", jobs, "a whole number of worker processes", 1, 256)
     if dask is not None and not isinstance(dask, str):
         raise ArgumentError("dask", f"a scheduler's address or file (a str), not {args.shown(dask)}")
-    if backend is not None and (not isinstance(backend, str) or backend.lower() not in BACKENDS):
-        raise ArgumentError("backend", f"{args.shown(backend)} is not one of {', '.join(BACKENDS)}")
+    args.backend(backend)
     if on_result is not None and not isinstance(on_result, Callable):
         raise ArgumentError("on_result", f"a function of one Outcome, not {args.shown(on_result)}")
     if targets is not None and len(args.items_of("targets", targets, "a list of targets")) != len(paths):
