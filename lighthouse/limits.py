@@ -182,3 +182,50 @@ def sheet_problem(sizes, reference: bool, diff: bool, floats: bool = False) -> s
             f"{MAX_SHEET_BYTES / 2**30:.0f} GiB: give fewer values or a smaller --size"
         )
     return None
+
+# glTF documents (issue #22; checked in lighthouse/scene/gltf_shapes.py). Their JSON is parsed
+# whole and their accessors say how much trimesh allocates, so both are bounded before either.
+MAX_GLTF_JSON_DEPTH = 64  # nested arrays and objects, as the YAML's; glTF's own nest under 8
+# Array items and object members, counted from the JSON's commas and brackets before it is parsed:
+# Python holds 35-100 bytes a value (a list of 4 million one-key objects: 400 MB, 1.5 s). A node
+# with its name, mesh and matrix is about 20, so this is 200 000 such nodes.
+MAX_GLTF_JSON_VALUES = 4_000_000
+# Vertex and index data the accessors of one file ask for, and apart from that the bytes its buffer
+# views copy (trimesh copies each view, and fills an accessor without one with zeros): twice the
+# largest mesh file, so a file that reads its data once or twice passes, and a few bytes that claim
+# a billion vertices (12 GB) are refused before anything is allocated.
+MAX_GLTF_MESH_BYTES = 2 * MAX_MESH_FILE_BYTES
+
+# --- PLY, OBJ and OFF files, counted from their own text before trimesh reads them (issue #22;
+# lighthouse/scene/mesh_headers.py) ---
+# Vertices and triangles of one PLY, OBJ or OFF file (an OBJ's v, vt and vn lines each; a polygon
+# counts its triangles). A file can hold far more than memory allows (a 1 GiB binary PLY: 30 million
+# vertices); loaded, 1 million vertices and 2 million triangles peaked at 0.9 GB (binary PLY) to
+# 1.4 GB (ascii PLY) and took 30-40 s here, so these keep a file's load within about 2-3 GB, as a
+# render is kept within MAX_RENDER_BYTES. (The Stanford dragon, 437 645 vertices, fits 4 times.)
+MAX_MESH_VERTICES = 2**21
+MAX_MESH_FACES = 2**22
+MAX_PLY_HEADER_BYTES = 2**16  # up to end_header; real ones are under 2 KiB
+# A line of an OBJ, OFF or ascii PLY (a polygon of 100 000 corners is under 1 MiB): the text is
+# read in pieces that end at a line's end, so this bounds a piece.
+MAX_MESH_LINE_BYTES = 2**20
+# An OBJ's parts: trimesh makes one per material its faces use, and for each scans every vertex of
+# the file (one-face parts: 10 000 took it 1.7 s, 20 000 6.2 s; with MAX_MESH_VERTICES this is at
+# most 2**31 steps) and, where the library does not name the parts (none, or one material), tries
+# name_1, name_2, ... for each (20 000 parts: 95 s). Each part is then a node of its own to resolve
+# and draw: 1024 render in 5.5 s.
+MAX_OBJ_PARTS = 1024
+# `usemtl` directives in an OBJ: trimesh cuts the text at each, whether or not the material changes
+# (11 us apiece: a million in a 14 MB file took 11 s).
+MAX_OBJ_MATERIAL_SWITCHES = 2**16
+# Numbers (words) in an ascii PLY's body, an OBJ's v, vt, vn and f lines or an OFF: trimesh parses
+# each into a float64 besides the text (512 MiB at the limit); a file at the vertex and face limits
+# holds about 30 million (an OBJ with vt and vn; an ascii PLY with colours).
+MAX_MESH_TEXT_VALUES = 2**26
+# --- area lights (issue #22; lighthouse/scene/world_lights.py's area_problem) ---
+# A rect light's longer side or a disk's diameter, in world units after its parent's scale: the
+# shaders square lengths across the light in float32 (the corner vectors' cross and dot products,
+# the sampled specular's squared distances and w x h), which holds squares up to (1.8e19)^2; a
+# square light of side 3e19 rendered NaN. 1e18 leaves a factor of 18 for the distance to what it
+# lights (at the limit every model and specular method renders finite).
+MAX_AREA_LIGHT_SIZE = 1e18

@@ -17,7 +17,7 @@ from urllib.parse import unquote
 from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.scene.access import ReadAccess
-from lighthouse.scene.mesh_headers import check_obj_cost, check_ply
+from lighthouse.scene.mesh_headers import check_counts, check_obj_cost, check_off, check_ply
 
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
 
@@ -247,15 +247,19 @@ def _check_obj(path: Path, shown: str, facts: FileFacts, access: ReadAccess) -> 
                         facts.textures[material] = tpath
 
 
-def _check_stl(data: bytes, shown: str) -> None:
-    head = data[:1024].lstrip()
-    if head.startswith(b"solid") and b"facet" in data[:4096]:
+def _check_stl(path: Path, shown: str) -> None:
+    """Its header and size alone (the body is trimesh's to read)."""
+    size = path.stat().st_size
+    with open(path, "rb") as f:
+        data = f.read(4096)
+    if data[:1024].lstrip().startswith(b"solid") and b"facet" in data:
         return  # ASCII STL
-    if len(data) < 84:
-        raise SceneError(f"mesh file {shown} is truncated: {len(data)} bytes, shorter than an STL header")
+    if size < 84:
+        raise SceneError(f"mesh file {shown} is truncated: {size} bytes, shorter than an STL header")
     count = struct.unpack_from("<I", data, 80)[0]
-    if len(data) < 84 + 50 * count:
-        raise _truncated(shown, len(data), 84 + 50 * count)
+    check_counts(shown, 0, count)  # its vertices are its corners, unshared: the faces bound them
+    if size < 84 + 50 * count:
+        raise _truncated(shown, size, 84 + 50 * count)
 
 
 def check_mesh_file(path: Path, shown: str, access: ReadAccess) -> FileFacts:
@@ -276,6 +280,8 @@ def check_mesh_file(path: Path, shown: str, access: ReadAccess) -> FileFacts:
         _check_obj(path, shown, facts, access)
     elif suffix == ".ply":
         check_ply(path, shown)
+    elif suffix == ".off":
+        check_off(path, shown)
     elif suffix == ".stl":
-        _check_stl(path.read_bytes(), shown)
+        _check_stl(path, shown)
     return facts

@@ -142,13 +142,15 @@ def _part(name: str, geom, matrix: np.ndarray, facts: FileFacts, gltf: bool) -> 
     return FilePart(name, mesh, has_normals, np.asarray(matrix, dtype=np.float64), material)
 
 
-def _file_index(node: str, order: list[str]) -> int:
+def _file_index(node: str, index: dict[str, int], count: int) -> int:
     """The glTF node index behind a trimesh node name: its name, or for an unnamed node trimesh's
-    ``<index>`` (``<index>_<k>`` for each primitive of a mesh with several)."""
-    base = node if node in order else node.rsplit("_", 1)[0]
-    if base in order:
-        return order.index(base)
-    return int(base) if base.isdigit() else len(order)
+    ``<index>`` (``<index>_<k>`` for each primitive of a mesh with several); ``index`` maps each
+    node name to its first index, ``count`` is the number of nodes (a dict, where a list's ``in``
+    and ``index`` for every node were quadratic in the nodes)."""
+    base = node if node in index else node.rsplit("_", 1)[0]
+    if base in index:
+        return index[base]
+    return int(base) if base.isdigit() else count
 
 
 def _named(found: list[tuple[str, FilePart]], order: list[str], path: Path, gltf: bool) -> list[FilePart]:
@@ -157,13 +159,16 @@ def _named(found: list[tuple[str, FilePart]], order: list[str], path: Path, gltf
     if not gltf and len(found) == 1:
         return [replace(found[0][1], name=path.stem)]
     named = {n for n in order if n}
-    out, seen = [], set()
+    out, seen, tried = [], set(), {}
     for geom, part in found:
         name = part.name if part.name in named or part.name.rsplit("_", 1)[0] in named else geom
-        unique, k = name, 2
+        # Numbering goes on from the last number this name took (from 2 each time was quadratic
+        # where many parts share a name; name_2 ... name_k-1 are all taken either way).
+        unique, k = name, tried.get(name, 2)
         while unique in seen:
             unique, k = f"{name}_{k}", k + 1
         seen.add(unique)
+        tried[name] = k
         out.append(replace(part, name=unique))
     return out
 
@@ -188,14 +193,16 @@ def load_mesh_file(path: Path, shown: str, access: ReadAccess) -> MeshFile:
             raise SceneError(
                 f"mesh file {shown} is not a readable {fmt} file (truncated or corrupt)"
             ) from None
-        found, built = [], {}
+        found, built, index = [], {}, {}
+        for k, name in enumerate(facts.node_order):
+            index.setdefault(name, k)
         for node in scene.graph.nodes_geometry:
             matrix, geom_name = scene.graph[node]
             if geom_name not in built:  # nodes sharing a mesh share its arrays (and GPU buffers)
                 built[geom_name] = _part(node, scene.geometry[geom_name], np.eye(4), facts, gltf)
             if built[geom_name] is not None:
                 part = replace(built[geom_name], name=node, matrix=np.asarray(matrix, dtype=np.float64))
-                found.append((_file_index(node, facts.node_order), geom_name, part))
+                found.append((_file_index(node, index, len(facts.node_order)), geom_name, part))
     if not found:
         raise SceneError(f"mesh file {shown} has no faces")
     # Parts in the file's node order (trimesh's graph has its own), so explain and --set read as the file.

@@ -38,7 +38,7 @@ from lighthouse.scene.outline_visibility import invisible_outlines
 from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
 from lighthouse.scene.uniform_values import GivenUniform, given_uniforms
-from lighthouse.scene.world_lights import PointWorldLight, WorldLight, world_light
+from lighthouse.scene.world_lights import PointWorldLight, WorldLight, check_area_lights, world_light
 
 
 @dataclass(frozen=True, eq=False)
@@ -352,6 +352,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
             world_light(light, matrices[names[light.parent]] if light.parent else None)
             for light in scene.lights
         )
+        check_area_lights(scene.lights, lights, src)  # a parent's scale may take them past float32
     ratio = view.far / view.near
     if ratio > DEPTH_RATIO_WARNING and not all(view.planes_fitted):
         # 24-bit depth: resolution at distance z is about z^2 / (near * 2^24); measured in

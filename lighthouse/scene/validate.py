@@ -19,7 +19,9 @@ from lighthouse.scene.model import (
     SpotLight,
     shadow_of,
 )
+from lighthouse.scene.primitives import PRIMITIVES
 from lighthouse.scene.source import Source
+from lighthouse.scene.world_lights import check_area_lights, world_light
 
 
 def _length(v) -> float:
@@ -128,6 +130,11 @@ def check_scene(scene: Scene, src: Source) -> None:
             raise src.error(("lights", i, "attenuation"), "must not be all zero")
         if light.parent is not None and light.parent not in names:
             raise src.error(("lights", i, "parent"), _unknown_parent(light.parent, names))
+    # What the shaders compute over an area light, in float32: here for a light without a parent
+    # (its world light is its own), at resolve for one under a parent's scale.
+    lights = scene.lights or ()
+    placed = [world_light(li, None) if li.type in AREA_LIGHTS and not li.parent else None for li in lights]
+    check_area_lights(lights, placed, src)
     _check_shadows(scene, src)
     if cam.parent is not None and cam.parent not in names:
         raise src.error(("camera", "parent"), _unknown_parent(cam.parent, names))
@@ -253,6 +260,10 @@ def _check_objects(scene: Scene, src: Source, names: dict) -> None:
             raise src.error(("objects", i, "scale"), f"every scale must be > 0, got {shown}")
         if obj.parent is not None and obj.parent not in names:
             raise src.error(("objects", i, "parent"), _unknown_parent(obj.parent, names))
+        if obj.parts is not None and (obj.mesh is None or obj.mesh in PRIMITIVES):
+            # (an unknown mesh name is the mesh key's error, at resolve)
+            what = "the object has no mesh" if obj.mesh is None else f"'{obj.mesh}' is a primitive"
+            raise src.error(("objects", i, "parts"), f"parts name a mesh file's parts; {what}", at_key=True)
     # Each object is walked up to a parent already known to be acyclic, once: linear in the objects
     # (a chain of 100 000 parents takes a fraction of a second; tests/hostile/test_limits.py).
     done = [False] * len(scene.objects)

@@ -14,7 +14,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from lighthouse import maths
+from lighthouse import limits, maths
 from lighthouse.scene.geometry import normalize_rows
 
 
@@ -219,3 +219,41 @@ WORLD_LIGHTS: dict[str, type[WorldLight]] = {
 def world_light(light, parent: np.ndarray | None) -> WorldLight:
     """A scene light in world space, carried by its parent's world matrix where it has one."""
     return WORLD_LIGHTS[light.type].from_scene(light, parent)
+
+
+# The most the shaders multiply an area light's radiance by: a hemisphere's solid angle (the
+# diffuse takes the light's projected solid angle, at most pi; the representative specular its solid
+# angle capped at the lobe's, at most 2 pi). A white rect light of intensity 2e38 rendered NaN.
+AREA_SOLID_ANGLE = 2 * np.pi
+
+
+def area_problem(light: WorldLight, parented: bool) -> tuple[str, str] | None:
+    """(the scene light's key to blame, why) where an area light in world space is beyond what the
+    shaders compute in float32 (glsl/lib/area_lights.glsl, area_specular.glsl), else None."""
+    if isinstance(light, RectWorldLight):
+        key, span, what = "size", max(light.size), "its longer side"
+    elif isinstance(light, DiskWorldLight):
+        key, span, what = "radius", 2 * light.radius, "its diameter"
+    else:
+        return None
+    if not span <= limits.MAX_AREA_LIGHT_SIZE:
+        under = " under its parent's scale" if parented else ""
+        return key, (
+            f"{what}{under} is {span:.3g} world units, over the limit of {limits.MAX_AREA_LIGHT_SIZE:.0e}: "
+            "the shaders square lengths across the light in float32"
+        )
+    if not np.all(np.abs(light.radiance) * AREA_SOLID_ANGLE <= limits.FLOAT32_MAX):
+        return "intensity", (
+            "colour times intensity times 2 pi (the hemisphere's solid angle the shaders multiply an "
+            "area light's radiance by) is beyond float32's finite range"
+        )
+    return None
+
+
+def check_area_lights(scene_lights, placed: Sequence[WorldLight | None], src) -> None:
+    """Raise ``src``'s located error for the first area light of ``placed`` (the world lights of
+    ``scene_lights``, None where not yet placed) that the shaders cannot compute in float32."""
+    for i, (light, world) in enumerate(zip(scene_lights, placed, strict=True)):
+        problem = None if world is None else area_problem(world, light.parent is not None)
+        if problem is not None:
+            raise src.error(("lights", i, problem[0]), problem[1])

@@ -97,7 +97,9 @@ def test_a_truncated_ply(tmp_path):
     trimesh.creation.box().export(tmp_path / "m.ply")
     data = (tmp_path / "m.ply").read_bytes()
     (tmp_path / "m.ply").write_bytes(data[: len(data) // 2])
-    assert error_of(tmp_path, "m.ply").endswith("m.ply is not a readable PLY file (truncated or corrupt)")
+    assert error_of(tmp_path, "m.ply").endswith(
+        "m.ply is truncated: its body ends before its first face (its PLY header declares 8 vertices, 12 faces)"
+    )
 
 
 def test_no_faces(tmp_path):

@@ -108,6 +108,8 @@ ACCEPTED = {
     "uniform_undeclared": "the GLSL's declarations",
     "uniform_wrong_type": "the GLSL's declarations (the value's shape against the uniform's type)",
     "uniform_without_user_glsl": "the GLSL's declarations",
+    "parts_on_primitive": "cross-key: parts against the kind of mesh, any string (validate.py)",
+    "rect_light_too_large": "a bound the shaders' float32 products set, beyond float32 numbers (validate.py)",
 }
 # Invalid cases the loader's YAML reader rejects before any schema sees data.
 NOT_DATA = {
