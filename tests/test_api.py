@@ -124,10 +124,12 @@ def test_lighthouse_reference_works_twice():
     assert modules & set(lighthouse.__all__) == {"render"}
 
 
-def test_the_command_line_does_not_import_the_api():
-    code = "import sys; from lighthouse.cli import main; print('lighthouse.api' in sys.modules)"
+def test_the_command_line_does_not_import_the_api_or_numpy():
+    """Start-up pays for neither (numpy alone is about 100 ms here): each command imports them
+    when it runs. A module-level import of lighthouse.limits in one command's module once did."""
+    code = "import sys; from lighthouse.cli import main; print(sorted({'lighthouse.api', 'numpy'} & set(sys.modules)))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
-    assert out.stdout.strip() == "False"
+    assert out.stdout.strip() == "[]"
 
 
 def test_the_readmes_python_examples_run_as_written(tmp_path, monkeypatch, capsys):

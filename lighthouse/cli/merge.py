@@ -1,5 +1,7 @@
 """``lighthouse merge``: the parts of an array job's comparison (``compare --shard K/N``) joined into
-its sheet and table, as one ``compare`` would have made them (lighthouse/render/sweep_parts.py)."""
+its sheet and table, as one ``compare`` would have made them (lighthouse/render/sweep_parts.py), or
+a bench's parts into its tables (lighthouse/benchmark/parts.py). Each part is outside input, read
+without trusting it: a bad one is one line naming the file and the field, exit 2."""
 
 from __future__ import annotations
 
@@ -8,6 +10,7 @@ from pathlib import Path
 import click
 
 from lighthouse.cli.app import App, pass_app
+from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES
 
 
@@ -29,10 +32,20 @@ from lighthouse.output.formats import NAMES
 def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_json: bool) -> None:
     """Join PARTS (compare --shard K/N's .npz files, or bench --shard K/N's .json files, every part
     once) into one sheet, or one bench's tables and chart."""
-    if parts[0].suffix.lower() == ".json":
+    from lighthouse.limits import cut  # numpy: not at the command line's start-up
+    bench = [p.suffix.lower() == ".json" for p in parts]
+    if any(bench) and not all(bench):
+        odd = parts[bench.index(not bench[0])]
+        raise SceneError(
+            f"{cut(str(odd))}: a {'bench' if bench[0] else 'compare'} part was given first: merge joins "
+            "the parts of one compare --shard (.npz) or of one bench --shard (.json), not both"
+        )
+    if bench[0]:
         from lighthouse.benchmark.parts import merge_bench
         from lighthouse.cli.bench import publish_bench
 
+        if out.exists() and not out.is_dir():
+            raise SceneError(f"-o {cut(str(out))}: bench parts merge into a folder, and this is a file")
         rows, more, meta = merge_bench(list(parts))
         out.mkdir(parents=True, exist_ok=True)
         publish_bench(rows, more, meta, out)
@@ -46,6 +59,6 @@ def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_js
     json_path = sheet_path.with_suffix(".json") if as_json else None
     if json_path is not None:
         check_replaceable(json_path)
-    result, info, scene, reference = merge(list(parts))
+    result, info, scene, reference = merge(list(parts), floats=chosen == "exr")
     sheet, table = sweep_sheet(result, info, scene, reference)
     publish(app, sheet, table, sheet_path, chosen, json_path)
