@@ -13,18 +13,21 @@ from lighthouse.errors import SceneError
 from lighthouse.limits import cut
 from lighthouse.scene.source import KeyPath, Source, format_path, parse_yaml
 
-_SEGMENT = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+# Indices are ASCII digits, at most 18 (str.isdigit takes '¹', which int() refuses, and int() refuses
+# more than 4300 digits): both were internal errors.
+_SEGMENT = re.compile(r"([^.\[\]]+)|\[([0-9]{1,18})\]")
+_INDEX = re.compile(r"[0-9]{1,18}")
 
 
 def parse_key_path(text: str) -> tuple:
     """'objects[0].material.ks' -> ('objects', 0, 'material', 'ks'); digits alone are indices."""
-    if not text or not re.fullmatch(r"[^.\[\]]+(\.[^.\[\]]+|\[\d+\])*", text):
+    if not text or not re.fullmatch(r"[^.\[\]]+(\.[^.\[\]]+|\[[0-9]{1,18}\])*", text):
         example = "shading.model or objects[0].material.ks"
         raise SceneError(f"--set {cut(text)}: expected a key path like {example}")
     parts: list = []
     for m in _SEGMENT.finditer(text):
         name, index = m.groups()
-        parts.append(int(index) if index is not None else (int(name) if name.isdigit() else name))
+        parts.append(int(index) if index is not None else (int(name) if _INDEX.fullmatch(name) else name))
     return tuple(parts)
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from lighthouse.errors import SceneError
@@ -28,3 +30,16 @@ def test_a_key_of_the_file_under_a_set_still_points_at_the_file():
     with pytest.raises(SceneError) as exc:
         scene_from_text("camera: {fovv: 40}\nobjects: [{mesh: sphere}]\n", "s.yaml", ["camera.up=[0, 1, 0]"])
     assert str(exc.value).startswith("s.yaml:1:10: camera.fovv: unknown key 'fovv'"), str(exc.value)
+
+
+@pytest.mark.parametrize(
+    ("path", "fragment"),
+    [
+        ("¹", "unknown key '¹'"),  # str.isdigit took it for an index, and int() refused it
+        ("objects[" + "9" * 5000 + "]", "expected a key path like"),  # past int()'s 4300 digits
+        ("objects." + "9" * 30, "objects has no item named"),
+    ],
+)
+def test_a_key_path_that_is_almost_an_index_is_a_located_error(path, fragment):
+    with pytest.raises(SceneError, match=re.escape(fragment)):
+        scene_from_text("objects: [{mesh: sphere}]\n", overrides=[f"{path}=1"])
