@@ -132,7 +132,10 @@ class Timeline:
         return frame / self.fps
 
     def frame_of(self, time: float) -> int:
-        return math.floor(time * self.fps + 1e-9)
+        # k / fps * fps may land a few ulps under k: a frame's own start names it, at any k up to
+        # int32 (an absolute 1e-9 alone named frame k - 1 from k = 2.5e7 at 23.976 fps).
+        x = time * self.fps
+        return math.floor(x + max(1e-9, 8 * math.ulp(x)))
 
     def key_times(self) -> list[float]:
         """Every time some key is written for: where each written value is checked."""
