@@ -184,17 +184,29 @@ def sheet_problem(sizes, reference: bool, diff: bool, floats: bool = False) -> s
     return None
 
 # glTF documents (issue #22; checked in lighthouse/scene/gltf_shapes.py). Their JSON is parsed
-# whole and their accessors say how much trimesh allocates, so both are bounded before either.
+# whole and their accessors say how much trimesh allocates, so both are bounded before either. Their
+# vertices and triangles are held to MAX_MESH_VERTICES and MAX_MESH_FACES, as every mesh file's.
 MAX_GLTF_JSON_DEPTH = 64  # nested arrays and objects, as the YAML's; glTF's own nest under 8
 # Array items and object members, counted from the JSON's commas and brackets before it is parsed:
-# Python holds 35-100 bytes a value (a list of 4 million one-key objects: 400 MB, 1.5 s). A node
-# with its name, mesh and matrix is about 20, so this is 200 000 such nodes.
+# Python holds 35-100 bytes a value (at the limit, 2 million one-key objects: 210 MB, 1.4 s).
+# A node with its name, mesh and matrix is about 20, so this is 200 000 such nodes.
 MAX_GLTF_JSON_VALUES = 4_000_000
-# Vertex and index data the accessors of one file ask for, and apart from that the bytes its buffer
-# views copy (trimesh copies each view, and fills an accessor without one with zeros): twice the
-# largest mesh file, so a file that reads its data once or twice passes, and a few bytes that claim
-# a billion vertices (12 GB) are refused before anything is allocated.
-MAX_GLTF_MESH_BYTES = 2 * MAX_MESH_FILE_BYTES
+# Bytes trimesh allocates for a file's accessors (count x element size; one without a buffer view
+# is filled with zeros), and apart from them the bytes it copies out of the buffers for the buffer
+# views: each at most what the largest mesh file holds, so a file that reads its data once passes
+# and a few bytes claiming a billion vertices (12 GB) are refused before anything is allocated.
+# (Within the vertex and triangle limits a GLB's geometry is about 100 MB: 2.1 million vertices
+# and 4.2 million triangles loaded in 41 s here, peaking at 1.75 GB.)
+MAX_GLTF_ACCESSOR_BYTES = MAX_MESH_FILE_BYTES
+MAX_GLTF_VIEW_BYTES = MAX_MESH_FILE_BYTES
+# Nodes from a scene's root down to one with a mesh, the root counted: trimesh multiplies each such
+# path with numpy's multi_dot, whose ordering is cubic in its length (a chain of 100 meshes took it
+# 3 s, of 200 61 s). The corpus's files nest 3 deep at most.
+MAX_GLTF_NODE_DEPTH = 32
+# Parts: each primitive of each node with a mesh, a node of its own to resolve and draw, as an
+# OBJ's parts are (MAX_OBJ_PARTS). At both limits, 1024 meshes 32 deep: trimesh 4.2 s, and the
+# whole render 8.8 s here.
+MAX_GLTF_PARTS = 1024
 
 # --- PLY, OBJ and OFF files, counted from their own text before trimesh reads them (issue #22;
 # lighthouse/scene/mesh_headers.py) ---
