@@ -117,6 +117,11 @@ def _part(name: str, geom, matrix: np.ndarray, facts: FileFacts, gltf: bool) -> 
     if len(faces) == 0:
         return None
     positions = np.asarray(geom.vertices, dtype=np.float64)
+    # What the file's own checks could not see (a glTF's indices in a .bin beside it): before any
+    # indexing with them, whatever the format.
+    if faces.min() < 0 or faces.max() >= len(positions):
+        k = int(faces.max() if faces.max() >= len(positions) else faces.min())
+        raise SceneError(f"mesh file {facts.shown}: a face names vertex {k}, and it has {len(positions)}")
     visual = getattr(geom, "visual", None)
     kind = getattr(visual, "kind", None)
     uv = getattr(visual, "uv", None)

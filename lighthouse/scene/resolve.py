@@ -197,6 +197,23 @@ def _check_matrices(m: np.ndarray, scene, names: dict[str, int], src) -> None:
     )
 
 
+def _check_part_matrices(matrix: np.ndarray, parts: list[np.ndarray], src, i: int, name: str) -> None:
+    """The object's world matrix times each part's place in its file, held as _check_matrices holds
+    the object's alone (a scale of 1e20 on both rendered nothing, with overflow warnings)."""
+    from lighthouse import limits
+
+    with np.errstate(all="ignore"):
+        m = matrix @ np.asarray(parts)
+        huge = ~np.all(np.abs(m) <= limits.FLOAT32_MAX, axis=(1, 2))
+        tiny = ~np.all(np.abs(m[:, :3, :3]).max(axis=1) >= limits.MIN_WORLD_AXIS, axis=1)
+    if huge.any() or tiny.any():
+        raise src.error(
+            ("objects", i, "scale"),
+            f"{name}'s world matrix times its mesh file's own transforms is beyond float32: it cannot "
+            "be drawn or inverted; use scales and offsets nearer 1",
+        )
+
+
 def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | None) -> View:
     """The camera in world space; where the scene leaves them out, position, orthographic height
     and clip planes are fitted to the nodes (lighthouse/scene/framing.py says how)."""
@@ -271,6 +288,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
     }
     if is_file_mesh(obj.mesh):
         parts = file_parts(file, i, res, name)
+        _check_part_matrices(matrix, [p.matrix for p, _, _ in parts], src, i, name)
         return [
             Node(
                 **written,
