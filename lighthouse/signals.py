@@ -60,6 +60,20 @@ def raised():
                 signal.signal(s, old)
 
 
+def result_of(future, poll: float = 0.05):
+    """``future.result()``, with a signal raised only between waits, never inside one: raised inside
+    Future.result's condition it could leave the future's lock held, and the executor's shutdown
+    (which cancels the futures, taking each lock) then waited for ever (seen in CI, a SIGTERM to
+    render --jobs 2). A signal waits at most ``poll`` seconds."""
+    from concurrent.futures import wait
+
+    while True:
+        with held():
+            done, _ = wait([future], timeout=poll)
+        if done:
+            return future.result()
+
+
 @contextmanager
 def held():
     """Hold SIGINT and SIGTERM off for the block; one that arrived is raised when the block ends."""

@@ -20,6 +20,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from lighthouse.signals import held
+
+POLL = 0.05  # seconds a blocking wait lasts before a held signal may be raised (see _wait_done)
 DEPTH = 2  # images waiting beside the one being written: enough to overlap, measured in the bench
 TRIM_EVERY = 16  # images between returns of freed heap memory to the system (glibc's malloc_trim)
 
@@ -78,8 +81,14 @@ class ImageWriter:
         if self._thread is None:
             self._thread = threading.Thread(target=self._run, name="lighthouse-writer")
             self._thread.start()
-        self._jobs.put((key, job))
-        self.in_flight += 1
+        while True:  # a signal is raised between waits, never inside the queue's lock
+            with held():
+                try:
+                    self._jobs.put((key, job), timeout=POLL)
+                except queue.Full:
+                    continue
+                self.in_flight += 1  # with the put: a signal never falls between them
+                break
         self.most_in_flight = max(self.most_in_flight, self.in_flight)
 
     def finished(self, wait: bool = False) -> list[Done]:
@@ -87,7 +96,7 @@ class ImageWriter:
         out = []
         while self.in_flight:
             try:
-                done = self._done.get(block=wait)
+                done = self._done.get_nowait() if not wait else self._wait_done()
             except queue.Empty:
                 break
             self.in_flight -= 1
@@ -98,6 +107,16 @@ class ImageWriter:
             self._trim(0)
         return out
 
+    def _wait_done(self) -> Done:
+        """The next job done, a signal raised only between waits (held(): raised inside the queue's
+        lock, it could leave the lock held, and the writer thread's put would wait for ever)."""
+        while True:
+            with held():
+                try:
+                    return self._done.get(timeout=POLL)
+                except queue.Empty:
+                    continue
+
     def close(self, cancel: bool = False) -> list[Done]:
         """Stop the thread after the queued jobs (``cancel``: after the one under way); returns
         the jobs finished and not yet taken back."""
@@ -105,7 +124,9 @@ class ImageWriter:
             self._cancelled.set()
         if self._thread is not None:
             self._jobs.put(None)
-            self._thread.join()
+            while self._thread.is_alive():  # joined in short waits, for the same reason
+                with held():
+                    self._thread.join(POLL)
             self._thread = None
         out = []
         while not self._done.empty():

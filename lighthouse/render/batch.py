@@ -160,7 +160,7 @@ def in_workers(
     from collections import deque
     from concurrent.futures import ProcessPoolExecutor
 
-    from lighthouse.signals import held
+    from lighthouse.signals import held, result_of
 
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(
@@ -179,7 +179,7 @@ def in_workers(
                     pending.append(pool.submit(work, (index, *task, traceback)))
             if not pending:
                 return
-            result = pending[0].result()
+            result = result_of(pending[0])  # a signal raised between waits, never inside one
             with held():  # taken off the queue and emitted together
                 pending.popleft()
                 emit(result)

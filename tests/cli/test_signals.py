@@ -60,8 +60,10 @@ def test_a_signal_mid_batch_leaves_only_complete_images(tmp_path, signum, jobs):
         proc.send_signal(signum)
         # Through the same buffered reader: readline may already hold the next lines (two worker
         # processes print close together), which communicate(), reading the pipe itself, would miss.
-        rest, err = proc.stdout.read(), proc.stderr.read()
+        # The output is a few lines (no pipe fills): wait first, so that a hang fails here in two
+        # minutes rather than blocking the read for ever (a deadlock in the pool's shutdown did).
         proc.wait(timeout=120)
+        rest, err = proc.stdout.read(), proc.stderr.read()
     finally:
         if proc.poll() is None:
             proc.kill()
