@@ -126,8 +126,6 @@ def _varies(options: list[str], where: Where) -> list[Vary]:
             varies.append(_parsed(option))
         except SceneError as exc:
             raise where.at(i).error(str(exc)) from None
-        except ValueError as exc:  # parse_key_path's int() of a key like "¹", which isdigit() passes
-            raise where.at(i).error(f"--vary {option.partition('=')[0]}: not a key path ({exc})") from None
         if varies[-1].key in {v.key for v in varies[:-1]}:
             raise where.at(i).error(f"--vary {varies[-1].key}: each key once")
     return varies

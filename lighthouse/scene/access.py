@@ -81,7 +81,7 @@ class ReadAccess:
             from lighthouse.limits import cut
 
             raise AccessError(
-                f"{what} '{cut(written)}' is outside the folders this scene may read (its own folder "
+                f"{what} '{cut(written, 240)}' is outside the folders this scene may read (its own folder "
                 f"and the working directory); {OPTION} allows another"
             )
         return real

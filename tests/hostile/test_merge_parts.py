@@ -235,7 +235,7 @@ def meta_mutations(meta: dict):
             yield name(path), drop(path)
     for path in ([], ["cells", 0], ["cells", 0, "stats"]):
         yield name([*path, "surprise"]), put([*path, "surprise"], 1)
-    for option in ("no equals sign", "¹=a,b", "shading.model=a,a", "shading.model=[", "x=" + "[" * 100):
+    for option in ("no equals sign", "objects[" + "9" * 30 + "]=a,b", "shading.model=a,a", "shading.model=[", "x=" + "[" * 100):
         yield "meta.varies[0]", put(["varies", 0], option)  # read again as --vary reads it
 
 

@@ -142,6 +142,7 @@ def test_every_path_a_scene_names_is_held_to_the_roots(layout, session, monkeypa
     with pytest.raises(SceneError) as err:
         session.render(session.load(path))
     message = str(err.value)
+    # The path as written (quoted whole up to 240 characters: these are under 200).
     assert OUTSIDE in message and f"'{ref}'" in message and "--allow-read DIR" in message, message
     assert f": {key}: " in message, message  # located at the key that names it
     _clean(message)
