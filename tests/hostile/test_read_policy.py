@@ -11,6 +11,7 @@ of the batch); the hostile scene in ``tmp/work/hostile/``. Neither root holds a 
 
 from __future__ import annotations
 
+import os
 import secrets
 from pathlib import Path
 
@@ -314,3 +315,60 @@ def test_a_folder_option_refuses_a_device(tmp_path, option):
     run = lighthouse("render", "s.yaml", option, "/dev/null", "-o", "out.png", cwd=tmp_path)
     assert run.code == 2 and f"Invalid value for '{option}': '/dev/null' is not a folder" in run.err[-1]
     assert not (tmp_path / "out.png").exists()
+
+
+def test_trimeshs_resolver_is_held_to_the_same_roots(layout, monkeypatch):
+    """What mesh_checks does not foresee trimesh still reads through PolicyResolver: a name outside
+    the roots is not found (trimesh's own resolver tries the bare name in the mesh's folder too), a
+    FIFO and a folder are not opened, and nothing is ever written beside the mesh file."""
+    from lighthouse.scene.access import ReadAccess
+    from lighthouse.scene.mesh_resolver import PolicyResolver
+
+    secret, work, scene_dir = layout
+    monkeypatch.chdir(work)
+    (scene_dir / "m.bin").write_bytes(b"inside")
+    os.mkfifo(scene_dir / "pipe.bin")
+    (scene_dir / "sub").mkdir()
+    resolver = PolicyResolver(scene_dir / "m.gltf", ReadAccess.for_scene(scene_dir / "scene.yaml"))
+    assert resolver.get("m.bin") == b"inside" and resolver.get("/m.bin") == b"inside"
+    assert resolver.get("sub/../m.bin") == b"inside"
+    for name in ("../../secret/secret.bin", str(secret / "secret.bin"), "pipe.bin", ".", "absent.bin"):
+        with pytest.raises(FileNotFoundError):
+            resolver.get(name)
+    (scene_dir / "secret.bin").symlink_to(secret / "secret.bin")  # the bare name: a link out
+    with pytest.raises(FileNotFoundError):
+        resolver.get("../../secret/secret.bin")
+    with pytest.raises(ValueError, match="outside the folders"):
+        resolver.absolute("../../secret/secret.bin")
+    assert resolver.namespaced("sub").access is resolver.access
+    with pytest.raises(PermissionError):
+        resolver.write("m.bin", b"x")
+    assert (scene_dir / "m.bin").read_bytes() == b"inside"
+
+
+def test_the_roots_are_the_scenes_folder_the_working_directory_and_the_allowed(tmp_path, monkeypatch):
+    """ReadAccess.for_scene by hand: each root resolved (symlinks followed), none twice, the GLSL
+    roots apart; a path equal to a root or below one is inside, a sibling with a root's name as its
+    prefix is not."""
+    from lighthouse.scene.access import ReadAccess, inside
+
+    for d in ("scene", "cwd", "more", "glsl", "scene-sibling"):
+        (tmp_path / d).mkdir()
+    (tmp_path / "link").symlink_to(tmp_path / "more")
+    monkeypatch.chdir(tmp_path / "cwd")
+    monkeypatch.setenv("LIGHTHOUSE_ALLOW_READ", os.pathsep.join([str(tmp_path / "more"), ""]))
+    access = ReadAccess.for_scene(tmp_path / "scene" / "s.yaml", [tmp_path / "link"], [tmp_path / "glsl"])
+    assert access.base == tmp_path / "scene"
+    assert access.roots == (tmp_path / "scene", tmp_path / "cwd", tmp_path / "more")
+    assert access.glsl_roots == (tmp_path / "glsl",)
+    assert inside(tmp_path / "scene", access.roots) and inside(tmp_path / "scene" / "a" / "b", access.roots)
+    assert not inside(tmp_path / "scene-sibling" / "x", access.roots) and not inside(tmp_path, access.roots)
+    assert access.path("x.png", "image") == tmp_path / "scene" / "x.png"
+    assert access.path("../more/x.png", "image") == tmp_path / "more" / "x.png"
+    assert access.path("../glsl/m.glsl", "GLSL file", glsl=True) == tmp_path / "glsl" / "m.glsl"
+    with pytest.raises(SceneError, match=r"^image '\.\./glsl/x\.png' is outside"):
+        access.path("../glsl/x.png", "image")  # the GLSL roots are for GLSL alone
+    with pytest.raises(SceneError, match=r"^image 'a\\x00b' is outside|^image 'a.b' is outside"):
+        access.path("a\0b", "image")  # a NUL: no such file anywhere
+    moved = access.at(tmp_path / "more")
+    assert moved.roots == access.roots and moved.path("y.bin", "buffer") == tmp_path / "more" / "y.bin"

@@ -1,0 +1,66 @@
+"""A custom model's file and a scene's shaders: folder as resolving reads them (lighthouse/scene/
+custom_model.py), in-process: each failure located at its key, the file recorded for watch whether
+or not it exists, nothing read for a scene whose model is not custom. (Mutation runs do not see
+what a subprocess does: these are the in-process half of tests/hostile/test_watch_hostile.py.)"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from lighthouse import limits
+from lighthouse.errors import SceneError
+from lighthouse.scene import resolve, scene_from_text
+from lighthouse.scene.resolve import Resources
+
+OBJECTS = "objects: [{mesh: sphere}]\n"
+
+
+def _resolve(tmp_path, shading: str, res: Resources | None = None):
+    return resolve(scene_from_text(f"shading: {shading}\n{OBJECTS}", str(tmp_path / "s.yaml")), res)
+
+
+def test_a_missing_file_is_located_and_watched(tmp_path):
+    res = Resources()
+    with pytest.raises(SceneError, match=r"s\.yaml:1:\d+: shading\.glsl: GLSL file not found: nope\.glsl$"):
+        _resolve(tmp_path, "{model: custom, glsl: nope.glsl}", res)
+    assert tmp_path / "nope.glsl" in res.read  # watch renders once it appears
+
+
+def test_the_file_is_resolved_recorded_and_digested(tmp_path):
+    # (shading.glsl on another model is validation's error: "applies to custom shading, not phong")
+    (tmp_path / "m.glsl").write_text("// mine\n")
+    res = Resources()
+    scene = _resolve(tmp_path, "{model: custom, glsl: m.glsl}", res)
+    assert scene.nodes[0].model_file.path == tmp_path / "m.glsl" and tmp_path / "m.glsl" in res.read
+
+
+@pytest.mark.parametrize(
+    ("make", "fragment"),
+    [
+        (lambda p: os.mkfifo(p), "it is a FIFO, not a regular file"),
+        (lambda p: p.mkdir(), "it is a directory, not a regular file"),
+        (
+            lambda p: p.write_bytes(b"/" * (limits.MAX_GLSL_BYTES + 1)),
+            f"over the limit of {limits.MAX_GLSL_BYTES}",
+        ),
+    ],
+    ids=["fifo", "folder", "oversized"],
+)
+def test_what_is_not_a_glsl_file_is_refused_before_it_is_opened(tmp_path, make, fragment):
+    make(tmp_path / "m.glsl")
+    with pytest.raises(SceneError, match=r"s\.yaml:1:\d+: shading\.glsl: .*cannot read GLSL file: ") as err:
+        _resolve(tmp_path, "{model: custom, glsl: m.glsl}")
+    assert fragment in str(err.value)
+
+
+def test_a_file_at_the_glsl_bound_is_read(tmp_path):
+    (tmp_path / "m.glsl").write_bytes(b"/" * limits.MAX_GLSL_BYTES)
+    assert _resolve(tmp_path, "{model: custom, glsl: m.glsl}").nodes[0].model_file is not None
+
+
+def test_a_shaders_folder_that_cannot_be_looked_up_is_located(tmp_path):
+    text = f"shaders: {'a' * 300}\n{OBJECTS}"  # a name past NAME_MAX: the lookup itself fails
+    with pytest.raises(SceneError, match=r"s\.yaml:1:10: shaders: 'a+.*' cannot be used as a folder: "):
+        resolve(scene_from_text(text, str(tmp_path / "s.yaml")))
