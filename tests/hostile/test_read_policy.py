@@ -340,7 +340,9 @@ def test_trimeshs_resolver_is_held_to_the_same_roots(layout, monkeypatch):
         resolver.get("../../secret/secret.bin")
     with pytest.raises(ValueError, match="outside the folders"):
         resolver.absolute("../../secret/secret.bin")
-    assert resolver.namespaced("sub").access is resolver.access
+    assert resolver.get("elsewhere/m.bin") == b"inside"  # trimesh's fallback: the bare name, beside
+    sub = resolver.namespaced("sub")
+    assert sub.access is resolver.access and Path(sub.parent) == scene_dir / "sub"
     with pytest.raises(PermissionError):
         resolver.write("m.bin", b"x")
     assert (scene_dir / "m.bin").read_bytes() == b"inside"

@@ -64,3 +64,32 @@ def test_a_shaders_folder_that_cannot_be_looked_up_is_located(tmp_path):
     text = f"shaders: {'a' * 300}\n{OBJECTS}"  # a name past NAME_MAX: the lookup itself fails
     with pytest.raises(SceneError, match=r"s\.yaml:1:10: shaders: 'a+.*' cannot be used as a folder: "):
         resolve(scene_from_text(text, str(tmp_path / "s.yaml")))
+
+
+def test_an_objects_own_file_is_located_at_its_own_key(tmp_path):
+    text = "objects: [{mesh: sphere, shading: {model: custom, glsl: nope.glsl}}]\n"
+    with pytest.raises(SceneError, match=r"s\.yaml:1:\d+: objects\[0\]\.shading\.glsl: GLSL file not found"):
+        resolve(scene_from_text(text, str(tmp_path / "s.yaml")))
+
+
+def test_a_file_in_a_glsl_root_outside_the_scenes_folders_is_read(tmp_path, monkeypatch):
+    """GLSL may come from the GLSL roots (a --glsl folder): another file there may not."""
+    (tmp_path / "scene").mkdir()
+    (tmp_path / "glsl").mkdir()
+    (tmp_path / "glsl" / "m.glsl").write_text("// mine\n")
+    monkeypatch.chdir(tmp_path / "scene")
+    res = Resources(glsl=(tmp_path / "glsl",))
+    scene = _resolve(tmp_path / "scene", "{model: custom, glsl: ../glsl/m.glsl}", res)
+    assert scene.nodes[0].model_file.path == tmp_path / "glsl" / "m.glsl"
+    with pytest.raises(SceneError, match="is outside the folders this scene may read"):
+        _resolve(tmp_path / "scene", "{model: custom, glsl: ../glsl/m.glsl}", Resources())
+
+
+def test_two_files_of_the_same_text_are_two_programs(tmp_path):
+    """The digest is of the path and the text: the cache key of each file's program differs."""
+    for name in ("a.glsl", "b.glsl"):
+        (tmp_path / name).write_text("// the same\n")
+    a, b = (
+        _resolve(tmp_path, f"{{model: custom, glsl: {n}}}").nodes[0].model_file for n in ("a.glsl", "b.glsl")
+    )
+    assert a.digest != b.digest and a.define != b.define
