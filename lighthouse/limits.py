@@ -183,6 +183,7 @@ def sheet_problem(sizes, reference: bool, diff: bool, floats: bool = False) -> s
         )
     return None
 
+
 # glTF documents (issue #22; checked in lighthouse/scene/gltf_shapes.py). Their JSON is parsed
 # whole and their accessors say how much trimesh allocates, so both are bounded before either. Their
 # vertices and triangles are held to MAX_MESH_VERTICES and MAX_MESH_FACES, as every mesh file's.

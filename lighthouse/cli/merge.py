@@ -33,6 +33,7 @@ def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_js
     """Join PARTS (compare --shard K/N's .npz files, or bench --shard K/N's .json files, every part
     once) into one sheet, or one bench's tables and chart."""
     from lighthouse.limits import cut  # numpy: not at the command line's start-up
+
     bench = [p.suffix.lower() == ".json" for p in parts]
     if any(bench) and not all(bench):
         odd = parts[bench.index(not bench[0])]

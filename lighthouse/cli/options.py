@@ -16,6 +16,7 @@ set_option = click.option(
     help="Override any scene key, e.g. --set shading.model=phong (repeatable).",
 )
 
+
 def _folder(ctx: click.Context, param: click.Parameter, value):
     """An existing folder: click's ``file_okay=False`` lets a device (/dev/null) through."""
     for folder in value if isinstance(value, tuple) else (value,) * (value is not None):
