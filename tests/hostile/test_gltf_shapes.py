@@ -18,6 +18,7 @@ from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.scene import load_scene, resolve
 from lighthouse.scene.gltf_shapes import check_shapes, parse_json
+from tests.hostile.documents import REMOVED, with_value
 from tests.hostile.harness import GOOD, assert_one_located_error, batch, lighthouse, within_bound
 from tests.mesh_builders import box_mesh, png_bytes, quad, write_gltf
 
@@ -103,20 +104,7 @@ def outcome(folder: Path, name: str) -> str | None:
     return None
 
 
-REMOVED = object()  # a field's value that deletes it
-
-
-def mutated(doc: dict, path: tuple, new) -> dict:
-    """A copy of ``doc`` with the place ``path`` set to ``new`` (or removed)."""
-    doc = copy.deepcopy(doc)
-    parent = doc
-    for key in path[:-1]:
-        parent = parent[key]
-    if new is REMOVED:
-        del parent[path[-1]]
-    else:
-        parent[path[-1]] = new
-    return doc
+mutated = with_value  # a copy of the document with one place set (or REMOVED)
 
 
 def set_at(path: tuple, value):

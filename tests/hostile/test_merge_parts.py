@@ -32,6 +32,7 @@ from lighthouse.part_schema import MAX_PART_JSON_BYTES, MAX_PART_JSON_DEPTH, MAX
 from lighthouse.render.part_arrays import MAX_PART_BYTES, MAX_PART_DIRECTORY_BYTES
 from lighthouse.render.sweep_parts import merge
 from tests.helpers import run_cli
+from tests.hostile.documents import REMOVED, set_in
 from tests.hostile.harness import ROOT, TIME_FACTOR, lighthouse
 
 SPHERE = ROOT / "scenes" / "reference_sphere.yaml"
@@ -201,22 +202,10 @@ def meta_mutations(meta: dict):
     """(field, a function changing a meta in place), each breaking exactly one field."""
 
     def put(path: list, value):
-        def change(m: dict) -> None:
-            target = m
-            for step in path[:-1]:
-                target = target[step]
-            target[path[-1]] = value
-
-        return change
+        return lambda m: set_in(m, path, value)
 
     def drop(path: list):
-        def change(m: dict) -> None:
-            target = m
-            for step in path[:-1]:
-                target = target[step]
-            del target[path[-1]]
-
-        return change
+        return lambda m: set_in(m, path, REMOVED)
 
     def name(path: list) -> str:
         return "meta" + "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in path)
@@ -235,7 +224,13 @@ def meta_mutations(meta: dict):
             yield name(path), drop(path)
     for path in ([], ["cells", 0], ["cells", 0, "stats"]):
         yield name([*path, "surprise"]), put([*path, "surprise"], 1)
-    for option in ("no equals sign", "objects[" + "9" * 30 + "]=a,b", "shading.model=a,a", "shading.model=[", "x=" + "[" * 100):
+    for option in (
+        "no equals sign",
+        "objects[" + "9" * 30 + "]=a,b",
+        "shading.model=a,a",
+        "shading.model=[",
+        "x=" + "[" * 100,
+    ):
         yield "meta.varies[0]", put(["varies", 0], option)  # read again as --vary reads it
 
 
@@ -598,7 +593,6 @@ def test_bench_part_size_at_and_past_the_limit(here):
     assert f"{MAX_PART_JSON_BYTES + 1} bytes, over the limit of {MAX_PART_JSON_BYTES}" in line, line
 
 
-DROP = object()  # the key removed
 BENCH_TOP = {"kind": "any", "version": "text", "shard": "any", "quick": "bool", "meta": "any",
              "rows": "any", "extras": "any"}  # fmt: skip
 ROW = {"model": "any", "precision": "any", "light": "any", "mesh": "any", "detail": "any", "size": "any",
@@ -630,16 +624,10 @@ def test_every_field_of_a_bench_part_broken_is_one_line_naming_it(here):
             values = [1]
         else:
             values = [v for v in POOL if _wrong(kind, original, v) or (path == ["version"] and v != original)]
-            values.append(DROP)
+            values.append(REMOVED)
         for value in values:
             broken = json.loads(json.dumps(doc))
-            target = broken
-            for step in path[:-1]:
-                target = target[step]
-            if value is DROP:
-                del target[path[-1]]
-            else:
-                target[path[-1]] = value
+            set_in(broken, path, value)
             zero.write_text(json.dumps(broken))
             bounds.refused(good, str(zero), field, traced=path[-1] in COUNTS)
             tried += 1
