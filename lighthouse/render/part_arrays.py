@@ -35,7 +35,12 @@ DTYPES = {"|u1": np.dtype(np.uint8), "<f2": np.dtype(np.float16), "<f4": np.dtyp
 _CHUNK = 16 * 2**20  # read into the array in pieces: never a second copy of a large array
 _HEADER = re.compile(r"\{[^{}]*\}\s*")  # one flat dict literal, padded: what numpy writes
 # What zipfile and zlib raise on a broken or hostile archive (a CRC mismatch, a truncated member).
-_BROKEN = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError, struct.error, ValueError)
+# What zipfile and zlib raise for a damaged archive; NotImplementedError for a feature no part uses
+# (strong encryption or patched data in a member's own header, which the directory may not show).
+_BROKEN = (
+    zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError, struct.error, ValueError,
+    NotImplementedError,
+)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -104,7 +109,7 @@ class Archive:
             )
         try:
             return zipfile.ZipFile(self._file)
-        except (*_BROKEN, NotImplementedError) as exc:
+        except _BROKEN as exc:
             raise self._not(f"not a zip archive ({type(exc).__name__}: {exc})") from None
 
     def _members(self) -> dict[str, zipfile.ZipInfo]:
@@ -114,7 +119,7 @@ class Archive:
             at = self.where.at(info.filename)
             if not info.filename.endswith(".npy") or info.is_dir():
                 raise self._not(f"the member {describe(info.filename)} is not an .npy array")
-            if info.flag_bits & 0x1:
+            if info.flag_bits & 0x41:  # encrypted, or strongly encrypted
                 raise at.error("an encrypted member, which a part never writes")
             if info.compress_type not in (zipfile.ZIP_STORED, zipfile.ZIP_DEFLATED):
                 raise at.error(f"compressed with method {info.compress_type}, not stored or deflated")

@@ -419,6 +419,28 @@ def test_truncated_or_flipped_part_files_are_one_line(here):
     assert caught > len(flips) / 2, (caught, len(flips))  # the members' data: each a CRC mismatch
 
 
+def test_every_bit_of_the_zips_headers_flipped_is_one_line(here):
+    """Each byte of every local header and of the directory, flipped in the encryption bits and
+    in five others: one line each. (A part's zip dates are the time it was made, so the sparse
+    flips above land on other bytes each run; one run set a local header's strong-encryption bit,
+    and zipfile's NotImplementedError escaped as an internal error.)"""
+    import zipfile
+
+    data = (here / PART).read_bytes()
+    with zipfile.ZipFile(here / PART) as z:
+        heads = [range(i.header_offset, i.header_offset + 30 + len(i.filename)) for i in z.infolist()]
+    places = [at for r in heads for at in r] + list(range(data.find(b"PK\x01\x02"), len(data)))
+    for at in places:
+        for bits in (0x41, 0x5A):
+            flipped = bytearray(data)
+            flipped[at] ^= bits
+            (here / PART).write_bytes(bytes(flipped))
+            try:
+                merge([Path("sheet.part-0-of-2.npz"), Path(PART)])
+            except SceneError as exc:
+                assert "\n" not in str(exc) and str(exc).startswith(f"{PART}: "), str(exc)
+
+
 # -- across the parts
 
 
