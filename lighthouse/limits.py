@@ -57,6 +57,8 @@ MAX_SHADOW_ATLAS_BYTES = 512 * 2**20
 PROGRAMS_KEPT = 256  # compiled programs (llvmpipe's JIT code: about 0.2 MiB each)
 MESH_CACHE_BYTES = 128 * 2**20  # built primitives on the CPU (mesh files: one version each)
 MAX_MESSAGE_VALUE = 80  # characters of a value quoted in an error message
+# ...and of a path: a file's name is at its end, and absolute paths (a temporary folder's) pass 80.
+MAX_MESSAGE_PATH = 240
 
 # A render's memory per pixel (measured at 4096x4096 as peak RSS less the process's own, issue #12):
 # each sample holds RGBA float32 colour and a 32-bit depth; a multisampled frame resolves into one
@@ -75,6 +77,11 @@ def cut(text: str, limit: int = MAX_MESSAGE_VALUE) -> str:
     return text if len(text) <= limit else f"{text[: limit - 1]}… ({len(text)} characters)"
 
 
+def shown_path(path) -> str:
+    """A path as an error message quotes it: whole up to MAX_MESSAGE_PATH characters."""
+    return cut(str(path), MAX_MESSAGE_PATH)
+
+
 def check_regular_file(path: Path, what: str = "scene", limit: int = MAX_SCENE_BYTES) -> int:
     """Refuse, before opening it, anything that is not a regular file of at most ``limit`` bytes
     (a FIFO blocks the read forever, /dev/zero never ends); returns the size."""
@@ -82,7 +89,7 @@ def check_regular_file(path: Path, what: str = "scene", limit: int = MAX_SCENE_B
         st = os.stat(path)
     except (OSError, ValueError) as exc:  # ValueError: a NUL in the path
         raise SceneError(
-            f"{cut(str(path))}: cannot read {what}: {getattr(exc, 'strerror', None) or exc}"
+            f"{shown_path(path)}: cannot read {what}: {getattr(exc, 'strerror', None) or exc}"
         ) from None
     if not stat.S_ISREG(st.st_mode):
         kind = (
@@ -96,10 +103,10 @@ def check_regular_file(path: Path, what: str = "scene", limit: int = MAX_SCENE_B
             if stat.S_ISSOCK(st.st_mode)
             else "not a regular file"
         )
-        raise SceneError(f"{cut(str(path))}: cannot read {what}: it is {kind}, not a regular file")
+        raise SceneError(f"{shown_path(path)}: cannot read {what}: it is {kind}, not a regular file")
     if st.st_size > limit:
         raise SceneError(
-            f"{cut(str(path))}: cannot read {what}: {st.st_size} bytes, over the limit of "
+            f"{shown_path(path)}: cannot read {what}: {st.st_size} bytes, over the limit of "
             f"{limit} ({limit // 2**20} MiB)"
         )
     return st.st_size

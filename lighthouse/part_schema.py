@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.errors import SceneError
-from lighthouse.limits import check_regular_file, cut
+from lighthouse.limits import check_regular_file, cut, shown_path
 
 # A part's JSON document (a compare part's meta, a whole bench part): a real one takes about 0.4 KiB
 # a cell or a bench row (measured: a 4-cell part's 1.7 KiB, the whole quick suite's 18 rows 9 KiB),
@@ -89,12 +89,11 @@ def describe(value: object) -> str:
 
 def check_part_file(path: Path, what: str, limit: int) -> int:
     """limits.check_regular_file (a FIFO, a device or a folder refused before opening, the size
-    bounded), its error naming the file whole: that cuts a path to 80 characters, and the file's
-    name, at the end, is what a merge's error is for."""
+    bounded), its error in a part's own form (``file: field: ...``, the file named whole)."""
     try:
         return check_regular_file(path, what, limit)
     except SceneError as exc:
-        raise Where(path).error(str(exc).removeprefix(f"{cut(str(path))}: ")) from None
+        raise Where(path).error(str(exc).removeprefix(f"{shown_path(path)}: ")) from None
 
 
 # -- the JSON, read within bounds

@@ -98,19 +98,3 @@ def select(keys: Sequence[str], shard: Shard | None) -> list[int]:
         return list(range(len(keys)))
     order = sorted(range(len(keys)), key=lambda i: (keys[i], i))
     return sorted(i for rank, i in enumerate(order) if rank % shard.count == shard.index)
-
-
-def check_parts(parts: Sequence[tuple[int, int]]) -> int:
-    """The count N of an array job's parts given as (K, N) pairs, each K of 0..N-1 there once;
-    else an error naming the parts missing or given twice (lighthouse merge)."""
-    count = parts[0][1]
-    seen = sorted(k for k, _ in parts)
-    if seen != list(range(count)) or any(n != count for _, n in parts):
-        missing = sorted(set(range(count)) - set(seen))
-        twice = sorted({k for k in seen if seen.count(k) > 1})
-        raise SceneError(
-            f"merge: the parts of {count} are not each there once"
-            + (f"; missing {', '.join(map(str, missing))}" if missing else "")
-            + (f"; given twice {', '.join(map(str, twice))}" if twice else "")
-        )
-    return count

@@ -32,13 +32,13 @@ from lighthouse.output.formats import NAMES
 def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_json: bool) -> None:
     """Join PARTS (compare --shard K/N's .npz files, or bench --shard K/N's .json files, every part
     once) into one sheet, or one bench's tables and chart."""
-    from lighthouse.limits import cut  # numpy: not at the command line's start-up
+    from lighthouse.limits import shown_path  # numpy: not at the command line's start-up
 
     bench = [p.suffix.lower() == ".json" for p in parts]
     if any(bench) and not all(bench):
         odd = parts[bench.index(not bench[0])]
         raise SceneError(
-            f"{cut(str(odd))}: a {'bench' if bench[0] else 'compare'} part was given first: merge joins "
+            f"{shown_path(odd)}: a {'bench' if bench[0] else 'compare'} part was given first: merge joins "
             "the parts of one compare --shard (.npz) or of one bench --shard (.json), not both"
         )
     if bench[0]:
@@ -46,7 +46,7 @@ def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_js
         from lighthouse.cli.bench import publish_bench
 
         if out.exists() and not out.is_dir():
-            raise SceneError(f"-o {cut(str(out))}: bench parts merge into a folder, and this is a file")
+            raise SceneError(f"-o {shown_path(out)}: bench parts merge into a folder, and this is a file")
         rows, more, meta = merge_bench(list(parts))
         out.mkdir(parents=True, exist_ok=True)
         publish_bench(rows, more, meta, out)

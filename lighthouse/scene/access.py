@@ -78,10 +78,10 @@ class ReadAccess:
         real = _real(self.base / name)
         roots = self.roots + (self.glsl_roots if glsl else ())
         if real is None or not inside(real, roots):
-            from lighthouse.limits import cut
+            from lighthouse.limits import shown_path
 
             raise AccessError(
-                f"{what} '{cut(written, 240)}' is outside the folders this scene may read (its own folder "
+                f"{what} '{shown_path(written)}' is outside the folders this scene may read (its own folder "
                 f"and the working directory); {OPTION} allows another"
             )
         return real

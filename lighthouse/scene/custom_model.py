@@ -79,7 +79,7 @@ def shaders_folder(file, res) -> Path | None:
         raise src.error(("shaders",), f"{shown!r} cannot be used as a folder: {exc}") from None
     if not is_dir:
         what = "is not a folder" if folder.exists() else "does not exist"
-        raise src.error(("shaders",), f"{shown!r} {what} (resolved to {limits.cut(str(folder))})")
+        raise src.error(("shaders",), f"{shown!r} {what} (resolved to {limits.shown_path(folder)})")
     if folder == folder.parent:
         raise src.error(
             ("shaders",), f"{shown!r} is the file system's root; name the folder of the GLSL files"
