@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import struct
-import time
 
 import pytest
 
@@ -53,14 +52,18 @@ def glb(path, image: bytes) -> None:
 
 
 @pytest.mark.parametrize("side", [int(limits.MAX_IMAGE_PIXELS**0.5) + 1, 100_000])
-def test_an_embedded_texture_past_the_budget_is_refused_from_its_header(tmp_path, side):
+def test_an_embedded_texture_past_the_budget_is_refused_from_its_header(tmp_path, side, monkeypatch):
+    from PIL import Image
+
     png = tmp_path / "huge.png"
     png_header(png, side, side)
     glb(tmp_path / "part.glb", png.read_bytes())
-    start = time.perf_counter()
+    decoded = []  # from the header: no pixel is decoded (counted, not timed)
+    real_load = Image.Image.load
+    monkeypatch.setattr(Image.Image, "load", lambda self: decoded.append(self.size) or real_load(self))
     with pytest.raises(SceneError) as exc:
         resolve(scene_from_text("objects: [{mesh: part.glb}]", str(tmp_path / "s.yaml")))
-    assert time.perf_counter() - start < 5
+    assert decoded == []
     text = str(exc.value)
     assert text.startswith(f"{tmp_path / 's.yaml'}:1:18: objects[0].mesh: mesh file ") and "its texture 'huge' is" in text, (
         text

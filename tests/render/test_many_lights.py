@@ -9,7 +9,7 @@ step; the reference sums them in float64.
 
 from __future__ import annotations
 
-import time
+import math
 
 import numpy as np
 import pytest
@@ -59,16 +59,26 @@ def test_4096_lights_equal_one_light_of_the_same_power(session, precision):
     assert np.abs(a[..., :3] - b[..., :3])[lit].max() <= 1e-3 * a[..., :3][lit].max()
 
 
-def test_4096_lights_match_the_exact_reference(session):
+def test_4096_lights_match_the_exact_reference(session, monkeypatch):
+    from lighthouse import reference_rays
+
     scene = _scene([_point(POSITION, COLOR, POWER / MANY, EXTRA)] * MANY)
     gl = session.render(scene)
-    start = time.perf_counter()
+    runs = []  # (lights, points) of each run the reference shaded
+    real = reference_rays._lights
+
+    def counted(lights, P):
+        runs.append((len(lights), math.prod(np.shape(P)[:-1])))
+        return real(lights, P)
+
+    monkeypatch.setattr(reference_rays, "_lights", counted)
     ref = reference_image(scene)
-    took = time.perf_counter() - start
-    # Runs of lights, not one by one: a one-light reference of this scene takes 20 ms here (84 s
-    # for 4096 one at a time), the runs 5 s alone and 12 to 18 s on a loaded machine (a 10 s bound
-    # failed there): a blow-up guard.
-    assert took < 40.0, f"the reference took {took:.1f} s for {MANY} lights"
+    # Runs of lights, not one by one (RUN_VALUES in reference_rays.py says what each costs):
+    # counted, not timed. Every light shaded in every call, and a run of light x point values near
+    # RUN_VALUES on average (measured: 2^14 but for each call's last run; one by one: 546 or 5461).
+    assert sum(k for k, _ in runs) % MANY == 0
+    values = sum(k * n for k, n in runs) / len(runs)
+    assert values >= reference_rays.RUN_VALUES / 2, (values, len(runs))
     mask = covered(gl, ref.mask)
     assert mask.mean() > 0.3
     assert_close("many-lights-reference", gl, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01)
