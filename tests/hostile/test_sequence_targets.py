@@ -1,17 +1,15 @@
 """A sequence's ``-o`` and ``--time`` refused before the first frame (issue #22): a video name
 that is a folder, a place where no file can be made, a suffix that is neither a video nor a
 folder, a time or frame number the GPU cannot take. Each case: exit 2, one error line naming the
-option, the tree byte-identical (nothing rendered, no temporary left), and no longer than half a
-one-frame render measured in the same run (a check met after the first frame costs at least one).
+option, the tree byte-identical (nothing rendered, no temporary left), and no frame drawn (counted:
+a check met after the first frame has drawn at least one).
 
 In process (tests/helpers.run_cli), not through the hostile harness's subprocess: a sequence is
-one scene, so there is no batch for it to sit in, and the time bound compares two renders of one
-warm process instead of two interpreters starting."""
+one scene, so there is no batch for it to sit in, and the frames drawn are counted in the process."""
 
 from __future__ import annotations
 
 import os
-import time
 from pathlib import Path
 
 import pytest
@@ -23,7 +21,6 @@ from tests.render.sequences import STILL
 # 240 frames: a target found wrong after the last one (the issue's -o adir.mp4) costs seconds
 CLOCK = "time: {fps: 24, duration: 10}\n"
 LONG = STILL + CLOCK + "animate:\n  - {key: objects.rig.rotate, keys: [[0, [0, 0, 0]], [10, [0, 360, 0]]]}\n"
-REFUSED_SHARE = 0.5  # of a one-frame render: the refusals measure 1-6 ms against 50-120 ms here
 
 
 def snapshot(folder: Path) -> dict[str, bytes | str]:
@@ -42,53 +39,38 @@ def here(tmp_path, monkeypatch) -> Path:
     return tmp_path
 
 
-@pytest.fixture(scope="module")
-def one_frame_seconds(tmp_path_factory) -> float:
-    """The fastest of three one-frame renders of the scene, after one that warms the process."""
-    folder = tmp_path_factory.mktemp("baseline")
-    (folder / "anim.yaml").write_text(LONG)
-    times = []
-    for k in range(4):
-        start = time.perf_counter()
-        assert run_cli("render", str(folder / "anim.yaml"), "--frames", "0:1", "-o", f"{folder}/f{k}/") == 0
-        times.append(time.perf_counter() - start)
-        assert (folder / f"f{k}" / "anim.0000.png").is_file()
-    return min(times[1:])
+def refused(capsys, here: Path, monkeypatch, *args: str) -> str:
+    """Run ``render anim.yaml ARGS``: refused with one line, the tree as it was, and no frame drawn
+    (counted: a check met after the first frame has drawn one). Returns the line."""
+    from lighthouse.render.session import Session
 
-
-def refused(capsys, here: Path, baseline: float, *args: str) -> str:
-    """Run ``render anim.yaml ARGS`` three times; each must be refused with one line and leave the
-    tree as it was; the fastest must be under REFUSED_SHARE of the baseline. Returns the line."""
-    before = snapshot(here)
-    fastest = float("inf")
-    for _ in range(3):  # the fastest of three: a refusal is deterministic, a busy core is not
-        capsys.readouterr()
-        start = time.perf_counter()
-        code = run_cli("render", "anim.yaml", *args)
-        fastest = min(fastest, time.perf_counter() - start)
-        out, err = capsys.readouterr()
-        assert (code, out) == (2, ""), err
-        assert len(err.splitlines()) == 1 and err.startswith("error: "), err
-        assert snapshot(here) == before
-    assert fastest < REFUSED_SHARE * baseline, (
-        f"{fastest:.3f} s against a one-frame render's {baseline:.3f} s"
+    drawn = []
+    real_draw = Session.draw
+    monkeypatch.setattr(
+        Session, "draw", lambda self, scene, **asked: drawn.append(1) or real_draw(self, scene, **asked)
     )
+    before = snapshot(here)
+    capsys.readouterr()
+    code = run_cli("render", "anim.yaml", *args)
+    out, err = capsys.readouterr()
+    assert (code, out) == (2, ""), err
+    assert len(err.splitlines()) == 1 and err.startswith("error: "), err
+    assert snapshot(here) == before
+    assert drawn == [], f"{len(drawn)} frames drawn before the refusal"
     return err.strip()
 
 
-def test_an_existing_folder_named_like_a_video_is_refused_at_once(here, capsys, one_frame_seconds):
+def test_an_existing_folder_named_like_a_video_is_refused_at_once(here, capsys, monkeypatch):
     (here / "adir.mp4").mkdir()
-    line = refused(capsys, here, one_frame_seconds, "--frames", ":", "-o", "adir.mp4")
+    line = refused(capsys, here, monkeypatch, "--frames", ":", "-o", "adir.mp4")
     assert line == "error: -o adir.mp4: a folder, not a video file (-o adir.mp4/ writes the frames into it)"
 
 
 @pytest.mark.parametrize("option", [("--frames", ":"), ("--turntable", "36")])
 @pytest.mark.parametrize("name", ["v.avi", "v.MKV", "frames.v2"])
-def test_a_suffix_that_is_no_video_is_refused_listing_the_videos(
-    here, capsys, one_frame_seconds, option, name
-):
+def test_a_suffix_that_is_no_video_is_refused_listing_the_videos(here, capsys, monkeypatch, option, name):
     """``-o v.avi`` wrote a folder of PNGs named v.avi; a still's unknown suffix was already an error."""
-    line = refused(capsys, here, one_frame_seconds, *option, "-o", name)
+    line = refused(capsys, here, monkeypatch, *option, "-o", name)
     suffix = Path(name).suffix
     assert (
         line
@@ -96,8 +78,8 @@ def test_a_suffix_that_is_no_video_is_refused_listing_the_videos(
     )
 
 
-def test_an_image_name_for_a_sequence_is_refused(here, capsys, one_frame_seconds):
-    line = refused(capsys, here, one_frame_seconds, "--frames", ":", "-o", "anim.png")
+def test_an_image_name_for_a_sequence_is_refused(here, capsys, monkeypatch):
+    line = refused(capsys, here, monkeypatch, "--frames", ":", "-o", "anim.png")
     assert (
         line
         == "error: -o anim.png: a sequence of images is written to a folder (-o anim/) or a video (.mp4, .webm, .gif)"
@@ -117,11 +99,11 @@ def test_an_image_name_for_a_sequence_is_refused(here, capsys, one_frame_seconds
     ],
 )
 def test_a_place_where_no_video_can_be_written_is_refused_at_once(
-    here, capsys, one_frame_seconds, target, expected
+    here, capsys, monkeypatch, target, expected
 ):
     (here / "afile").write_bytes(b"a file, kept as it is")
     os.mkfifo(here / "pipe.mp4")
-    line = refused(capsys, here, one_frame_seconds, "--frames", ":", "-o", target)
+    line = refused(capsys, here, monkeypatch, "--frames", ":", "-o", target)
     assert line.startswith(f"error: {expected}"), line
     assert not Path("/proc/lighthouse.mp4").exists()
 
@@ -141,9 +123,9 @@ def test_a_place_where_no_video_can_be_written_is_refused_at_once(
         ),
     ],
 )
-def test_a_time_the_gpu_cannot_take_is_one_error_line(here, capsys, one_frame_seconds, value, expected):
+def test_a_time_the_gpu_cannot_take_is_one_error_line(here, capsys, monkeypatch, value, expected):
     """``--time nan`` and ``--time inf`` were internal errors (exit 1)."""
-    assert refused(capsys, here, one_frame_seconds, "--time", value, "-o", "t.png") == f"error: {expected}"
+    assert refused(capsys, here, monkeypatch, "--time", value, "-o", "t.png") == f"error: {expected}"
 
 
 @pytest.mark.parametrize(
@@ -154,9 +136,9 @@ def test_a_time_the_gpu_cannot_take_is_one_error_line(here, capsys, one_frame_se
         ("9" * 5000 + ":", "9" * 79 + "… (5001 characters)"),  # past int()'s 4300 digits, quoted cut
     ],
 )
-def test_a_frame_number_past_the_int32_is_one_error_line(here, capsys, one_frame_seconds, frames, shown):
+def test_a_frame_number_past_the_int32_is_one_error_line(here, capsys, monkeypatch, frames, shown):
     """Frame 2**31 overflowed the shaders' int32 u_frame (an internal error)."""
-    line = refused(capsys, here, one_frame_seconds, "--frames", frames, "-o", "f/")
+    line = refused(capsys, here, monkeypatch, "--frames", frames, "-o", "f/")
     assert line == f"error: --frames {shown}: frame numbers are at most {MAX_FRAME_NUMBER}"
 
 
