@@ -2,9 +2,20 @@
 
 from __future__ import annotations
 
+import signal
+
 import pytest
 
 from lighthouse.errors import ContextError
+
+
+def pytest_configure(config):
+    """Ctrl-C raises in the test run whatever it inherited: a run started with SIGINT ignored (in
+    the background of a script, under nohup, by a mutation tool's workers) would otherwise ignore
+    the SIGINT the signal tests send to themselves and to their children (an ignored signal stays
+    ignored through exec; a handled one is reset to the default, which Python makes its own)."""
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")
