@@ -408,6 +408,19 @@ def visible(objects: Sequence[RefObject], inverses, p: np.ndarray, light: RefLig
     return _clear(objects, inverses, p, d, t_max)
 
 
+def sees(objects: Sequence[RefObject], inverses, p: np.ndarray, n: np.ndarray, light: RefLight) -> np.ndarray:
+    """(n,) a shadowed light's visibility at points ``p`` of shading normals ``n``: visible(), on the
+    side the normal faces. A surface's side facing away is in its own shadow, a closed object's (its
+    far side lies on the ray anyway) and an open one's alike (a plane's unlit side is behind the
+    plane, which the ray, leaving the plane at t = 0, cannot see)."""
+    p = np.asarray(p, dtype=np.float64)
+    if light.type == "directional":
+        toward = np.broadcast_to(-np.asarray(light.direction, dtype=np.float64), p.shape)
+    else:
+        toward = np.asarray(light.position, dtype=np.float64) - p
+    return visible(objects, inverses, p, light) & (np.sum(n * toward, axis=-1) > 0.0)
+
+
 def _clear(objects: Sequence[RefObject], inverses, p: np.ndarray, d: np.ndarray, t_max) -> np.ndarray:
     """(n,) whether no object's surface lies on each ray p + t d, t in (t_min, t_max)."""
     t_min = SHADOW_T_MIN * np.maximum(1.0, np.linalg.norm(p, axis=-1))
@@ -504,7 +517,7 @@ def render_reference(
         # A shadowed light's term alone (no ambient: ka 0) times its visibility, 0 or 1, per point.
         alone = replace(material, ka=0.0)
         for light in (li for li in lights if li.shadow):
-            seen = visible(objects, inverses, p, light)
+            seen = sees(objects, inverses, p, n, light)
             term = shade(obj.model, p, n, v, alone, [light], obj.blinn_exponent, obj.npr, obj.area)
             rgb[sel] += np.where(seen[:, None], term, 0.0)
         P[sel], N[sel] = p, n

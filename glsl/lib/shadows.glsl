@@ -15,7 +15,6 @@ uniform vec4 u_shadow_rect[NUM_SHADOW_VIEWS];
 uniform vec4 u_shadow_bias[NUM_SHADOW_VIEWS];
 uniform mat4 u_space_to_world;
 uniform mat3 u_normal_space_to_world;
-uniform float u_shadow_closed;  // 1 on a closed mesh: its side facing away from a light is in its shadow
 
 const float SHADOW_SLOPE_CLAMP = 10.0;  // scene/shadow_filters.py SLOPE_CLAMP
 
@@ -26,10 +25,11 @@ float shadow_view(int v, vec3 P, vec3 N) {
     vec4 rect = u_shadow_rect[v];
     bool radial = o.w > 0.0;
     vec3 L = radial ? safe_normalize(o.xyz - P) : -o.xyz;
-    // A closed surface facing away from the light is exactly in its own shadow (the ray toward the
-    // light enters it); the map cannot say so near the terminator, where the slope bias is largest
-    // (tests/stability/test_shadow_terminator.py).
-    if (u_shadow_closed > 0.5 && dot(N, L) < 0.0) return 0.0;
+    // A surface's side facing away from the light is exactly in its own shadow, a closed mesh's
+    // (the ray toward the light enters it) and an open one's (the plane stands between) alike
+    // (docs/conventions.md); the map cannot say so near the terminator, where the slope bias is
+    // largest: a plane 1 degree past it came out lit (tests/property/test_random_lights.py).
+    if (dot(N, L) < 0.0) return 0.0;
     float texel = radial ? b.w * length(o.xyz - P) : b.w;  // world units a texel, here
     float c = abs(dot(N, L));
     float tan_t = min(sqrt(max(1.0 - c * c, 0.0)) / max(c, 1e-6), SHADOW_SLOPE_CLAMP);

@@ -215,7 +215,7 @@ class LightingPass:
                 **builtin_values(scene),
                 **shared,
                 "u_object": _index(i),
-                **shadow_values(scene, np.linalg.inv(view), node.mesh.closed),
+                **shadow_values(scene, np.linalg.inv(view)),
             }
             self.supplied.setdefault(id(program), (program, set()))[1].update(values)
             what = " + ".join(LIGHTING_STAGES)

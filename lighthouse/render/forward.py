@@ -103,7 +103,7 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
         **shading_values(scene, node, view),
         **surface_values(node),
         **builtin_values(scene),
-        **shadow_values(scene, np.linalg.inv(to_space), node.mesh.closed),
+        **shadow_values(scene, np.linalg.inv(to_space)),
     }
 
 

@@ -29,10 +29,9 @@ def _floats(value) -> bytes:
     return np.ascontiguousarray(value, dtype=np.float32).tobytes()
 
 
-def shadow_values(scene: ResolvedScene, space_to_world: np.ndarray, closed: bool) -> dict[str, bytes]:
+def shadow_values(scene: ResolvedScene, space_to_world: np.ndarray) -> dict[str, bytes]:
     """The lookup's uniforms (lib/shadows.glsl) for a program lighting in a space whose points go
-    to world by ``space_to_world``, for an object whose mesh is ``closed`` or not; empty without
-    shadows."""
+    to world by ``space_to_world``; empty without shadows."""
     layout = shadow_layout(scene)
     if layout is None:
         return {}
@@ -45,7 +44,6 @@ def shadow_values(scene: ResolvedScene, space_to_world: np.ndarray, closed: bool
         "u_shadow_bias": _floats([(*view.bias, view.texel) for view in v]),
         "u_space_to_world": maths.gl_bytes(space_to_world),
         "u_normal_space_to_world": maths.gl_bytes(maths.normal_matrix(space_to_world)),
-        "u_shadow_closed": _floats(1.0 if closed else 0.0),
     }
 
 
