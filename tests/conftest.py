@@ -16,6 +16,13 @@ def pytest_configure(config):
     ignored through exec; a handled one is reset to the default, which Python makes its own)."""
     if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+    # Under mutmut (make mutate) __main__ is mutmut's own script, which a spawned worker process
+    # (--jobs, jobs=) would run again from the test's working folder and fail to find its
+    # configuration: the workers need nothing of __main__, so they are not given it.
+    import __main__
+
+    if "mutmut" in getattr(__main__, "__file__", ""):
+        del __main__.__file__
 
 
 @pytest.fixture(scope="session")
