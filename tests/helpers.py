@@ -63,10 +63,35 @@ def save_failure(name: str, actual: np.ndarray, expected: np.ndarray) -> Path:
     return FAILURES / name
 
 
+def _log_tolerance(name: str, d: Diff, rmse: float, frac: float, pixel_tol: float) -> None:
+    """With TOLERANCE_LOG set (scripts/tolerances), one JSON line a comparison: what it measured
+    against what it allows, so that bounds can be held near their measurements."""
+    import os
+
+    path = os.environ.get("TOLERANCE_LOG")
+    if not path:
+        return
+    import json
+
+    record = {
+        "test": os.environ.get("PYTEST_CURRENT_TEST", "").rsplit(" ", 1)[0],
+        "name": name,
+        "rmse": d.rmse / STEP,
+        "max": d.max / STEP,
+        "frac": d.frac_over,
+        "allowed_rmse": rmse / STEP,
+        "allowed_frac": frac,
+        "pixel_tol": pixel_tol / STEP,
+    }
+    with open(path, "a") as f:
+        f.write(json.dumps(record) + "\n")
+
+
 def assert_close(
     name: str, actual, expected, mask, rmse: float, frac: float, pixel_tol: float = STEP
 ) -> Diff:
     d = diff(actual, expected, mask, pixel_tol)
+    _log_tolerance(name, d, rmse, frac, pixel_tol)
     if not (d.rmse <= rmse and d.frac_over <= frac):
         where = save_failure(name, actual, expected)
         raise AssertionError(

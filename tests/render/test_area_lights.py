@@ -55,7 +55,8 @@ def test_rect_lambert_is_the_exact_clipped_irradiance(session, space, case):
     if tilt:
         assert straddling(ref, sc.lights[0]).mean() > 0.9
     assert ref.rgba[..., :3][ref.mask].max() < 1.0  # no clipping of the colour hides an error
-    assert_close(f"rect-{space}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.0100 steps (screen-facing); 3x
+    assert_close(f"rect-{space}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.030 * STEP, frac=0.001)
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -67,7 +68,8 @@ def test_disk_lambert_is_the_exact_clipped_irradiance(session, space, case):
     img, ref = session.render(sc), reference_image(sc)
     if tilt:
         assert straddling(ref, sc.lights[0]).mean() > 0.9
-    assert_close(f"disk-{space}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.0169 steps (screen-tilted); 3x
+    assert_close(f"disk-{space}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.051 * STEP, frac=0.001)
 
 
 def _light(kind: str, **kw):
@@ -126,8 +128,10 @@ def test_a_small_far_light_is_a_point_light_of_its_area(session, kind, extent, a
     limit[ref.mask, :3] = np.outer(radiance * area * cos_s * cos_l / d2, [0.9, 0.8, 0.7])
     limit[..., 3] = ref.mask
     assert limit[..., 0].max() > 0.1
-    assert_close(f"small-{kind}-ref", ref.rgba, limit, ref.mask, rmse=0.05 * STEP, frac=0.0)
-    assert_close(f"small-{kind}-gl", img, limit, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00048 steps (disk); the 0.01 floor
+    assert_close(f"small-{kind}-ref", ref.rgba, limit, ref.mask, rmse=0.01 * STEP, frac=0.0)
+    # measured 0.0098 steps (disk); 3x
+    assert_close(f"small-{kind}-gl", img, limit, covered(img, ref.mask), rmse=0.030 * STEP, frac=0.001)
 
 
 def test_the_back_of_the_emitter_is_dark(session):
@@ -147,7 +151,8 @@ def test_every_model_under_an_area_light_is_its_defined_meaning(session, model, 
     sc = scene(light, tilt, model=model)
     img, ref = session.render(sc), reference_image(sc)
     assert ref.rgba[..., :3][ref.mask].max() > 0.5
-    assert_close(f"area-{model}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00009 steps (blinn-phong-facing); the 0.01 floor
+    assert_close(f"area-{model}-{case}", img, ref.rgba, covered(img, ref.mask), rmse=0.01 * STEP, frac=0.001)
 
 
 def test_per_face_and_per_vertex_under_an_area_light(session):
@@ -155,7 +160,8 @@ def test_per_face_and_per_vertex_under_an_area_light(session):
     closed form at the vertices, interpolated (Gouraud): on a fine floor facing the light within a
     quarter step RMSE (measured 0.08 at detail 64; 1.3 at 16); where the light touches the surface
     it fails (tests/stability/test_area_light_gouraud.py)."""
-    for precision, detail, rmse in (("face", 16, 0.25), ("vertex", 64, 0.25)):
+    # measured 0.0001 steps per face (the 0.01 floor), 0.082 per vertex (3x)
+    for precision, detail, rmse in (("face", 16, 0.01), ("vertex", 64, 0.25)):
         text = FLOOR.format(light=RECT, tilt=0, model="lambert", space="world", precision=precision, px=128)
         sc = resolve(scene_from_text(text.replace("detail: 16", f"detail: {detail}")))
         img, ref = session.render(sc), reference_image(sc)

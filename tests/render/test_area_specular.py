@@ -41,7 +41,8 @@ def test_each_method_is_its_definition(session, model, method, case):
     want[mask, :3] = (spec * li.radiance[0])[:, None]
     want[..., 3] = mask
     assert want[..., 0].max() > 0.05
-    assert_close(f"area-{model}-{method}-{case}", img, want, covered(img, mask), rmse=0.25 * STEP, frac=0.002)
+    # measured 0.00033 steps (grazing-representative-phong); the 0.01 floor
+    assert_close(f"area-{model}-{method}-{case}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
 
 
 def test_the_brute_force_specular_of_a_small_light_is_a_point_lights():

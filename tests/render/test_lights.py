@@ -33,7 +33,8 @@ def test_spot_light_is_black_outside_its_cone(session):
     assert outside.sum() > 1000 and inside.sum() > 100
     assert np.all(img[..., :3][outside] == 0.0)  # exactly black, not merely dark
     assert img[..., :3][inside].min() > 0.2
-    assert_close("spot", img, ref.rgba, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00005 steps; the 0.01 floor
+    assert_close("spot", img, ref.rgba, covered(img, ref.mask), rmse=0.01 * STEP, frac=0.001)
 
 
 def test_directional_light_is_uniform_on_a_plane(session):
@@ -49,6 +50,7 @@ def test_point_light_attenuation_matches_reference(session):
     scene = resolve(scene_from_text(FLOOR.format(light=light, model="lambert")))
     img = session.render(scene)
     ref = reference_image(scene)
-    assert_close("point-attenuation", img, ref.rgba, covered(img, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00002 steps; the 0.01 floor
+    assert_close("point-attenuation", img, ref.rgba, covered(img, ref.mask), rmse=0.01 * STEP, frac=0.001)
     centre, corner = img[80, 80, 0], img[img[..., 3] > 0][:, 0].min()
     assert centre > 5 * corner  # it does fall off

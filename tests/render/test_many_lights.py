@@ -81,7 +81,8 @@ def test_4096_lights_match_the_exact_reference(session, monkeypatch):
     assert values >= reference_rays.RUN_VALUES / 2, (values, len(runs))
     mask = covered(gl, ref.mask)
     assert mask.mean() > 0.3
-    assert_close("many-lights-reference", gl, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01)
+    # measured 0.0176 steps; 3x
+    assert_close("many-lights-reference", gl, ref.rgba, mask, rmse=0.053 * STEP, frac=0.01)
 
 
 def test_each_of_4096_lights_is_its_own(session):
@@ -106,7 +107,8 @@ def test_each_of_4096_lights_is_its_own(session):
     scene = _scene(lights, model="lambert")
     gl = session.render(scene)
     ref = reference_image(scene)
-    assert_close("many-distinct", gl, ref.rgba, covered(gl, ref.mask), rmse=0.5 * STEP, frac=0.01)
+    # measured 0.0178 steps; 3x
+    assert_close("many-distinct", gl, ref.rgba, covered(gl, ref.mask), rmse=0.054 * STEP, frac=0.01)
 
 
 def test_per_vertex_4096_lights_are_the_sum_of_their_halves(session):
@@ -150,7 +152,8 @@ def test_ranged_lights_match_the_reference_in_every_space(session, space):
     gl = session.render(scene)
     ref = reference_image(scene)
     mask = covered(gl, ref.mask)
-    assert_close(f"ranged-{space}", gl, ref.rgba, mask, rmse=0.25 * STEP, frac=0.002)
+    # measured 0.0348 steps (world); 3x
+    assert_close(f"ranged-{space}", gl, ref.rgba, mask, rmse=0.11 * STEP, frac=0.002)
     # The ranges cut the image: without them these pixels would be lit by the three near lights.
     unbounded = scene_from_text(
         RANGED.replace("SPACE", space).replace(", range: 1.1", "").replace(", range: 0.8", "")

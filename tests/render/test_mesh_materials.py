@@ -53,7 +53,8 @@ def test_every_part_matches_the_reference_in_its_place_and_colour(session, tmp_p
     mask = covered(gl, ref.mask)
     assert mask.sum() > 2500
     # Flat faces, so per fragment nothing is approximated: the renders agree to rounding.
-    assert_close(f"mesh-parts-{model}", gl, ref.rgba, mask, rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00001 steps; the 0.01 floor
+    assert_close(f"mesh-parts-{model}", gl, ref.rgba, mask, rmse=0.01 * STEP, frac=0.001)
     for k in range(3):  # each part covers its own pixels (its matrix, its node's place)
         assert (mask & (ref.object_index == k)).sum() > 250
 
@@ -84,7 +85,8 @@ def test_vertex_colours_at_every_precision(session, tmp_path, precision):
     # Flat faces: per face the per-fragment result; Gouraud interpolates the point light's N.L
     # across a face (measured: at most 1.5 steps off), the vertex colours as they are.
     tol = 2 * STEP if precision == "vertex" else STEP
-    rmse = (0.5 if precision == "vertex" else 0.25) * STEP
+    # measured 0.37 steps per vertex (3x would be 1.1: kept at 0.5), 0.00001 per face (the 0.01 floor)
+    rmse = (0.5 if precision == "vertex" else 0.01) * STEP
     mask = covered(gl, ref.mask)
     assert_close(f"mesh-parts-{precision}", gl, ref.rgba, mask, rmse=rmse, frac=0.001, pixel_tol=tol)
 
@@ -104,7 +106,8 @@ def test_the_scene_colour_wins_over_the_file_and_a_part_over_the_object(session,
     wheel = gl[..., :3][mask & (ref.object_index == 1)]
     assert body[:, 1].min() > 0.05 and body[:, [0, 2]].max() == 0  # green only
     assert wheel[:, 0].min() > 0.05 and wheel[:, 1:].max() == 0  # red only
-    assert_close("mesh-parts-precedence", gl, ref.rgba, mask, rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00001 steps; the 0.01 floor
+    assert_close("mesh-parts-precedence", gl, ref.rgba, mask, rmse=0.01 * STEP, frac=0.001)
 
 
 TEXTURED = """

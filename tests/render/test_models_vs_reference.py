@@ -1,6 +1,7 @@
 """Every lighting model per fragment against the exact reference, on a finely tessellated sphere.
 
-Bound: RMSE below 0.25 of an 8-bit step and no more than 0.1% of pixels off by more than one step.
+Bound: RMSE below 0.17 of an 8-bit step (3x the 0.054 measured) and no more than 0.1% of pixels
+off by more than one step.
 Why it holds: per fragment, what remains is the mesh's own error: the facet lies inside the sphere
 (sagitta ~ h^2/8 for an edge of h = pi/64 radians at detail 64, about 3e-4) and the renormalised
 interpolated normal deviates by O(h^2) from the exact one, far below 1/255 in every term; the
@@ -35,7 +36,8 @@ def test_per_fragment_model_matches_reference(session, model):
     ref = reference_image(scene)
     mask = covered(gl, ref.mask)
     assert mask.sum() > 0.3 * mask.size  # the sphere fills the frame: the comparison means something
-    assert_close(f"fragment-{model}", gl, ref.rgba, mask, rmse=0.25 * STEP, frac=0.001)
+    # measured 0.054 steps (half-lambert); 3x
+    assert_close(f"fragment-{model}", gl, ref.rgba, mask, rmse=0.17 * STEP, frac=0.001)
 
 
 def test_orthographic_camera_matches_reference(session):
@@ -43,7 +45,8 @@ def test_orthographic_camera_matches_reference(session):
     scene = resolve(scene_from_text(text))
     gl = session.render(scene)
     ref = reference_image(scene)
-    assert_close("ortho-phong", gl, ref.rgba, covered(gl, ref.mask), rmse=0.25 * STEP, frac=0.001)
+    # measured 0.048 steps; 3x
+    assert_close("ortho-phong", gl, ref.rgba, covered(gl, ref.mask), rmse=0.15 * STEP, frac=0.001)
 
 
 def test_plane_seen_from_below_is_lit_two_sided(session):
@@ -59,4 +62,5 @@ render: {size: [128, 128], background: [0, 0, 0, 0]}
     ref = reference_image(scene)
     mask = covered(gl, ref.mask)
     assert gl[..., :3][mask].mean() > 0.1  # the underside is lit, not black
-    assert_close("plane-below", gl, ref.rgba, mask, rmse=0.25 * STEP, frac=0.001)
+    # measured 0.00017 steps; the 0.01 floor
+    assert_close("plane-below", gl, ref.rgba, mask, rmse=0.01 * STEP, frac=0.001)

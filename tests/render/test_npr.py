@@ -73,7 +73,7 @@ def test_gooch_moves_lit_side_to_warm_and_unlit_side_to_cool(session):
     ref = reference_image(scene)
     mask = covered(img, ref.mask)
     # The same formula in NumPy at the exact normals of each pixel (the reference's shade()).
-    assert_close("gooch", img, ref.rgba, mask, rmse=0.25 * STEP, frac=0.001)
+    assert_close("gooch", img, ref.rgba, mask, rmse=0.034 * STEP, frac=0.001)  # measured 0.0111 steps; 3x
     L = -np.array([-1, -0.3, -0.4]) / np.linalg.norm([-1, -0.3, -0.4])
     ndl = ref.normal @ L
     lit, unlit = mask & (ndl > 0.9), mask & (ndl < -0.5)
@@ -95,4 +95,5 @@ def test_cel_gooch_quantises_the_gooch_blend(session):
     scene, img = render(session, "cel-gooch", extra=", ramp: {steps: 3}")
     assert len(shades(img)) == 3
     ref = reference_image(scene)
-    assert_close("cel-gooch", img, ref.rgba, covered(img, ref.mask), rmse=1.5 * STEP, frac=0.005)
+    # measured 0.29 steps (pixels at a band's edge); 3x
+    assert_close("cel-gooch", img, ref.rgba, covered(img, ref.mask), rmse=0.87 * STEP, frac=0.005)

@@ -98,7 +98,8 @@ def test_screen_equals_eye_per_face(session, model):
 
 @pytest.mark.parametrize("model", ["lambert", "half-lambert", "phong", "blinn-phong"])
 def test_screen_space_matches_the_exact_reference(session, model):
-    """As tests/render/test_models_vs_reference.py bounds forward shading: RMSE below a quarter step."""
+    """As tests/render/test_models_vs_reference.py bounds forward shading: RMSE below 0.17 step (3x
+    the 0.056 measured)."""
     text = f"""
 camera: {{position: [0.3, 0.4, 3.5], target: [0, 0, 0], fov: 45}}
 lights: [{LIGHTS["all"]}]
@@ -112,7 +113,8 @@ render: {{size: [192, 192], background: [0, 0, 0, 0]}}
     ref = reference_image(scene)
     mask = covered(gl, ref.mask)
     assert mask.mean() > 0.3
-    assert_close(f"screen-{model}", gl, ref.rgba, mask, rmse=0.25 * STEP, frac=0.001)
+    # measured 0.0556 steps (phong); 3x
+    assert_close(f"screen-{model}", gl, ref.rgba, mask, rmse=0.17 * STEP, frac=0.001)
 
 
 def test_orthographic_screen_space_equals_eye(session):

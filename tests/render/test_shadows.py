@@ -77,7 +77,8 @@ def test_every_model_is_shadowed_as_the_reference(session, model):
     img = session.render(scene)
     ref = reference_image(scene)
     mask = _off_the_edges(scene, img, ref)
-    assert_close(f"shadow-{model}", img, ref.rgba, mask, rmse=1.0 * STEP, frac=0.01, pixel_tol=3 * STEP)
+    # measured 0.0158 steps (phong); 3x
+    assert_close(f"shadow-{model}", img, ref.rgba, mask, rmse=0.048 * STEP, frac=0.01, pixel_tol=3 * STEP)
 
 
 def test_shadows_are_compiled_only_where_asked():
@@ -102,7 +103,8 @@ def test_a_shadow_darkens_exactly_to_the_unshadowed_lights(session):
     mask = _off_the_edges(scene, img, ref, light=1)
     m = measure(session, scene_text("directional", size=192))
     assert img[..., 0][m.ref_shadow & mask].min() > 0.05  # the other light still lights it
-    assert_close("two-lights", img, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01, pixel_tol=3 * STEP)
+    # measured 0.029 steps; 3x
+    assert_close("two-lights", img, ref.rgba, mask, rmse=0.087 * STEP, frac=0.01, pixel_tol=3 * STEP)
 
 
 def test_a_custom_model_is_shadowed_as_its_formula(session):
@@ -117,7 +119,8 @@ def test_a_custom_model_is_shadowed_as_its_formula(session):
     builtin = resolve(scene_from_text(text))
     ref = reference_image(builtin)
     mask = _off_the_edges(builtin, img, ref)
-    assert_close("shadow-custom", img, ref.rgba, mask, rmse=1.0 * STEP, frac=0.01, pixel_tol=3 * STEP)
+    # measured 0.0181 steps; 3x
+    assert_close("shadow-custom", img, ref.rgba, mask, rmse=0.055 * STEP, frac=0.01, pixel_tol=3 * STEP)
 
 
 def test_explain_and_shaders_show_the_shadow_pass():
@@ -163,7 +166,10 @@ def test_an_area_light_beside_a_shadowed_light(session, light):
     mask = _off_the_edges(scene, img, ref, light=1)
     shadow_only = measure(session, scene_text(light, size=192))
     assert img[..., 0][shadow_only.ref_shadow & mask].mean() > 0.02  # the rect lights the shadow
-    assert_close(f"area-beside-{light}", img, ref.rgba, mask, rmse=0.5 * STEP, frac=0.01, pixel_tol=3 * STEP)
+    # measured 0.032 steps (point); 3x
+    assert_close(
+        f"area-beside-{light}", img, ref.rgba, mask, rmse=0.097 * STEP, frac=0.01, pixel_tol=3 * STEP
+    )
 
 
 def test_a_directional_map_is_fitted_to_what_the_view_holds(session):

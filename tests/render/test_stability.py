@@ -31,16 +31,17 @@ render: {{size: [64, 64], background: [0, 0, 0, 0]}}
 
 # Allowed (RMSE in 8-bit steps, fraction of pixels off by more than one step) on the pixels compared,
 # about twice what was measured: per fragment RMSE <= 0.10 steps (half-Lambert 0.17) and no pixel
-# over half a step (max 0.42); per vertex 0.15 (half-Lambert 0.50, 5% over); per face, the facets themselves,
-# 1.9 (half-Lambert 4.2), most pixels over a step. Half-Lambert wraps the 1/d^2 light from the
-# surface point round the whole sphere, where its gradient is steep.
+# over half a step (max 0.42); per vertex 0.15 (half-Lambert 0.50, 5% over); per face, the facets
+# themselves, 1.9 (half-Lambert 4.2), most pixels over a step (61%, half-Lambert 85%: allowed 70%, 90%).
+# Half-Lambert wraps the 1/d^2 light from the surface point round the whole sphere, where its
+# gradient is steep.
 ON_SURFACE_BOUNDS = {
-    ("face", False): (4.0, 1.0),
-    ("face", True): (8.0, 1.0),
-    ("vertex", False): (0.3, 0.0),
-    ("vertex", True): (1.0, 0.1),
-    ("fragment", False): (0.2, 0.0),
-    ("fragment", True): (0.35, 0.0),
+    ("face", False): (4.0, 0.7),  # measured 1.90 steps, 0.613 over (lambert)
+    ("face", True): (8.0, 0.9),  # measured 4.16 steps, 0.847 over
+    ("vertex", False): (0.3, 0.0),  # measured 0.148 steps (lambert)
+    ("vertex", True): (1.0, 0.1),  # measured 0.497 steps, 0.052 over
+    ("fragment", False): (0.2, 0.0),  # measured 0.099 steps (lambert)
+    ("fragment", True): (0.35, 0.0),  # measured 0.165 steps
 }
 
 
@@ -112,7 +113,7 @@ def test_degenerate_and_zero_normal_triangles_stay_finite_and_exact(session, tmp
     the exact plane. Per face and per fragment that is the reference's plane; per vertex, the
     Blinn-Phong value at the three vertices interpolated across each triangle (in NumPy with the
     reference's formula; 16 steps from the per-pixel value at most). Measured: at most 0.001 step
-    apart; allowed 0.1 step RMSE, no pixel over one step."""
+    apart; allowed 0.01 step RMSE (the floor), no pixel over one step."""
     (tmp_path / "bad.obj").write_text(BAD_OBJ)
     (tmp_path / "s.yaml").write_text(
         "objects: [{mesh: bad.obj}]\nrender: {size: [128, 128], background: [0, 0, 0, 0]}\n"
@@ -153,7 +154,8 @@ def test_degenerate_and_zero_normal_triangles_stay_finite_and_exact(session, tmp
     mask = covered(img, inside)
     assert mask.sum() > 500, mask.sum()
     assert expected[..., :3][mask].min() > 0.1  # lit: not the ambient, not black
-    assert_close(f"degenerate_{precision}", img, expected, mask, rmse=0.1 * STEP, frac=0.0)
+    # measured 0.00009 steps (vertex); the 0.01 floor
+    assert_close(f"degenerate_{precision}", img, expected, mask, rmse=0.01 * STEP, frac=0.0)
 
 
 def test_no_specular_where_the_light_is_behind_the_surface(session):
