@@ -104,6 +104,15 @@ def representative(model, P, N, V, light, shininess, blinn_exponent=4.0) -> np.n
     """Karis's representative point (glsl/lib/area_specular.glsl's definition): the reflection ray's
     meeting with the light's plane (else its point at the centre's distance pressed onto the plane),
     clamped into the light; the lobe there times the solid angle capped at 2 pi / (e + 1)."""
+    W = representative_direction(P, N, V, light)
+    e = shininess if model == "phong" else 0.25 * blinn_exponent * shininess
+    omega = np.minimum(solid_angle(P, light), 2.0 * math.pi / (e + 1.0))
+    front = (P - np.asarray(light.position, dtype=np.float64)) @ frame(light.direction, light.up)[0] > 0.0
+    return np.where(front, lobe(model, N, V, W, shininess, blinn_exponent) * omega, 0.0)
+
+
+def representative_direction(P, N, V, light) -> np.ndarray:
+    """(m, 3) the unit direction from each point toward its representative point on the light."""
     nrm, x, y = frame(light.direction, light.up)
     c = np.asarray(light.position, dtype=np.float64)
     R = 2.0 * np.sum(N * V, axis=1, keepdims=True) * N - V
@@ -120,8 +129,4 @@ def representative(model, P, N, V, light, shininess, blinn_exponent=4.0) -> np.n
         u, v = local @ x, local @ y
         s = np.minimum(1.0, light.radius / np.maximum(np.hypot(u, v), 1e-300))
         u, v = u * s, v * s
-    W = _unit(c + u[:, None] * x + v[:, None] * y - P)
-    e = shininess if model == "phong" else 0.25 * blinn_exponent * shininess
-    omega = np.minimum(solid_angle(P, light), 2.0 * math.pi / (e + 1.0))
-    front = (P - c) @ nrm > 0.0
-    return np.where(front, lobe(model, N, V, W, shininess, blinn_exponent) * omega, 0.0)
+    return _unit(c + u[:, None] * x + v[:, None] * y - P)

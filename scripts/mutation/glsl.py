@@ -187,6 +187,10 @@ def main(argv=None) -> int:
     p.add_argument("--files", default="glsl/lib/*.glsl", help="glob under the repository root")
     p.add_argument("--limit", type=int, default=0, help="at most this many mutants (0: all)")
     p.add_argument("--json", type=Path, help="write every mutant and its verdict here")
+    p.add_argument(
+        "--tests",
+        help="comma-separated test paths in place of the default stages (the first alone, then the rest)",
+    )
     args = p.parse_args(argv)
     os.chdir(ROOT)
     sys.path.insert(0, str(ROOT))
@@ -202,7 +206,8 @@ def main(argv=None) -> int:
     if args.limit:
         mutants = mutants[: args.limit]
     flags = ["-x", "-q", "-p", "no:cacheprovider"]
-    pytest_args = [[TESTS[0], *flags], [*TESTS[1:], *flags]]
+    tests = args.tests.split(",") if args.tests else TESTS
+    pytest_args = [[tests[0], *flags]] + ([[*tests[1:], *flags]] if len(tests) > 1 else [])
     t0 = time.monotonic()
     for stage in pytest_args:  # unmutated, the tests must pass, or every mutant would look killed
         if _pytest_in_child(stage) != "survived":
