@@ -224,6 +224,6 @@ def _numeric_problem(value, first) -> str | None:
 def _shape(v) -> str:
     if _number(v):
         return "a number"
-    if isinstance(v, list) and all(_number(x) for x in v):
+    if isinstance(v, list) and v and all(_number(x) for x in v):  # an empty list is not "0 numbers"
         return f"{len(v)} numbers"
     return "a mapping" if isinstance(v, dict) else f"{type(v).__name__} {v!r}"[:60]

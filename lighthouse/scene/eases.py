@@ -51,7 +51,7 @@ def value_at(keys: list[tuple[float, object]], ease: str, t: float):
         return keys[0][1]
     if t >= keys[-1][0]:
         return keys[-1][1]
-    for (t0, a), (t1, b) in itertools.pairwise(keys):
-        if t0 <= t < t1:
-            return mix(a, b, TABLE[ease].weight((t - t0) / (t1 - t0)))
-    return keys[-1][1]  # not reached: t lies in some [t0, t1)
+    # The first pair ending after t: at a key's own time the pair it starts (its value exactly), and
+    # of keys sharing a time (a jump) the last one's.
+    (t0, a), (t1, b) = next(pair for pair in itertools.pairwise(keys) if t < pair[1][0])
+    return mix(a, b, TABLE[ease].weight((t - t0) / (t1 - t0)))

@@ -141,6 +141,41 @@ def _error(animate: str, base: str = BASE) -> str:
             "anim.yaml:7:61: animate[0].keys[1][1]: 2 numbers where the first key has 3 numbers "
             "(ease: step holds any value)",
         ),
+        (  # each shape a key's value can have that an ease cannot take, named as it is
+            "animate:\n  - {key: objects.arm.translate, keys: [[0, [0, 0, 0]], [1, 2]]}\n",
+            "anim.yaml:7:61: animate[0].keys[1][1]: a number where the first key has 3 numbers "
+            "(ease: step holds any value)",
+        ),
+        (
+            "animate:\n  - {key: objects.arm.scale, keys: [[0, 1], [1, abc]]}\n",
+            "anim.yaml:7:49: animate[0].keys[1][1]: eases interpolate numbers and lists of numbers, "
+            "not str 'abc' (ease: step holds any value)",
+        ),
+        (
+            "animate:\n  - {key: objects.arm.scale, keys: [[0, 1], [1, {a: 1}]]}\n",
+            "anim.yaml:7:49: animate[0].keys[1][1]: eases interpolate numbers and lists of numbers, "
+            "not a mapping (ease: step holds any value)",
+        ),
+        (
+            "animate:\n  - {key: objects.arm.translate, keys: [[0, [0, 0, 0]], [1, [0, 0, x]]]}\n",
+            "anim.yaml:7:61: animate[0].keys[1][1]: eases interpolate numbers and lists of numbers, "
+            "not list [0, 0, 'x'] (ease: step holds any value)",
+        ),
+        (
+            "animate:\n  - {key: objects.arm.translate, keys: [[0, [0, 0, 0]], [1, []]]}\n",
+            "anim.yaml:7:61: animate[0].keys[1][1]: eases interpolate numbers and lists of numbers, "
+            "not list [] (ease: step holds any value)",
+        ),
+        (  # the first key is checked too
+            "animate:\n  - {key: objects.arm.scale, keys: [[0, abc], [1, 1]]}\n",
+            "anim.yaml:7:41: animate[0].keys[0][1]: eases interpolate numbers and lists of numbers, "
+            "not str 'abc' (ease: step holds any value)",
+        ),
+        (
+            "animate:\n  - {key: objects.arm.scale, keys: [[0, [1, 1, 1]], [1, 2]]}\n",
+            "anim.yaml:7:57: animate[0].keys[1][1]: a number where the first key has 3 numbers "
+            "(ease: step holds any value)",
+        ),
         (  # validated as --set validates the value, located at the key's value
             "animate:\n  - {key: 'lights[0].intensity', keys: [[0, 1], [1, -1]]}\n",
             "anim.yaml:7:53: lights[0].intensity: expected a number >= 0, got -1",
@@ -157,6 +192,13 @@ def _error(animate: str, base: str = BASE) -> str:
 )
 def test_bad_animate_entries_are_located_errors(animate, expected):
     assert _error(animate) == expected
+
+
+def test_two_keys_at_one_time_are_a_jump():
+    """Keys ascend in t, not strictly: two at one time jump from the first's value to the second's
+    (lighthouse/scene/eases.py; tests/handderived/test_eases_by_hand.py works the values)."""
+    f = frames("animate:\n  - {key: objects.arm.scale, keys: [[0, 1], [1, 2], [1, 3]]}\n")
+    assert len(f.timeline.tracks[0].keys) == 3
 
 
 def test_animate_needs_a_clock_and_a_clock_one_length():
