@@ -381,8 +381,9 @@ def _roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
         return [t1, t2]
     if obj.shape == "plane":
         dy = d[:, 1]
-        t = np.divide(-o[:, 1], dy, out=np.full_like(dy, np.nan), where=dy != 0.0)
-        p = o + np.nan_to_num(t)[:, None] * d
+        with np.errstate(over="ignore", invalid="ignore"):  # a ray all but parallel: t past float64, no hit
+            t = np.divide(-o[:, 1], dy, out=np.full_like(dy, np.nan), where=dy != 0.0)
+            p = o + np.nan_to_num(t)[:, None] * d
         inside = (np.abs(p[:, 0]) <= 1.0) & (np.abs(p[:, 2]) <= 1.0)
         return [np.where(inside, t, np.nan)]
     if obj.shape == "mesh":

@@ -3,9 +3,10 @@ reference; random cel ramps match the reference and their own definition.
 
 1. Finite (test_random_valid_scenes_render_finite): random valid scenes render without error and
 without NaN or Inf anywhere in the float buffer. Scenes draw on every documented range: 0 to 4
-lights of the three types (positions, directions, colours, intensities, attenuations, cones), 1 to 3
+lights of the five types (positions, directions, colours, intensities, attenuations, cones), 1 to 3
 objects among sphere, icosphere, cube, plane and torus (translations, rotations, uniform and
-non-uniform scales, parents), materials (including shininess 0 and up to 1e4), every model,
+non-uniform scales, parents), area lights of any frame and size, shadowed lights (any kernel),
+materials (including shininess 0 and up to 1e4), every model,
 precision and lighting space, per-object shading, the two cameras; and, more often than chance, the
 cases the GLSL guards exist for (a light inside a sphere, in a plane, on a surface, at the eye; a
 directional light toward the eye). Small (32x32) so that many programs compile and render in a few
@@ -44,6 +45,7 @@ from lighthouse.reference_scene import reference_image, reference_inputs
 from lighthouse.scene import model, resolve, scene_from_text
 from lighthouse.scene.load import build_scene
 from lighthouse.scene.ramps import ramp_bands
+from lighthouse.scene.shadow_filters import SLOPE_CLAMP
 from lighthouse.scene.source import Source
 from tests.helpers import STEP, assert_close
 
@@ -73,8 +75,22 @@ DETAIL = {
 
 @st.composite
 def light(draw) -> dict:
-    kind = draw(st.sampled_from(["point", "directional", "spot"]))
+    kind = draw(st.sampled_from(["point", "directional", "spot", "rect", "disk"]))
     out: dict = {"type": kind, "color": draw(COLOR), "intensity": draw(floats(0.0, 3.0))}
+    if kind in ("rect", "disk"):  # any frame: a normal, and an up off its line (or the default)
+        out["position"] = draw(vec3())
+        out["direction"] = draw(DIRECTION)
+        up, n = np.array(draw(DIRECTION)), np.array(out["direction"])
+        if np.linalg.norm(np.cross(up, n)) <= 1e-3 * np.linalg.norm(up) * np.linalg.norm(n):
+            up = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 * np.linalg.norm(n) else [0.0, 0.0, 1.0])
+        out["up"] = [float(x) for x in up]
+        if kind == "rect":
+            out["size"] = [draw(floats(0.01, 4.0)), draw(floats(0.01, 4.0))]
+        else:
+            out["radius"] = draw(floats(0.01, 2.0))
+        return out
+    if draw(st.booleans()):
+        out["shadow"] = draw(st.just(True) | st.builds(lambda k: {"kernel": k}, st.sampled_from([1, 3, 5])))
     if kind in ("point", "spot"):
         out["position"] = draw(vec3())
         out["attenuation"] = draw(ATTENUATION)
@@ -327,6 +343,12 @@ FLAT_MAX = 64 * STEP
 # cast finds nothing; 1 such pixel in 7000 examples).
 STRAY_PIXELS = 2
 MIN_PIXELS = 16  # fewer compared pixels than this prove nothing: the example is drawn again
+AREA_TYPES = ("rect", "disk")
+SHADOW_EDGE_PIXELS = 2  # tests/render/test_shadows.py: the map decides within 2 pixels of an edge
+# Past this N.L a shadowed light's slope bias is clamped (shadow_filters.SLOPE_CLAMP: tan = 10) and
+# acne may show: measured, a plane lit 85 degrees off its normal speckled up to 10 steps on 7 of
+# its 105 pixels. There the map, not the formula, decides.
+SHADOW_GRAZING_NL = 1.0 / math.sqrt(1.0 + SLOPE_CLAMP**2)
 
 
 @st.composite
@@ -539,10 +561,25 @@ def normal_margin(node) -> float:
     return error * float(sv[0] / sv[-1]) + FLOAT_MARGIN
 
 
-def _to_lights(scene, P: np.ndarray):
+def _to_lights(scene, P: np.ndarray, N: np.ndarray | None = None):
     """Per light: the unit vector toward it at the exact points P and an upper bound of its radiance
-    there (colour x intensity x attenuation x the range's window; a spot's cone is at most 1)."""
+    there (colour x intensity x attenuation x the range's window; a spot's cone is at most 1; an area
+    light: the direction of its vector irradiance F and the radiance times |F|, the larger of F cut
+    to the horizon of the normals N and uncut, as conventions.md lights every model by it)."""
+    from lighthouse import reference_area
+    from lighthouse.reference_scene import _ref_light
+
     for li in scene.lights:
+        if li.type in AREA_TYPES:
+            ref = _ref_light(li)
+            F = reference_area.vector_irradiance(P, None, ref)
+            f = np.linalg.norm(F, axis=1, keepdims=True)
+            if N is not None:
+                f = np.maximum(
+                    f, np.linalg.norm(reference_area.vector_irradiance(P, N, ref), axis=1, keepdims=True)
+                )
+            yield li, F / np.maximum(np.linalg.norm(F, axis=1, keepdims=True), 1e-300), li.radiance * f
+            continue
         if li.type == "directional":
             yield li, np.broadcast_to(-li.direction, P.shape), np.broadcast_to(li.radiance, P.shape)
             continue
@@ -557,10 +594,45 @@ def _to_lights(scene, P: np.ndarray):
         )
 
 
+def shadow_edges(scene, ref) -> dict[int, np.ndarray]:
+    """Per shadowed light (by index): the (H, W) pixels within SHADOW_EDGE_PIXELS of a change of
+    its exact visibility (a shadow's outline, and a closed object's terminator, where it shadows its
+    own far side): there the map's texels, its filter and its bias decide, not the formula."""
+    from scipy.ndimage import binary_dilation, binary_erosion
+
+    from lighthouse.reference_rays import sees
+
+    _, objects, lights = reference_inputs(scene)
+    inverses = [np.linalg.inv(o.matrix) for o in objects]
+    out = {}
+    for j, li in enumerate(lights):
+        if not li.shadow:
+            continue
+        seen = np.ones(ref.mask.shape, dtype=bool)
+        seen[ref.mask] = sees(objects, inverses, ref.position[ref.mask], ref.normal[ref.mask], li)
+        k = SHADOW_EDGE_PIXELS
+        out[j] = binary_dilation(seen, iterations=k) & ~binary_erosion(seen, iterations=k, border_value=1)
+    return out
+
+
+def area_specular_directions(li, P: np.ndarray, N: np.ndarray, V: np.ndarray, shading):
+    """The unit directions (each (m, 3)) from the points toward where an area light's specular
+    method looks: the representative point, or every point of the sampled grid."""
+    from lighthouse import reference_area_specular as ras
+    from lighthouse.reference_scene import _ref_light
+
+    ref = _ref_light(li)
+    if shading.area_method == "sampled":
+        points, _ = ras.grid(ref, round(math.sqrt(shading.area_samples)))
+        return [ras._unit(q[None, :] - P) for q in points]
+    return [ras.representative_direction(P, N, V, ref)]
+
+
 def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
     """(H, W) pixels whose exact shading lies within the normal's margin of a jump of the shading
-    function, and (H, W, 3) a bound of what the renderer may be off by there: the sum over lights of
-    what each can add (diffuse, specular, Gooch's two colours)."""
+    function (a shadow's edge among them), and (H, W, 3) a bound of what the renderer may be off by
+    there: the sum over lights of what each can add (diffuse, specular, Gooch's two colours)."""
+    outlines = shadow_edges(scene, ref)  # (not `edges`: a ramp's band edges are below)
     near_any = np.zeros(ref.mask.shape, dtype=bool)
     bound = np.zeros(ref.mask.shape + (3,))
     eye = scene.view.position
@@ -586,8 +658,8 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
         # direction turns (widening every margin in N.L by what the points either side give) and its
         # radiance may change steeply (a short range's window, 1/d^2): a jump in all but name.
         pos = position_error(node)
-        beside = [list(_to_lights(scene, P + s * pos * N)) for s in (-1.0, 1.0)]
-        for j, (li, L, radiance) in enumerate(_to_lights(scene, P)):
+        beside = [list(_to_lights(scene, P + s * pos * N, N)) for s in (-1.0, 1.0)]
+        for j, (li, L, radiance) in enumerate(_to_lights(scene, P, N)):
             NL = np.sum(N * L, axis=1)
             (_, L0, r0), (_, L1, r1) = beside[0][j], beside[1][j]
             m = m0 + np.maximum(np.abs(np.sum(N * L0, axis=1) - NL), np.abs(np.sum(N * L1, axis=1) - NL))
@@ -610,6 +682,13 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
                 if ci - co < SPOT_STEEP:
                     x = -(L @ li.direction)
                     here |= (x > co - m) & (x < ci + m)
+            if li.type in AREA_TYPES and sh.model in ("phong", "blinn-phong"):
+                # The specular's own directions (the representative point, or each sampled point)
+                # switch off at their terminator, not at the vector irradiance's.
+                for W in area_specular_directions(li, P, N, V, sh):
+                    here |= np.abs(np.sum(N * W, axis=1) - TERMINATOR_EPS) < m
+            if j in outlines:  # a shadow's edge, and the grazing band by the terminator (acne's)
+                here |= outlines[j][sel] | (np.abs(NL) < m + SHADOW_GRAZING_NL)
             near |= here
             b = bound[sel]
             b[here] += radiance[here] * most
