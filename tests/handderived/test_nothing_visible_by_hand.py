@@ -52,5 +52,5 @@ def test_a_side_counts_the_objects_behind_the_camera_as_out_of_it():
 def test_an_orthographic_view_is_as_high_as_its_height():
     ortho = ", projection: orthographic, height: 4"  # half-height 2 at every distance
     assert why((0, 2.5, -5), extra=ortho) == "every object is outside the view, above it"
-    assert why((0, 1.5, -9), extra=ortho) == "the objects are outside the view or smaller than a pixel"
+    assert why((0, 1.6, -9), extra=ortho) == "the objects are outside the view or smaller than a pixel"
     assert why((4.5, 0, -5), extra=ortho) == "every object is outside the view, to its right"  # half-width 4
