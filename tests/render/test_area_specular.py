@@ -45,6 +45,41 @@ def test_each_method_is_its_definition(session, model, method, case):
     assert_close(f"area-{model}-{method}-{case}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
 
 
+@pytest.mark.parametrize("model", ["phong", "blinn-phong"])
+def test_a_reflection_that_never_meets_the_lights_plane_is_its_definition(session, model):
+    """A light stood beside the floor, facing across it: some of the lit floor's reflection rays
+    run into the light's plane, the rest away from it, where the representative point is the
+    ray's point at the centre's distance pressed onto the plane (the branch the table's cases,
+    lights above the floor, never reach)."""
+    light = "{type: rect, position: [-1, 0.5, 0], direction: [1, -0.2, 0], up: [0, 1, 0], size: [1.2, 0.8]}"
+    text = CASE.format(
+        camera="[0.5, 2.5, 3]",
+        light=light,
+        half=2.0,
+        a=2.0,  # a wide lobe: both branches show
+        method="representative",
+        samples=16,
+        px=64,
+        model=model,
+    )
+    sc = resolve(scene_from_text(text))
+    img, ref = session.render(sc), reference_image(sc)
+    mask = ref.mask
+    P, N = ref.position[mask], ref.normal[mask]
+    V = ras._unit(np.asarray(sc.view.position) - P)
+    li = sc.lights[0]
+    spec = ras.representative(model, P, N, V, li, 2.0, 4.0)
+    R = 2.0 * np.sum(N * V, axis=1, keepdims=True) * N - V
+    front = (P - li.position) @ li.direction > 0
+    along = R @ (li.direction / np.linalg.norm(li.direction))
+    lit = front & (spec > 1e-3)
+    assert (lit & (along < -1e-6)).sum() > 50 and (lit & (along >= -1e-6)).sum() > 50  # both branches
+    want = np.zeros(ref.rgba.shape)
+    want[mask, :3] = (spec * li.radiance[0])[:, None]
+    want[..., 3] = mask
+    assert_close(f"area-away-{model}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
+
+
 def test_the_brute_force_specular_of_a_small_light_is_a_point_lights():
     """A 1 cm light 2.5 away: ks L A cos(light) / d^2 times the lobe toward it (the point light's
     specular, conventions.md), within 0.1%; and the grid converges (64 against 128 cells a side)."""
