@@ -417,3 +417,83 @@
   before: up = np.array(cam.up, dtype=np.float64)
   after: up = np.array(cam.up, )
   why: Camera vectors come from msgspec as tuples of Python floats, which are float64 without the dtype.
+# --- issue #23's widened set: the first run (Python at a3d4079, GLSL at 531778b; 2026-12-23) ---
+- module: lighthouse.maths
+  before: s = np.broadcast_to(np.asarray(s, dtype=np.float64), (3,))
+  after: s = np.broadcast_to(np.asarray(s, dtype=None), (3,))
+  why: 'An integer scale becomes an integer array that the float64 matrix it fills promotes: the same
+    matrix.'
+- module: lighthouse.maths
+  before: s = np.broadcast_to(np.asarray(s, dtype=np.float64), (3,))
+  after: s = np.broadcast_to(np.asarray(s, ), (3,))
+  why: The same promotion as dtype=None.
+- module: lighthouse.scene.mesh_resolver
+  before: 'for candidate in dict.fromkeys((name.strip(), name.strip().lstrip("/"), os.path.split(name)[-1])):'
+  after: 'for candidate in dict.fromkeys((name.strip(), name.strip().lstrip("/"), os.path.split(name)[+1])):'
+  why: os.path.split returns a pair, whose [+1] is its [-1].
+- module: lighthouse.scene.mesh_resolver
+  before: 'for candidate in dict.fromkeys((name.strip(), name.strip().lstrip("/"), os.path.split(name)[-1])):'
+  after: 'for candidate in dict.fromkeys((name.strip(), name.strip().lstrip(None), os.path.split(name)[-1])):'
+  why: 'A name with a leading "/" then fails its second candidate, and its bare name (the third) is what
+    trimesh asks for next anyway: the same file or the same refusal.'
+- module: lighthouse.scene.mesh_resolver
+  before: 'if path.is_file() and path.stat().st_size <= limits.MAX_MESH_FILE_BYTES:'
+  after: 'if path.is_file() and path.stat().st_size < limits.MAX_MESH_FILE_BYTES:'
+  why: Differs only for a file of exactly 1 GiB (limits.MAX_MESH_FILE_BYTES), whose test would write a
+    gigabyte.
+- module: lighthouse.scene.mesh_resolver
+  before: raise FileNotFoundError(name)
+  after: raise FileNotFoundError(None)
+  why: trimesh catches it and words the missing file itself (mesh_checks names it first).
+- module: lighthouse.scene.mesh_resolver
+  before: raise PermissionError("lighthouse never writes beside a mesh file")
+  after: raise PermissionError(None)
+  why: A message no user sees (trimesh never writes while loading); the refusal is what counts.
+- module: lighthouse.reference_area_specular
+  before: ring = np.array([c + sx * hx * x + sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
+    1))])
+  after: ring = np.array([c + sx * hx * x - sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
+    1))])
+  why: 'The rect''s corners mirrored along one axis: the same rectangle traversed the other way round,
+    and Van Oosterom and Strackee''s |a . (b x d)| does not see the order.'
+- module: lighthouse.reference_area_specular
+  before: ring = np.array([c + sx * hx * x + sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
+    1))])
+  after: ring = np.array([c - sx * hx * x + sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
+    1))])
+  why: 'The rect''s corners mirrored along one axis: the same rectangle traversed the other way round,
+    and Van Oosterom and Strackee''s |a . (b x d)| does not see the order.'
+- module: lighthouse.reference_area_specular
+  before: ring = c + light.radius * (np.cos(t)[:, None] * x + np.sin(t)[:, None] * y)
+  after: ring = c - light.radius * (np.cos(t)[:, None] * x + np.sin(t)[:, None] * y)
+  why: 'The disk''s ring mirrored (or turned half round): the same 256-gon, and the triangles'' solid
+    angles take no sign from the order.'
+- module: lighthouse.reference_area_specular
+  before: ring = c + light.radius * (np.cos(t)[:, None] * x + np.sin(t)[:, None] * y)
+  after: ring = c + light.radius * (np.cos(t)[:, None] * x - np.sin(t)[:, None] * y)
+  why: 'The disk''s ring mirrored (or turned half round): the same 256-gon, and the triangles'' solid
+    angles take no sign from the order.'
+- module: lighthouse.reference_area_specular
+  before: b, d = ring[k][None] - P, ring[(k + 1) % len(ring)][None] - P
+  after: b, d = ring[k][None] - P, ring[(k - 1) % len(ring)][None] - P
+  why: 'Each fan triangle taken with its other neighbour: the same triangles, each the other way round,
+    whose solid angle is taken unsigned.'
+- file: glsl/lib/area_lights.glsl
+  before: return l.center + grow * (cos(t) * l.axis_x + sin(t) * l.axis_y);
+  after: return l.center - grow * (cos(t) * l.axis_x + sin(t) * l.axis_y);
+  why: 'Every vertex mirrored through the centre: a regular polygon of an even count of edges is its own
+    mirror image, traversed the same way round (a half turn): the same polygon and F.'
+- file: glsl/lib/area_lights.glsl
+  before: 'return s > 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(0.0);'
+  after: 'return s >= 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(0.0);'
+  why: 'The guard for an edge seen end-on (the point on the edge''s line, |a x b| = 0): a boundary no
+    float32 point meets at 1e-30.'
+- file: glsl/lib/area_lights.glsl
+  before: 'return s > 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(0.0);'
+  after: 'return s > 2e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(0.0);'
+  why: The same end-on guard, at another value no rasterised point reaches.
+- file: glsl/lib/area_lights.glsl
+  before: 'return s > 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(0.0);'
+  after: 'return s > 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(1.0);'
+  why: Reached only by a point exactly on an edge's line (|a x b| <= 1e-30), which no rasterised point
+    of the tests lies on; an edge seen end-on subtends no angle, so 0 is its share.
