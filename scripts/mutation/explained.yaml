@@ -497,3 +497,8 @@
   after: 'return s > 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(1.0);'
   why: Reached only by a point exactly on an edge's line (|a x b| <= 1e-30), which no rasterised point
     of the tests lies on; an edge seen end-on subtends no angle, so 0 is its share.
+- file: glsl/lib/area_lights.glsl
+  before: if (dot(P - l.center, l.normal) <= 0.0) return vec3(0.0);
+  after: if (dot(P - l.center, l.normal) < 0.0) return vec3(0.0);
+  why: 'Differs only for a point exactly in the emitter''s plane, which sees it edge-on: a float32 equality
+    no rasterised point of the tests meets (the plane''s points either side are 0 and near 0).'

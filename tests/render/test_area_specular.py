@@ -80,6 +80,33 @@ def test_a_reflection_that_never_meets_the_lights_plane_is_its_definition(sessio
     assert_close(f"area-away-{model}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
 
 
+@pytest.mark.parametrize("model", ["phong", "blinn-phong"])
+@pytest.mark.parametrize("method", ["representative", "sampled-16"])
+def test_a_disk_light_is_its_definition(session, model, method):
+    """The table's cases are rects; a disk's representative point is clamped into its circle and
+    its samples lie on polar cells, each against its NumPy definition."""
+    light = "{type: disk, position: [0.2, 0.7, -0.3], direction: [0, -1, 0.4], up: [0, 0, -1], radius: 0.5}"
+    m, n = al.METHODS[method]
+    text = CASE.format(
+        camera="[0, 3, 3.5]", light=light, half=2.0, a=8.0, method=m, samples=n, px=64, model=model
+    )
+    sc = resolve(scene_from_text(text))
+    img, ref = session.render(sc), reference_image(sc)
+    mask = ref.mask
+    P, N = ref.position[mask], ref.normal[mask]
+    V = ras._unit(np.asarray(sc.view.position) - P)
+    li = sc.lights[0]
+    if m == "sampled":
+        spec = ras.sampled(model, P, N, V, li, 8.0, 4.0, n)
+    else:
+        spec = ras.representative(model, P, N, V, li, 8.0, 4.0)
+    assert spec.max() > 0.05
+    want = np.zeros(ref.rgba.shape)
+    want[mask, :3] = (spec * li.radiance[0])[:, None]
+    want[..., 3] = mask
+    assert_close(f"area-disk-{model}-{method}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
+
+
 def test_the_brute_force_specular_of_a_small_light_is_a_point_lights():
     """A 1 cm light 2.5 away: ks L A cos(light) / d^2 times the lobe toward it (the point light's
     specular, conventions.md), within 0.1%; and the grid converges (64 against 128 cells a side)."""
