@@ -30,11 +30,11 @@ def test_a_disk_on_its_axis(r, h):
     assert got == pytest.approx(want, rel=2e-4)
 
 
-@pytest.mark.parametrize("w, l, h", [(1.0, 1.0, 1.0), (3.0, 0.5, 0.25), (0.2, 0.4, 2.0)])
-def test_a_rect_on_its_axis(w, l, h):
-    a, b = w / 2, l / 2
+@pytest.mark.parametrize("width, length, h", [(1.0, 1.0, 1.0), (3.0, 0.5, 0.25), (0.2, 0.4, 2.0)])
+def test_a_rect_on_its_axis(width, length, h):
+    a, b = width / 2, length / 2
     want = 4 * math.asin(a * b / math.sqrt((a * a + h * h) * (b * b + h * h)))
-    got = solid_angle(np.array([[0.0, -h, 0.0]]), rect(w, l))[0]
+    got = solid_angle(np.array([[0.0, -h, 0.0]]), rect(width, length))[0]
     assert got == pytest.approx(want, rel=1e-9)
 
 
