@@ -20,11 +20,10 @@ from tests.helpers import STEP, assert_close, covered
 CASE = al.SCENE.replace("model: phong", "model: {model}")
 
 
-@pytest.mark.parametrize("model", ["phong", "blinn-phong"])
-@pytest.mark.parametrize("method", ["representative", "sampled-4", "sampled-16"])
-@pytest.mark.parametrize("case", ["near", "grazing"])
-def test_each_method_is_its_definition(session, model, method, case):
-    camera, light, half, a = al.CASES[case]
+def render_and_definition(session, model, method, camera, light, half, a):
+    """The render of the floor under ``light`` (specular alone) and the method's NumPy definition
+    of it (lighthouse/reference_area_specular.py) on the reference's exact points; and the points'
+    (P, N, V, light) for more checks."""
     m, n = al.METHODS[method]
     text = CASE.format(camera=camera, light=light, half=half, a=a, method=m, samples=n, px=64, model=model)
     sc = resolve(scene_from_text(text))
@@ -40,9 +39,18 @@ def test_each_method_is_its_definition(session, model, method, case):
     want = np.zeros(ref.rgba.shape)
     want[mask, :3] = (spec * li.radiance[0])[:, None]
     want[..., 3] = mask
+    return img, want, covered(img, mask), (P, N, V, li, spec)
+
+
+@pytest.mark.parametrize("model", ["phong", "blinn-phong"])
+@pytest.mark.parametrize("method", ["representative", "sampled-4", "sampled-16"])
+@pytest.mark.parametrize("case", ["near", "grazing"])
+def test_each_method_is_its_definition(session, model, method, case):
+    camera, light, half, a = al.CASES[case]
+    img, want, mask, _ = render_and_definition(session, model, method, camera, light, half, a)
     assert want[..., 0].max() > 0.05
     # measured 0.00033 steps (grazing-representative-phong); the 0.01 floor
-    assert_close(f"area-{model}-{method}-{case}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
+    assert_close(f"area-{model}-{method}-{case}", img, want, mask, rmse=0.01 * STEP, frac=0.002)
 
 
 @pytest.mark.parametrize("model", ["phong", "blinn-phong"])
@@ -52,32 +60,16 @@ def test_a_reflection_that_never_meets_the_lights_plane_is_its_definition(sessio
     ray's point at the centre's distance pressed onto the plane (the branch the table's cases,
     lights above the floor, never reach)."""
     light = "{type: rect, position: [-1, 0.5, 0], direction: [1, -0.2, 0], up: [0, 1, 0], size: [1.2, 0.8]}"
-    text = CASE.format(
-        camera="[0.5, 2.5, 3]",
-        light=light,
-        half=2.0,
-        a=2.0,  # a wide lobe: both branches show
-        method="representative",
-        samples=16,
-        px=64,
-        model=model,
+    # a = 2: a wide lobe, so both branches show
+    img, want, mask, (P, N, V, li, spec) = render_and_definition(
+        session, model, "representative", "[0.5, 2.5, 3]", light, 2.0, 2.0
     )
-    sc = resolve(scene_from_text(text))
-    img, ref = session.render(sc), reference_image(sc)
-    mask = ref.mask
-    P, N = ref.position[mask], ref.normal[mask]
-    V = ras._unit(np.asarray(sc.view.position) - P)
-    li = sc.lights[0]
-    spec = ras.representative(model, P, N, V, li, 2.0, 4.0)
     R = 2.0 * np.sum(N * V, axis=1, keepdims=True) * N - V
     front = (P - li.position) @ li.direction > 0
     along = R @ (li.direction / np.linalg.norm(li.direction))
     lit = front & (spec > 1e-3)
     assert (lit & (along < -1e-6)).sum() > 50 and (lit & (along >= -1e-6)).sum() > 50  # both branches
-    want = np.zeros(ref.rgba.shape)
-    want[mask, :3] = (spec * li.radiance[0])[:, None]
-    want[..., 3] = mask
-    assert_close(f"area-away-{model}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
+    assert_close(f"area-away-{model}", img, want, mask, rmse=0.01 * STEP, frac=0.002)
 
 
 @pytest.mark.parametrize("model", ["phong", "blinn-phong"])
@@ -86,25 +78,9 @@ def test_a_disk_light_is_its_definition(session, model, method):
     """The table's cases are rects; a disk's representative point is clamped into its circle and
     its samples lie on polar cells, each against its NumPy definition."""
     light = "{type: disk, position: [0.2, 0.7, -0.3], direction: [0, -1, 0.4], up: [0, 0, -1], radius: 0.5}"
-    m, n = al.METHODS[method]
-    text = CASE.format(
-        camera="[0, 3, 3.5]", light=light, half=2.0, a=8.0, method=m, samples=n, px=64, model=model
-    )
-    sc = resolve(scene_from_text(text))
-    img, ref = session.render(sc), reference_image(sc)
-    mask = ref.mask
-    P, N = ref.position[mask], ref.normal[mask]
-    V = ras._unit(np.asarray(sc.view.position) - P)
-    li = sc.lights[0]
-    if m == "sampled":
-        spec = ras.sampled(model, P, N, V, li, 8.0, 4.0, n)
-    else:
-        spec = ras.representative(model, P, N, V, li, 8.0, 4.0)
-    assert spec.max() > 0.05
-    want = np.zeros(ref.rgba.shape)
-    want[mask, :3] = (spec * li.radiance[0])[:, None]
-    want[..., 3] = mask
-    assert_close(f"area-disk-{model}-{method}", img, want, covered(img, mask), rmse=0.01 * STEP, frac=0.002)
+    img, want, mask, _ = render_and_definition(session, model, method, "[0, 3, 3.5]", light, 2.0, 8.0)
+    assert want[..., 0].max() > 0.05
+    assert_close(f"area-disk-{model}-{method}", img, want, mask, rmse=0.01 * STEP, frac=0.002)
 
 
 def test_the_brute_force_specular_of_a_small_light_is_a_point_lights():
