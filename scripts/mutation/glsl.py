@@ -6,12 +6,17 @@ at every compile, so a mutant needs no re-import: a server process imports pytes
 rest once and forks one child per mutant (the child makes its own GL context; the server makes
 none, since llvmpipe's threads do not survive a fork).
 
-    python scripts/mutation/glsl.py [--files glob] [--limit N] [--json out.json]
+    python scripts/mutation/glsl.py [--files glob] [--limit N] [--json out.json] [--resume]
+
+With --resume and --json, a run continues from the verdicts the file already holds (the file is
+rewritten after every mutant): a killed verdict is kept while its chunk's text and every test
+file are unchanged (their hashes are stored with it); survivors and timeouts are judged again.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import re
@@ -58,6 +63,18 @@ class Mutant:
     after: str
     status: str = "pending"  # killed | survived | timeout
     seconds: float = 0.0
+    source: str = ""  # hash of the chunk and of the tests the verdict was made against
+
+
+def _hash(paths) -> str:
+    h = hashlib.sha256()
+    for path in paths:
+        h.update(str(path).encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def tests_hash() -> str:
+    return _hash(sorted((ROOT / "tests").rglob("*.py")))
 
 
 def _args(text: str, open_at: int) -> tuple[list[tuple[int, int]], int] | None:
@@ -191,6 +208,7 @@ def main(argv=None) -> int:
         "--tests",
         help="comma-separated test paths in place of the default stages (the first alone, then the rest)",
     )
+    p.add_argument("--resume", action="store_true", help="keep the killed verdicts --json already holds")
     args = p.parse_args(argv)
     os.chdir(ROOT)
     sys.path.insert(0, str(ROOT))
@@ -205,6 +223,18 @@ def main(argv=None) -> int:
     mutants = [m for f in sorted(ROOT.glob(args.files)) for m in mutants_of(f)]
     if args.limit:
         mutants = mutants[: args.limit]
+    tests = tests_hash()
+    for m in mutants:
+        m.source = _hash([ROOT / m.file]) + tests
+    if args.resume and args.json and args.json.exists():
+        earlier = {
+            (d["file"], d["line"], d["before"], d["after"], d.get("source")): d
+            for d in json.loads(args.json.read_text())
+        }
+        for m in mutants:
+            d = earlier.get((m.file, m.line, m.before, m.after, m.source))
+            if d and d["status"] == "killed":
+                m.status, m.seconds = d["status"], d["seconds"]
     flags = ["-x", "-q", "-p", "no:cacheprovider"]
     tests = args.tests.split(",") if args.tests else TESTS
     pytest_args = [[tests[0], *flags]] + ([[*tests[1:], *flags]] if len(tests) > 1 else [])
@@ -214,7 +244,11 @@ def main(argv=None) -> int:
             print(f"glsl: the tests fail without any mutation: {' '.join(stage)}", file=sys.stderr)
             return 2
     for i, m in enumerate(mutants, 1):
+        if m.status == "killed":
+            continue  # judged by an earlier run against the same chunk and tests (--resume)
         run_one(m, pytest_args)
+        if args.json:
+            args.json.write_text(json.dumps([asdict(m) for m in mutants], indent=1))
         print(
             f"[{i}/{len(mutants)}] {m.status:8} {m.file}:{m.line} {m.kind} ({m.seconds:.1f} s)",
             file=sys.stderr,
