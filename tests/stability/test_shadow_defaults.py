@@ -52,10 +52,10 @@ def point(session, **keys):
     return measure(session, scene_text("point", shadow=shadow_setting(**keys) if keys else "true", size=384))
 
 
-def gap_at_512(session, **keys) -> float:
+def gap_at_512(session, drop: float = 0.6, **keys) -> float:
     from lighthouse.benchmark.shadows import contact_gap, wall_text
 
-    return contact_gap(measure(session, wall_text(shadow_setting(resolution=512, **keys))))
+    return contact_gap(measure(session, wall_text(shadow_setting(resolution=512, **keys), drop=drop)))
 
 
 @pytest.fixture(scope="module")
@@ -108,3 +108,21 @@ def test_a_face_on_floor_needs_the_bias_or_the_normal_offset(session):
     assert face_on(bias=0, normal_offset=0).acne >= 0.02  # 4.2%
     assert face_on().acne <= 0.002  # 0.06%
     assert face_on(bias=0).acne <= 0.002 and face_on(normal_offset=0).acne <= 0.002  # 0.06%, 0.09%
+
+
+# The slope bias's clamp (glsl/lib/shadows.glsl SHADOW_SLOPE_CLAMP, shadow_filters.SLOPE_CLAMP) is
+# no scene key: these figures were measured by editing the constant. The wall's light 2.3 degrees
+# above the floor (drop 0.04: tan 25, past every clamp tried), the contact gap at a 512-texel map
+# and the floor's acne at the default 2048 texels (at 384x384):
+#     clamp       | 5     | 8     | 10 (default) | 12    | 20
+#     gap (512)   | 3     | 5     | 7            | 8     | 13
+#     acne (2048) | 18.6% | 0.88% | 0.34%        | 0.34% | 0.34%
+# At 6 degrees (tan 10) and above every clamp gives the same image: the clamp is for grazing light.
+GRAZING_DROP = 0.04
+
+
+def test_the_slope_clamp_ends_the_acne_of_grazing_light_before_it_detaches_the_contact(session):
+    from lighthouse.benchmark.shadows import wall_text
+
+    assert measure(session, wall_text("true", drop=GRAZING_DROP)).acne <= 0.006  # 0.34%; clamp 8: 0.88%
+    assert gap_at_512(session, drop=GRAZING_DROP) <= 7  # 7 pixels; clamp 12: 8
