@@ -17,14 +17,22 @@ The bounds are per configuration, each 3x the worst measured (the constants say 
 
 Found by these draws: a plane's side facing away from a shadowed light came out lit 1 degree past
 the terminator (Gooch shows that side); now in its own shadow on both sides (docs/conventions.md).
+And two gaps in the oracle: a shadow's edge passing between pixel centres (a sliver of lit surface
+thinner than a pixel: now found within the map's texels, in world units), and screen space's
+geometry buffer, whose precision moves N.L (test_random_scenes.GBUFFER_NORMAL_ERROR). And one in
+the renderer: a light in a plane's plane lit it with a speckled specular in screen space, the
+stored normal's error across the terminator (each layout's terminator now its normal's precision:
+tests/render/test_screen_space.py).
 """
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
-from hypothesis import given, settings
+import yaml
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from lighthouse.scene import model
@@ -55,16 +63,14 @@ from tests.property.test_random_scenes import (
 LIGHTS_RMSE = 0.38 * STEP
 LIGHTS_FRAC_OVER_STEP = 0.015
 LIGHTS_MAX = 3.9 * STEP
-# Shadowed per fragment, off the shadows' edges and the grazing band where the slope bias is
-# clamped (test_random_scenes.SHADOW_GRAZING_NL): over 177 examples (seeds 1 to 3) worst RMSE 0.040
-# steps, worst pixel 0.89 steps, no pixel over one step; but CI's fresh venv (another Hypothesis,
-# other draws) found two scenes of an icosphere in a shadowed spot's light, off every jump the
-# oracle knows, at RMSE 0.21 and 0.11 steps, worst pixels 9.6 and 4.0 steps, 0.25% of pixels over a
-# step. Not yet understood (a caster's faceted outline, or the spot's map texels at its cone's
-# edge, are the candidates): the bounds are 3x those, and the cause is issue #23's to find.
-SHADOW_RMSE = 0.63 * STEP
-SHADOW_FRAC_OVER_STEP = 0.0076
-SHADOW_MAX = 29 * STEP
+# Shadowed per fragment, off the shadows' edges (test_random_scenes.shadow_edges: within two pixels
+# of a change of visibility, or within four of the map's texels of one) and the grazing band where
+# the slope bias is clamped (SHADOW_GRAZING_NL): over 641 examples (these strategies at seeds 1 and
+# 2, and 400 with a shadowed spot aimed at an object, seeds 21 to 24) worst RMSE 0.103 steps, worst
+# pixel 0.92 steps, no pixel over one step; the two scenes CI's fresh venv found (kept below) 0.
+SHADOW_RMSE = 0.31 * STEP
+SHADOW_FRAC_OVER_STEP = 0.005
+SHADOW_MAX = 2.8 * STEP
 # Per vertex and per face under area lights among the rest (180 examples): worst RMSE 1.21 steps,
 # worst share over four steps 8.3%, worst pixel 42 steps (FLAT_MAX, 64, is kept: 3x would loosen it).
 LIGHTS_FLAT_RMSE = 3.6 * STEP
@@ -138,8 +144,12 @@ def _shadowed(data: dict) -> bool:
     return any(li.get("shadow") for li in data["lights"])
 
 
+FOUND = Path(__file__).parent / "data"
+
+
 @settings(REF_SETTINGS, max_examples=120)
 @given(data=lit_scene_data())
+@example(data=yaml.safe_load((FOUND / "shadow_sliver.yaml").read_text()))
 def test_random_lights_per_fragment_match_the_exact_reference(session, data):
     if _shadowed(data):
         compare("lights-shadowed", session, data, SHADOW_RMSE, SHADOW_FRAC_OVER_STEP, STEP, SHADOW_MAX)

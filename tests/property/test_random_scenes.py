@@ -345,6 +345,11 @@ STRAY_PIXELS = 2
 MIN_PIXELS = 16  # fewer compared pixels than this prove nothing: the example is drawn again
 AREA_TYPES = ("rect", "disk")
 SHADOW_EDGE_PIXELS = 2  # tests/render/test_shadows.py: the map decides within 2 pixels of an edge
+# ... and within this many of its texels (at the receiver, in world units) of one: the kernel's reach
+# (1), the normal offset (1) and their diagonals. An edge can pass between pixel centres, none of them
+# lit: found by CI's draws, a plane's edge shadowing a small icosphere all but a sliver 0.003 units
+# wide (1.5 texels) left a pixel 9.6 steps lit that every pixel around it said was in shadow.
+SHADOW_EDGE_TEXELS = 4
 # Past this N.L a shadowed light's slope bias is clamped (shadow_filters.SLOPE_CLAMP: tan = 10) and
 # acne may show: measured, a plane lit 85 degrees off its normal speckled up to 10 steps on 7 of
 # its 105 pixels. There the map, not the formula, decides.
@@ -548,6 +553,38 @@ def position_error(node) -> float:
     return _sagitta(node) * float(sv[0]) + 1e-6
 
 
+# Screen space lights from the geometry buffer (lighthouse/scene/gbuffer_layouts.py), whose normal
+# and position carry the layout's precision, not float32's: N.L may stray that far either side of a
+# terminator. Found by the shadowed spot draws (seed 24): a light in a plane's plane lit it with
+# Phong's specular, up to 62 steps, before each layout's terminator followed its normal's precision
+# (tests/render/test_screen_space.py). Bounds of the normal's error (|dN|, so in N.L): half floats
+# 2^-11 a component, times 3 for the renormalising; 16-bit unorm octahedral 2/65535 a component,
+# times 4 for the fold's stretch.
+GBUFFER_NORMAL_ERROR = {"f32": 1e-6, "f16": 2e-3, "f16-depth": 2e-3, "oct16-depth": 2e-4}
+
+
+def screen_error(scene, node, P: np.ndarray) -> tuple[float, np.ndarray]:
+    """(N.L margin, (n,) world units) the geometry buffer adds to a screen-lit node's normal and to
+    its points P (0 elsewhere): the position rebuilt from the 24-bit depth buffer (one step of it,
+    through the projection's depth curve) or from a stored eye depth, along the view ray, twice."""
+    from lighthouse.scene import gbuffer_layouts
+
+    if node.shading.space != "screen":
+        return 0.0, np.zeros(len(P))
+    lay = gbuffer_layouts.chosen(scene.render.gbuffer, sum(n.shading.space == "screen" for n in scene.nodes))
+    v = scene.view
+    ahead = maths.normalize(np.asarray(v.target) - np.asarray(v.position))
+    z = np.maximum((P - v.position) @ ahead, v.near)
+    ortho = v.camera.projection == "orthographic"
+    ray = 1.0 if ortho else np.linalg.norm(P - v.position, axis=1) / z  # along the ray per unit depth
+    n, f = v.near, v.far
+    if lay.depth_buffer:
+        dz = (f - n) * 2.0**-24 if ortho else z * z * (f - n) / (f * n) * 2.0**-24
+    else:
+        dz = z * (2.0**-11 if lay.normal[1] == "f2" else 2.0**-23)
+    return GBUFFER_NORMAL_ERROR[lay.name], np.zeros(len(P)) + 2.0 * dz * ray
+
+
 def normal_margin(node) -> float:
     """How far (in N.L) the renderer's normal may stray from the exact one on this node. The mesh's
     sagitta s (1 - the nearest face centroid's distance from the centre of the unit sphere it
@@ -604,15 +641,69 @@ def shadow_edges(scene, ref) -> dict[int, np.ndarray]:
 
     _, objects, lights = reference_inputs(scene)
     inverses = [np.linalg.inv(o.matrix) for o in objects]
+    P, N = ref.position[ref.mask], ref.normal[ref.mask]
     out = {}
     for j, li in enumerate(lights):
         if not li.shadow:
             continue
         seen = np.ones(ref.mask.shape, dtype=bool)
-        seen[ref.mask] = sees(objects, inverses, ref.position[ref.mask], ref.normal[ref.mask], li)
+        seen[ref.mask] = here = sees(objects, inverses, P, N, li)
         k = SHADOW_EDGE_PIXELS
         out[j] = binary_dilation(seen, iterations=k) & ~binary_erosion(seen, iterations=k, border_value=1)
+        # Within SHADOW_EDGE_TEXELS texels of the point, where the map looks: out along the normal
+        # (the normal offset) and across the light's rays (the kernel), never into the surface.
+        radius = SHADOW_EDGE_TEXELS * texel_bound(scene, objects, j, P)
+        near = np.zeros(len(P), dtype=bool)
+        for u in lookup_directions(li, P, N):
+            near |= sees(objects, inverses, P + radius[:, None] * u, N, li) != here
+        out[j][ref.mask] |= near
     return out
+
+
+def lookup_directions(li, P: np.ndarray, N: np.ndarray) -> list[np.ndarray]:
+    """(n, 3) unit directions from each point: the normal, eight across the light's rays (their
+    part into the surface removed) and those eight turned halfway to the normal."""
+    if li.type == "directional":
+        L = np.broadcast_to(-np.asarray(li.direction, dtype=float), P.shape)
+    else:
+        L = np.asarray(li.position, dtype=float) - P
+    L = L / np.linalg.norm(L, axis=1, keepdims=True)
+    e1 = np.cross(L, np.where(np.abs(L[:, :1]) < 0.9, [[1.0, 0, 0]], [[0, 1.0, 0]]))
+    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
+    e2 = np.cross(L, e1)
+
+    def unit(v):
+        n = np.linalg.norm(v, axis=1, keepdims=True)
+        return np.divide(v, n, out=np.array(N, dtype=float), where=n > 1e-9)
+
+    out = [N]
+    for a in np.arange(8) * (math.pi / 4):
+        w = math.cos(a) * e1 + math.sin(a) * e2
+        w = unit(w - np.minimum(np.sum(w * N, axis=1, keepdims=True), 0.0) * N)
+        out += [w, unit(w + N)]
+    return out
+
+
+def texel_bound(scene, objects, j: int, P: np.ndarray) -> np.ndarray:
+    """(n,) at least the world size of a texel of light ``j``'s shadow map at the points ``P``, from
+    the light and its shadow settings (not from the renderer's fit): a spot's map spans its cone, a
+    point light's faces 90 degrees, a directional map at most the scene's bounds."""
+    from lighthouse.scene.model import shadow_of
+    from lighthouse.scene.shadow_filters import resolution
+
+    li = scene.lights[j]
+    res = resolution(shadow_of(scene.file.scene.lights[j]), li.type)
+    if li.type == "directional":
+        cube = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+        world = np.concatenate(
+            [
+                (cube if o.mesh is None else o.mesh.positions) @ o.matrix[:3, :3].T + o.matrix[:3, 3]
+                for o in objects
+            ]
+        )
+        return np.full(len(P), np.linalg.norm(world.max(axis=0) - world.min(axis=0)) / res)
+    span = 2.0 * (math.tan(math.radians(li.outer)) if li.type == "spot" else 1.0)
+    return span * np.linalg.norm(P - np.asarray(li.position), axis=1) / res
 
 
 def area_specular_directions(li, P: np.ndarray, N: np.ndarray, V: np.ndarray, shading):
@@ -641,8 +732,10 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
         sel = ref.mask & (ref.object_index == k)
         if not sel.any():
             continue
-        m0, sh, mat = normal_margin(node), node.shading, node.material
+        sh, mat = node.shading, node.material
         P, N = ref.position[sel], ref.normal[sel]
+        gbuffer_nl, gbuffer_pos = screen_error(scene, node, P)
+        m0 = normal_margin(node) + gbuffer_nl
         if ortho:
             V = np.broadcast_to(maths.normalize(eye - scene.view.target), P.shape)
         else:
@@ -657,7 +750,7 @@ def discontinuities(scene, ref) -> tuple[np.ndarray, np.ndarray]:
         # The renderer's points lie within e of the exact ones (along the normal): near a light its
         # direction turns (widening every margin in N.L by what the points either side give) and its
         # radiance may change steeply (a short range's window, 1/d^2): a jump in all but name.
-        pos = position_error(node)
+        pos = (position_error(node) + gbuffer_pos)[:, None]
         beside = [list(_to_lights(scene, P + s * pos * N, N)) for s in (-1.0, 1.0)]
         for j, (li, L, radiance) in enumerate(_to_lights(scene, P, N)):
             NL = np.sum(N * L, axis=1)
@@ -712,7 +805,8 @@ def compare(
     and those of them compared with the tight tolerances (away from jumps), for more checks."""
     from scipy.ndimage import binary_dilation, binary_erosion
 
-    data = concrete(data, where, session.resources)
+    if "factor" in data["camera"]:  # a drawn camera (a kept example may hold a placed one)
+        data = concrete(data, where, session.resources)
     scene = scene_of(data, where, session.resources)
     ref = reference_image(scene)
     camera, objects, _ = reference_inputs(scene)
@@ -884,12 +978,13 @@ def test_random_cel_ramps_match_the_reference_and_their_definition(session, stri
             continue
         P, N = ref.position[sel], ref.normal[sel]
         albedo, ka = np.asarray(node.material.color), node.material.ka
-        margin = normal_margin(node) / 2 + TABLE_STEP
+        gbuffer_nl, gbuffer_pos = screen_error(scene, node, P)
+        margin = (normal_margin(node) + gbuffer_nl) / 2 + TABLE_STEP
         value, ok = np.broadcast_to(ka * albedo, P.shape).copy(), np.ones(len(P), dtype=bool)
         # The mesh's points lie within e of the exact ones, along the normal: where a light is near
         # (its range's window steep, its direction turning fast), that moves the radiance and I'
         # by what the points either side give, which the oracle's point cannot know.
-        e = position_error(node)
+        e = (position_error(node) + gbuffer_pos)[:, None]
         near = [list(_to_lights(scene, P + s * e * N)) for s in (-1.0, 1.0)]
         for j, (_, L, radiance) in enumerate(_to_lights(scene, P)):  # no spots here: the radiance is exact
             i = np.clip(0.5 * np.sum(N * L, axis=1) + 0.5, 0.0, 1.0)
