@@ -23,6 +23,11 @@ class Layout:
     depth_buffer: bool  # position from the depth buffer (a 24-bit texture), not a linear target
     albedo_dtype: str  # attachment 1: (albedo, object index), 4 components
     octahedral: bool = False  # the normal folded onto two components (Cigolle et al. 2014)
+    # N.L at or below which the stored surface is unlit (glsl/lib/common.glsl TERMINATOR_EPS): the
+    # stored normal's precision. A light lying in a floor's plane has N.L = 0; with 1e-5, as the
+    # forward pass has, an oct16 normal lit 10% of such a floor with a speckled specular (53 steps)
+    # and a half-float one 1.4% (15 steps): 1e-4 and 1e-3 leave none (tests/render/test_screen_space.py).
+    terminator: float = 1e-5
     meaning: str = ""
 
     @property
@@ -45,12 +50,20 @@ TABLE: dict[str, Layout] = {
     lay.name: lay
     for lay in (
         Layout("f32", (4, "f4"), False, "f4", meaning="RGBA32F (normal, eye depth), RGBA32F (albedo, index)"),
-        Layout("f16", (4, "f2"), False, "f2", meaning="RGBA16F (normal, eye depth), RGBA16F (albedo, index)"),
+        Layout(
+            "f16",
+            (4, "f2"),
+            False,
+            "f2",
+            terminator=1e-3,
+            meaning="RGBA16F (normal, eye depth), RGBA16F (albedo, index)",
+        ),
         Layout(
             "f16-depth",
             (4, "f2"),
             True,
             "f2",
+            terminator=1e-3,
             meaning="RGBA16F normal, position from the 24-bit depth buffer, RGBA16F (albedo, index)",
         ),
         Layout(
@@ -59,6 +72,7 @@ TABLE: dict[str, Layout] = {
             True,
             "f2",
             octahedral=True,
+            terminator=1e-4,
             meaning="octahedral normal in RG16 (unorm), the depth buffer, RGBA16F (albedo, index)",
         ),
     )

@@ -129,7 +129,14 @@ class Features:
         """Screen space's lighting pass (fullscreen.vert + deferred/lighting.frag): the model and the
         lights, with the per-tile light lists; none of the surface's inputs (they are stored)."""
         drop = self._surface_keys()
-        return {**{k: v for k, v in self.defines().items() if k not in drop}, "USE_LIGHT_TILES": None}
+        terminator = (
+            f"{gbuffer_layouts.TABLE[self.gbuffer_layout].terminator:.1e}"  # the stored normal's precision
+        )
+        return {
+            **{k: v for k, v in self.defines().items() if k not in drop},
+            "USE_LIGHT_TILES": None,
+            "TERMINATOR_EPS": terminator,
+        }
 
     @property
     def key(self) -> tuple:

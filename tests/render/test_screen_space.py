@@ -163,6 +163,34 @@ def test_half_float_depth_fails_near_a_light_and_is_not_shipped(session):
     assert gbuffer_layouts.chosen("auto", 1).name == gbuffer_layouts.SHIPPED
 
 
+LAMP_ON_FLOOR = """
+camera: {position: [0, 3, 4], target: [0, 0, 0]}
+lights: [{type: point, position: [0.3, 0, 0.2], intensity: 2, range: 2}]
+objects: [{mesh: plane, scale: 3, material: {color: [0.7, 0.7, 0.7], ks: 0.8, shininess: 8}}]
+shading: {model: MODEL, precision: fragment, space: SPACE}
+render: {size: [256, 256]RENDER}
+"""
+
+
+@pytest.mark.parametrize("model", ["phong", "blinn-phong"])
+@pytest.mark.parametrize("layout", gbuffer_layouts.NAMES[1:])
+def test_a_light_lying_on_a_floor_lights_no_specular_from_the_stored_normal(session, model, layout):
+    """A light in the floor's plane: N.L = 0 exactly, so only the ambient shows, as in eye space.
+    The geometry buffer's normal is off by its precision, which put N.L on both sides of the forward
+    pass's terminator (1e-5): a speckled specular over 10.6% of the floor, up to 53 steps, with the
+    shipped layout (found by tests/property/test_random_lights.py). Each layout's terminator is its
+    normal's precision (gbuffer_layouts.py): measured 0 steps on every layout, either model."""
+    scene = lambda space, render="": resolve(  # noqa: E731
+        scene_from_text(
+            LAMP_ON_FLOOR.replace("MODEL", model).replace("SPACE", space).replace("RENDER", render)
+        )
+    )
+    eye = session.render(scene("eye"))
+    screen = session.render(scene("screen", f", gbuffer: {layout}"))
+    assert eye[..., 3].mean() > 0.5 and 0.05 < eye[..., :3].max() < 0.08  # the floor, its ambient alone
+    assert steps(eye, screen).max() <= 1.0
+
+
 def test_auto_layout_falls_back_to_floats_past_half_float_indices():
     assert gbuffer_layouts.chosen("auto", 2048).albedo_dtype == "f2"
     assert gbuffer_layouts.chosen("auto", 2049).name == "f32"
