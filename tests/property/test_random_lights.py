@@ -65,12 +65,13 @@ LIGHTS_FRAC_OVER_STEP = 0.015
 LIGHTS_MAX = 3.9 * STEP
 # Shadowed per fragment, off the shadows' edges (test_random_scenes.shadow_edges: within two pixels
 # of a change of visibility, or within four of the map's texels of one) and the grazing band where
-# the slope bias is clamped (SHADOW_GRAZING_NL): over 641 examples (these strategies at seeds 1 and
-# 2, and 400 with a shadowed spot aimed at an object, seeds 21 to 24) worst RMSE 0.103 steps, worst
-# pixel 0.92 steps, no pixel over one step; the two scenes CI's fresh venv found (kept below) 0.
-SHADOW_RMSE = 0.31 * STEP
-SHADOW_FRAC_OVER_STEP = 0.005
-SHADOW_MAX = 2.8 * STEP
+# the slope bias is clamped (SHADOW_GRAZING_NL): over 761 examples (these strategies at seeds 1 to
+# 3, and 400 with a shadowed spot aimed at an object, seeds 21 to 24) worst RMSE 0.114 steps, worst
+# pixel 2.58 steps and worst share over one step 0.44%, all three in one example whose worst pixel
+# is a Phong highlight's, the same unshadowed; the two scenes CI's fresh venv found (kept below) 0.
+SHADOW_RMSE = 0.34 * STEP
+SHADOW_FRAC_OVER_STEP = 0.013
+SHADOW_MAX = 7.7 * STEP
 # Per vertex and per face under area lights among the rest (180 examples): worst RMSE 1.21 steps,
 # worst share over four steps 8.3%, worst pixel 42 steps (FLAT_MAX, 64, is kept: 3x would loosen it).
 LIGHTS_FLAT_RMSE = 3.6 * STEP
