@@ -502,3 +502,100 @@
   after: if (dot(P - l.center, l.normal) < 0.0) return vec3(0.0);
   why: 'Differs only for a point exactly in the emitter''s plane, which sees it edge-on: a float32 equality
     no rasterised point of the tests meets (the plane''s points either side are 0 and near 0).'
+- module: lighthouse.reference_area
+  before: c = np.asarray(light.position, dtype=np.float64)
+  after: c = np.asarray(light.position, )
+  why: A light's position is a tuple of Python floats, which NumPy reads as float64 anyway.
+- module: lighthouse.reference_area
+  before: c = np.asarray(light.position, dtype=np.float64)
+  after: c = np.asarray(light.position, dtype=None)
+  why: The same as dropping the dtype (None is NumPy's default).
+- module: lighthouse.reference_area
+  before: q = c + ((a - 0.5) * w)[..., None] * x + ((b - 0.5) * h)[..., None] * y
+  after: q = c + ((a - 0.5) * w)[..., None] * x - ((b - 0.5) * h)[..., None] * y
+  why: 'The rect''s quadrature points are symmetric about its centre along each edge (cell centres
+    at a - 0.5 = +-(k + 0.5) / n, equal weights): a sign flip mirrors the set onto itself.'
+- module: lighthouse.reference_area
+  before: q = c + ((a - 0.5) * w)[..., None] * x + ((b - 0.5) * h)[..., None] * y
+  after: q = c - ((a - 0.5) * w)[..., None] * x + ((b - 0.5) * h)[..., None] * y
+  why: The same mirror along the other edge.
+- module: lighthouse.reference_area
+  before: q = c + (r * np.cos(t))[..., None] * x + (r * np.sin(t))[..., None] * y
+  after: q = c + (r * np.cos(t))[..., None] * x - (r * np.sin(t))[..., None] * y
+  why: 'The disk''s quadrature angles are symmetric (t and 2 pi - t carry equal weights): the flip of
+    y mirrors the point set onto itself.'
+- module: lighthouse.reference_area
+  before: q = c + (r * np.cos(t))[..., None] * x + (r * np.sin(t))[..., None] * y
+  after: q = c - (r * np.cos(t))[..., None] * x + (r * np.sin(t))[..., None] * y
+  why: The same for x (t and pi - t).
+- module: lighthouse.reference_area
+  before: q = q.reshape(-1, 3)
+  after: q = q.reshape(-2, 3)
+  why: NumPy reads any negative size as the one to infer.
+- module: lighthouse.reference_area
+  before: 'for j, (p, nn) in enumerate(zip(P, N, strict=True)):'
+  after: 'for j, (p, nn) in enumerate(zip(P, N, strict=None)):'
+  why: The points and their normals are one array's rows each, always of one length.
+- module: lighthouse.reference_area
+  before: 'for j, (p, nn) in enumerate(zip(P, N, strict=True)):'
+  after: 'for j, (p, nn) in enumerate(zip(P, N, )):'
+  why: The same (strict only checks equal lengths).
+- module: lighthouse.reference_area
+  before: 'for j, (p, nn) in enumerate(zip(P, N, strict=True)):'
+  after: 'for j, (p, nn) in enumerate(zip(P, N, strict=False)):'
+  why: The same.
+- module: lighthouse.scene.framing
+  before: 'if (fa >= 0) != (fb >= 0):'
+  after: 'if (fa > 0) != (fb >= 0):'
+  why: 'Differs only for a vertex exactly on a plane, where the crossing it adds (at t = 0) is the
+    vertex itself: a repeated vertex changes no depth the caller takes (tests/handderived/test_clip_by_hand.py).'
+- module: lighthouse.scene.framing
+  before: 'if (fa >= 0) != (fb >= 0):'
+  after: 'if (fa >= 0) != (fb > 0):'
+  why: The same at the edge's other end (the crossing at t = 1 is the next vertex).
+- module: lighthouse.scene.framing
+  before: break
+  after: return
+  why: 'Returns None for the empty polygon, which the one caller tests for truth as it does the empty list.'
+- module: lighthouse.scene.framing
+  before: 'if np.all(d <= 0):'
+  after: 'if np.all(d < 0):'
+  why: 'Differs only where every point of every object lies exactly in the eye''s plane: not an image
+    anything can show, and the next answers name it as well.'
+- module: lighthouse.scene.framing
+  before: 'if np.all(d > view.far):'
+  after: 'if np.all(d >= view.far):'
+  why: Differs only where every point lies exactly on the far plane (a set of measure zero).
+- module: lighthouse.scene.framing
+  before: 'if np.all(d < view.near):'
+  after: 'if np.all(d <= view.near):'
+  why: Differs only where every point lies exactly on the near plane.
+- module: lighthouse.scene.framing
+  before: half_y = np.full_like(d, view.height / 2)
+  after: half_y = np.full_like(None, view.height / 2)
+  why: 'A 0-d array of the half-height, which broadcasts against the points exactly as the full one.'
+- module: lighthouse.scene.framing
+  before: sides = [("to its left", p[:, 0] < -half_x), ("to its right", p[:, 0] > half_x)]
+  after: sides = [("to its left", p[:, 0] <= -half_x), ("to its right", p[:, 0] > half_x)]
+  why: Differs only where every point lies exactly on the view's left edge.
+- module: lighthouse.scene.framing
+  before: sides = [("to its left", p[:, 0] < -half_x), ("to its right", p[:, 0] > half_x)]
+  after: sides = [("to its left", p[:, 0] < -half_x), ("to its right", p[:, 0] >= half_x)]
+  why: The right edge's.
+- module: lighthouse.scene.framing
+  before: sides += [("below it", p[:, 1] < -half_y), ("above it", p[:, 1] > half_y)]
+  after: sides += [("below it", p[:, 1] <= -half_y), ("above it", p[:, 1] > half_y)]
+  why: The bottom edge's.
+- module: lighthouse.scene.framing
+  before: sides += [("below it", p[:, 1] < -half_y), ("above it", p[:, 1] > half_y)]
+  after: sides += [("below it", p[:, 1] < -half_y), ("above it", p[:, 1] >= half_y)]
+  why: The top edge's.
+- module: lighthouse.scene.framing
+  before: 'if np.all(outside | (d <= 0)):'
+  after: 'if np.all(outside | (d < 0)):'
+  why: Differs only for points exactly in the eye's plane, which are outside every side anyway (x or y beyond 0 * tan).
+- module: lighthouse.scene.resolve
+  before: node, mesh=res.meshes.get(obj.mesh, choice.detail, res.access(file), obj.normals), auto=choice
+  after: node, mesh=res.meshes.get(obj.mesh, choice.detail, None, obj.normals), auto=choice
+  why: 'detail: auto has tables only for the built-in primitives, which read no file: the access
+    policy is never asked.'

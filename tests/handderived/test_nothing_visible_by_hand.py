@@ -34,6 +34,8 @@ def why(*spheres, near: float = 0.1, extra: str = "") -> str:
         ((0, 5, -5), "every object is outside the view, above it"),
         ((3, 0, -5), "the objects are outside the view or smaller than a pixel"),  # inside: 3 < 5.77
         ((0, 2.5, -5), "the objects are outside the view or smaller than a pixel"),  # 2.5 < 2.89
+        # Near the eye the view is narrow: half-width at 0.5 is 0.577, the sphere spans x -1.1 to -0.7.
+        ((-0.9, 0, -0.5), "every object is outside the view, to its left"),
     ],
 )
 def test_each_answer_from_where_the_object_is(where, answer):

@@ -166,6 +166,16 @@ def _error(animate: str, base: str = BASE) -> str:
             "anim.yaml:7:61: animate[0].keys[1][1]: eases interpolate numbers and lists of numbers, "
             "not list [] (ease: step holds any value)",
         ),
+        (  # a number named as one, where the other key holds a list
+            "animate:\n  - {key: objects.arm.scale, keys: [[0, 1], [1, [1, 2, 3]]]}\n",
+            "anim.yaml:7:49: animate[0].keys[1][1]: 3 numbers where the first key has a number "
+            "(ease: step holds any value)",
+        ),
+        (  # a value shown is cut at 60 characters, so that the line stays one line
+            "animate:\n  - {key: objects.arm.scale, keys: [[0, 1], [1, abcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcdefghij]]}\n",
+            "anim.yaml:7:49: animate[0].keys[1][1]: eases interpolate numbers and lists of numbers, "
+            "not str 'abcdefghijabcdefghijabcdefghijabcdefghijabcdefghijabcde (ease: step holds any value)",
+        ),
         (  # the first key is checked too
             "animate:\n  - {key: objects.arm.scale, keys: [[0, abc], [1, 1]]}\n",
             "anim.yaml:7:41: animate[0].keys[0][1]: eases interpolate numbers and lists of numbers, "
