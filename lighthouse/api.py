@@ -192,8 +192,8 @@ class Image:
         """Write the image as ``render`` does: the format from the suffix (or ``format``), atomically
         (a temporary file renamed over the target), PNG with the scene's settings; returns the path."""
         from lighthouse.errors import written_error
-        from lighthouse.output.formats import NAMES
-        from lighthouse.output.scene_image import write_scene_image, write_scene_pixels
+        from lighthouse.output.formats import NAMES, keeps_floats
+        from lighthouse.output.scene_image import write_scene_output
         from lighthouse.output.targets import file_target
 
         path = args.path_text("path", path)
@@ -207,10 +207,9 @@ class Image:
             target, chosen = file_target(path, format and format.lower(), option=None).final(
                 self._scene.render.format
             )
-            if chosen == "png":
-                write_scene_pixels(self._scene, self.rgba8(), target)
-                return target
-            return write_scene_image(self._scene, self.array, target, chosen)[0]
+            if keeps_floats(chosen):
+                return write_scene_output(self._scene, target, chosen, self.array)
+            return write_scene_output(self._scene, target, chosen, pixels=self.rgba8())
         except SceneError as exc:  # what is at the path cannot be replaced (a folder, a device)
             raise ArgumentError("path", str(exc)) from None
         except OSError as exc:  # a name too long, a read-only folder, a full disk
@@ -358,17 +357,19 @@ class Sheet:
         return self._image
 
     def save(self, path: str | Path) -> Path:
+        from lighthouse.output.formats import DEFAULT, FORMATS, format_of_suffix, keeps_floats
         from lighthouse.output.sheet_file import write_sheet
 
         path = args.path_text("path", path)
-        suffix = path.suffix.lower()
-        if suffix not in ("", ".png", ".exr"):
-            raise ArgumentError("path", f"a sheet is a .png or an .exr file, not {args.shown(path.suffix)}")
-        if suffix == ".exr" and not self._floats:
+        fmt = format_of_suffix(path.suffix) if path.suffix else DEFAULT
+        if fmt is None:
+            names = " or ".join(f.suffix for f in FORMATS.values())
+            raise ArgumentError("path", f"a sheet is a {names} file, not {args.shown(path.suffix)}")
+        if keeps_floats(fmt) and not self._floats:
             raise ArgumentError(
-                "path", "an EXR sheet needs the cells' float images: compare(keep_floats=True)"
+                "path", f"a sheet in {fmt.upper()} needs the cells' float images: compare(keep_floats=True)"
             )
-        write_sheet(self._sheet, path, "exr" if suffix == ".exr" else "png")
+        write_sheet(self._sheet, path, fmt)
         return path
 
     def _repr_png_(self) -> bytes:

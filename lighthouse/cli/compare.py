@@ -11,7 +11,7 @@ import click
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import allow_read_option, jobs_option, progress, set_option
 from lighthouse.errors import SceneError
-from lighthouse.output.formats import NAMES, format_of_suffix
+from lighthouse.output.formats import DEFAULT, NAMES, format_of_suffix, keeps_floats
 
 
 @click.command("compare")
@@ -92,7 +92,7 @@ def command(
         default = inputs[0].with_name(f"{inputs[0].stem}_sheet")
     # Where the sheet (and its table) go is settled before anything renders, as in render.
     target = file_target(out, fmt) if out else Target(default, fmt, append=True)  # default: the suffix added
-    sheet_path, chosen = target.final("png")
+    sheet_path, chosen = target.final(DEFAULT)
     json_path = sheet_path.with_suffix(".json") if as_json else None
     if json_path is not None:
         check_replaceable(json_path)
@@ -117,7 +117,7 @@ def command(
             reference,
             diff,
             baseline,
-            chosen == "exr",
+            keeps_floats(chosen),
             jobs,
             part,
             sheet_path,
@@ -126,7 +126,16 @@ def command(
         return
     else:
         sheet, table = scene_sheet(
-            app, inputs[0], list(varies), list(sets), size, reference, diff, baseline, chosen == "exr", jobs
+            app,
+            inputs[0],
+            list(varies),
+            list(sets),
+            size,
+            reference,
+            diff,
+            baseline,
+            keeps_floats(chosen),
+            jobs,
         )
     publish(app, sheet, table, sheet_path, chosen, json_path)
 

@@ -11,7 +11,7 @@ import click
 
 from lighthouse.cli.app import App, pass_app
 from lighthouse.errors import SceneError
-from lighthouse.output.formats import NAMES
+from lighthouse.output.formats import DEFAULT, NAMES, keeps_floats
 
 
 @click.command("merge")
@@ -56,10 +56,10 @@ def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_js
     from lighthouse.render.comparison import sweep_sheet
     from lighthouse.render.sweep_parts import merge
 
-    sheet_path, chosen = file_target(out, fmt).final("png")
+    sheet_path, chosen = file_target(out, fmt).final(DEFAULT)
     json_path = sheet_path.with_suffix(".json") if as_json else None
     if json_path is not None:
         check_replaceable(json_path)
-    result, info, scene, reference = merge(list(parts), floats=chosen == "exr")
+    result, info, scene, reference = merge(list(parts), floats=keeps_floats(chosen))
     sheet, table = sweep_sheet(result, info, scene, reference)
     publish(app, sheet, table, sheet_path, chosen, json_path)

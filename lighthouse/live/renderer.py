@@ -181,15 +181,15 @@ class LiveRenderer:
         return out
 
     def _write(self, scene, image: np.ndarray) -> None:
+        from lighthouse.output.formats import FORMATS, format_of_suffix
         from lighthouse.output.scene_image import write_scene_image
 
-        suffix = self.out.suffix.lower().lstrip(".")
-        path, fmt = write_scene_image(scene, image, self.out, suffix if suffix in ("png", "exr") else None)
+        path, fmt = write_scene_image(scene, image, self.out, format_of_suffix(self.out.suffix))
         if not self.keep_png:
             return
-        if fmt == "png":
+        if FORMATS[fmt].web:  # a browser shows the file's bytes as they are
             self.png = path.read_bytes()
-        else:  # the browser shows EXR output as PNG output would look
+        else:  # an EXR, say: the browser shows it as PNG output would look
             self.png = _png(scene, image)
 
     def _shown(self, path: Path) -> str:

@@ -69,17 +69,11 @@ def scene_hash(scene, search=None) -> str:
 
 def written_hash(path: Path) -> str | None:
     """The hash an existing image holds, or None (no file, another kind of file, no hash)."""
+    from lighthouse.output.formats import FORMATS, format_of_suffix
+
+    fmt = format_of_suffix(path.suffix)
     try:
-        if path.suffix.lower() == ".exr":
-            import OpenEXR
-
-            with OpenEXR.File(str(path), header_only=True) as f:
-                value = f.header().get(KEY)
-            return value if isinstance(value, str) else None
-        from PIL import Image
-
-        with Image.open(path) as im:
-            value = im.info.get(KEY)
+        value = FORMATS[fmt].read_text(path).get(KEY) if fmt is not None else None
         return value if isinstance(value, str) else None
     except Exception:  # a partial, foreign or unreadable file is one to render again
         return None

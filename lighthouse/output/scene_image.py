@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lighthouse.output.images import save_png, write_image
+from lighthouse.output.images import write_image
 from lighthouse.output.targets import Target, file_target
 
 
@@ -25,29 +25,47 @@ def settings_text(scene) -> dict[str, str]:
     return {"Software": f"lighthouse {__version__}", "lighthouse:scene": settings}
 
 
+def metadata(scene, fmt: str) -> dict[str, str]:
+    """What a file of ``scene`` in format ``fmt`` carries: the scene itself where the format holds
+    settings (PNG's text chunks), else the version that wrote it."""
+    from lighthouse import __version__
+    from lighthouse.output.formats import FORMATS
+
+    return settings_text(scene) if FORMATS[fmt].settings else {"lighthouse": __version__}
+
+
 def png_request(scene, fmt: str) -> tuple[str, bool] | None:
-    """What the frame encodes on the GPU for an 8-bit PNG of ``scene`` (Frame.draw's ``encode``),
-    or None where the image is written from floats (EXR)."""
-    return (scene.render.encoding, has_alpha(scene.render)) if fmt == "png" else None
+    """What the frame encodes on the GPU for an 8-bit file of ``scene`` (Frame.draw's ``encode``),
+    or None where the format keeps the float render."""
+    from lighthouse.output.formats import FORMATS
+
+    return None if FORMATS[fmt].floats else (scene.render.encoding, has_alpha(scene.render))
 
 
-def write_scene_pixels(scene, pixels: np.ndarray, path: Path, text: dict | None = None) -> None:
-    """The GPU-encoded 8-bit pixels of ``scene`` as its PNG, with its settings (``text``: these
-    chunks instead) and zlib level."""
-    save_png(pixels, path, settings_text(scene) if text is None else text, scene.render.png_compression)
+def write_scene_output(
+    scene, path: Path, fmt: str, image: np.ndarray | None = None, pixels=None, extra: dict | None = None
+) -> Path:
+    """The one write of a scene's render: ``pixels`` (the GPU-encoded 8-bit ones, png_request) or
+    the float ``image`` to ``path`` in format ``fmt``, with the format's metadata (and ``extra``)
+    and the scene's render settings; returns ``path``."""
+    from lighthouse.output.formats import FORMATS
+
+    text = {**metadata(scene, fmt), **(extra or {})}
+    if pixels is not None and not FORMATS[fmt].floats:
+        FORMATS[fmt].write(pixels, path, text, scene.render)
+    else:
+        r = scene.render
+        write_image(image, path, fmt, r.encoding, has_alpha(r), text, r)
+    return path
 
 
 def write_scene_image(
-    scene, image: np.ndarray, target: Target | Path, fmt: str | None = None
+    scene, image: np.ndarray, target: Target | Path, fmt: str | None = None, pixels=None
 ) -> tuple[Path, str]:
-    """Write ``image`` of ``scene`` to ``target`` (a Path is read as ``-o FILE`` with ``fmt`` as
-    --format: lighthouse.output.targets); returns the path written and the format."""
-    from lighthouse import __version__
-
-    r = scene.render
+    """Write ``image`` of ``scene`` (or its GPU-encoded ``pixels``, where the format is 8-bit) to
+    ``target`` (a Path is read as ``-o FILE`` with ``fmt`` as --format: lighthouse.output.targets);
+    returns the path written and the format."""
     if isinstance(target, Path):
         target = file_target(target, fmt, option=None)
-    path, chosen = target.final(r.format)
-    text = settings_text(scene) if chosen == "png" else {"lighthouse": __version__}
-    write_image(image, path, chosen, r.encoding, has_alpha(r), text, r.png_compression)
-    return path, chosen
+    path, chosen = target.final(scene.render.format)
+    return write_scene_output(scene, path, chosen, image, pixels), chosen

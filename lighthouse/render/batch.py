@@ -43,10 +43,9 @@ def prepare(
 
 def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, skip_existing: bool = False):
     """``prepare`` of a scene already resolved (a frame of an animation: lighthouse/render/sequence.py)."""
-    from lighthouse import __version__
     from lighthouse.output.fingerprint import KEY, scene_hash, written_hash
-    from lighthouse.output.images import not_finite, write_image
-    from lighthouse.output.scene_image import has_alpha, png_request, settings_text, write_scene_pixels
+    from lighthouse.output.images import not_finite
+    from lighthouse.output.scene_image import png_request, write_scene_output
 
     warnings = list(scene.warnings)
     explained = []
@@ -65,19 +64,12 @@ def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, s
         raise RenderError(empty)
     if empty:
         warnings.append(empty)
-    if request is not None:
-        if not drawn.finite:
-            raise RenderError(not_finite(path))
-        pixels = drawn.pixels
-        text = {**settings_text(scene), KEY: digest}
-        return Prepared(warnings, explained, lambda: (write_scene_pixels(scene, pixels, path, text), path)[1])
-    r, image = scene.render, drawn.image
-    text = settings_text(scene) if chosen == "png" else {"lighthouse": __version__}
-    text[KEY] = digest
+    if request is not None and not drawn.finite:
+        raise RenderError(not_finite(path))
+    pixels, image = (drawn.pixels, None) if request is not None else (None, drawn.image)
 
     def write() -> Path:
-        write_image(image, path, chosen, r.encoding, has_alpha(r), text, r.png_compression)
-        return path
+        return write_scene_output(scene, path, chosen, image, pixels, {KEY: digest})
 
     return Prepared(warnings, explained, write)
 

@@ -82,40 +82,12 @@ def sweep_sheet(result: Sweep, info: dict, scene_path: Path, reference) -> tuple
     }
 
 
-def _read_exr_within_budget(path: Path):
-    """An EXR file's pixels, its header's size checked against the pixel budget before decoding."""
-    import OpenEXR
-
-    from lighthouse import limits
-    from lighthouse.output.images import read_exr
-
-    limits.check_regular_file(path, "image", limits.MAX_MESH_FILE_BYTES)
-    with OpenEXR.File(str(path), header_only=True) as f:
-        lo, hi = f.header()["dataWindow"]
-    problem = limits.pixels_problem(int(hi[0] - lo[0] + 1), int(hi[1] - lo[1] + 1))
-    if problem is not None:
-        raise SceneError(f"cannot read image {path}: {problem}")
-    return read_exr(path)
-
-
 def read_compared_image(path: Path):
-    import numpy as np
+    """An image file as linear float RGBA, by its format's reader (any suffix the table does not
+    name is read as 8-bit, by Pillow)."""
+    from lighthouse.output.formats import FORMATS, format_of_suffix
 
-    from lighthouse.output.encode import srgb_to_linear
-    from lighthouse.scene.images import read_image
-
-    if path.suffix.lower() == ".exr":
-        try:
-            image = _read_exr_within_budget(path)
-        except SceneError:
-            raise
-        except Exception as exc:  # OpenEXR raises plain Exceptions for unreadable files
-            raise SceneError(f"cannot read image {path}: {exc}") from None
-        if image.shape[-1] == 3:
-            image = np.concatenate([image, np.ones_like(image[..., :1])], -1)
-        return image.astype(np.float32)
-    rgba = read_image(path).astype(np.float64) / 255.0
-    return np.concatenate([srgb_to_linear(rgba[..., :3]), rgba[..., 3:]], -1).astype(np.float32)
+    return FORMATS[format_of_suffix(path.suffix) or "png"].read(path)
 
 
 def file_sheet(files: list[Path], diff: bool, baseline: str | None):

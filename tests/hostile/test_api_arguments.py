@@ -361,8 +361,8 @@ def test_a_sheet_saves_as_png_or_exr_and_names_a_bad_path(tmp_path, scene_file):
         png_only = api.compare(scene_file, VARY, session=session, keep_floats=False)
     for path, fragment in [
         (5, "not int 5"),
-        (tmp_path / "sheet.jpg", "a sheet is a .png or an .exr file, not '.jpg'"),
-        (tmp_path / "sheet.exr", "an EXR sheet needs the cells' float images: compare(keep_floats=True)"),
+        (tmp_path / "sheet.jpg", "a sheet is a .png or .exr file, not '.jpg'"),
+        (tmp_path / "sheet.exr", "a sheet in EXR needs the cells' float images: compare(keep_floats=True)"),
         (str(tmp_path / "sheet\0.png"), "must not contain a NUL character"),
     ]:
         with pytest.raises(ArgumentError) as caught:
