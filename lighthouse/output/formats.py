@@ -3,13 +3,13 @@ suffixes that name it in a file name (the first is the one lighthouse adds), wha
 the functions that write and read it. Every command's --format choices, suffix checks and
 messages, every write of an image (lighthouse/output/images.py, scene_image.py, sheet_file.py)
 and every read of one for a comparison read this table; nothing else compares format names. The
-scene model's render.format, a stage before output, spells the same names (a test holds them
-equal). Videos are the other kind of output: lighthouse/output/video.py's table.
+scene model's render.format reads its names and words from here. Videos are the other kind of
+output: lighthouse/output/video.py's table.
 
-Importing it is cheap (no numpy): the command line reads it before anything renders. The writer
-and reader are "module:function" names, imported when a file is written or read.
+Importing it is cheap (no numpy): the command line and the scene model read it before anything
+renders. The writer and readers are "module:function" names, imported when a file is written or read.
 
-Adding a format: its entry here and its writer (and reader) in lighthouse/output/.
+Adding a format: its entry here and its writer (and readers) in lighthouse/output/images.py.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ class Format:
     reader: str  # path -> (H, W, 4) float32, linear RGBA
     text_reader: str  # path -> the metadata the writer's text became (header only, no pixels)
     web: bool = False  # a browser shows the file as it is (the live page sends its bytes)
+    short: str = ""  # what it holds in a few words, for the key table (render.format)
     meaning: str = ""
 
     @property
@@ -63,6 +64,7 @@ FORMATS: dict[str, Format] = {
             reader="lighthouse.output.images:read_8bit",
             text_reader="lighthouse.output.images:png_text",
             web=True,
+            short="8-bit",
             meaning="8-bit, sRGB-encoded by default, the scene in its text chunks",
         ),
         Format(
@@ -73,6 +75,7 @@ FORMATS: dict[str, Format] = {
             writer="lighthouse.output.images:exr_writer",
             reader="lighthouse.output.images:read_exr_checked",
             text_reader="lighthouse.output.images:exr_text",
+            short="float32 linear",
             meaning="float32 linear RGBA, ZIP-compressed",
         ),
     )

@@ -12,6 +12,7 @@ from typing import Annotated, Any, ClassVar, Literal, Union
 import msgspec
 from msgspec import Meta
 
+from lighthouse.output.formats import FORMATS
 from lighthouse.scene import shadow_filters as sf
 from lighthouse.scene.area_methods import NAMES as AREA_METHODS
 from lighthouse.scene.eases import NAMES as EASES
@@ -417,7 +418,9 @@ class Render(_Struct):
     background: doc(Background, "[r, g, b] or [r, g, b, a]; alpha < 1 writes an RGBA PNG") = msgspec.field(
         default_factory=lambda: [0.0, 0.0, 0.0]
     )
-    format: doc(Literal["png", "exr"], "png (8-bit) or exr (float32 linear)") = "png"
+    format: doc(Literal[tuple(FORMATS)], " or ".join(f"{f.name} ({f.short})" for f in FORMATS.values())) = (
+        "png"
+    )
     encoding: doc(Literal["srgb", "linear"], "PNG encoding of the linear render") = "srgb"
     png_compression: doc(
         Annotated[int, Meta(ge=0, le=9)],
