@@ -133,7 +133,7 @@ def layouts(session, size: int = 512, rounds: int = 9, lights: int = 16) -> dict
 def tile_sizes(session, sizes=(8, 16, 32, 64), count: int = 1024, size: int = 512, rounds: int = 3) -> dict:
     """The light tiles' side against the frame time at ``count`` lights (the aim scene)."""
     scene = resolve(scene_from_text(in_space(light_scene(count, size), "screen")), session.resources)
-    lighting = session.frame.lighting
+    lighting = session.frame.named["lighting"]
     kept = lighting.tile_size
     out = {}
     try:

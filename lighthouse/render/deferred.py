@@ -31,6 +31,7 @@ from lighthouse.render.forward import (
     transform_values,
 )
 from lighthouse.render.light_tiles import TILE_SIZE, listed_lights, tile_lists
+from lighthouse.render.passes import SHADOW_ATLAS
 from lighthouse.render.plans import Plans
 from lighthouse.render.shadows import SHADOW_UNIT, shadow_values
 from lighthouse.render.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind, overridden
@@ -78,8 +79,8 @@ class GeometryPass:
     name = "gbuffer"
     covers = True  # draws objects: counted by the frame's nothing-visible query
 
-    def __init__(self, programs, meshes, textures) -> None:
-        self.programs, self.meshes, self.textures = programs, meshes, textures
+    def __init__(self, res) -> None:
+        self.ctx, self.programs, self.meshes, self.textures = res.ctx, res.programs, res.meshes, res.textures
         self.plans = Plans(16)
         # id(program) -> (program, every uniform name supplied to it): the handshake test reads it.
         self.supplied: dict[int, tuple[object, set[str]]] = {}
@@ -113,9 +114,9 @@ class GeometryPass:
             draws.append(Draw(gpu.vao(program), uniforms, cull, tuple(textures)))
         return draws
 
-    def run(self, ctx, scene: ResolvedScene, target) -> None:
+    def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
         target.geometry.use()
-        draw_objects(ctx, self.plan(scene))
+        draw_objects(self.ctx, self.plan(scene))
 
     def forget(self, keep: ResolvedScene | None = None) -> None:
         self.plans.forget(keep)
@@ -137,9 +138,8 @@ class LightingPass:
     name = "lighting"
     covers = False
 
-    def __init__(self, ctx, programs, textures) -> None:
-        self.ctx, self.programs, self.textures = ctx, programs, textures
-        self.shadows = None  # the frame's shadow pass (as ForwardPass.shadows)
+    def __init__(self, res) -> None:
+        self.ctx, self.programs, self.textures = res.ctx, res.programs, res.textures
         self.plans = Plans(16, release=_release)
         self._vaos: dict[int, object] = {}
         self.supplied: dict[int, tuple[object, set[str]]] = {}  # as GeometryPass.supplied
@@ -238,15 +238,16 @@ class LightingPass:
                 obj.release()
         return draws
 
-    def run(self, ctx, scene: ResolvedScene, target) -> None:
+    def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
+        ctx = self.ctx
         draws = self.plan(scene)
         target.lighting.use()
         target.gbuffer_texture.use(GBUFFER_UNIT)
         target.albedo_texture.use(ALBEDO_OBJECT_UNIT)
         if target.depth_texture is not None:
             target.depth_texture.use(DEPTH_UNIT)
-        if self.shadows is not None and self.shadows.wanted(scene):
-            self.shadows.atlas(scene).use(SHADOW_UNIT)
+        if SHADOW_ATLAS in outputs:  # as the forward pass
+            outputs[SHADOW_ATLAS].use(SHADOW_UNIT)
         ctx.enable_only(0)  # no depth test: the geometry pass decided what each pixel shows
         try:
             for draw in draws:

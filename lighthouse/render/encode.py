@@ -20,8 +20,8 @@ STAGES = ("fullscreen.vert", "post/encode.frag")
 class EncodePass:
     name = "encode"
 
-    def __init__(self, ctx, programs) -> None:
-        self.ctx, self.programs = ctx, programs
+    def __init__(self, res) -> None:
+        self.ctx, self.programs = res.ctx, res.programs
         self._targets: dict[tuple[int, int], tuple[object, object]] = {}  # the latest size alone
         self._vaos: dict[int, object] = {}
         self._query = None

@@ -13,6 +13,7 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.gpu.lights import light_texture, pack_lights
 from lighthouse.render import user_uniforms
+from lighthouse.render.passes import SHADOW_ATLAS
 from lighthouse.render.plans import Plans
 from lighthouse.render.shadow_fit import shadow_layout
 from lighthouse.render.shadows import SHADOW_UNIT, shadow_values
@@ -128,11 +129,8 @@ def supplied_uniforms(scene: ResolvedScene, node) -> dict[str, bytes]:
 
 
 class ForwardPass:
-    def __init__(self, programs, meshes, textures, keep: int = 16) -> None:
-        self.shadows = None  # the frame's shadow pass, whose maps a shadowed scene's lighting reads
-        self.programs = programs
-        self.meshes = meshes
-        self.textures = textures
+    def __init__(self, res, keep: int = 16) -> None:
+        self.ctx, self.programs, self.meshes, self.textures = res.ctx, res.programs, res.meshes, res.textures
         self.plans = Plans(keep, release=_release)
 
     def programs_for(self, scene: ResolvedScene) -> list[tuple]:
@@ -194,14 +192,14 @@ class ForwardPass:
     def release(self) -> None:
         self.plans.forget()
 
-    def run(self, ctx, scene: ResolvedScene, target) -> None:
+    def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
         # The geometry buffer too where a post-process outline reads it (USE_GBUFFER), else colour:
         # a screen-space frame's target has a geometry buffer these programs do not write.
         (target.fbo if scene.post_outline is not None else target.color_only).use()
         plan = self.plan(scene)
-        if self.shadows is not None and self.shadows.wanted(scene):
-            self.shadows.atlas(scene).use(SHADOW_UNIT)
-        draw_objects(ctx, plan)
+        if SHADOW_ATLAS in outputs:  # the shadow pass ran: a shadowed light's lookups read its maps
+            outputs[SHADOW_ATLAS].use(SHADOW_UNIT)
+        draw_objects(self.ctx, plan)
 
 
 def draw_objects(ctx, draws: list[Draw]) -> None:

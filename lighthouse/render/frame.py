@@ -1,8 +1,9 @@
 """A frame: the passes a scene needs, run in order into one float target, read back as an image.
 
-Every pass has one interface (render/passes.py): ``wanted(scene)``, ``plan(scene)`` (compile and
-upload once per scene), ``run(ctx, scene, target)``, ``forget(keep)``, ``drop_program(program)``
-and ``release()``; ``Frame.passes_for(scene)`` is the list render and ``--explain`` both use. A
+Every pass has one interface (render/passes.py's Pass) and is built from one PassResources, the
+list from the pass table alone; what a pass makes for another is published in the draw's outputs.
+``Frame.passes_for(scene)`` is the list render and ``--explain`` both use; the 8-bit encoding is a
+readback of the frame's result, on the caller's request. A
 render's result (image, coverage, timings, the passes run) belongs to that call (FrameResult),
 asked for by its caller, not read from flags on the shared frame.
 """
@@ -19,14 +20,9 @@ from lighthouse.gpu.meshes import MeshBuffers
 from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
 from lighthouse.gpu.textures import TextureCache
-from lighthouse.render.deferred import GeometryPass, LightingPass
 from lighthouse.render.encode import EncodePass
-from lighthouse.render.forward import ForwardPass
-from lighthouse.render.outlines import OutlinePass
-from lighthouse.render.passes import pass_label, pass_types
+from lighthouse.render.passes import IMAGE, PassResources, pass_label, pass_types
 from lighthouse.render.plans import Plans
-from lighthouse.render.post import PostPass
-from lighthouse.render.shadows import ShadowPass
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders.features import frame_gbuffer
 
@@ -57,17 +53,10 @@ class Frame:
         self.meshes = MeshBuffers(self.ctx)
         self.targets = TargetPool(self.ctx)
         self.textures = TextureCache(self.ctx)
-        self.shadows = ShadowPass(self.ctx, self.programs, self.meshes)
-        self.geometry = GeometryPass(self.programs, self.meshes, self.textures)
-        self.lighting = LightingPass(self.ctx, self.programs, self.textures)
-        self.forward = ForwardPass(self.programs, self.meshes, self.textures)
-        self.outlines = OutlinePass(self.programs, self.meshes)
-        self.post = PostPass(self.ctx, self.programs)
-        self.forward.shadows = self.lighting.shadows = self.shadows  # they read its maps
-        self.encoder = EncodePass(self.ctx, self.programs)  # not a scene's pass: a caller's request
-        passes = (self.shadows, self.geometry, self.lighting, self.forward, self.outlines, self.post)
-        by_type = {type(p): p for p in passes}
-        self.passes = tuple(by_type[t] for t in pass_types())  # in the order they run
+        res = PassResources(self.ctx, self.programs, self.meshes, self.textures)
+        self.passes = tuple(t(res) for t in pass_types())  # in the order they run
+        self.named = {p.name: p for p in self.passes}  # the bench and the tests reach one by name
+        self.encoder = EncodePass(res)  # a readback of the result, not a scene's pass
         self.last: FrameResult | None = None  # the latest render's (Session.nothing_visible reads it)
         self._timer = None
         self._covered_query = None
@@ -259,12 +248,11 @@ class Frame:
             self._covered_query = self.ctx.query(samples=True)
         wanted = self.passes_for(scene)
         last_cover = max((k for k, p in enumerate(wanted) if p.covers), default=-1)
-        out, ran = None, []
+        outputs: dict = {}  # what the passes publish for each other and for the frame (passes.py)
+        ran = []
 
         def run(p) -> None:
-            nonlocal out
-            result = p.run(self.ctx, scene, target)
-            out = result if result is not None else out
+            p.run(scene, target, outputs)
             ran.append(pass_label(p, scene))
 
         # The query counts the samples the objects' passes draw: a nothing-visible image is a
@@ -274,7 +262,7 @@ class Frame:
                 run(p)
         for p in wanted[last_cover + 1 :]:
             run(p)
-        return out, ran
+        return outputs.get(IMAGE), ran
 
     def shaders_changed(self, files) -> int:
         """A GLSL edit: recompile (on next use) only the programs that include a changed file."""

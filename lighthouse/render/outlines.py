@@ -112,9 +112,8 @@ def _release(plan: list[OutlineDraw]) -> None:
 class OutlinePass:
     """Every hull and wireframe outline of a scene, planned once per scene like the forward pass."""
 
-    def __init__(self, programs, meshes) -> None:
-        self.programs = programs
-        self.meshes = meshes
+    def __init__(self, res) -> None:
+        self.ctx, self.programs, self.meshes = res.ctx, res.programs, res.meshes
         self.plans = Plans(keep=1, release=_release)  # one scene at a time is enough here
 
     @staticmethod
@@ -159,7 +158,8 @@ class OutlinePass:
     def drop_program(self, program) -> None:
         pass  # the plans hold the vertex arrays: forget() drops them
 
-    def run(self, ctx, scene: ResolvedScene, target) -> None:
+    def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
+        ctx = self.ctx
         target.color_only.use()  # the outline writes no geometry buffer
         for d in self.plan(scene):
             if d.vao is None:

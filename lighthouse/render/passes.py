@@ -1,15 +1,56 @@
-"""The frame's passes, one list: their order, and which a scene needs (``wanted``).
+"""The frame's passes, one list and one interface: their order, and which a scene needs.
 
 Render (render/frame.py) and ``--explain`` (render/explain.py) both read this list, so what is
-explained is what runs. A pass is a class with ``name``, ``covers`` (it draws objects: the frame's
-nothing-visible query counts its samples), a static ``wanted(scene)``, and ``plan(scene)``,
-``run(ctx, scene, target)`` (returning a framebuffer to read, or None), ``forget(keep)``,
-``drop_program(program)`` and ``release()``; adding a pass is one class and one entry here.
+explained is what runs. Every pass is built from the frame's one ``PassResources`` and has the
+``Pass`` interface below; what one pass makes for a later one (the shadow atlas the lighting reads,
+the post-process's image that the frame reads instead of its target) is published in the draw's
+``outputs``, a mapping made fresh for each draw, not wired between passes by the frame. Adding a
+pass is one class and one entry in ``pass_types``.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any, ClassVar, Protocol, runtime_checkable
+
 from lighthouse.scene.resolve import ResolvedScene
+
+# What a pass publishes in a draw's outputs for the passes after it and for the frame.
+SHADOW_ATLAS = "shadow_atlas"  # the shadow pass's depth atlas (lib/shadows.glsl reads it)
+IMAGE = "image"  # a framebuffer holding the frame's image in place of its target's colour
+
+
+@dataclass(frozen=True)
+class PassResources:
+    """What every pass is built from: the context and the frame's shared caches."""
+
+    ctx: Any
+    programs: Any  # gpu/programs.ProgramCache
+    meshes: Any  # gpu/meshes.MeshBuffers
+    textures: Any  # gpu/textures.TextureCache
+
+
+@runtime_checkable
+class Pass(Protocol):
+    name: ClassVar[str]  # as --explain and FrameResult.passes say it (the post-process: its method)
+    covers: ClassVar[bool]  # it draws objects: the frame's nothing-visible query counts its samples
+
+    def __init__(self, res: PassResources) -> None: ...
+
+    @staticmethod
+    def wanted(scene: ResolvedScene) -> bool: ...
+
+    def plan(self, scene: ResolvedScene) -> Any:
+        """Compile and upload what ``scene`` needs, once per scene (kept until ``forget``)."""
+
+    def run(self, scene: ResolvedScene, target, outputs: dict[str, Any]) -> None:
+        """Draw ``scene`` into ``target`` (gpu/targets.py), reading and publishing ``outputs``."""
+
+    def forget(self, keep: ResolvedScene | None = None) -> None: ...
+
+    def drop_program(self, program) -> None: ...
+
+    def release(self) -> None: ...
 
 
 def pass_types() -> tuple:

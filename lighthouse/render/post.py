@@ -63,10 +63,9 @@ class Images:
 
 
 class PostPass:
-    def __init__(self, ctx, programs) -> None:
-        self.ctx = ctx
-        self.programs = programs
-        self.images = Images(ctx)
+    def __init__(self, res) -> None:
+        self.ctx, self.programs = res.ctx, res.programs
+        self.images = Images(res.ctx)
         self._vao = None
         self._query = None
         self.kept: dict[str, np.ndarray] = {}
@@ -120,8 +119,11 @@ class PostPass:
     def forget(self, keep: ResolvedScene | None = None) -> None:
         pass  # nothing per scene: images are per size, programs the cache's
 
-    def run(self, ctx, scene: ResolvedScene, target) -> object:
-        """Edges of ``target`` (colour and geometry buffer) composited: returns the framebuffer to read."""
+    def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
+        """Edges of ``target`` (colour and geometry buffer) composited: the framebuffer the frame
+        reads (outputs' IMAGE)."""
+        from lighthouse.render.passes import IMAGE
+
         o: SobelOutline | CannyOutline = scene.post_outline
         size = tuple(scene.render.size)
         w, h = size
@@ -168,7 +170,7 @@ class PostPass:
             {"u_color": target.color_texture, "u_mask": mask},
             {"u_outline_color": tuple(o.color)},
         )
-        return self.images.get("out", size)[1]
+        outputs[IMAGE] = self.images.get("out", size)[1]
 
     def _canny(self, o: CannyOutline, size, target):
         source = f"CANNY_SOURCE_{o.source.upper()}"

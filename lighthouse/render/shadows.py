@@ -67,8 +67,8 @@ class ShadowPass:
     name = "shadow"
     covers = False  # it draws into its own maps, not the frame
 
-    def __init__(self, ctx, programs, meshes) -> None:
-        self.ctx, self.programs, self.meshes = ctx, programs, meshes
+    def __init__(self, res) -> None:
+        self.ctx, self.programs, self.meshes = res.ctx, res.programs, res.meshes
         # An atlas is large (a point light's six 2048^2 faces: 100 MB): keep the latest two.
         self.plans = Plans(2, release=lambda plan: plan[0].release())
 
@@ -109,7 +109,10 @@ class ShadowPass:
             )
         return [ShadowPlan(layout, fbo, atlas, draws)]
 
-    def run(self, ctx, scene: ResolvedScene, target) -> None:
+    def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
+        from lighthouse.render.passes import SHADOW_ATLAS
+
+        ctx = self.ctx
         plan = self.plan(scene)[0]
         viewport = ctx.viewport
         plan.fbo.use()
@@ -126,6 +129,7 @@ class ShadowPass:
                 program["u_model"].write(model)
                 vao.render()
         ctx.viewport = viewport
+        outputs[SHADOW_ATLAS] = plan.atlas  # the lighting passes read it
 
     def forget(self, keep: ResolvedScene | None = None) -> None:
         self.plans.forget(keep)

@@ -208,12 +208,12 @@ def test_canny_on_the_teapot_finds_the_edges_of_the_frame_as_drawn_without_it(se
     scene = session.load(SCENES / "outline_canny.yaml")
     o = scene.post_outline
     frame = session.frame
-    frame.post.keep, frame.post.kept = {"canny"}, {}
+    frame.named["post"].keep, frame.named["post"].kept = {"canny"}, {}
     try:
         frame.render(scene)
     finally:
-        frame.post.keep = set()
-    ours = frame.post.kept["canny"][..., 0] == 1.0
+        frame.named["post"].keep = set()
+    ours = frame.named["post"].kept["canny"][..., 0] == 1.0
     plain = session.render(session.load(SCENES / "outline_canny.yaml", ["outline=null"]))
     luminance = np.clip(plain[..., :3], 0, 1).astype(np.float64) @ [0.2126, 0.7152, 0.0722]
     theirs = canny(luminance, sigma=o.sigma, low_threshold=o.low, high_threshold=o.high)

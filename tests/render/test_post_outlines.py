@@ -26,12 +26,12 @@ render: {size: [320, 200]}
 def render(session, outline: str, keep: set[str], text: str = SCENE):
     scene = resolve(scene_from_text(text + f"outline: {outline}\n"))
     frame = session.frame
-    frame.post.keep, frame.post.kept = keep, {}
+    frame.named["post"].keep, frame.named["post"].kept = keep, {}
     try:
         img = frame.render(scene)
     finally:
-        frame.post.keep = set()
-    return img, frame.post.kept
+        frame.named["post"].keep = set()
+    return img, frame.named["post"].kept
 
 
 def test_gpu_sobel_equals_scipy_sobel_of_the_same_buffers(session):
@@ -96,6 +96,6 @@ def test_gpu_canny_agrees_with_scikit_image(session, source):
 
 def test_hysteresis_stops_when_stable(session):
     render(session, "{method: canny, iterations: 4096}", set())
-    n = session.frame.post.iterations
+    n = session.frame.named["post"].iterations
     assert 4 <= n < 400  # stopped by the occlusion query, far below the bound
     assert session.frame.passes_run == ["forward", "canny"]

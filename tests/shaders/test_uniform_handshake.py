@@ -124,7 +124,7 @@ def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
     frame.gpu.use()
     seen: dict[tuple, tuple[set[str], set[str]]] = {}
     for sc in forward_variants(tmp_path):
-        for node, features, program in frame.forward.programs_for(sc):
+        for node, features, program in frame.named["forward"].programs_for(sc):
             supplied = set(forward.supplied_uniforms(sc, node))
             active = active_uniforms(program)
             assert handshake(active, supplied, FORWARD_OPTIONAL) == [], features
@@ -189,8 +189,8 @@ def test_every_screen_space_variant_shakes_hands(session, tmp_path, monkeypatch)
     for sc in screen_variants(tmp_path):
         frame.render(sc)
     for done, optional, least in (
-        (frame.geometry, GEOMETRY_OPTIONAL, 8),  # the surface alone: shared by every model
-        (frame.lighting, LIGHTING_OPTIONAL, 60),
+        (frame.named["gbuffer"], GEOMETRY_OPTIONAL, 8),  # the surface alone: shared by every model
+        (frame.named["lighting"], LIGHTING_OPTIONAL, 60),
     ):
         recorded = list(done.supplied.values())
         assert len(recorded) >= least, "the sweep compiled fewer variants than it means to"
@@ -231,7 +231,7 @@ def test_every_post_pass_shakes_hands(session):
         frame.render(scene(extra=f"outline: {outline}\n"))
         for layout in gbuffer_layouts.TABLE:  # screen space's frames: the post reads its layout
             frame.render(scene(space="screen", render=f", gbuffer: {layout}", extra=f"outline: {outline}\n"))
-    recorded = list(frame.post.supplied.values())
+    recorded = list(frame.named["post"].supplied.values())
     assert len(recorded) >= 10  # sobel, dilate, composite, 4 canny sources, blur, nms, hysteresis, changed
     absent: set[str] = set()
     for program, supplied in recorded:
