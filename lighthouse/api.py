@@ -315,7 +315,7 @@ class Session:
     ) -> Image:
         """The exact NumPy reference of ``scene`` (lighthouse.reference) at ``frame`` or ``time``:
         what every render is measured against; ``coverage`` is its object mask."""
-        from lighthouse.reference_scene import reference_image
+        from lighthouse.exact.scene import reference_image
 
         resolved = self._resolve(scene, set, size, base_dir, frame, time, allow_read)
         ref = reference_image(resolved)

@@ -112,7 +112,7 @@ def test_lighthouse_render_works_whether_or_not_the_package_was_imported():
 def test_lighthouse_reference_works_twice():
     """The exact reference's module was lighthouse/reference.py: its first import (by the first
     call) made ``lighthouse.reference`` the module, and the second call failed. It is
-    reference_rays.py now, and no module shares an API function's name but the callable render."""
+    exact/rays.py now, and no module shares an API function's name but the callable render."""
     code = (
         "import lighthouse\n"
         "s = 'objects: [{mesh: sphere}]\\nrender: {size: [8, 8]}\\n'\n"

@@ -41,7 +41,7 @@ def bench_sphere_reference():
     """The exact image of the bench's sphere at 512x512 under its point light (Blinn-Phong): the
     same for every precision and tessellation, and for the bench's "reference sphere" of auto."""
     from lighthouse.benchmark.suite import Config
-    from lighthouse.reference_scene import reference_image
+    from lighthouse.exact.scene import reference_image
     from lighthouse.scene import resolve, scene_from_text
 
     text = Config("blinn-phong", "fragment", "point", "icosphere", 0, 512).scene_text()

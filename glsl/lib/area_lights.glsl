@@ -6,7 +6,7 @@
 // edge, pointing at the light); N.F is its projected solid angle, so the Lambert diffuse of a light
 // of radiance L is albedo * L * N.F (docs/conventions.md, "Area lights": the small-light limit is
 // a point light's albedo * L * A cos(light) cos(surface) / d^2). The reference computes the same
-// in NumPy and checks it by quadrature (lighthouse/reference_area.py).
+// in NumPy and checks it by quadrature (lighthouse/exact/area.py).
 #if NUM_RECT_LIGHTS + NUM_DISK_LIGHTS > 0
 const float AREA_PI = 3.14159265358979;
 

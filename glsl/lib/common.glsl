@@ -2,7 +2,7 @@
 
 // N.L at or below this is the unlit side. Float rounding puts a light lying in a surface's plane at
 // N.L = +-1e-8, and a specular term there (ks itself at shininess 0) would light a noise pattern
-// (tests/stability/test_light_on_surface.py); reference_rays.py uses the same bound. Screen space's
+// (tests/stability/test_light_on_surface.py); exact/rays.py uses the same bound. Screen space's
 // lighting pass defines its layout's own (gbuffer_layouts.py terminator: the stored normal's precision).
 #ifndef TERMINATOR_EPS
 #define TERMINATOR_EPS 1e-5

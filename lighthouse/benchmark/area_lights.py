@@ -1,5 +1,5 @@
 """Area-light specular methods measured: each method's error against the brute-force reference
-(lighthouse/reference_area_specular.py) on the cases where the methods fail, and its cost a frame.
+(lighthouse/exact/area_specular.py) on the cases where the methods fail, and its cost a frame.
 
 The scenes light a floor by one rect light with Phong at ka = kd = 0, ks = 1, so the image is the
 specular alone (the diffuse is exact whatever the method: tests/render/test_area_lights.py) and
@@ -68,8 +68,8 @@ def scene(case: str, method: str, px: int):
 
 def exact(case: str, px: int = 64, cells: int = 192) -> tuple[np.ndarray, np.ndarray]:
     """(H, W, 4) the brute-force specular of the case, and the floor's mask."""
-    from lighthouse import reference_area_specular as ras
-    from lighthouse.reference_scene import reference_image
+    from lighthouse.exact import area_specular as ras
+    from lighthouse.exact.scene import reference_image
 
     sc = scene(case, "representative", px)
     ref = reference_image(sc)

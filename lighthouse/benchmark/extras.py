@@ -75,8 +75,8 @@ FIXED_HIGH = 7  # 327 680 triangles a sphere
 
 def auto_detail(measurer: Measurer) -> dict:
     """detail: auto against a fixed high tessellation: speed-up, and the error each has."""
+    from lighthouse.exact.scene import reference_image
     from lighthouse.metrics import error_stats
-    from lighthouse.reference_scene import reference_image
     from lighthouse.scene import resolve, scene_from_text
 
     out = {}

@@ -9,8 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 WARMUP, FRAMES = 2, 7

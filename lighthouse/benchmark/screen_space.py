@@ -14,8 +14,8 @@ import numpy as np
 
 from lighthouse.benchmark.extras import light_scene
 from lighthouse.benchmark.measure import interleaved_ms
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import gbuffer_layouts, resolve, scene_from_text
 
 STEP = 1.0 / 255.0

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from lighthouse.benchmark.measure import interleaved_ms
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import erode_mask
 from lighthouse.output.encode import to_8bit
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 WHITE = "{color: [1, 1, 1], ka: 0, kd: 1, ks: 0}"

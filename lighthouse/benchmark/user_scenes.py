@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from lighthouse.reference_scene import ANALYTIC
+from lighthouse.exact.scene import ANALYTIC
 from lighthouse.scene import load_scene, resolve
 
 DETAILS = {"sphere": (6, 12, 24, 48, 96), "icosphere": (1, 2, 3, 4, 5, 6)}

@@ -66,7 +66,7 @@ def _fail(cell: CellResult, exc: Exception, traceback: bool) -> None:
 
 def no_reference(scene) -> str | None:
     """Why the exact reference has no image of ``scene``: it knows the built-in models, not yours
-    (reference_rays.py shares no code with the renderer, GLSL least of all)."""
+    (exact/rays.py shares no code with the renderer, GLSL least of all)."""
     custom = [n.name for n in scene.nodes if n.model_file is not None]
     if not custom:
         return None
@@ -75,7 +75,7 @@ def no_reference(scene) -> str | None:
 
 def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: bool) -> CellResult:
     """One cell rendered and timed, with its error against its exact reference where asked."""
-    from lighthouse.reference_scene import reference_image
+    from lighthouse.exact.scene import reference_image
 
     try:
         # The first draw of a program also JIT-compiles it on llvmpipe: time warm frames only.
@@ -183,7 +183,7 @@ def sweep(
     draws (its 8-bit sRGB tile, its difference map, its error figures) as soon as it is rendered,
     so memory follows the sheet's pixels, not the cells' floats (issue #12). ``jobs`` > 1: the
     cells rendered (and their references computed) in that many worker processes."""
-    from lighthouse.reference_scene import reference_inputs
+    from lighthouse.exact.scene import reference_inputs
 
     varies = [parse_vary(v) for v in vary_options]
     if len({v.key for v in varies}) != len(varies):

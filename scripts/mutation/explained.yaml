@@ -15,7 +15,7 @@
   after: const float TERMINATOR_EPS = 2e-05;
   why: 'A margin, not a formula: any bound between the float noise it guards against (N.L of 3e-8 for
     a light in a surface''s plane, tests/stability/test_light_on_surface.py) and a visible shift of the
-    terminator (about 1e-3) gives the same images; reference_rays.py uses the same constant.'
+    terminator (about 1e-3) gives the same images; exact/rays.py uses the same constant.'
 - module: lighthouse.scene.resolve
   before: points = [n.mesh.positions.astype(np.float64) @ n.matrix[:3, :3].T + n.matrix[:3, 3] for n in
     nodes]
@@ -449,31 +449,31 @@
   before: raise PermissionError("lighthouse never writes beside a mesh file")
   after: raise PermissionError(None)
   why: A message no user sees (trimesh never writes while loading); the refusal is what counts.
-- module: lighthouse.reference_area_specular
+- module: lighthouse.exact.area_specular
   before: ring = np.array([c + sx * hx * x + sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
     1))])
   after: ring = np.array([c + sx * hx * x - sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
     1))])
   why: 'The rect''s corners mirrored along one axis: the same rectangle traversed the other way round,
     and Van Oosterom and Strackee''s |a . (b x d)| does not see the order.'
-- module: lighthouse.reference_area_specular
+- module: lighthouse.exact.area_specular
   before: ring = np.array([c + sx * hx * x + sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
     1))])
   after: ring = np.array([c - sx * hx * x + sy * hy * y for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1,
     1))])
   why: 'The rect''s corners mirrored along one axis: the same rectangle traversed the other way round,
     and Van Oosterom and Strackee''s |a . (b x d)| does not see the order.'
-- module: lighthouse.reference_area_specular
+- module: lighthouse.exact.area_specular
   before: ring = c + light.radius * (np.cos(t)[:, None] * x + np.sin(t)[:, None] * y)
   after: ring = c - light.radius * (np.cos(t)[:, None] * x + np.sin(t)[:, None] * y)
   why: 'The disk''s ring mirrored (or turned half round): the same 256-gon, and the triangles'' solid
     angles take no sign from the order.'
-- module: lighthouse.reference_area_specular
+- module: lighthouse.exact.area_specular
   before: ring = c + light.radius * (np.cos(t)[:, None] * x + np.sin(t)[:, None] * y)
   after: ring = c + light.radius * (np.cos(t)[:, None] * x - np.sin(t)[:, None] * y)
   why: 'The disk''s ring mirrored (or turned half round): the same 256-gon, and the triangles'' solid
     angles take no sign from the order.'
-- module: lighthouse.reference_area_specular
+- module: lighthouse.exact.area_specular
   before: b, d = ring[k][None] - P, ring[(k + 1) % len(ring)][None] - P
   after: b, d = ring[k][None] - P, ring[(k - 1) % len(ring)][None] - P
   why: 'Each fan triangle taken with its other neighbour: the same triangles, each the other way round,
@@ -502,45 +502,45 @@
   after: if (dot(P - l.center, l.normal) < 0.0) return vec3(0.0);
   why: 'Differs only for a point exactly in the emitter''s plane, which sees it edge-on: a float32 equality
     no rasterised point of the tests meets (the plane''s points either side are 0 and near 0).'
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: c = np.asarray(light.position, dtype=np.float64)
   after: c = np.asarray(light.position, )
   why: A light's position is a tuple of Python floats, which NumPy reads as float64 anyway.
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: c = np.asarray(light.position, dtype=np.float64)
   after: c = np.asarray(light.position, dtype=None)
   why: The same as dropping the dtype (None is NumPy's default).
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: q = c + ((a - 0.5) * w)[..., None] * x + ((b - 0.5) * h)[..., None] * y
   after: q = c + ((a - 0.5) * w)[..., None] * x - ((b - 0.5) * h)[..., None] * y
   why: 'The rect''s quadrature points are symmetric about its centre along each edge (cell centres
     at a - 0.5 = +-(k + 0.5) / n, equal weights): a sign flip mirrors the set onto itself.'
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: q = c + ((a - 0.5) * w)[..., None] * x + ((b - 0.5) * h)[..., None] * y
   after: q = c - ((a - 0.5) * w)[..., None] * x + ((b - 0.5) * h)[..., None] * y
   why: The same mirror along the other edge.
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: q = c + (r * np.cos(t))[..., None] * x + (r * np.sin(t))[..., None] * y
   after: q = c + (r * np.cos(t))[..., None] * x - (r * np.sin(t))[..., None] * y
   why: 'The disk''s quadrature angles are symmetric (t and 2 pi - t carry equal weights): the flip of
     y mirrors the point set onto itself.'
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: q = c + (r * np.cos(t))[..., None] * x + (r * np.sin(t))[..., None] * y
   after: q = c - (r * np.cos(t))[..., None] * x + (r * np.sin(t))[..., None] * y
   why: The same for x (t and pi - t).
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: q = q.reshape(-1, 3)
   after: q = q.reshape(-2, 3)
   why: NumPy reads any negative size as the one to infer.
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: 'for j, (p, nn) in enumerate(zip(P, N, strict=True)):'
   after: 'for j, (p, nn) in enumerate(zip(P, N, strict=None)):'
   why: The points and their normals are one array's rows each, always of one length.
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: 'for j, (p, nn) in enumerate(zip(P, N, strict=True)):'
   after: 'for j, (p, nn) in enumerate(zip(P, N, )):'
   why: The same (strict only checks equal lengths).
-- module: lighthouse.reference_area
+- module: lighthouse.exact.area
   before: 'for j, (p, nn) in enumerate(zip(P, N, strict=True)):'
   after: 'for j, (p, nn) in enumerate(zip(P, N, strict=False)):'
   why: The same.

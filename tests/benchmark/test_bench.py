@@ -11,8 +11,8 @@ import pytest
 from lighthouse.benchmark.report import pareto
 from lighthouse.benchmark.suite import builtin_suite
 from lighthouse.cli import main
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from lighthouse.scene.auto_detail import TABLE_PATH, table
 

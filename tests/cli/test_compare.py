@@ -12,10 +12,10 @@ from PIL import Image, ImageDraw
 
 from lighthouse.cli.app import App
 from lighthouse.cli.compare import scene_sheet
+from lighthouse.exact.scene import reference_image
 from lighthouse.output.encode import to_8bit
 from lighthouse.output.heatmap import colormap
 from lighthouse.output.sheet import BG, FG, SIZES, draw, font, layout
-from lighthouse.reference_scene import reference_image
 from lighthouse.render.comparison import file_sheet
 from lighthouse.scene import load_scene, resolve
 from tests.helpers import run_cli

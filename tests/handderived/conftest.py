@@ -1,4 +1,4 @@
-"""Hand-derived checks: values worked out in the test itself, never through ``reference_scene.py``.
+"""Hand-derived checks: values worked out in the test itself, never through ``exact/scene.py``.
 
 The exact reference reads the resolved scene (matrices, world lights, the baked cel ramp, the
 chosen detail) from the same code as the renderer, so a bug there makes both sides agree and

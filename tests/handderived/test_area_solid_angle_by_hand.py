@@ -12,7 +12,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from lighthouse.reference_area_specular import solid_angle
+from lighthouse.exact.area_specular import solid_angle
 
 
 def disk(radius, position=(0.0, 0.0, 0.0), direction=(0.0, -1.0, 0.0)):

@@ -12,7 +12,7 @@ cases the GLSL guards exist for (a light inside a sphere, in a plane, on a surfa
 directional light toward the eye). Small (32x32) so that many programs compile and render in a few
 seconds. It asks for finiteness only: an all-black renderer passes it, and the next ones fail it.
 
-2. Against the exact reference (lighthouse/reference_rays.py; section below): spheres, icospheres and
+2. Against the exact reference (lighthouse/exact/rays.py; section below): spheres, icospheres and
 planes, randomly transformed (and parented), under random point (attenuated), directional and spot
 (inner/outer, hard-edged too) lights, coloured, of any intensity, with random materials and every
 model; per fragment at 0.35 of an 8-bit step RMSE, per vertex and per face at the looser bounds
@@ -40,8 +40,8 @@ from hypothesis import strategies as st
 
 from lighthouse import maths
 from lighthouse.errors import SceneError
-from lighthouse.reference_rays import TERMINATOR_EPS, render_reference
-from lighthouse.reference_scene import reference_image, reference_inputs
+from lighthouse.exact.rays import TERMINATOR_EPS, render_reference
+from lighthouse.exact.scene import reference_image, reference_inputs
 from lighthouse.scene import model, resolve, scene_from_text
 from lighthouse.scene.load import build_scene
 from lighthouse.scene.ramps import ramp_bands
@@ -273,7 +273,7 @@ render: {size: [32, 32]}
 
 # --- Against the exact reference ------------------------------------------------------------------
 # Random scenes of the primitives the reference knows (sphere, icosphere, plane) under every light
-# type and every model, rendered and ray-cast (lighthouse/reference_rays.py) and compared where both
+# type and every model, rendered and ray-cast (lighthouse/exact/rays.py) and compared where both
 # are defined to agree. An all-black or otherwise wrong renderer fails here; the property above only
 # asks for finite values (and covers meshes the reference cannot do).
 #
@@ -603,8 +603,8 @@ def _to_lights(scene, P: np.ndarray, N: np.ndarray | None = None):
     there (colour x intensity x attenuation x the range's window; a spot's cone is at most 1; an area
     light: the direction of its vector irradiance F and the radiance times |F|, the larger of F cut
     to the horizon of the normals N and uncut, as conventions.md lights every model by it)."""
-    from lighthouse import reference_area
-    from lighthouse.reference_scene import _ref_light
+    from lighthouse.exact import area as reference_area
+    from lighthouse.exact.scene import _ref_light
 
     for li in scene.lights:
         if li.type in AREA_TYPES:
@@ -637,7 +637,7 @@ def shadow_edges(scene, ref) -> dict[int, np.ndarray]:
     own far side): there the map's texels, its filter and its bias decide, not the formula."""
     from scipy.ndimage import binary_dilation, binary_erosion
 
-    from lighthouse.reference_rays import sees
+    from lighthouse.exact.rays import sees
 
     _, objects, lights = reference_inputs(scene)
     inverses = [np.linalg.inv(o.matrix) for o in objects]
@@ -709,8 +709,8 @@ def texel_bound(scene, objects, j: int, P: np.ndarray) -> np.ndarray:
 def area_specular_directions(li, P: np.ndarray, N: np.ndarray, V: np.ndarray, shading):
     """The unit directions (each (m, 3)) from the points toward where an area light's specular
     method looks: the representative point, or every point of the sampled grid."""
-    from lighthouse import reference_area_specular as ras
-    from lighthouse.reference_scene import _ref_light
+    from lighthouse.exact import area_specular as ras
+    from lighthouse.exact.scene import _ref_light
 
     ref = _ref_light(li)
     if shading.area_method == "sampled":

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from lighthouse.reference_rays import (
+from lighthouse.exact.rays import (
     RefCamera,
     RefLight,
     RefMaterial,

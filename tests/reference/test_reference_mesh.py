@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.reference_mesh import RefMesh, nearest_hits, surface
-from lighthouse.reference_rays import RefCamera, RefLight, RefMaterial, RefObject, render_reference
+from lighthouse.exact.mesh import RefMesh, nearest_hits, surface
+from lighthouse.exact.rays import RefCamera, RefLight, RefMaterial, RefObject, render_reference
 
 TRI = RefMesh(
     positions=np.array([[0.0, 0, 0], [2, 0, 0], [0, 2, 0]]),

@@ -10,8 +10,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from lighthouse import reference_area
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact import area as reference_area
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import STEP, assert_close, covered
 

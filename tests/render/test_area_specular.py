@@ -1,5 +1,5 @@
 """The area-light specular methods (shading.area_method) in GL against NumPy evaluations of the
-same definitions (lighthouse/reference_area_specular.py), and the brute-force reference itself
+same definitions (lighthouse/exact/area_specular.py), and the brute-force reference itself
 against the small-light limit. Their error against the reference is measured in tests/stability/
 and bench/area_lights.py."""
 
@@ -10,9 +10,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from lighthouse import reference_area_specular as ras
 from lighthouse.benchmark import area_lights as al
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact import area_specular as ras
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from lighthouse.shaders.features import program_features
 from tests.helpers import STEP, assert_close, covered
@@ -22,7 +22,7 @@ CASE = al.SCENE.replace("model: phong", "model: {model}")
 
 def render_and_definition(session, model, method, camera, light, half, a):
     """The render of the floor under ``light`` (specular alone) and the method's NumPy definition
-    of it (lighthouse/reference_area_specular.py) on the reference's exact points; and the points'
+    of it (lighthouse/exact/area_specular.py) on the reference's exact points; and the points'
     (P, N, V, light) for more checks."""
     m, n = al.METHODS[method]
     text = CASE.format(camera=camera, light=light, half=half, a=a, method=m, samples=n, px=64, model=model)

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import STEP, assert_close, covered, run_cli
 
@@ -60,7 +60,7 @@ def test_4096_lights_equal_one_light_of_the_same_power(session, precision):
 
 
 def test_4096_lights_match_the_exact_reference(session, monkeypatch):
-    from lighthouse import reference_rays
+    from lighthouse.exact import rays as reference_rays
 
     scene = _scene([_point(POSITION, COLOR, POWER / MANY, EXTRA)] * MANY)
     gl = session.render(scene)
@@ -73,7 +73,7 @@ def test_4096_lights_match_the_exact_reference(session, monkeypatch):
 
     monkeypatch.setattr(reference_rays, "_lights", counted)
     ref = reference_image(scene)
-    # Runs of lights, not one by one (RUN_VALUES in reference_rays.py says what each costs):
+    # Runs of lights, not one by one (RUN_VALUES in exact/rays.py says what each costs):
     # counted, not timed. Every light shaded in every call, and a run of light x point values near
     # RUN_VALUES on average (measured: 2^14 but for each call's last run; one by one: 546 or 5461).
     assert sum(k for k, _ in runs) % MANY == 0

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.render.explain import explain
 from lighthouse.scene import load_scene, resolve
 from tests.handderived.hand import srgb_decode

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import STEP, assert_close, covered
 

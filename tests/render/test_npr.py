@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import load_scene, resolve, scene_from_text
 from lighthouse.scene.ramps import ramp_bands
 from tests.helpers import STEP, assert_close, covered

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import gbuffer_layouts, resolve, scene_from_text
 from lighthouse.scene.model import MODELS, RAMP_MODELS
 from tests.helpers import STEP, assert_close, covered, run_cli

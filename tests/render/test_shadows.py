@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.render.passes import passes_for
 from lighthouse.scene import resolve, scene_from_text
 from lighthouse.shaders import program_features
@@ -55,8 +55,8 @@ def _off_the_edges(scene, img, ref, light: int = 0) -> np.ndarray:
     map's texels decide."""
     from scipy.ndimage import binary_dilation, binary_erosion
 
-    from lighthouse.reference_rays import visible
-    from lighthouse.reference_scene import reference_inputs
+    from lighthouse.exact.rays import visible
+    from lighthouse.exact.scene import reference_inputs
 
     _, objects, lights = reference_inputs(scene)
     inverses = [np.linalg.inv(o.matrix) for o in objects]

@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lighthouse.reference_rays import shade
-from lighthouse.reference_scene import reference_image, reference_inputs
+from lighthouse.exact.rays import shade
+from lighthouse.exact.scene import reference_image, reference_inputs
 from lighthouse.scene import load_scene, resolve, scene_from_text
 from tests.helpers import STEP, assert_close, covered
 

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from lighthouse.errors import SceneError
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.render.explain import explain
 from lighthouse.scene import model, resolve, scene_from_text
 from lighthouse.scene.shading_models import KEYS, TABLE, readers

@@ -15,7 +15,7 @@ precision: fragment, exact at every detail.
 
 from __future__ import annotations
 
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import STEP, covered, diff
 from tests.render.test_area_lights import FLOOR, LOW_RECT

@@ -1,5 +1,5 @@
 """Area lights are drawn unshadowed: what that leaves out, measured against the exact reference's
-sampled visibility (lighthouse.reference_rays.area_visibility: 8 x 8 cells over the emitter, each
+sampled visibility (lighthouse.exact.rays.area_visibility: 8 x 8 cells over the emitter, each
 segment to the surface ray-cast against the scene's spheres and planes).
 
 A sphere of radius 0.5 with its bottom 0.3 above a floor, a rect light of 1.2 x 0.8 at 2.2 over
@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.reference_rays import area_visibility
-from lighthouse.reference_scene import reference_image, reference_inputs
+from lighthouse.exact.rays import area_visibility
+from lighthouse.exact.scene import reference_image, reference_inputs
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import STEP
 

@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from lighthouse.errors import SceneError
-from lighthouse.reference_scene import reference_image
+from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import covered
 

@@ -22,8 +22,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import STEP, error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import covered
 

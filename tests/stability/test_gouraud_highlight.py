@@ -23,8 +23,8 @@ import itertools
 import numpy as np
 import pytest
 
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import STEP, error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 DETAILS = (6, 18, 30, 54)

@@ -21,8 +21,8 @@ import numpy as np
 import pytest
 
 from lighthouse import maths
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import STEP, error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 ALBEDO = np.array([0.8, 0.3, 0.2])
@@ -145,7 +145,7 @@ def test_a_light_in_the_plane_of_a_rotated_plane_lights_nothing(session, model, 
     noise pattern: measured in this session before the guard, 3014 of the plane's pixels at the
     full ks = 0.5 (127 steps) per fragment, 3994 per vertex, 3268 per face (and the reference, in
     float64, 420). The guard: no direct light unless N.L > TERMINATOR_EPS = 1e-5
-    (glsl/lib/common.glsl; reference_rays.py alike). Measured now: at most 2.8e-8 above the ambient
+    (glsl/lib/common.glsl; exact/rays.py alike). Measured now: at most 2.8e-8 above the ambient
     for Phong and Blinn-Phong, 4.5e-7 for Lambert (continuous at N.L = 0, so harmless).
     Allowed: 1e-5 (0.003 of a step), and 1e-7 with a specular term."""
     rotate = (30.0, 20.0, 10.0)

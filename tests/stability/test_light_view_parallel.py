@@ -17,8 +17,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import STEP, error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 ALBEDO = np.array([0.8, 0.3, 0.2])

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import pytest
 
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import difference, error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 SCENE = """

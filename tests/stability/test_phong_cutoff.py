@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 from scipy.ndimage import binary_dilation
 
+from lighthouse.exact.scene import reference_image
 from lighthouse.metrics import STEP, error_stats
-from lighthouse.reference_scene import reference_image
 from lighthouse.scene import resolve, scene_from_text
 
 PLANE = """

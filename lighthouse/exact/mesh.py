@@ -1,4 +1,4 @@
-"""Exact ray casting of triangle meshes for the reference (reference_rays.py): a mesh file's triangles
+"""Exact ray casting of triangle meshes for the reference (exact/rays.py): a mesh file's triangles
 are the surface, so the exact answer is the ray's nearest triangle (Moller-Trumbore), with the
 vertex attributes (normals, colours) interpolated by the hit's barycentric coordinates: what
 perspective-correct interpolation gives, without a rasteriser.

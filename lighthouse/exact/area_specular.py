@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from lighthouse.reference_area import frame
+from lighthouse.exact.area import frame
 
 TERMINATOR_EPS = 1e-5
 

@@ -1,4 +1,4 @@
-"""The exact reference of a resolved scene: its spheres and planes handed to ``reference_rays.py``.
+"""The exact reference of a resolved scene: its spheres and planes handed to ``exact/rays.py``.
 
 The reference knows analytic spheres (``sphere``, ``icosphere``: both approximate the unit sphere)
 and planes, and a mesh file's parts as their own triangles (with their vertex colours, materials
@@ -14,8 +14,8 @@ from dataclasses import fields
 import numpy as np
 
 from lighthouse.errors import SceneError
-from lighthouse.reference_mesh import RefMesh
-from lighthouse.reference_rays import (
+from lighthouse.exact.mesh import RefMesh
+from lighthouse.exact.rays import (
     MODELS,
     RefCamera,
     RefImage,

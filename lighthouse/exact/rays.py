@@ -3,12 +3,12 @@
 One ray per pixel centre is intersected analytically with unit spheres and unit planes carried
 by arbitrary invertible affine matrices, so hit positions are exact and normals come from the
 analytic surface (not from a tessellated mesh or interpolated vertex normals). A mesh file's
-triangles are exact as they are: reference_mesh.py casts rays at them and interpolates their
+triangles are exact as they are: exact/mesh.py casts rays at them and interpolates their
 vertex normals and colours. Cameras, lights, lighting models and the two-sided rule follow
 docs/conventions.md line by line.
 
-The module imports only NumPy, the standard library, reference_mesh.py, reference_area.py (area
-lights' closed form and quadrature) and reference_area_specular.py (their specular methods, in
+The module imports only NumPy, the standard library, exact/mesh.py, exact/area.py (area
+lights' closed form and quadrature) and exact/area_specular.py (their specular methods, in
 NumPy); an adapter converts the app's scene
 into the Ref* types below, so the reference shares no code with the renderer it checks.
 """
@@ -22,8 +22,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from lighthouse import reference_area, reference_area_specular
-from lighthouse.reference_mesh import RefMesh, nearest_hits, surface
+from lighthouse.exact import area as reference_area
+from lighthouse.exact import area_specular as reference_area_specular
+from lighthouse.exact.mesh import RefMesh, nearest_hits, surface
 
 Vec3 = tuple[float, float, float]
 # N.L at or below this is the unlit side (glsl/lib/common.glsl: float rounding of a light in the
@@ -85,7 +86,7 @@ class RefObject:
     blinn_exponent: float = 4.0
     two_sided: bool = True
     npr: RefNPR | None = None
-    mesh: RefMesh | None = None  # shape "mesh": its triangles (reference_mesh.py)
+    mesh: RefMesh | None = None  # shape "mesh": its triangles (exact/mesh.py)
     area: tuple[str, int] = ("representative", 16)  # shading.area_method and area_samples
 
 
@@ -442,7 +443,7 @@ def area_visibility(
     reference_area.quadrature), each weighted by cos at the surface x cos at the light / d^2 and
     counted where its segment is clear. lighthouse draws area lights unshadowed; this measures
     what that leaves out (tests/stability/test_area_unshadowed.py)."""
-    from lighthouse.reference_area import frame
+    from lighthouse.exact.area import frame
 
     nrm, x, y = frame(light.direction, light.up)
     c = np.asarray(light.position, dtype=np.float64)
