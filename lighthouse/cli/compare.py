@@ -107,25 +107,9 @@ def command(
         if shard is not None:
             raise SceneError("--shard splits a scene's cells, not image files")
         sheet, table = file_sheet(files, diff, baseline)
-    elif part is not None:
-        written = scene_part(
-            app,
-            inputs[0],
-            list(varies),
-            list(sets),
-            size,
-            reference,
-            diff,
-            baseline,
-            keeps_floats(chosen),
-            jobs,
-            part,
-            sheet_path,
-        )
-        click.echo(str(written))
-        return
     else:
-        sheet, table = scene_sheet(
+        # The sheet's cells, whether this process renders them all or one part of them (--shard).
+        cells = (
             app,
             inputs[0],
             list(varies),
@@ -137,6 +121,10 @@ def command(
             keeps_floats(chosen),
             jobs,
         )
+        if part is not None:
+            click.echo(str(scene_part(*cells, part, sheet_path)))
+            return
+        sheet, table = scene_sheet(*cells)
     publish(app, sheet, table, sheet_path, chosen, json_path)
 
 

@@ -585,6 +585,18 @@ def screen_error(scene, node, P: np.ndarray) -> tuple[float, np.ndarray]:
     return GBUFFER_NORMAL_ERROR[lay.name], np.zeros(len(P)) + 2.0 * dz * ray
 
 
+GRAZING_VIEW = 0.05  # |N.V| below this: within the silhouette's ring, which no oracle compares
+
+
+def view_directions(scene, P: np.ndarray) -> np.ndarray:
+    """(n, 3) unit vectors from the points toward the eye (one direction for an orthographic view)."""
+    v = scene.view
+    if v.camera.projection == "orthographic":
+        return np.broadcast_to(maths.normalize(np.asarray(v.position) - np.asarray(v.target)), P.shape)
+    d = np.asarray(v.position) - P
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
 def normal_margin(node) -> float:
     """How far (in N.L) the renderer's normal may stray from the exact one on this node. The mesh's
     sagitta s (1 - the nearest face centroid's distance from the centre of the unit sphere it
@@ -952,10 +964,12 @@ def strip_dir(tmp_path_factory):
 # lie off the exact sphere's where the window is steep (the oracle and the reference's comparison
 # now widen their margins by what the points either side of the exact one give).
 LIGHT_ON_SURFACE = Path(__file__).parent / "data" / "ramp_light_on_surface.yaml"
+GRAZING_NEAR_LIGHT = Path(__file__).parent / "data" / "ramp_grazing_near_light.yaml"
 
 
 @settings(REF_SETTINGS, max_examples=100)
 @example(drawn=(yaml.safe_load(LIGHT_ON_SURFACE.read_text()), [{"steps": 1}] * 3, {}))
+@example(drawn=(yaml.safe_load(GRAZING_NEAR_LIGHT.read_text()), [{"steps": 1}] * 2, {}))
 @given(drawn=ramp_scene_data())
 def test_random_cel_ramps_match_the_reference_and_their_definition(session, strip_dir, drawn):
     from PIL import Image
@@ -981,19 +995,23 @@ def test_random_cel_ramps_match_the_reference_and_their_definition(session, stri
         gbuffer_nl, gbuffer_pos = screen_error(scene, node, P)
         margin = (normal_margin(node) + gbuffer_nl) / 2 + TABLE_STEP
         value, ok = np.broadcast_to(ka * albedo, P.shape).copy(), np.ones(len(P), dtype=bool)
-        # The mesh's points lie within e of the exact ones, along the normal: where a light is near
-        # (its range's window steep, its direction turning fast), that moves the radiance and I'
-        # by what the points either side give, which the oracle's point cannot know.
+        # The mesh's points lie within e of the exact ones: a facet's point is on the pixel's ray, so
+        # up to e / |N.V| along it (CI's draws: a pixel 0.53 steps off where N.V = 0.31, 0.49 from a
+        # light whose range's window is steep there), and the stored position's error is along N.
+        # Where a light is near (its window steep, its direction turning fast), that moves the
+        # radiance and I' by what the points about give, which the oracle's point cannot know.
         e = (position_error(node) + gbuffer_pos)[:, None]
-        near = [list(_to_lights(scene, P + s * e * N)) for s in (-1.0, 1.0)]
+        V = view_directions(scene, P)
+        along = e / np.maximum(np.abs(np.sum(N * V, axis=1, keepdims=True)), GRAZING_VIEW)
+        near = [list(_to_lights(scene, P + d)) for d in (e * N, -e * N, along * V, -along * V)]
         for j, (_, L, radiance) in enumerate(_to_lights(scene, P)):  # no spots here: the radiance is exact
             i = np.clip(0.5 * np.sum(N * L, axis=1) + 0.5, 0.0, 1.0)
             ramp, edges = ramp_oracle(ramps[node.index], strips.get(ramps[node.index].get("image")), i)
             value += radiance * albedo * ramp
-            (_, L0, r0), (_, L1, r1) = near[0][j], near[1][j]
-            moved = [np.clip(0.5 * np.sum(N * Lk, axis=1) + 0.5, 0.0, 1.0) for Lk in (L0, L1)]
-            turn = np.maximum(np.abs(moved[0] - i), np.abs(moved[1] - i))
-            ok &= (np.abs(r1 - r0) * albedo * ramp).max(axis=1) <= ORACLE_MAX
+            moved = [np.clip(0.5 * np.sum(N * k[j][1], axis=1) + 0.5, 0.0, 1.0) for k in near]
+            turn = np.max([np.abs(m - i) for m in moved], axis=0)
+            spread = np.ptp([k[j][2] for k in near], axis=0)
+            ok &= (spread * albedo * ramp).max(axis=1) <= ORACLE_MAX
             if len(edges):
                 ok &= np.abs(i[:, None] - edges[None, :]).min(axis=1) > margin + turn
         expected[sel], clear[sel] = value, ok
