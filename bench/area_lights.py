@@ -64,7 +64,7 @@ def main() -> int:
         return 0
     sys.path.insert(0, str(ROOT))
     from lighthouse.benchmark import area_lights as al
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     session = Session()
     errors = {}

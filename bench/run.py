@@ -43,7 +43,7 @@ def cold_start(runs: int, out: Path) -> dict:
 def frame_time(frames: int) -> dict:
     code = (
         "import sys, time, statistics\n"
-        "from lighthouse.render import Session\n"
+        "from lighthouse.frame import Session\n"
         "s = Session(); sc = s.load(sys.argv[1])\n"
         "for _ in range(3): s.render(sc)\n"
         "t = []\n"

@@ -72,7 +72,7 @@ def chart_layouts(result: dict, path: Path) -> None:
 
 def main() -> int:
     from lighthouse.benchmark import screen_space
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     quick = "--quick" in sys.argv
     with Session() as session:

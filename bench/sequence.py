@@ -36,7 +36,7 @@ def _median_ms(fn, runs: int) -> float:
 
 
 def in_process() -> dict:
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
     from lighthouse.scene import load_scene
     from lighthouse.scene.load import Frames
     from lighthouse.scene.resolve import resolve

@@ -77,7 +77,7 @@ def chart(result: dict, path: Path) -> None:
 
 def main() -> int:
     from lighthouse.benchmark import shadows as sh
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     quick = "--quick" in sys.argv
     rounds = 3 if quick else 7

@@ -122,7 +122,7 @@ def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None =
 
 def _check_frame_of(seconds: float, fps: float) -> None:
     """``time=``'s frame must fit the shaders' u_frame (an int32), as --time's."""
-    from lighthouse.render.sequence import MAX_FRAME_NUMBER
+    from lighthouse.jobs.sequence import MAX_FRAME_NUMBER
 
     at = seconds * fps
     if not (math.isfinite(at) and -MAX_FRAME_NUMBER - 1 <= math.floor(at + 1e-9) <= MAX_FRAME_NUMBER):
@@ -137,7 +137,7 @@ class Image:
     """A render: ``array`` is float32 (H, W, 4), linear, row 0 at the top; ``settings`` the validated
     scene; ``coverage`` (H, W) in [0, 1], how much of each pixel the objects cover (drawn again
     when first asked for). ``rgba8()`` is what ``lighthouse render`` writes to the PNG, byte for byte:
-    encoded by the same GPU pass (lighthouse/render/encode.py)."""
+    encoded by the same GPU pass (lighthouse/frame/encode.py)."""
 
     def __init__(self, array: np.ndarray, settings: dict | None = None, scene=None, session=None) -> None:
         # ``scene`` and ``session`` are the API's own (what encodes and saves it); made by hand,
@@ -252,7 +252,7 @@ class Session:
     ``allow_read=`` adds to them; see the README's file-access policy)."""
 
     def __init__(self, backend: str | None = None, *, allow_read: Sequence[str | Path] = ()) -> None:
-        from lighthouse.render.session import Session as _Session
+        from lighthouse.frame.session import Session as _Session
 
         args.backend(backend)
         self._session = _Session(backend, allow_read=_folders(allow_read))
@@ -402,8 +402,8 @@ def compare(
     cells in that many worker processes; ``keep_floats=False`` keeps only what a PNG sheet draws
     (memory as the sheet's pixels); ``progress`` wraps the iteration over the cells (a progress
     bar); ``raise_errors``: a cell's exception propagates instead of becoming its error tile."""
-    from lighthouse.render.comparison import sweep_sheet
-    from lighthouse.render.sweep import sweep
+    from lighthouse.jobs.comparison import sweep_sheet
+    from lighthouse.jobs.sweep import sweep
 
     path, varies, base = _compare_arguments(scene, vary, baseline)
     reference, diff = args.flag("reference", reference), args.flag("diff", diff)

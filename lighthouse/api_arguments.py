@@ -213,7 +213,7 @@ def frame(value: Any) -> int | None:
     """``frame=``: a frame number the shaders' u_frame (an int32) holds."""
     if value is None:
         return None
-    from lighthouse.render.sequence import MAX_FRAME_NUMBER
+    from lighthouse.jobs.sequence import MAX_FRAME_NUMBER
 
     low, high = -MAX_FRAME_NUMBER - 1, MAX_FRAME_NUMBER
     return whole("frame", value, "a whole frame number", low, high, " (the shaders' u_frame is 32-bit)")

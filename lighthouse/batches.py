@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from lighthouse.errors import LighthouseError, SceneError, internal_error
+from lighthouse.jobs.batch import Outcome, as_error
 from lighthouse.output.targets import Target, output_targets
-from lighthouse.render.batch import Outcome, as_error
 
 
 @dataclass
@@ -138,12 +138,12 @@ def render_files(
 
     tasks = [(s, t, overrides, explain, strict, skip_existing) for s, t in zip(scenes, targets, strict=True)]
     if dask:
-        from lighthouse.render.cluster import client_for, run_on_cluster
+        from lighthouse.jobs.cluster import client_for, run_on_cluster
 
         with client_for(dask) as client:
             run_on_cluster(client, tasks, backend, search, emit, raise_errors, allow)
     elif jobs > 1:
-        from lighthouse.render.batch import run_in_workers
+        from lighthouse.jobs.batch import run_in_workers
 
         run_in_workers(jobs, tasks, backend, search, emit, raise_errors, allow)
     else:
@@ -155,9 +155,9 @@ def _in_this_process(tasks, backend, search, emit, raise_errors: bool, batch: Ba
     """The batch in one Session; each image compressed and written in a background thread while
     the next renders, a bounded few waiting (lighthouse/output/writer.py). A scene that fails goes
     through the writer's queue too (a job that raises), so every report keeps the batch's order."""
+    from lighthouse.frame import Session
+    from lighthouse.jobs.batch import prepare
     from lighthouse.output.writer import ImageWriter
-    from lighthouse.render import Session
-    from lighthouse.render.batch import prepare
     from lighthouse.signals import held
 
     notes: dict[int, Outcome] = {}  # a scene's warnings and explanation, until its write is done

@@ -52,7 +52,7 @@ TEXTURE_BYTES = 256 * 2**20  # albedo maps and ramps on the GPU
 # Shadow-map views of one scene (a point light's cube: 6): the length of the shaders' uniform arrays
 # (mat4 + 3 vec4 a view: 28 of llvmpipe's 4096 fragment uniform components) and the atlas's cells.
 SHADOW_VIEWS = 24
-# The shadow atlas (render/shadows.py): 4-byte depth texels, estimated before it is made.
+# The shadow atlas (frame/shadows.py): 4-byte depth texels, estimated before it is made.
 MAX_SHADOW_ATLAS_BYTES = 512 * 2**20
 PROGRAMS_KEPT = 256  # compiled programs (llvmpipe's JIT code: about 0.2 MiB each)
 MESH_CACHE_BYTES = 128 * 2**20  # built primitives on the CPU (mesh files: one version each)

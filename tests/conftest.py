@@ -27,7 +27,7 @@ def pytest_configure(config):
 
 @pytest.fixture(scope="session")
 def session():
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     s = Session()
     try:

@@ -101,7 +101,7 @@ def test_a_session_renders_warm_and_gives_the_reference():
 
 def test_lighthouse_render_works_whether_or_not_the_package_was_imported():
     code = (
-        "import lighthouse, lighthouse.render.session\n"  # the package named render is imported first
+        "import lighthouse, lighthouse.frame.session\n"  # the package named render is imported first
         "img = lighthouse.render('objects: [{mesh: cube}]\\nrender: {size: [8, 8]}\\n')\n"
         "print(img.size)\n"
     )
@@ -109,19 +109,21 @@ def test_lighthouse_render_works_whether_or_not_the_package_was_imported():
     assert out.stdout.strip() == "(8, 8)"
 
 
-def test_lighthouse_reference_works_twice():
+def test_lighthouse_reference_and_render_work_twice():
     """The exact reference's module was lighthouse/reference.py: its first import (by the first
-    call) made ``lighthouse.reference`` the module, and the second call failed. It is
-    exact/rays.py now, and no module shares an API function's name but the callable render."""
+    call) made ``lighthouse.reference`` the module, and the second call failed; the render package
+    was made callable to dodge the same trap. Now no module shares an API function's name (the
+    reference is lighthouse/exact/, the frame lighthouse/frame/, the jobs lighthouse/jobs/), so both
+    work twice, after every package is imported, with no module rewriting its class."""
     code = (
-        "import lighthouse\n"
+        "import lighthouse, lighthouse.frame, lighthouse.jobs.batch, lighthouse.exact.rays\n"
         "s = 'objects: [{mesh: sphere}]\\nrender: {size: [8, 8]}\\n'\n"
-        "print(lighthouse.reference(s).size, lighthouse.reference(s).size)\n"
+        "print(lighthouse.reference(s).size, lighthouse.reference(s).size, lighthouse.render(s).size, lighthouse.render(s).size)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
-    assert out.stdout.strip() == "(8, 8) (8, 8)", out.stderr
+    assert out.stdout.strip() == "(8, 8) (8, 8) (8, 8) (8, 8)", out.stderr
     modules = {p.stem for p in (ROOT / "lighthouse").iterdir()}
-    assert modules & set(lighthouse.__all__) == {"render"}
+    assert modules & set(lighthouse.__all__) == set()
 
 
 def test_the_command_line_does_not_import_the_api_or_numpy():

@@ -134,7 +134,7 @@ def test_figures_that_describe_the_code_are_its_constants():
     table's 1024 entries, a comparison cell's "median of 3 warm frames", and the bench suite's
     1008 configurations (18 quick) over subdivisions 0 to 7."""
     from lighthouse.benchmark.suite import DETAILS, builtin_suite
-    from lighthouse.render.sweep import TIMED_FRAMES
+    from lighthouse.jobs.sweep import TIMED_FRAMES
     from lighthouse.scene import auto_detail
     from lighthouse.scene.ramps import RAMP_SIZE
 

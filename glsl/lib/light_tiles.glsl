@@ -1,6 +1,6 @@
 // Screen space's light lists (USE_LIGHT_TILES): the point and spot lights whose range reaches some
 // pixel of a square tile of u_tile_size pixels, binned on the CPU from each light's bounding
-// sphere projected to the screen (lighthouse/render/light_tiles.py). One R32I texture, rows of
+// sphere projected to the screen (lighthouse/frame/light_tiles.py). One R32I texture, rows of
 // LIGHT_TEXTURE_WIDTH texels: texel 0 holds the number of lights with no range, which reach every
 // pixel, and texels 1.. their indices; after them, tile t's first list entry and its count at two
 // texels; then the lists. An entry is a light's index among the point lights followed by the spot

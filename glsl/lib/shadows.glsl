@@ -1,5 +1,5 @@
 // Shadow-map lookups (USE_SHADOWS): a shadowed light's visibility in [0, 1] at a surface point,
-// from its views in the shadow atlas (render/shadows.py writes it in the shadow pass). A view is
+// from its views in the shadow atlas (frame/shadows.py writes it in the shadow pass). A view is
 //   u_shadow_matrix: world to its clip space
 //   u_shadow_origin: (light position, 1 / far) for a spot or point face (radial depth); for the
 //                    directional map (direction the light travels, -1 / (far - near))

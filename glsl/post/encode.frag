@@ -1,4 +1,4 @@
-// The final image as the 8-bit PNG holds it, encoded on the GPU (lighthouse/render/encode.py):
+// The final image as the 8-bit PNG holds it, encoded on the GPU (lighthouse/frame/encode.py):
 // linear values clamped to [0, 1], sRGB-encoded (ENCODE_SRGB) or not, alpha never encoded. The
 // unorm conversion of the target rounds: writing (k + 0.25) / 255 for code k gives k whether a
 // driver rounds to nearest or truncates, so the bytes are the CPU's (lighthouse/output/encode.py,

@@ -1,4 +1,4 @@
-// Shadow pass, vertex stage: one object into one view of a light's shadow map (render/shadows.py).
+// Shadow pass, vertex stage: one object into one view of a light's shadow map (frame/shadows.py).
 layout(location = POSITION_LOC) in vec3 a_position;
 
 uniform mat4 u_model;         // object to world

@@ -15,7 +15,7 @@ from lighthouse.errors import SceneError
 def _measure_config(task) -> dict:
     """One configuration of the built-in suite measured in a worker process (bench --jobs)."""
     from lighthouse.benchmark.measure import Measurer
-    from lighthouse.render.batch import worker_session
+    from lighthouse.jobs.batch import worker_session
 
     _, config, frames, _ = task
     measurer = Measurer(worker_session(), frames)
@@ -74,7 +74,7 @@ def command(
     from lighthouse.benchmark.measure import Measurer
     from lighthouse.benchmark.suite import builtin_suite
     from lighthouse.benchmark.user_scenes import scene_rows
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     if out.suffix.lower() in (".csv", ".json", ".png") and not out.is_dir():
         raise SceneError(  # made as a folder, it would read as one of the files inside it
@@ -100,7 +100,7 @@ def command(
         if scenes:
             rows = scene_rows(session, measurer, list(scenes), lambda c: _bar(c, "configurations"))
         elif jobs > 1:
-            from lighthouse.render.batch import in_workers
+            from lighthouse.jobs.batch import in_workers
 
             mine = [configs[r] for r in ranks]
             shown = iter(_bar(mine, f"configurations ({jobs} processes)"))

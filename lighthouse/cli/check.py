@@ -1,6 +1,6 @@
 """``lighthouse check``: consistency checks of a scene's renders; ``--spaces`` renders it with the
 lighting in object, world, eye and screen space and reports how far they disagree (the work is
-lighthouse/render/space_check.py; this module only prints)."""
+lighthouse/jobs/space_check.py; this module only prints)."""
 
 from __future__ import annotations
 
@@ -25,8 +25,8 @@ from lighthouse.errors import RenderError, SceneError
 @pass_app
 def command(app: App, scene: Path, spaces: bool, sets: tuple[str, ...]) -> None:
     """Check SCENE's renders for consistency (--spaces)."""
-    from lighthouse.render import Session
-    from lighthouse.render.space_check import compare_spaces
+    from lighthouse.frame import Session
+    from lighthouse.jobs.space_check import compare_spaces
 
     if not spaces:
         raise SceneError("check: choose a check (--spaces)")

@@ -102,7 +102,7 @@ def command(
 
         part = parse_shard(shard)
     if files:
-        from lighthouse.render.comparison import file_sheet
+        from lighthouse.jobs.comparison import file_sheet
 
         if shard is not None:
             raise SceneError("--shard splits a scene's cells, not image files")
@@ -139,8 +139,8 @@ def _sweep(
 ):
     """(the sweep's result, the renderer's description, the overrides): the cells rendered."""
     from lighthouse.cli.render import parse_size
-    from lighthouse.render import Session
-    from lighthouse.render.sweep import sweep
+    from lighthouse.frame import Session
+    from lighthouse.jobs.sweep import sweep
 
     overrides = sets + ([f"render.size={parse_size(size)}"] if size else [])
 
@@ -159,7 +159,7 @@ def scene_part(
     app, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs, part, sheet_path
 ):
     """One part of an array job's comparison: its cells rendered, written for lighthouse merge."""
-    from lighthouse.render.sweep_parts import part_path, write_part
+    from lighthouse.jobs.sweep_parts import part_path, write_part
 
     result, info, overrides = _sweep(
         app, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs, part

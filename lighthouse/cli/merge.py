@@ -1,5 +1,5 @@
 """``lighthouse merge``: the parts of an array job's comparison (``compare --shard K/N``) joined into
-its sheet and table, as one ``compare`` would have made them (lighthouse/render/sweep_parts.py), or
+its sheet and table, as one ``compare`` would have made them (lighthouse/jobs/sweep_parts.py), or
 a bench's parts into its tables (lighthouse/benchmark/parts.py). Each part is outside input, read
 without trusting it: a bad one is one line naming the file and the field, exit 2."""
 
@@ -52,9 +52,9 @@ def command(app: App, parts: tuple[Path, ...], out: Path, fmt: str | None, as_js
         publish_bench(rows, more, meta, out)
         return
     from lighthouse.cli.compare import publish
+    from lighthouse.jobs.comparison import sweep_sheet
+    from lighthouse.jobs.sweep_parts import merge
     from lighthouse.output.targets import check_replaceable, file_target
-    from lighthouse.render.comparison import sweep_sheet
-    from lighthouse.render.sweep_parts import merge
 
     sheet_path, chosen = file_target(out, fmt).final(DEFAULT)
     json_path = sheet_path.with_suffix(".json") if as_json else None

@@ -1,6 +1,6 @@
 """``render --frames / --time / --turntable``: one scene's animation to a folder of images or one
 video, in one warm session. The options are defined here and joined to ``render`` by one
-decorator; the work is lighthouse/render/sequence.py's (imported when used: no numpy at start-up).
+decorator; the work is lighthouse/jobs/sequence.py's (imported when used: no numpy at start-up).
 Every option and the target are checked before the session starts: a refused run renders nothing."""
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ def sequence_options(command):
             ),
             click.option(
                 "--turntable",
-                type=click.IntRange(1, 100_000),  # lighthouse/render/sequence.MAX_FRAMES
+                type=click.IntRange(1, 100_000),  # lighthouse/jobs/sequence.MAX_FRAMES
                 default=None,
                 metavar="N",
                 help="Render N frames of the camera orbiting the scene's centre (constant distance and "
@@ -71,9 +71,9 @@ def run(
     options: dict,
 ) -> None:
     """One scene's --frames, --time or --turntable (``options``: the render command's keywords)."""
+    from lighthouse.frame import Session
+    from lighthouse.jobs import sequence as seq
     from lighthouse.output.targets import output_targets, sequence_target
-    from lighthouse.render import Session
-    from lighthouse.render import sequence as seq
     from lighthouse.scene.load import Frames
     from lighthouse.shards import parse_shard, select
 

@@ -49,7 +49,7 @@ class Target:
     def _framebuffer(self, samples: int):
         if samples:
             color = self._keep(self.ctx.renderbuffer(self.size, 4, samples=samples, dtype="f4"))
-        else:  # single-sample: a texture, which the 8-bit encoding pass samples (render/encode.py)
+        else:  # single-sample: a texture, which the 8-bit encoding pass samples (frame/encode.py)
             color = self.color_texture = self._texture(4, "f4")
         depth = self._keep(self.ctx.depth_renderbuffer(self.size, samples=samples))
         return self._keep(self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth))

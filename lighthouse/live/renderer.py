@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.errors import LighthouseError, internal_error, written_error
+from lighthouse.frame import Session
 from lighthouse.live.playback import Clock
-from lighthouse.render import Session
 from lighthouse.scene.load import Frames
 from lighthouse.scene.resolve import resolve
 from lighthouse.shaders import search_path

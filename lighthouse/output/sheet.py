@@ -222,7 +222,7 @@ def draw_image(sheet: Sheet, lay: Layout | None = None):
 
 def tile_8bit(image: np.ndarray, encoding: str = "srgb") -> np.ndarray:
     """A cell as the sheet shows it: (H, W, 3) uint8, transparency over the sheet's background,
-    encoded like PNG output; an already reduced cell (lighthouse/render/sweep.py) as it is."""
+    encoded like PNG output; an already reduced cell (lighthouse/jobs/sweep.py) as it is."""
     if image.dtype == np.uint8:
         return image
     return to_8bit(_flatten(image), encoding)

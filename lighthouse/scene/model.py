@@ -63,7 +63,7 @@ class _Light(_Struct, tag_field="type"):
 
 
 class Shadow(_Struct):
-    """A light's shadow map (render/shadows.py): ``shadow: true`` is this with every default."""
+    """A light's shadow map (frame/shadows.py): ``shadow: true`` is this with every default."""
 
     filter: doc(
         Literal[sf.NAMES], "none (one texel: a hard edge) or pcf (the mean of kernel x kernel comparisons)"
@@ -160,7 +160,7 @@ LIGHT_TYPES = {
     "disk": DiskLight,
 }
 AREA_LIGHTS = ("rect", "disk")
-# The views of a shadowed light's map: a point light's cube has six faces (render/shadows.py).
+# The views of a shadowed light's map: a point light's cube has six faces (frame/shadows.py).
 # Area lights cast no shadow (they have no shadow key: docs/conventions.md).
 SHADOW_VIEWS = {"point": 6, "directional": 1, "spot": 1}
 

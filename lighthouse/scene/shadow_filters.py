@@ -1,7 +1,7 @@
 """Shadow-map filters, one table: validation, the shadow pass, ``--explain`` and the docs read it.
 
 A filter decides how many depth texels a shadow lookup compares and how it averages them; the
-shadow pass (render/shadows.py) and glsl/lib/shadows.glsl take the kernel width from here (1 for
+shadow pass (frame/shadows.py) and glsl/lib/shadows.glsl take the kernel width from here (1 for
 ``none``). The defaults of ``lights[].shadow`` live here too, each with the measurement behind it
 (README "Shadows"; tests/stability/test_shadow_*.py and bench/shadows.py measure them).
 

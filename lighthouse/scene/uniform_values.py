@@ -1,7 +1,7 @@
 """The ``uniforms:`` mappings' shapes, checked on the plain data before typed conversion (msgspec's
 error for a mapping's value names no key): each name a GLSL identifier that is not a built-in,
 each value a number, true/false, a list of 2 to 4 numbers or an image path. Whether the value suits
-the uniform's GLSL type is known only from the program (lighthouse/render/user_uniforms.py)."""
+the uniform's GLSL type is known only from the program (lighthouse/frame/user_uniforms.py)."""
 
 from __future__ import annotations
 

@@ -9,7 +9,7 @@ FORWARD_STAGES = ("forward.vert", "forward.frag")
 # Screen space: the geometry pass (the surface alone) and the lighting pass (the model and lights).
 GEOMETRY_STAGES = ("forward.vert", "deferred/geometry.frag")
 LIGHTING_STAGES = ("fullscreen.vert", "deferred/lighting.frag")
-# The shadow pass (render/shadows.py): every object's depth into each view of a light's map.
+# The shadow pass (frame/shadows.py): every object's depth into each view of a light's map.
 SHADOW_STAGES = ("shadow/depth.vert", "shadow/depth.frag")
 
 

@@ -53,7 +53,7 @@ class Features:
     model_file: ModelFile | None = None  # shading.model: custom's file (assembled into the program)
     area_method: str | None = None  # the Phong family's area-light specular, where it has area lights
     area_samples: int = 0  # area_method: sampled: point lights an area light
-    shadow_views: int = 0  # views of the scene's shadow maps (lights[].shadow; render/shadow_fit.py)
+    shadow_views: int = 0  # views of the scene's shadow maps (lights[].shadow; frame/shadow_fit.py)
 
     @property
     def model_path(self) -> Path | None:

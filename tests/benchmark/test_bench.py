@@ -154,7 +154,7 @@ def test_bench_jobs_measure_the_same_errors_in_worker_processes(session):
     rows (in order) and the same errors as one process; only the times differ."""
     from lighthouse.benchmark.measure import Measurer
     from lighthouse.cli.bench import _measure_config
-    from lighthouse.render.batch import in_workers
+    from lighthouse.jobs.batch import in_workers
 
     configs = builtin_suite(quick=True)[:4]
     serial = Measurer(session, 1)

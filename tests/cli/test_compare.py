@@ -13,10 +13,10 @@ from PIL import Image, ImageDraw
 from lighthouse.cli.app import App
 from lighthouse.cli.compare import scene_sheet
 from lighthouse.exact.scene import reference_image
+from lighthouse.jobs.comparison import file_sheet
 from lighthouse.output.encode import to_8bit
 from lighthouse.output.heatmap import colormap
 from lighthouse.output.sheet import BG, FG, SIZES, draw, font, layout
-from lighthouse.render.comparison import file_sheet
 from lighthouse.scene import load_scene, resolve
 from tests.helpers import run_cli
 
@@ -424,8 +424,8 @@ def test_a_sheets_layout_does_not_depend_on_how_long_its_cells_took():
     sheet once came out 17 pixels shorter than the same comparison rendered whole)."""
     import numpy as np
 
+    from lighthouse.jobs.comparison import time_note
     from lighthouse.output.sheet import Cell, Grid, Sheet
-    from lighthouse.render.comparison import time_note
 
     def sheet(seconds: float) -> Sheet:
         cell = Cell(

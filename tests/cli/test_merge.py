@@ -1,4 +1,4 @@
-"""compare --shard K/N and lighthouse merge (lighthouse/render/sweep_parts.py, issue #13): the parts
+"""compare --shard K/N and lighthouse merge (lighthouse/jobs/sweep_parts.py, issue #13): the parts
 of an array job's comparison join into the sheet and table one compare makes; a part missing,
 given twice or of another comparison is an error naming it."""
 
@@ -12,7 +12,7 @@ import pytest
 from PIL import Image
 
 from lighthouse.errors import SceneError
-from lighthouse.render.sweep_parts import merge
+from lighthouse.jobs.sweep_parts import merge
 from tests.helpers import run_cli
 
 SPHERE = Path(__file__).parents[2] / "scenes" / "reference_sphere.yaml"

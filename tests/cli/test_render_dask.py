@@ -143,7 +143,7 @@ def test_the_options_that_cannot_be_met_are_one_line_each(cluster, tmp_path):
 def test_a_worker_killed_mid_batch_loses_nothing(tmp_path, count, allowed_failures):
     """One of two workers is killed while it renders: its scenes are rendered by the other, and
     the batch is complete, every image as a local render writes it."""
-    from lighthouse.render.cluster import RETRIED, chunk_size
+    from lighthouse.jobs.cluster import RETRIED, chunk_size
 
     assert chunk_size(count, 2) == (1 if allowed_failures is None else 2)
     scenes = []

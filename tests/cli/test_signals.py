@@ -79,7 +79,7 @@ def test_a_signal_mid_batch_leaves_only_complete_images(tmp_path, signum, jobs):
 
 def test_a_signal_during_the_sheets_cells_leaves_no_sheet(tmp_path, monkeypatch, capsys):
     """In process: the second cell sends SIGTERM to this process; the run exits 143 with nothing written."""
-    import lighthouse.render.session as session_module
+    import lighthouse.frame.session as session_module
 
     render = session_module.Session.render
     calls = []

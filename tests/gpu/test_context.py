@@ -43,7 +43,7 @@ def test_sessions_of_both_backends_take_turns_in_one_process(session):
     the EGL session failed ("cannot create texture"), EGL skipping a make-current it thought done."""
     import numpy as np
 
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
     from lighthouse.scene import resolve, scene_from_text
 
     def scene(size):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from lighthouse.render.sequence import time_shot
+from lighthouse.jobs.sequence import time_shot
 from lighthouse.scene.load import Frames
 from lighthouse.scene.source import parse_yaml
 

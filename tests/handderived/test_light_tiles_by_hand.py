@@ -1,4 +1,4 @@
-"""Screen space's light tiles (render/light_tiles.py, glsl/lib/light_tiles.glsl) on a floor lit by
+"""Screen space's light tiles (frame/light_tiles.py, glsl/lib/light_tiles.glsl) on a floor lit by
 ranged point and spot lights given in mixed order, every pixel's lighting worked out here from
 docs/conventions.md: the attenuation, the range window clamp(1 - (d/r)^4, 0, 1)^2 and the spot's
 smoothstep cone, summed over the lights.

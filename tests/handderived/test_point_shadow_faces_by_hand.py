@@ -1,5 +1,5 @@
-"""Each of the six faces of a point light's shadow cube (lighthouse/render/shadow_fit.py CUBE_FACES,
-render/shadows.py, glsl/lib/shadows.glsl shadow_cube): the light at the centre of a box of six
+"""Each of the six faces of a point light's shadow cube (lighthouse/frame/shadow_fit.py CUBE_FACES,
+frame/shadows.py, glsl/lib/shadows.glsl shadow_cube): the light at the centre of a box of six
 walls 2 away, a small sphere 1 out along each axis and off it to one side, and each wall's shadow
 worked out here: a wall point P is in shadow where the segment from the light to P passes through
 a sphere (centre c, radius r), i.e. where |c - (c . u) u| < r with u = P / |P| and 0 < c . u < |P|.

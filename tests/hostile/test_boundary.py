@@ -9,7 +9,7 @@ import json
 import pytest
 
 from lighthouse.cli import main
-from lighthouse.render.session import Session
+from lighthouse.frame.session import Session
 from tests.hostile.harness import GOOD
 
 

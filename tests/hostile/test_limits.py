@@ -101,7 +101,7 @@ def test_a_comparison_keeps_its_cells_within_the_sheet_budget(tmp_path, session)
     reference; 32 for an EXR sheet (the floats). Worked out here: 4 GiB / 6 bytes is 715 827 882
     pixels, so 10 922 cells of 256x256 fit and 10 923 do not; past it, compare refuses before any
     cell renders (a 900-cell grid of 512x512 took 6.4 GB when every cell kept its floats)."""
-    from lighthouse.render.sweep import sweep
+    from lighthouse.jobs.sweep import sweep
 
     per_cell = 256 * 256
     fit = (4 * 2**30) // (6 * per_cell)

@@ -6,7 +6,7 @@ field by field, member by member, checked in-process for speed with their time (
 a good merge) and memory (tracemalloc's peak) bounded.
 
 The mutations' oracle is written here from the part format's description, sharing nothing with the
-schema in lighthouse/render/part_meta.py and lighthouse/benchmark/parts.py that it checks.
+schema in lighthouse/jobs/part_meta.py and lighthouse/benchmark/parts.py that it checks.
 """
 
 from __future__ import annotations
@@ -28,9 +28,9 @@ import pytest
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.jobs.part_arrays import MAX_PART_BYTES, MAX_PART_DIRECTORY_BYTES
+from lighthouse.jobs.sweep_parts import merge
 from lighthouse.part_schema import MAX_PART_JSON_BYTES, MAX_PART_JSON_DEPTH, MAX_PART_TEXT
-from lighthouse.render.part_arrays import MAX_PART_BYTES, MAX_PART_DIRECTORY_BYTES
-from lighthouse.render.sweep_parts import merge
 from tests.helpers import run_cli
 from tests.hostile.documents import REMOVED, set_in
 from tests.hostile.harness import ROOT, TIME_FACTOR, lighthouse

@@ -136,8 +136,8 @@ def one_line_naming(exc: SceneError, path: Path) -> None:
 
 def drawn_without_error(result, floats: bool) -> None:
     """The merged comparison as compare would publish it: the sheet drawn and its table written."""
+    from lighthouse.jobs.comparison import sweep_sheet
     from lighthouse.output.sheet import draw_image, float_grid, layout
-    from lighthouse.render.comparison import sweep_sheet
 
     event("merged")
     sweep, info, scene, reference = result
@@ -153,7 +153,7 @@ def drawn_without_error(result, floats: bool) -> None:
 @settings(BUDGET, max_examples=150)
 @given(data=st.data())
 def test_random_structure_in_a_compare_parts_document(compare_parts, data):
-    from lighthouse.render.sweep_parts import merge
+    from lighthouse.jobs.sweep_parts import merge
 
     folder, meta, arrays = compare_parts
     names = _keys(meta) | {f.name for f in fields(ErrorStats)} | {f.name for f in fields(LeftOut)}
@@ -188,7 +188,7 @@ def members(draw, arrays: dict) -> dict:
 @given(data=st.data())
 @pytest.mark.parametrize("kind", ["sheet", "floats"])
 def test_random_arrays_in_a_compare_part(made, kind, data):  # noqa: F811 - the fixture imported above
-    from lighthouse.render.sweep_parts import merge
+    from lighthouse.jobs.sweep_parts import merge
 
     meta, arrays = load(made / f"{kind}.part-1-of-2.npz")
     target = made / f"fuzz-{kind}.part-1-of-2.npz"

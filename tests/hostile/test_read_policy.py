@@ -126,7 +126,7 @@ def _write_scene(scene_dir: Path, body: str) -> Path:
 
 @pytest.fixture(scope="module")
 def session():
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     with Session() as s:
         yield s

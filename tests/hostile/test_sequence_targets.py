@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from lighthouse.render.sequence import MAX_FRAME_NUMBER
+from lighthouse.jobs.sequence import MAX_FRAME_NUMBER
 from tests.helpers import run_cli
 from tests.render.sequences import STILL
 
@@ -42,7 +42,7 @@ def here(tmp_path, monkeypatch) -> Path:
 def refused(capsys, here: Path, monkeypatch, *args: str) -> str:
     """Run ``render anim.yaml ARGS``: refused with one line, the tree as it was, and no frame drawn
     (counted: a check met after the first frame has drawn one). Returns the line."""
-    from lighthouse.render.session import Session
+    from lighthouse.frame.session import Session
 
     drawn = []
     real_draw = Session.draw

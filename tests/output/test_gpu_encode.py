@@ -1,4 +1,4 @@
-"""8-bit output encoded on the GPU (lighthouse/render/encode.py, issue #12): the bytes equal the CPU
+"""8-bit output encoded on the GPU (lighthouse/frame/encode.py, issue #12): the bytes equal the CPU
 encoding (lighthouse/output/encode.py) within one step, on both backends, for every kind of frame
 (single-sample, multisampled, a post-process outline, screen space, transparent background, linear
 encoding, values past 1 and in the darks); the same bytes on every render; a non-finite pixel
@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from lighthouse.frame import Session
 from lighthouse.output.encode import to_8bit
-from lighthouse.render import Session
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import run_cli
 

@@ -81,7 +81,7 @@ render: {{size: [64, 64], background: [0, 0, 0, 0]}}
 
 
 def test_explain_names_the_model_its_file_and_uniforms():
-    from lighthouse.render.explain import explain
+    from lighthouse.frame.explain import explain
     from lighthouse.scene import load_scene
 
     root = Path(__file__).parents[2]

@@ -1,4 +1,4 @@
-"""Screen space's per-tile light lists (lighthouse/render/light_tiles.py): a light's rectangle by
+"""Screen space's per-tile light lists (lighthouse/frame/light_tiles.py): a light's rectangle by
 hand, the lists conservative (every light that reaches a surface point is listed for its pixel's
 tile), short (the cost follows the lights that reach a pixel), and the lights with no range listed
 once for every pixel."""
@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from lighthouse import maths
-from lighthouse.render.light_tiles import TILE_SIZE, light_rects, tile_lists
+from lighthouse.frame.light_tiles import TILE_SIZE, light_rects, tile_lists
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH
 
 
@@ -96,7 +96,7 @@ def test_the_lists_follow_the_lights_that_reach_a_tile():
     over the spiral's disc of radius 4.5, each reaching pi 0.6^2 around it), and a tile lists the
     lights whose box it meets, looser than that (measured: 45 on average, at most 102), not 1024."""
     from lighthouse.benchmark.extras import light_scene
-    from lighthouse.render.light_tiles import listed_lights
+    from lighthouse.frame.light_tiles import listed_lights
     from lighthouse.scene import resolve, scene_from_text
 
     scene = resolve(scene_from_text(light_scene(1024)))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from lighthouse.exact.scene import reference_image
-from lighthouse.render.explain import explain
+from lighthouse.frame.explain import explain
 from lighthouse.scene import load_scene, resolve
 from tests.handderived.hand import srgb_decode
 from tests.helpers import STEP, assert_close, covered

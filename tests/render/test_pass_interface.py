@@ -1,4 +1,4 @@
-"""The frame's passes share one interface (lighthouse/render/passes.py): each is built from the
+"""The frame's passes share one interface (lighthouse/frame/passes.py): each is built from the
 frame's one PassResources, the frame's list comes from the pass table alone, and what a pass makes
 for a later one is published in the draw's outputs. A pass added to the table alone runs, in its
 place, and sees what the passes before it published."""
@@ -9,8 +9,8 @@ from typing import ClassVar
 
 import pytest
 
-from lighthouse.render import passes
-from lighthouse.render.passes import IMAGE, SHADOW_ATLAS, Pass, PassResources
+from lighthouse.frame import passes
+from lighthouse.frame.passes import IMAGE, SHADOW_ATLAS, Pass, PassResources
 from lighthouse.scene import resolve, scene_from_text
 
 SCENE = """
@@ -58,7 +58,7 @@ class Recorder:
 def test_a_pass_added_to_the_table_runs_and_reads_what_the_passes_before_it_published(
     monkeypatch, shadow, published
 ):
-    from lighthouse.render import Session, frame
+    from lighthouse.frame import Session, frame
 
     table = passes.pass_types()
     extended = lambda: (table[0], Recorder, *table[1:])  # noqa: E731 - the table, one entry more

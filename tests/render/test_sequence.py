@@ -86,9 +86,9 @@ def test_time_renders_the_frame_at_those_seconds(tmp_path):
 
 
 def test_the_frames_share_the_programs_compiled_for_the_first(tmp_path):
+    from lighthouse.frame import Session
+    from lighthouse.jobs.sequence import Reporter, frame_shots, render_images
     from lighthouse.output.targets import output_targets
-    from lighthouse.render import Session
-    from lighthouse.render.sequence import Reporter, frame_shots, render_images
     from lighthouse.scene.load import Frames
 
     scene = write(tmp_path, "  - {key: 'lights[0].color', keys: [[0, [1, 1, 1]], [2, [1, 0, 0]]]}\n")
@@ -120,7 +120,7 @@ class _no_bar:
 
 
 def test_a_turntable_orbits_the_centre_at_constant_distance_and_height(tmp_path, capsys):
-    from lighthouse.render.sequence import turntable_shots
+    from lighthouse.jobs.sequence import turntable_shots
     from lighthouse.scene.load import Frames
     from lighthouse.scene.resolve import Resources
 

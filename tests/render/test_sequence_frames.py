@@ -24,8 +24,8 @@ animate:
 
 def test_compare_vary_time_lays_out_the_frames_each_against_its_own_reference(tmp_path, session):
     from lighthouse.exact.scene import reference_image
+    from lighthouse.jobs.sweep import sweep
     from lighthouse.metrics import error_stats
-    from lighthouse.render.sweep import sweep
     from lighthouse.scene.load import Frames
 
     scene = tmp_path / "ball.yaml"

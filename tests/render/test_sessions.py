@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.render import Session
+from lighthouse.frame import Session
 from lighthouse.scene import resolve, scene_from_text
 
 SCENE = "objects: [{mesh: sphere, detail: 16}]\nrender: {size: [64, 64], background: [0, 0, 0, 0]}"

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from lighthouse.exact.scene import reference_image
-from lighthouse.render.passes import passes_for
+from lighthouse.frame.passes import passes_for
 from lighthouse.scene import resolve, scene_from_text
 from lighthouse.shaders import program_features
 from tests.helpers import STEP, assert_close, covered
@@ -124,7 +124,7 @@ def test_a_custom_model_is_shadowed_as_its_formula(session):
 
 
 def test_explain_and_shaders_show_the_shadow_pass():
-    from lighthouse.render.explain import explain
+    from lighthouse.frame.explain import explain
     from lighthouse.shaders import SHADOW_STAGES, scene_programs
 
     scene = resolve(
@@ -176,7 +176,7 @@ def test_a_directional_map_is_fitted_to_what_the_view_holds(session):
     """An object out of view (a large plate far to the side) does not spread the map's texels, and
     a caster out of view (a plate between the light and the floor, above the frame) still casts
     into it: the receivers in view, and every caster over them."""
-    from lighthouse.render.shadow_fit import shadow_layout
+    from lighthouse.frame.shadow_fit import shadow_layout
 
     base = scene_text(size=192)
     far_side = base.replace(

@@ -1,10 +1,10 @@
-"""check --spaces as a library call (lighthouse/render/space_check.py): the command only prints."""
+"""check --spaces as a library call (lighthouse/jobs/space_check.py): the command only prints."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from lighthouse.render.space_check import compare_spaces
+from lighthouse.jobs.space_check import compare_spaces
 
 ROOT = Path(__file__).parents[2]
 

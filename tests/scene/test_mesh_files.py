@@ -187,7 +187,7 @@ def test_nodes_carry_the_mesh_as_written_and_explain_reads_it_from_them(tmp_path
     every node (each part of a file too): explain and the reference read them there."""
     from dataclasses import replace
 
-    from lighthouse.render.explain import explain
+    from lighthouse.frame.explain import explain
 
     (tmp_path / "meshes").mkdir()
     car(tmp_path / "meshes")

@@ -17,7 +17,7 @@ import yaml
 
 from lighthouse.errors import SceneError
 from lighthouse.exact.scene import reference_image
-from lighthouse.render.explain import explain
+from lighthouse.frame.explain import explain
 from lighthouse.scene import model, resolve, scene_from_text
 from lighthouse.scene.shading_models import KEYS, TABLE, readers
 from lighthouse.shaders import program_features

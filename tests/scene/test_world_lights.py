@@ -39,7 +39,7 @@ def test_each_type_has_exactly_its_own_fields():
         "disk": {"radiance", "position", "direction", "up", "radius"},
     }
     # The scene's keys of the type, colour and intensity made one radiance, the parent applied; the
-    # shadow settings stay the scene light's (render/shadow_fit.py reads them there).
+    # shadow settings stay the scene light's (frame/shadow_fit.py reads them there).
     for t, cls in model.LIGHT_TYPES.items():
         keys = set(cls.__struct_fields__) - {"color", "intensity", "parent", "shadow"}
         assert names[t] == keys | {"radiance"}, t

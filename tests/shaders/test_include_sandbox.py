@@ -159,7 +159,7 @@ def test_the_shaders_folder_must_exist_and_be_a_folder(tmp_path, session, shader
 
 
 def test_the_shaders_folder_may_be_the_root_only_where_allowed_and_is_refused_then(tmp_path):
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     with (
         Session(allow_read=(Path("/"),)) as allowed,

@@ -1,7 +1,7 @@
 """Uniforms are a checked handshake between Python and GLSL, over every built-in program variant:
 each uniform a compiled program keeps is supplied by its pass (else it would silently stay 0), and
 each supplied name the program lacks is one the pass's optional set allows, with its reason
-(lighthouse/render/uniforms.py). The names come from the passes themselves (forward.supplied_uniforms,
+(lighthouse/frame/uniforms.py). The names come from the passes themselves (forward.supplied_uniforms,
 outlines.outline_uniforms, what PostPass recorded), so the test follows whatever they supply."""
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ from pathlib import Path
 import pytest
 
 from lighthouse.errors import ShaderError
-from lighthouse.render import forward
-from lighthouse.render.outlines import HULL_STAGES, WIRE_STAGES, outline_uniforms
-from lighthouse.render.uniforms import (
+from lighthouse.frame import forward
+from lighthouse.frame.outlines import HULL_STAGES, WIRE_STAGES, outline_uniforms
+from lighthouse.frame.uniforms import (
     FORWARD_OPTIONAL,
     GEOMETRY_OPTIONAL,
     LIGHTING_OPTIONAL,

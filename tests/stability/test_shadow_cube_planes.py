@@ -16,7 +16,7 @@ and the acne of the floor is the same at both (radial depth does not depend on n
 
 from __future__ import annotations
 
-from lighthouse.render import shadow_fit
+from lighthouse.frame import shadow_fit
 from tests.shadow_helpers import measure, scene_text
 
 CLOSE = "{type: point, position: [0, 2.6, 0], shadow: true}"

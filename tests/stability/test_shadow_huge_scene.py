@@ -1,7 +1,7 @@
 """A directional map over a huge scene: its texels cover so much world the shadow dissolves.
 
 The orthographic map is fitted to the receivers in view, cut to the view volume's box across the
-light, and to the casters over them (render/shadow_fit.py). A floor of half-width 500 seen out to
+light, and to the casters over them (frame/shadow_fit.py). A floor of half-width 500 seen out to
 the far plane still puts hundreds of units in one map: 2048 texels over ~1000 units along its
 diagonal, 0.48 world units a texel, half the sphere's radius. Measured on llvmpipe (384x384; the
 whole-scene fit before it in brackets):
@@ -19,8 +19,8 @@ for each range of depth in view) are the real cure, not built yet.
 
 from __future__ import annotations
 
-from lighthouse.render.explain import explain
-from lighthouse.render.shadow_fit import shadow_layout
+from lighthouse.frame.explain import explain
+from lighthouse.frame.shadow_fit import shadow_layout
 from tests.shadow_helpers import measure, scene_text, shadow_setting
 
 

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from lighthouse.frame.frame import Frame, FrameResult
 from lighthouse.gpu.context import GpuContext, create_context
-from lighthouse.render.frame import Frame, FrameResult
 from lighthouse.scene import ResolvedScene, load_scene, resolve
 from lighthouse.scene.resolve import Resources
 

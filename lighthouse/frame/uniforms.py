@@ -25,7 +25,7 @@ BUILTINS: dict[str, str] = {
     for name in ("u_time", "u_frame", "u_resolution", "u_camera_position")
 }
 
-# The forward pass (render/forward.py), by name.
+# The forward pass (frame/forward.py), by name.
 FORWARD_OPTIONAL: dict[str, str] = {
     "u_to_space": "object-space lighting needs no model-to-space matrix (it is the identity)",
     "u_normal_to_space": "object-space lighting needs no normal matrix",
@@ -52,7 +52,7 @@ FORWARD_OPTIONAL: dict[str, str] = {
     **BUILTINS,
 }
 
-# Screen space's geometry pass (render/deferred.py): the forward vertex stage's transforms and the
+# Screen space's geometry pass (frame/deferred.py): the forward vertex stage's transforms and the
 # surface colour.
 GEOMETRY_OPTIONAL: dict[str, str] = {
     "u_to_space": "the eye position: the depth-buffer layouts store none (the depth buffer has it)",
@@ -89,7 +89,7 @@ LIGHTING_OPTIONAL: dict[str, str] = {
     **BUILTINS,
 }
 
-# Hull and wireframe outlines (render/outlines.py): the two vertex stages share one set of values.
+# Hull and wireframe outlines (frame/outlines.py): the two vertex stages share one set of values.
 OUTLINE_OPTIONAL: dict[str, str] = {
     "u_model": "the hull's world-units width (HULL_UNITS_WORLD) alone moves vertices in world space",
     "u_normal_matrix": "the hull's world-units width alone pushes along world normals",
@@ -100,7 +100,7 @@ OUTLINE_OPTIONAL: dict[str, str] = {
     "u_viewport": "pixels to clip space: the pixel-width hull alone",
 }
 
-# Post-processing outlines (render/post.py).
+# Post-processing outlines (frame/post.py).
 POST_OPTIONAL: dict[str, str] = {
     "u_color": "canny's source image: only the color and luminance sources read the colour",
     "u_gbuffer": "canny's source image: only the depth and normal sources read the geometry buffer",
@@ -132,7 +132,7 @@ def bind(
     if wrong:
         raise ShaderError(
             f"{what}: the program declares no uniform {', '.join(wrong)} that the renderer supplies "
-            "(renamed in the GLSL? lighthouse/render/uniforms.py lists those that may be missing)"
+            "(renamed in the GLSL? lighthouse/frame/uniforms.py lists those that may be missing)"
         )
     return [(program[name], value) for name, value in values.items() if name in program]
 

@@ -10,7 +10,7 @@ difference map is taken against its baseline's float image in the same process.
 
 A part read back comes from other machines: outside input (issue #22). ``merge`` reads each in
 three steps, so that nothing is allocated for what a part merely claims: the file, its zip and its
-JSON checked against their schema with every array's header (lighthouse/render/part_arrays.py,
+JSON checked against their schema with every array's header (lighthouse/jobs/part_arrays.py,
 part_meta.py); then the parts together (one comparison, every shard once, every cell once, the sheet
 within its budget); only then the arrays' data, each refused if not finite.
 """
@@ -26,9 +26,9 @@ import numpy as np
 
 from lighthouse import __version__, limits
 from lighthouse.errors import SceneError
+from lighthouse.jobs.part_arrays import Archive, Header
+from lighthouse.jobs.part_meta import KIND, Meta, check_meta
 from lighthouse.part_schema import MAX_PART_JSON_BYTES, Where, each_part_once, read_json, same
-from lighthouse.render.part_arrays import Archive, Header
-from lighthouse.render.part_meta import KIND, Meta, check_meta
 
 ARRAY = re.compile(r"(image|diff|reference)_(0|[1-9][0-9]{0,9})")  # of cell N, as write_part names them
 
@@ -220,8 +220,8 @@ def merge(paths: list[Path], floats: bool | None = None):
     """(Sweep, info, scene path, reference) of the N parts in ``paths``: every part of one
     comparison exactly once, every cell exactly once; else an error naming the part and the field
     that is wrong. ``floats``: the sheet is EXR, which needs the parts' float images."""
+    from lighthouse.jobs.sweep import CellResult, Sweep
     from lighthouse.metrics import ErrorStats
-    from lighthouse.render.sweep import CellResult, Sweep
     from lighthouse.scene.vary import LeftOut, cell_overrides
 
     parts = [_open(Path(p)) for p in paths]

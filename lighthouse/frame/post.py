@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from lighthouse import maths
-from lighthouse.render.uniforms import POST_OPTIONAL, bind, overridden
+from lighthouse.frame.uniforms import POST_OPTIONAL, bind, overridden
 from lighthouse.scene.model import CannyOutline, SobelOutline
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders.features import frame_gbuffer
@@ -122,7 +122,7 @@ class PostPass:
     def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
         """Edges of ``target`` (colour and geometry buffer) composited: the framebuffer the frame
         reads (outputs' IMAGE)."""
-        from lighthouse.render.passes import IMAGE
+        from lighthouse.frame.passes import IMAGE
 
         o: SobelOutline | CannyOutline = scene.post_outline
         size = tuple(scene.render.size)

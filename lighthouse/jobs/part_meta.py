@@ -1,7 +1,7 @@
 """The JSON document of a compare part (``meta`` in its .npz) checked against its own schema (issue
 #22): the comparison it belongs to (its --vary options parsed again, under the scene's bounds) and
 each cell's index, settings, failure, time and figures, every key known and typed. The shapes of the
-cells' arrays follow from it (lighthouse/render/sweep_parts.py)."""
+cells' arrays follow from it (lighthouse/jobs/sweep_parts.py)."""
 
 from __future__ import annotations
 
@@ -164,7 +164,7 @@ def check_meta(doc: object, where: Where) -> Meta:
     doc = TOP(doc, where)
     varies = _varies(doc["varies"], where.at("varies"))
     if doc["baseline"] is not None:
-        from lighthouse.render.sweep import parse_baseline
+        from lighthouse.jobs.sweep import parse_baseline
 
         try:
             parse_baseline(doc["baseline"], varies)

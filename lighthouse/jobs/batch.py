@@ -42,7 +42,7 @@ def prepare(
 
 
 def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, skip_existing: bool = False):
-    """``prepare`` of a scene already resolved (a frame of an animation: lighthouse/render/sequence.py)."""
+    """``prepare`` of a scene already resolved (a frame of an animation: lighthouse/jobs/sequence.py)."""
     from lighthouse.output.fingerprint import KEY, scene_hash, written_hash
     from lighthouse.output.images import not_finite
     from lighthouse.output.scene_image import png_request, write_scene_output
@@ -50,7 +50,7 @@ def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, s
     warnings = list(scene.warnings)
     explained = []
     if explain:
-        from lighthouse.render.explain import explain as explain_lines
+        from lighthouse.frame.explain import explain as explain_lines
 
         explained = explain_lines(scene)
     path, chosen = target.final(scene.render.format)
@@ -101,7 +101,7 @@ def _start_worker(backend, search, allow=()) -> None:
     global _session
     import atexit
 
-    from lighthouse.render import Session
+    from lighthouse.frame import Session
 
     _session = Session(backend, search, allow)
     atexit.register(_session.close)
@@ -113,7 +113,7 @@ def _work(task) -> Outcome:
 
 def work(session, task) -> Outcome:
     """One scene rendered and written by ``session``, its result (or its failure) as an Outcome:
-    what a worker process (here) or a Dask worker (render/cluster.py) sends back."""
+    what a worker process (here) or a Dask worker (jobs/cluster.py) sends back."""
     index, scene_path, target, overrides, explain, strict, skip_existing, traceback = task
     out = Outcome(index)
     try:

@@ -26,7 +26,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from lighthouse.errors import RenderError, SceneError
-from lighthouse.render.batch import Outcome, work
+from lighthouse.jobs.batch import Outcome, work
 from lighthouse.scene.access import env_roots
 
 try:
@@ -88,7 +88,7 @@ class SessionPlugin(WorkerPlugin):
         self.thread.submit(self._start)  # the context made before the first scene arrives
 
     def _start(self) -> None:
-        from lighthouse.render import Session
+        from lighthouse.frame import Session
 
         if self.session is None:
             self.session = Session(self.backend, self.search)

@@ -23,7 +23,7 @@ from lighthouse.scene.load import Frames, SceneFile
 from lighthouse.scene.resolve import resolve
 
 MAX_FRAMES = 100_000  # a run's frames at most (--turntable's bound too): each is a pending job
-MAX_FRAME_NUMBER = 2**31 - 1  # the shaders' u_frame is an int32 (lighthouse/render/forward.py)
+MAX_FRAME_NUMBER = 2**31 - 1  # the shaders' u_frame is an int32 (lighthouse/frame/forward.py)
 _DIGITS = 12  # digits of a number in --frames: past MAX_FRAME_NUMBER's 10, short of int()'s 4300
 
 
@@ -157,8 +157,8 @@ def render_images(
     """Each shot to its image target (lighthouse.output.targets.Target), written in the background
     while the next renders (lighthouse/output/writer.py), in order; ``explain`` for the first;
     ``skip_existing``: a frame whose file holds its hash is kept (a sequence resumed)."""
+    from lighthouse.jobs.batch import as_error, prepare_scene
     from lighthouse.output.writer import ImageWriter
-    from lighthouse.render.batch import as_error, prepare_scene
 
     writer = ImageWriter()
 

@@ -8,9 +8,9 @@ from pathlib import Path
 
 from lighthouse import __version__
 from lighthouse.errors import SceneError
+from lighthouse.jobs.sweep import Sweep
 from lighthouse.output.heatmap import nice_scale
 from lighthouse.output.sheet import Cell, Grid, Sheet
-from lighthouse.render.sweep import Sweep
 from lighthouse.scene.vary import cell_overrides
 
 

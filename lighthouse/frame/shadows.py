@@ -1,7 +1,7 @@
 """The shadow pass: each shadowed light's depth map, drawn before the lighting passes.
 
 One depth texture (the atlas) holds every view of the scene's shadow maps in a tile of its own
-(render/shadow_fit.py fits and places them): a directional or spot light one view, a point light
+(frame/shadow_fit.py fits and places them): a directional or spot light one view, a point light
 its six cube faces. Every object is drawn into every view (both faces: an open mesh casts from
 either side) with shadow/depth.vert + shadow/depth.frag. The forward pass and screen space's
 lighting pass bind the atlas (SHADOW_UNIT) and read it in glsl/lib/shadows.glsl with the views'
@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from lighthouse import limits, maths
-from lighthouse.render.plans import Plans
-from lighthouse.render.shadow_fit import ShadowLayout, shadow_layout
+from lighthouse.frame.plans import Plans
+from lighthouse.frame.shadow_fit import ShadowLayout, shadow_layout
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import SHADOW_STAGES
 from lighthouse.shaders.features import shadow_defines
@@ -110,7 +110,7 @@ class ShadowPass:
         return [ShadowPlan(layout, fbo, atlas, draws)]
 
     def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
-        from lighthouse.render.passes import SHADOW_ATLAS
+        from lighthouse.frame.passes import SHADOW_ATLAS
 
         ctx = self.ctx
         plan = self.plan(scene)[0]

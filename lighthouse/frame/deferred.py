@@ -6,7 +6,7 @@ layout is render.gbuffer, scene/gbuffer_layouts.py). lighting: for each object, 
 triangle scissored to the object's rectangle on screen, lighting the pixels holding its index with
 its own program and material (deferred/lighting.frag: the forward pass's model chunks and light
 loop, the position rebuilt from the depth), the point and spot lights culled per tile
-(render/light_tiles.py). Both write into the frame's target, whose depth the passes after them
+(frame/light_tiles.py). Both write into the frame's target, whose depth the passes after them
 (forward objects in other spaces, outlines) test against.
 """
 
@@ -18,8 +18,8 @@ import numpy as np
 
 from lighthouse import maths
 from lighthouse.errors import RenderError
-from lighthouse.render import user_uniforms
-from lighthouse.render.forward import (
+from lighthouse.frame import user_uniforms
+from lighthouse.frame.forward import (
     ALBEDO_UNIT,
     RAMP_UNIT,
     Draw,
@@ -30,11 +30,11 @@ from lighthouse.render.forward import (
     surface_values,
     transform_values,
 )
-from lighthouse.render.light_tiles import TILE_SIZE, listed_lights, tile_lists
-from lighthouse.render.passes import SHADOW_ATLAS
-from lighthouse.render.plans import Plans
-from lighthouse.render.shadows import SHADOW_UNIT, shadow_values
-from lighthouse.render.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind, overridden
+from lighthouse.frame.light_tiles import TILE_SIZE, listed_lights, tile_lists
+from lighthouse.frame.passes import SHADOW_ATLAS
+from lighthouse.frame.plans import Plans
+from lighthouse.frame.shadows import SHADOW_UNIT, shadow_values
+from lighthouse.frame.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind, overridden
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders import GEOMETRY_STAGES, LIGHTING_STAGES
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH, frame_gbuffer, program_features

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from lighthouse import maths
-from lighthouse.render.plans import Plans
-from lighthouse.render.uniforms import OUTLINE_OPTIONAL, bind, overridden
+from lighthouse.frame.plans import Plans
+from lighthouse.frame.uniforms import OUTLINE_OPTIONAL, bind, overridden
 from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders.features import outline_features

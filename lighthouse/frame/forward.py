@@ -11,14 +11,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from lighthouse import maths
+from lighthouse.frame import user_uniforms
+from lighthouse.frame.passes import SHADOW_ATLAS
+from lighthouse.frame.plans import Plans
+from lighthouse.frame.shadow_fit import shadow_layout
+from lighthouse.frame.shadows import SHADOW_UNIT, shadow_values
+from lighthouse.frame.space import lighting_space
+from lighthouse.frame.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.gpu.lights import light_texture, pack_lights
-from lighthouse.render import user_uniforms
-from lighthouse.render.passes import SHADOW_ATLAS
-from lighthouse.render.plans import Plans
-from lighthouse.render.shadow_fit import shadow_layout
-from lighthouse.render.shadows import SHADOW_UNIT, shadow_values
-from lighthouse.render.space import lighting_space
-from lighthouse.render.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import FORWARD_STAGES, program_features
@@ -138,7 +138,7 @@ class ForwardPass:
         out = []
         for node in scene.nodes:
             if node.shading.space == "screen":
-                continue  # the screen-space passes light it (render/deferred.py)
+                continue  # the screen-space passes light it (frame/deferred.py)
             f = program_features(scene, node)
             out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines(), f.model_path)))
         return out

@@ -100,8 +100,8 @@ def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: b
 
 
 def _cell_work(task) -> CellResult:
-    """A cell in a worker process (lighthouse/render/batch.in_workers): loaded, resolved, rendered."""
-    from lighthouse.render.batch import worker_session
+    """A cell in a worker process (lighthouse/jobs/batch.in_workers): loaded, resolved, rendered."""
+    from lighthouse.jobs.batch import worker_session
 
     _, path, cell_sets, cell, reference, traceback = task
     session = worker_session()
@@ -254,7 +254,7 @@ def sweep(
             cell.left_out, cell.warnings = kept.left_out, kept.warnings
             finish(index, cell)
 
-        from lighthouse.render.batch import in_workers
+        from lighthouse.jobs.batch import in_workers
 
         in_workers(jobs, _cell_work, tasks, session.backend, session.search, emit, traceback)
         for _ in shown:  # the progress bar to its end
@@ -263,6 +263,6 @@ def sweep(
         for index, scene in shown:
             finish(index, _render_cell(session, scene, result.cells[index], reference, traceback))
     result.seconds = time.perf_counter() - start
-    if shard is not None:  # a part of an array job: its cells alone (render/sweep_parts.py)
+    if shard is not None:  # a part of an array job: its cells alone (jobs/sweep_parts.py)
         result.cells = {i: c for i, c in result.cells.items() if i in mine}
     return result

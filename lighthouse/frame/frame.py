@@ -1,6 +1,6 @@
 """A frame: the passes a scene needs, run in order into one float target, read back as an image.
 
-Every pass has one interface (render/passes.py's Pass) and is built from one PassResources, the
+Every pass has one interface (frame/passes.py's Pass) and is built from one PassResources, the
 list from the pass table alone; what a pass makes for another is published in the draw's outputs.
 ``Frame.passes_for(scene)`` is the list render and ``--explain`` both use; the 8-bit encoding is a
 readback of the frame's result, on the caller's request. A
@@ -15,14 +15,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lighthouse.frame.encode import EncodePass
+from lighthouse.frame.passes import IMAGE, PassResources, pass_label, pass_types
+from lighthouse.frame.plans import Plans
 from lighthouse.gpu import lights
 from lighthouse.gpu.meshes import MeshBuffers
 from lighthouse.gpu.programs import ProgramCache
 from lighthouse.gpu.targets import TargetPool
 from lighthouse.gpu.textures import TextureCache
-from lighthouse.render.encode import EncodePass
-from lighthouse.render.passes import IMAGE, PassResources, pass_label, pass_types
-from lighthouse.render.plans import Plans
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders.features import frame_gbuffer
 
@@ -106,9 +106,9 @@ class Frame:
         self.programs.search = search_path(scene.glsl_dir)
 
     def check_uniforms(self, scene: ResolvedScene) -> None:
-        """The scene's uniforms: against the user GLSL of its programs (render/user_uniforms.py),
+        """The scene's uniforms: against the user GLSL of its programs (frame/user_uniforms.py),
         once per scene: from the programs' source text, before anything is compiled."""
-        from lighthouse.render import user_uniforms
+        from lighthouse.frame import user_uniforms
         from lighthouse.shaders import assemble, scene_programs
 
         def build(scene: ResolvedScene) -> list:
@@ -149,7 +149,7 @@ class Frame:
         """Render ``scene``; ``coverage``: with each pixel's coverage (alpha before the background's
         is composited under it); ``timing``: the passes timed (a sync per frame, for the bench);
         ``encode`` = (encoding, alpha): the 8-bit pixels a PNG holds, encoded on the GPU
-        (render/encode.py), in place of the float image."""
+        (frame/encode.py), in place of the float image."""
         if encode is not None and coverage:
             raise ValueError("coverage needs the float image: ask for it or for the 8-bit encoding")
         self.check_limits(scene)
@@ -298,6 +298,6 @@ class Frame:
 
 def _images(scene: ResolvedScene) -> list:
     """The images ``scene`` samples: albedo maps and its uniforms' sampler2D images."""
-    from lighthouse.render.user_uniforms import images
+    from lighthouse.frame.user_uniforms import images
 
     return [n.albedo for n in scene.nodes if n.albedo is not None] + images(scene)

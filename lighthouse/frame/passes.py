@@ -1,6 +1,6 @@
 """The frame's passes, one list and one interface: their order, and which a scene needs.
 
-Render (render/frame.py) and ``--explain`` (render/explain.py) both read this list, so what is
+Render (frame/frame.py) and ``--explain`` (frame/explain.py) both read this list, so what is
 explained is what runs. Every pass is built from the frame's one ``PassResources`` and has the
 ``Pass`` interface below; what one pass makes for a later one (the shadow atlas the lighting reads,
 the post-process's image that the frame reads instead of its target) is published in the draw's
@@ -54,11 +54,11 @@ class Pass(Protocol):
 
 
 def pass_types() -> tuple:
-    from lighthouse.render.deferred import GeometryPass, LightingPass
-    from lighthouse.render.forward import ForwardPass
-    from lighthouse.render.outlines import OutlinePass
-    from lighthouse.render.post import PostPass
-    from lighthouse.render.shadows import ShadowPass
+    from lighthouse.frame.deferred import GeometryPass, LightingPass
+    from lighthouse.frame.forward import ForwardPass
+    from lighthouse.frame.outlines import OutlinePass
+    from lighthouse.frame.post import PostPass
+    from lighthouse.frame.shadows import ShadowPass
 
     # The shadow maps before anything is lit (the lighting passes read them); screen space next,
     # so that objects lit in other spaces and the outlines test against its depth; the

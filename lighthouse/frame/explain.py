@@ -4,8 +4,8 @@ its defines, the passes, and what was left out."""
 
 from __future__ import annotations
 
-from lighthouse.render.light_tiles import TILE_SIZE
-from lighthouse.render.passes import all_pass_names, passes_for
+from lighthouse.frame.light_tiles import TILE_SIZE
+from lighthouse.frame.passes import all_pass_names, passes_for
 from lighthouse.scene import model
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
@@ -39,7 +39,7 @@ def _unused_file_features(scene: ResolvedScene) -> list[str]:
 
 def shadow_lines(scene: ResolvedScene) -> list[str]:
     """Each shadowed light's map: its views, texels, filter and what a texel is in the scene."""
-    from lighthouse.render.shadow_fit import shadow_casters, shadow_layout
+    from lighthouse.frame.shadow_fit import shadow_casters, shadow_layout
 
     layout = shadow_layout(scene)
     if layout is None:
