@@ -1,7 +1,7 @@
 """``make bench``: the area-light specular methods, error against cost, and where each fails.
 
 Measures on this machine (the figures go to the README's "Area lights" section): for each case of
-lighthouse/benchmark/area_lights.py (a rect light near a floor; a large light close to it; high
+bench/scenes/area_lights.py (a rect light near a floor; a large light close to it; high
 shininess; a grazing view) each method's RMSE in 8-bit steps against the brute-force specular
 (a 192 x 192 grid of cells over the light, at 64x64 pixels), and each method's frame time at
 512x512 on the near case. Writes bench/results/area_lights.json and docs/images/chart_area.png.
@@ -63,7 +63,7 @@ def main() -> int:
         chart(json.loads((ROOT / "bench" / "results" / "area_lights.json").read_text()), CHART)
         return 0
     sys.path.insert(0, str(ROOT))
-    from lighthouse.benchmark import area_lights as al
+    from bench.scenes import area_lights as al
     from lighthouse.frame import Session
 
     session = Session()

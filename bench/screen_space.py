@@ -71,7 +71,7 @@ def chart_layouts(result: dict, path: Path) -> None:
 
 
 def main() -> int:
-    from lighthouse.benchmark import screen_space
+    from bench.scenes import screen_space
     from lighthouse.frame import Session
 
     quick = "--quick" in sys.argv

@@ -1,6 +1,6 @@
 """``make bench``: shadow maps' cost and accuracy, and where they fail (README "Shadows").
 
-Measures on this machine, a sphere over a floor at 512x512 (lighthouse/benchmark/shadows.py):
+Measures on this machine, a sphere over a floor at 512x512 (bench/scenes/shadows.py):
   cost       the synced frame time of each method (none, pcf 3, pcf 5) at map resolutions 512 to
              4096, for a directional, a spot and a point light, as ratios to the unshadowed frame;
   accuracy   the shadow's IoU against the exact one and its edge error in pixels, by resolution;
@@ -76,7 +76,7 @@ def chart(result: dict, path: Path) -> None:
 
 
 def main() -> int:
-    from lighthouse.benchmark import shadows as sh
+    from bench.scenes import shadows as sh
     from lighthouse.frame import Session
 
     quick = "--quick" in sys.argv

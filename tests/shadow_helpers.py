@@ -1,5 +1,5 @@
-"""The shadow scenes and measures (lighthouse/benchmark/shadows.py), for the tests."""
+"""The shadow scenes and measures (bench/scenes/shadows.py), for the tests."""
 
-from lighthouse.benchmark.shadows import detachment, measure, scene_text, shadow_setting
+from bench.scenes.shadows import detachment, measure, scene_text, shadow_setting
 
 __all__ = ["detachment", "measure", "scene_text", "shadow_setting"]

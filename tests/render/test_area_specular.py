@@ -10,7 +10,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from lighthouse.benchmark import area_lights as al
+from bench.scenes import area_lights as al
 from lighthouse.exact import area_specular as ras
 from lighthouse.exact.scene import reference_image
 from lighthouse.scene import resolve, scene_from_text

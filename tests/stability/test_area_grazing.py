@@ -2,7 +2,7 @@
 seen at a grazing angle is cut by the horizon and stretched, and one direction times a solid angle
 (capped at the lobe's) cannot say how much of it the light fills (camera 0.35 above a floor, the
 reflection 10 degrees above it; Phong a = 16, specular alone, 48x48 against a 128 x 128
-quadrature; lighthouse/benchmark/area_lights.py, case grazing).
+quadrature; bench/scenes/area_lights.py, case grazing).
 
 Measured on llvmpipe (RMSE, 8-bit steps): representative 13.1, sampled-4 0.42, sampled-16 0.09,
 sampled-64 0.02. The guard: area_method: sampled (16 is within a tenth of a step here).
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from lighthouse.benchmark import area_lights as al
+from bench.scenes import area_lights as al
 
 
 @pytest.fixture(scope="module")

@@ -1,7 +1,7 @@
 """High shininess under an area light: a lobe narrower than the gaps between sample points shows
 each point as its own highlight, and the sampled method fails; the representative point holds
 (a 1.2 x 0.8 light 0.6 above a floor, Phong a = 256, intensity 16, specular alone, 48x48 against a
-128 x 128 quadrature; lighthouse/benchmark/area_lights.py, case high-shininess).
+128 x 128 quadrature; bench/scenes/area_lights.py, case high-shininess).
 
 Measured on llvmpipe (RMSE, 8-bit steps): sampled-4 54, sampled-16 24, sampled-64 4.1,
 representative 9.0. The guard: sampled-64 (or more), or the representative point at a tenth of
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from lighthouse.benchmark import area_lights as al
+from bench.scenes import area_lights as al
 
 
 @pytest.fixture(scope="module")

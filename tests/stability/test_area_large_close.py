@@ -1,6 +1,6 @@
 """A large area light close to the surface: sampling it with point lights fails, since each point's
 1/d^2 is far from its cell's mean (a 3 x 3 light 0.25 above a floor; Phong a = 16, specular alone,
-48x48 against a 128 x 128 quadrature; lighthouse/benchmark/area_lights.py, case large-close).
+48x48 against a 128 x 128 quadrature; bench/scenes/area_lights.py, case large-close).
 
 Measured on llvmpipe (RMSE, 8-bit steps): sampled-4 298, sampled-16 139, sampled-64 48 (it shrinks
 as 1/N^0.7, slowly), representative 22. The guard: the representative point (its solid angle is
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from lighthouse.benchmark import area_lights as al
+from bench.scenes import area_lights as al
 
 
 @pytest.fixture(scope="module")

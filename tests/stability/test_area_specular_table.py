@@ -3,7 +3,7 @@ error against the brute-force quadrature in every case held to a band around wha
 a change that makes any method better or worse than documented fails here by name.
 
 The README's table is bench/area_lights.py at 64x64 against 192 x 192 cells; here the same cases
-at 48x48 against 128 x 128 cells (lighthouse/benchmark/area_lights.py), measured on llvmpipe
+at 48x48 against 128 x 128 cells (bench/scenes/area_lights.py), measured on llvmpipe
 (RMSE, 8-bit steps), given below. llvmpipe's renders repeat bit for bit, so the band is narrow: 2%
 of the figure plus 0.02 step. It has to be: the representative point's lobe cap at 2 pi / (e + 2)
 in place of 2 pi / (e + 1) moves the near case only from 20.2 to 18.8 (7%), and 10% let it by. The figures are the methods' definitions
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import pytest
 
-from lighthouse.benchmark import area_lights as al
+from bench.scenes import area_lights as al
 
 MEASURED = {  # case: {method: RMSE in 8-bit steps}
     "near": {"representative": 20.23, "sampled-4": 4.853, "sampled-16": 0.599, "sampled-64": 0.133},

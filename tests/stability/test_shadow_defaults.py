@@ -1,7 +1,7 @@
 """Each shadow default pinned by what it does, not by a schema snapshot: moved either way, the
 acne, the detached contact or the edge error it was chosen against comes back.
 
-Measured on llvmpipe at 384x384 (lighthouse/benchmark/shadows.py's scenes: the sphere over the
+Measured on llvmpipe at 384x384 (bench/scenes/shadows.py's scenes: the sphere over the
 floor, the grazing floor of test_shadow_acne.py, the wall of test_shadow_peter_panning.py, a spot
 straight down for a face-on floor). acne: exactly lit floor pixels more than two steps too dark;
 edge: pixels of the exact shadow's outline the render gets wrong, per outline pixel; gap: the
@@ -53,7 +53,7 @@ def point(session, **keys):
 
 
 def gap_at_512(session, drop: float = 0.6, **keys) -> float:
-    from lighthouse.benchmark.shadows import contact_gap, wall_text
+    from bench.scenes.shadows import contact_gap, wall_text
 
     return contact_gap(measure(session, wall_text(shadow_setting(resolution=512, **keys), drop=drop)))
 
@@ -122,7 +122,7 @@ GRAZING_DROP = 0.04
 
 
 def test_the_slope_clamp_ends_the_acne_of_grazing_light_before_it_detaches_the_contact(session):
-    from lighthouse.benchmark.shadows import wall_text
+    from bench.scenes.shadows import wall_text
 
     assert measure(session, wall_text("true", drop=GRAZING_DROP)).acne <= 0.006  # 0.34%; clamp 8: 0.88%
     assert gap_at_512(session, drop=GRAZING_DROP) <= 7  # 7 pixels; clamp 12: 8

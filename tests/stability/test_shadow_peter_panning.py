@@ -15,7 +15,7 @@ normal offset 1) keep it within a pixel at the default resolution, 2048.
 
 from __future__ import annotations
 
-from lighthouse.benchmark.shadows import contact_gap, wall_text
+from bench.scenes.shadows import contact_gap, wall_text
 from tests.shadow_helpers import measure, shadow_setting
 
 
