@@ -79,10 +79,6 @@ class ShadowPass:
     def plan(self, scene: ResolvedScene) -> list[ShadowPlan]:
         return self.plans.get(scene, self._build)
 
-    def atlas(self, scene: ResolvedScene):
-        """The scene's shadow atlas (planned by this frame's shadow pass, which runs first)."""
-        return self.plan(scene)[0].atlas
-
     def _build(self, scene: ResolvedScene) -> list[ShadowPlan]:
         layout = shadow_layout(scene)
         need = atlas_bytes(layout)

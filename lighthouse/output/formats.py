@@ -82,7 +82,6 @@ FORMATS: dict[str, Format] = {
 }
 NAMES: tuple[str, ...] = tuple(FORMATS)
 DEFAULT = "png"  # where neither the command line nor the scene names one (a sheet's, say)
-FLOAT_FORMATS: tuple[str, ...] = tuple(f.name for f in FORMATS.values() if f.floats)
 
 
 def format_of_suffix(suffix: str) -> str | None:
