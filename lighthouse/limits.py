@@ -242,7 +242,7 @@ MAX_OBJ_MATERIAL_SWITCHES = 2**16
 # each into a float64 besides the text (512 MiB at the limit); a file at the vertex and face limits
 # holds about 30 million (an OBJ with vt and vn; an ascii PLY with colours).
 MAX_MESH_TEXT_VALUES = 2**26
-# --- area lights (issue #22; lighthouse/scene/world_lights.py's area_problem) ---
+# --- area lights (issue #22; lighthouse/scene/lights/area.py's limit_problem) ---
 # A rect light's longer side or a disk's diameter, in world units after its parent's scale: the
 # shaders square lengths across the light in float32 (the corner vectors' cross and dot products,
 # the sampled specular's squared distances and w x h), which holds squares up to (1.8e19)^2; a

@@ -7,7 +7,7 @@
 // of radiance L is albedo * L * N.F (docs/conventions.md, "Area lights": the small-light limit is
 // a point light's albedo * L * A cos(light) cos(surface) / d^2). The reference computes the same
 // in NumPy and checks it by quadrature (lighthouse/exact/area.py).
-#if NUM_RECT_LIGHTS + NUM_DISK_LIGHTS > 0
+#if NUM_AREA_LIGHTS > 0
 const float AREA_PI = 3.14159265358979;
 
 // Vertex k of the light's polygon, counter-clockwise about its normal: a rectangle's corners, or a

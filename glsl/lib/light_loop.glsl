@@ -3,11 +3,11 @@
 // Contract: a model chunk (models.glsl picks one by MODEL_*) defines
 //   void RE_Direct(Incident light, Surface s, inout Reflected r)  -- adds one light's reflection
 //   vec3 RE_Ambient(Surface s)                                   -- light not from any light
-// and the loop sums RE_Direct over every light of the scene (in screen space, over the point and
-// spot lights listed for the pixel's tile), then adds RE_Ambient. A light whose
+// and the loop sums RE_Direct over every light of the scene (in screen space, over the lights of
+// the ranged types listed for the pixel's tile), then adds RE_Ambient. A light whose
 // radiance is zero here (beyond its range, outside its cone) adds nothing and is skipped.
 //
-// An area light (rect, disk: NUM_RECT_LIGHTS, NUM_DISK_LIGHTS) is not a direction and a radiance,
+// An area light (a type whose table entry says area: NUM_AREA_LIGHTS) is not a direction and a radiance,
 // so it has its own hook, as three.js's RE_Direct_RectArea:
 //   void RE_Direct_Area(AreaLight light, Surface s, inout Reflected r)  -- adds one area light
 // which integrates the light over its area itself. A model may define it (and #define
@@ -20,20 +20,13 @@
 // [0, 1] (lib/shadows.glsl) before RE_Direct, so every model, the custom one too, and every
 // precision gets it: per fragment, per face, and per vertex (Gouraud: the visibility at the vertex,
 // interpolated with the colour).
+//
+// The statements over the light types are generated from their table (lighthouse/shaders/
+// light_defines.py): <M>_LIGHT(i, s) is light i of type M at the surface, shadowed where it casts a
+// shadow; ADD_TILED_LIGHTS, ADD_LISTED_LIGHT and ADD_OTHER_LIGHTS loop over them.
 
 #ifdef USE_SHADOWS
 #include "shadows.glsl"
-// The texel of each type's record whose w holds the shadow slot (gpu/lights.py SLOT_FIELD).
-#define POINT_SLOT(i) (NUM_POINT_LIGHTS + (i))
-#define DIR_SLOT(i) (DIR_BASE + NUM_DIR_LIGHTS + (i))
-#define SPOT_SLOT(i) (SPOT_BASE + 3 * NUM_SPOT_LIGHTS + (i))
-#define POINT_LIGHT(i, s) shadowed(point_light(i, s.position), POINT_SLOT(i), true, s)
-#define DIR_LIGHT(i, s) shadowed(directional_light(i), DIR_SLOT(i), false, s)
-#define SPOT_LIGHT(i, s) shadowed(spot_light(i, s.position), SPOT_SLOT(i), false, s)
-#else
-#define POINT_LIGHT(i, s) point_light(i, s.position)
-#define DIR_LIGHT(i, s) directional_light(i)
-#define SPOT_LIGHT(i, s) spot_light(i, s.position)
 #endif
 
 void add_direct(Incident light, Surface s, inout Reflected r) {
@@ -42,23 +35,14 @@ void add_direct(Incident light, Surface s, inout Reflected r) {
 
 #include "area_lights.glsl"
 
-#if defined(USE_LIGHT_TILES) && NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS > 0
+#if defined(USE_LIGHT_TILES) && NUM_TILED_LIGHTS > 0
 #include "light_tiles.glsl"
 #define LOOP_TILES
 #endif
 
 #ifdef LOOP_TILES
-// Light k of the lists: the point lights' indices first, then the spot lights'.
-void add_listed(int k, Surface s, inout Reflected r) {
-#if NUM_POINT_LIGHTS > 0 && NUM_SPOT_LIGHTS > 0
-    if (k < NUM_POINT_LIGHTS) add_direct(POINT_LIGHT(k, s), s, r);
-    else add_direct(SPOT_LIGHT(k - NUM_POINT_LIGHTS, s), s, r);
-#elif NUM_POINT_LIGHTS > 0
-    add_direct(POINT_LIGHT(k, s), s, r);
-#else
-    add_direct(SPOT_LIGHT(k, s), s, r);
-#endif
-}
+// Light k of the lists: each tiled type's lights numbered in turn, in the table's order.
+void add_listed(int k, Surface s, inout Reflected r) { ADD_LISTED_LIGHT(k, s, r) }
 #endif
 
 vec3 shade(Surface s) {
@@ -70,21 +54,8 @@ vec3 shade(Surface s) {
     ivec2 listed = tile_lights(1 + unbounded);
     for (int j = listed.x; j < listed.y; ++j) add_listed(tile_texel(j), s, r);
 #else
-#if NUM_POINT_LIGHTS > 0
-    for (int i = 0; i < NUM_POINT_LIGHTS; ++i) add_direct(POINT_LIGHT(i, s), s, r);
+    ADD_TILED_LIGHTS(s, r)
 #endif
-#if NUM_SPOT_LIGHTS > 0
-    for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) add_direct(SPOT_LIGHT(i, s), s, r);
-#endif
-#endif
-#if NUM_DIR_LIGHTS > 0
-    for (int i = 0; i < NUM_DIR_LIGHTS; ++i) RE_Direct(DIR_LIGHT(i, s), s, r);
-#endif
-#if NUM_RECT_LIGHTS > 0
-    for (int i = 0; i < NUM_RECT_LIGHTS; ++i) RE_Direct_Area(rect_light(i), s, r);
-#endif
-#if NUM_DISK_LIGHTS > 0
-    for (int i = 0; i < NUM_DISK_LIGHTS; ++i) RE_Direct_Area(disk_light(i), s, r);
-#endif
+    ADD_OTHER_LIGHTS(s, r)
     return r.diffuse + r.specular + RE_Ambient(s);
 }

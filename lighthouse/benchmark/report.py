@@ -61,9 +61,11 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from lighthouse.scene.lights import DEFAULT
+
     # One size and light type per chart, so that points differ only in method (all rows are in the CSV).
     size = max(r["size"] for r in rows)
-    light = "point" if any(r.get("light") == "point" for r in rows) else rows[0].get("light")
+    light = DEFAULT.name if any(r.get("light") == DEFAULT.name for r in rows) else rows[0].get("light")
     rows = [r for r in rows if r["size"] == size and r.get("light") == light]
     models = list(dict.fromkeys(r["model"] for r in rows))
     colours = {m: plt.get_cmap("tab10")(i % 10) for i, m in enumerate(models)}

@@ -6,13 +6,11 @@ from __future__ import annotations
 import itertools
 from dataclasses import asdict, dataclass
 
+from lighthouse.scene.lights import DEFAULT, TABLE
 from lighthouse.scene.model import BUILTIN_MODELS, PRECISIONS
 
-LIGHTS = {
-    "point": "{type: point, position: [2, 2, 3]}",
-    "directional": "{type: directional, direction: [-1, -1, -1]}",
-    "spot": "{type: spot, position: [2, 2, 3], direction: [-2, -2, -3], inner: 18, outer: 28}",
-}
+# Each light type's example light, but the area types' (bench/area_lights.py charts those).
+LIGHTS = {name: t.example for name, t in TABLE.items() if not t.area}
 # icosphere subdivisions 0..7: 20 to 327 680 triangles
 DETAILS = tuple(range(8))
 SIZES = (256, 512)
@@ -57,7 +55,7 @@ class Config:
 def builtin_suite(quick: bool = False) -> list[Config]:
     """Every model x precision x tessellation x light type x size (quick: a small subset)."""
     if quick:
-        models, lights, details, sizes = ("lambert", "blinn-phong"), ("point",), (1, 3, 5), (128,)
+        models, lights, details, sizes = ("lambert", "blinn-phong"), (DEFAULT.name,), (1, 3, 5), (128,)
     else:
         models, lights, details, sizes = BUILTIN_MODELS, tuple(LIGHTS), DETAILS, SIZES
     return [

@@ -26,7 +26,6 @@ from lighthouse.exact.rays import (
     render_reference,
 )
 from lighthouse.scene.meshes import is_file_mesh
-from lighthouse.scene.model import shadow_of
 from lighthouse.scene.resolve import ResolvedScene
 
 ANALYTIC = {"sphere": "sphere", "icosphere": "sphere", "plane": "plane"}
@@ -46,13 +45,13 @@ def _triangles(node) -> RefMesh:
     return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors)
 
 
-def _ref_light(li, shadow: bool = False) -> RefLight:
+def _ref_light(li) -> RefLight:
     """A world light as the reference's record: the fields its type has, by name; RefLight's defaults
     stand for the rest (a directional light's position, a point light's cone), which the
     reference's formula for that type never reads."""
-    given = {f.name: getattr(li, f.name) for f in fields(li) if f.name != "radiance"}
+    given = {f.name: getattr(li, f.name) for f in fields(li) if f.name not in ("radiance", "shadow")}
     given = {k: tuple(map(float, v)) if isinstance(v, np.ndarray) else v for k, v in given.items()}
-    return RefLight(li.type, tuple(li.radiance), 1.0, **given, shadow=shadow)
+    return RefLight(li.type, tuple(li.radiance), 1.0, **given, shadow=li.shadow is not None)
 
 
 def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], list[RefLight]]:
@@ -90,9 +89,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 (node.shading.area_method, node.shading.area_samples),
             )
         )
-    given = scene.file.scene.lights
-    shadows = [False] * len(scene.lights) if given is None else [shadow_of(li) is not None for li in given]
-    return camera, objects, [_ref_light(li, s) for li, s in zip(scene.lights, shadows, strict=True)]
+    return camera, objects, [_ref_light(li) for li in scene.lights]
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:

@@ -35,6 +35,7 @@ from lighthouse.frame.passes import SHADOW_ATLAS
 from lighthouse.frame.plans import Plans
 from lighthouse.frame.shadows import SHADOW_UNIT, shadow_values
 from lighthouse.frame.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind, overridden
+from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders import GEOMETRY_STAGES, LIGHTING_STAGES
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH, frame_gbuffer, program_features
@@ -201,7 +202,7 @@ class LightingPass:
             lights = scene_light_texture(self.ctx, scene, view)
             owned.append(lights)
             shared_textures.append((lights, LIGHTS_UNIT))
-        if any(li.type in ("point", "spot") for li in scene.lights):  # tiles list only these
+        if any(LIGHT_TYPES[li.type].tiled for li in scene.lights):  # tiles list only the ranged types
             tiles, tile_values = self._tiles(scene, view, proj)
             owned.append(tiles)
             shared_textures.append((tiles, TILES_UNIT))

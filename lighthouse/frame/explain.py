@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from lighthouse.frame.light_tiles import TILE_SIZE
 from lighthouse.frame.passes import all_pass_names, passes_for
-from lighthouse.scene import model
+from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders import scene_programs
@@ -37,6 +37,14 @@ def _unused_file_features(scene: ResolvedScene) -> list[str]:
     return [f"  not drawn from mesh files (no lighting model uses them): {said}"]
 
 
+# How each shadow projection (scene/lights/entry.py PROJECTIONS) is described.
+SHADOW_SHAPES = {
+    "orthographic": "orthographic, fitted to every object's bounds",
+    "cone": "perspective over the cone",
+    "cube": "a cube of six 90-degree faces",
+}
+
+
 def shadow_lines(scene: ResolvedScene) -> list[str]:
     """Each shadowed light's map: its views, texels, filter and what a texel is in the scene."""
     from lighthouse.frame.shadow_fit import shadow_casters, shadow_layout
@@ -49,16 +57,11 @@ def shadow_lines(scene: ResolvedScene) -> list[str]:
         light = scene.lights[k]
         views = [v for v in layout.views if v.light == k]
         v = views[0]
-        shape = {
-            "directional": "orthographic, fitted to every object's bounds",
-            "spot": "perspective over the cone",
-        }
-        shape = shape.get(light.type, "a cube of six 90-degree faces")
-        texel = (
-            f"{v.texel:.3g} world units a texel"
-            if light.type == "directional"
-            else (f"{v.texel:.3g} world units a texel per unit of distance")
+        projection = LIGHT_TYPES[light.type].shadow.projection
+        texel = f"{v.texel:.3g} world units a texel" + (
+            "" if projection == "orthographic" else " per unit of distance"
         )
+        shape = SHADOW_SHAPES[projection]
         filt = "none" if v.kernel == 1 else f"pcf {v.kernel}x{v.kernel}"
         lines.append(
             f"    lights[{k}] ({light.type}): {len(views)} view{'s' if len(views) > 1 else ''} of "
@@ -118,7 +121,7 @@ def explain(scene: ResolvedScene) -> list[str]:
     used_lights = {light.type for light in scene.lights}
     absent = [
         f"models {', '.join(m for m in SHADING_MODELS if m not in used_models)}",
-        f"light types {', '.join(t for t in model.LIGHT_TYPES if t not in used_lights) or 'none'}",
+        f"light types {', '.join(t for t in LIGHT_TYPES if t not in used_lights) or 'none'}",
         f"passes {', '.join(p for p in all_pass_names() if p not in passes)}",
     ]
     lines.append(f"  not compiled: {'; '.join(absent)}")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH as WIDTH
 
 TILE_SIZE = 16  # pixels; bench/screen_space.py measured 8, 16 and 32 on the 1024-light scene
@@ -76,6 +77,8 @@ def tile_lists(
 
 
 def listed_lights(lights) -> tuple[list, np.ndarray]:
-    """The point lights then the spot lights (the lists' numbering), and their ranges (inf: none)."""
-    listed = [li for li in lights if li.type == "point"] + [li for li in lights if li.type == "spot"]
+    """The lights of the tiled types, each type's in turn in the table's order (the lists' numbering:
+    shaders/light_defines.py), and their ranges (inf: none)."""
+    tiled = [name for name, t in LIGHT_TYPES.items() if t.tiled]
+    listed = [li for t in tiled for li in lights if li.type == t]
     return listed, np.array([np.inf if li.range is None else li.range for li in listed], np.float64)

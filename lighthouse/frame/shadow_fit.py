@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import math
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from lighthouse import maths
-from lighthouse.scene.model import shadow_of
+from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shadow_filters import kernel_width, resolution
 
@@ -50,7 +50,7 @@ class ShadowView:
     resolution: int
     kernel: int  # texels across the lookup (1: filter none)
     bias: tuple[float, float, float]  # (bias, slope bias, normal offset), texels
-    rect: tuple[int, int] = (0, 0)  # its tile's corner in the atlas, texels
+    corner: tuple[int, int] = (0, 0)  # its tile's corner in the atlas, texels
 
 
 @dataclass(frozen=True, eq=False)
@@ -164,11 +164,12 @@ def _far(position, corners: np.ndarray) -> float:
 def light_views(k: int, light, shadow, scene: ResolvedScene, boxes: list[np.ndarray]) -> list[ShadowView]:
     """The views of scene light ``k`` (a world light) with its shadow settings."""
     kernel = kernel_width(shadow.filter, shadow.kernel)
-    res, bias = resolution(shadow, light.type), (shadow.bias, shadow.slope_bias, shadow.normal_offset)
-    if light.type == "directional":
+    fit = LIGHT_TYPES[light.type].shadow
+    res, bias = resolution(shadow, fit.resolution), (shadow.bias, shadow.slope_bias, shadow.normal_offset)
+    if fit.projection == "orthographic":
         return [directional_view(k, light.direction, scene, boxes, res, kernel, bias)]
     far = _far(light.position, _corners(boxes))
-    if light.type == "spot":
+    if fit.projection == "cone":
         half = math.atan(math.tan(math.radians(light.outer)) * _pad(res, kernel))
         axis = maths.normalize(light.direction)
         return [_radial(k, light.position, axis, _up(axis), 2 * math.degrees(half), far, res, kernel, bias)]
@@ -182,10 +183,7 @@ def light_views(k: int, light, shadow, scene: ResolvedScene, boxes: list[np.ndar
 
 def shadow_casters(scene: ResolvedScene) -> list[tuple[int, object]]:
     """(index in scene.lights, its Shadow settings) of every light that casts shadows."""
-    given = scene.file.scene.lights
-    if given is None:
-        return []
-    return [(k, s) for k, s in ((k, shadow_of(li)) for k, li in enumerate(given)) if s is not None]
+    return [(k, li.shadow) for k, li in enumerate(scene.lights) if li.shadow is not None]
 
 
 _layouts: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -208,8 +206,7 @@ def shadow_layout(scene: ResolvedScene) -> ShadowLayout | None:
         cols = math.ceil(math.sqrt(len(views)))
         rows = math.ceil(len(views) / cols)
         placed = tuple(
-            ShadowView(**{**v.__dict__, "rect": ((i % cols) * cell, (i // cols) * cell)})
-            for i, v in enumerate(views)
+            replace(v, corner=((i % cols) * cell, (i // cols) * cell)) for i, v in enumerate(views)
         )
         layout = ShadowLayout(placed, (cols * cell, rows * cell), tuple(slots))
     _layouts[scene] = layout

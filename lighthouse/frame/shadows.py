@@ -40,7 +40,7 @@ def shadow_values(scene: ResolvedScene, space_to_world: np.ndarray) -> dict[str,
         "u_shadow_atlas": np.int32(SHADOW_UNIT).tobytes(),
         "u_shadow_matrix": b"".join(maths.gl_bytes(view.matrix) for view in v),
         "u_shadow_origin": _floats([view.origin for view in v]),
-        "u_shadow_rect": _floats([(*view.rect, view.resolution, view.kernel) for view in v]),
+        "u_shadow_rect": _floats([(*view.corner, view.resolution, view.kernel) for view in v]),
         "u_shadow_bias": _floats([(*view.bias, view.texel) for view in v]),
         "u_space_to_world": maths.gl_bytes(space_to_world),
         "u_normal_space_to_world": maths.gl_bytes(maths.normal_matrix(space_to_world)),
@@ -115,7 +115,7 @@ class ShadowPass:
         plan.fbo.clear(depth=1.0)
         ctx.enable_only(ctx.DEPTH_TEST)  # no culling: both faces cast
         for view in plan.layout.views:
-            ctx.viewport = (*view.rect, view.resolution, view.resolution)
+            ctx.viewport = (*view.corner, view.resolution, view.resolution)
             radial = view.origin[3] > 0
             program = self.programs.get(SHADOW_STAGES, shadow_defines(radial))
             program["u_light_matrix"].write(maths.gl_bytes(view.matrix))

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.scene.world_lights import WORLD_LIGHTS
+from lighthouse.scene.lights import TABLE
 from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH as WIDTH
 
 
 def texels_needed(counts: dict[str, int]) -> int:
-    return sum(WORLD_LIGHTS[t].TEXELS * n for t, n in counts.items())
+    return sum(TABLE[t].world.TEXELS * n for t, n in counts.items())
 
 
 def capacity(ctx) -> int:
@@ -28,23 +28,19 @@ def capacity(ctx) -> int:
     return WIDTH * int(ctx.info["GL_MAX_TEXTURE_SIZE"])
 
 
-# The field of each type's record whose spare w holds its shadow slot (the first of its views in the
-# shadow atlas, plus 1; 0: unshadowed), read by glsl/lib/light_loop.glsl's *_SLOT under USE_SHADOWS.
-SLOT_FIELD = {"point": 1, "directional": 1, "spot": 3}
-
-
 def pack_lights(lights, world_to_space: np.ndarray, slots=None) -> np.ndarray:
     """The texels, (rows * WIDTH, 4) float32, of world lights carried into a lighting space: each
-    type's block in WORLD_LIGHTS's order, each packed by its own type (scene/world_lights.py).
-    ``slots``: per light (in ``lights``' order), its first shadow view + 1, 0 where it casts none."""
+    type's block in the table's order (scene/lights/), each packed by its own type. ``slots``: per
+    light (in ``lights``' order), its first shadow view + 1, 0 where it casts none, put in the spare
+    w of its type's shadow.slot_field (the <macro>_SLOT the GLSL defines read: shaders/light_defines.py)."""
     blocks = []
-    for t, kind in WORLD_LIGHTS.items():
+    for t, kind in TABLE.items():
         index = [k for k, li in enumerate(lights) if li.type == t]
         group = [lights[k] for k in index]
         if group:
-            rec = kind.texels(group, world_to_space)
-            if slots is not None and t in SLOT_FIELD:
-                rec[:, SLOT_FIELD[t], 3] = [slots[k] for k in index]
+            rec = kind.world.texels(group, world_to_space)
+            if slots is not None and kind.shadow is not None:
+                rec[:, kind.shadow.slot_field, 3] = [slots[k] for k in index]
             blocks.append(rec.transpose(1, 0, 2).reshape(-1, 4))  # field-major: field f of light i at f*n + i
     flat = np.concatenate(blocks) if blocks else np.zeros((0, 4))
     rows = max(1, -(-len(flat) // WIDTH))

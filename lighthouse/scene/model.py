@@ -13,25 +13,15 @@ import msgspec
 from msgspec import Meta
 
 from lighthouse.output.formats import FORMATS
-from lighthouse.scene import shadow_filters as sf
 from lighthouse.scene.area_methods import NAMES as AREA_METHODS
 from lighthouse.scene.eases import NAMES as EASES
+from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, Vec3, doc
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
+from lighthouse.scene.lights import TABLE as LIGHTS
+from lighthouse.scene.lights.keys import Shadow, shadow_of  # noqa: F401 (the model's names)
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 
-Num = Annotated[float, Meta(description="number")]
-Pos = Annotated[float, Meta(gt=0)]
-NonNeg = Annotated[float, Meta(ge=0)]
-Vec3 = tuple[float, float, float]
-Color = tuple[NonNeg, NonNeg, NonNeg]
-
-
-def doc(t, text: str):
-    return Annotated[t, Meta(description=text)]
-
-
-class _Struct(msgspec.Struct, frozen=True, forbid_unknown_fields=True, kw_only=True):
-    pass
+_Struct = Struct
 
 
 class Camera(_Struct):
@@ -51,118 +41,9 @@ class Camera(_Struct):
     parent: doc(str | None, "object whose world matrix carries the camera") = None
 
 
-class _Light(_Struct, tag_field="type"):
-    color: doc(Color, "linear RGB colour") = (1.0, 1.0, 1.0)
-    intensity: doc(NonNeg, "scales the colour") = 1.0
-    parent: doc(str | None, "object whose world matrix carries the light") = None
-
-    @property
-    def type(self) -> str:
-        """The tag (msgspec keeps it on the class, not as a field)."""
-        return self.__struct_config__.tag
-
-
-class Shadow(_Struct):
-    """A light's shadow map (frame/shadows.py): ``shadow: true`` is this with every default."""
-
-    filter: doc(
-        Literal[sf.NAMES], "none (one texel: a hard edge) or pcf (the mean of kernel x kernel comparisons)"
-    ) = sf.DEFAULT_FILTER
-    kernel: doc(Annotated[int, Meta(ge=1, le=9)], "pcf: texels across the kernel, odd, 1 to 9") = (
-        sf.DEFAULT_KERNEL
-    )
-    resolution: doc(
-        Annotated[int, Meta(ge=16, le=8192)] | None,
-        "texels a side of the map (a point light: of each cube face); none: 2048, a point light's faces 1024",
-    ) = None
-    bias: doc(NonNeg, "constant depth bias, in texels of the map at the receiver (against acne)") = (
-        sf.DEFAULT_BIAS
-    )
-    slope_bias: doc(
-        NonNeg, "depth bias times tan(angle between the light and the normal), texels (clamped at 10)"
-    ) = sf.DEFAULT_SLOPE_BIAS
-    normal_offset: doc(NonNeg, "the lookup moved off the surface along its normal, texels") = (
-        sf.DEFAULT_NORMAL_OFFSET
-    )
-
-
-ShadowKey = doc(
-    bool | Shadow,
-    "cast shadows from a shadow map: true (the defaults) or {filter, kernel, resolution, bias, slope_bias, "
-    "normal_offset}; false: none",
-)
-
-
-Attenuation = doc(tuple[NonNeg, NonNeg, NonNeg], "[constant, linear, quadratic]: 1 / (c + l d + q d^2)")
-Range = doc(
-    Pos | None,
-    "world distance beyond which the light adds nothing: the attenuation times the window "
-    "clamp(1 - (d/range)^4, 0, 1)^2; none: unbounded",
-)
-
-
-class PointLight(_Light, tag="point"):
-    position: doc(Vec3, "light position") = (2.0, 2.0, 3.0)
-    attenuation: Attenuation = (1.0, 0.0, 0.0)
-    range: Range = None
-    shadow: ShadowKey = False
-
-
-class DirectionalLight(_Light, tag="directional"):
-    direction: doc(Vec3, "direction the light travels (non-zero)") = (-1.0, -1.0, -1.0)
-    shadow: ShadowKey = False
-
-
-class SpotLight(_Light, tag="spot"):
-    position: doc(Vec3, "light position") = (0.0, 3.0, 0.0)
-    direction: doc(Vec3, "axis of the cone (non-zero)") = (0.0, -1.0, 0.0)
-    inner: doc(Annotated[float, Meta(ge=0, lt=90)], "half-angle of full light, degrees, <= outer") = 15.0
-    outer: doc(Annotated[float, Meta(gt=0, lt=90)], "half-angle where the light reaches 0, degrees") = 25.0
-    attenuation: Attenuation = (1.0, 0.0, 0.0)
-    range: Range = None
-    shadow: ShadowKey = False
-
-
-def shadow_of(light) -> Shadow | None:
-    """A scene light's shadow settings, None where it casts none (``shadow: false``, or a type
-    without the key)."""
-    given = getattr(light, "shadow", False)
-    if given is False:
-        return None
-    return Shadow() if given is True else given
-
-
-class _AreaLight(_Light):
-    """A one-sided emitter of uniform radiance color * intensity over its area (docs/conventions.md:
-    its diffuse is the exact irradiance of the shape, clipped to the surface's horizon)."""
-
-    position: doc(Vec3, "centre of the emitter") = (0.0, 3.0, 0.0)
-    direction: doc(Vec3, "normal of the emitting side (non-zero); the back emits nothing") = (0.0, -1.0, 0.0)
-    up: doc(
-        Vec3, "direction of the height edge (rect) or of the disk's second axis; not parallel to direction"
-    ) = (0.0, 0.0, -1.0)
-
-
-class RectLight(_AreaLight, tag="rect"):
-    size: doc(tuple[Pos, Pos], "[width, height], each > 0: width across up, height along up") = (1.0, 1.0)
-
-
-class DiskLight(_AreaLight, tag="disk"):
-    radius: doc(Pos, "radius of the disk, > 0") = 0.5
-
-
-Light = Union[PointLight, DirectionalLight, SpotLight, RectLight, DiskLight]
-LIGHT_TYPES = {
-    "point": PointLight,
-    "directional": DirectionalLight,
-    "spot": SpotLight,
-    "rect": RectLight,
-    "disk": DiskLight,
-}
-AREA_LIGHTS = ("rect", "disk")
-# The views of a shadowed light's map: a point light's cube has six faces (frame/shadows.py).
-# Area lights cast no shadow (they have no shadow key: docs/conventions.md).
-SHADOW_VIEWS = {"point": 6, "directional": 1, "spot": 1}
+# The light types' keys: each type's module in scene/lights/, the one table.
+Light = Union[tuple(t.struct for t in LIGHTS.values())]  # a runtime union: the table's structs
+LIGHT_TYPES = {name: t.struct for name, t in LIGHTS.items()}
 
 
 class Material(_Struct):

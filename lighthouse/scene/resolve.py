@@ -14,15 +14,16 @@ import numpy as np
 from lighthouse import maths
 from lighthouse.errors import SceneError
 from lighthouse.scene import framing
+from lighthouse.scene import lights as light_types
 from lighthouse.scene.access import ENV as ACCESS_ENV
 from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.custom_model import ModelFile, model_file, shaders_folder
 from lighthouse.scene.geometry import MeshData
 from lighthouse.scene.images import ImageCache
+from lighthouse.scene.lights.world import WorldLight
 from lighthouse.scene.load import SceneFile
 from lighthouse.scene.meshes import MeshCache, is_file_mesh
 from lighthouse.scene.model import (
-    LIGHT_TYPES,
     POST_OUTLINES,
     RAMP_MODELS,
     Camera,
@@ -38,7 +39,6 @@ from lighthouse.scene.outline_visibility import invisible_outlines
 from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
 from lighthouse.scene.uniform_values import GivenUniform, given_uniforms
-from lighthouse.scene.world_lights import PointWorldLight, WorldLight, check_area_lights, world_light
 
 
 @dataclass(frozen=True, eq=False)
@@ -139,7 +139,7 @@ class ResolvedScene:
     @cached_property
     def light_counts(self) -> dict[str, int]:
         """Lights of each type (every program's NUM_*_LIGHTS), counted once per scene."""
-        counts = dict.fromkeys(LIGHT_TYPES, 0)
+        counts = dict.fromkeys(light_types.TABLE, 0)
         for light in self.lights:
             counts[light.type] += 1
         return counts
@@ -233,13 +233,13 @@ def _view(cam: Camera, nodes: list[Node], aspect: float, parent: np.ndarray | No
     return View(position, target, up, cam, height, near, far)
 
 
-def _default_light(view: View) -> PointWorldLight:
+def _default_light(view: View) -> WorldLight:
     forward = view.target - view.position
     distance = float(np.linalg.norm(forward))
     right = maths.normalize(np.cross(forward, view.up))
     up = maths.normalize(np.cross(right, forward))
     position = view.position + 0.5 * distance * (up - right)  # above and to the left of the eye
-    return PointWorldLight(np.ones(3), position, (1.0, 0.0, 0.0))
+    return light_types.default_light(position)
 
 
 DEPTH_RATIO_WARNING = 1e5
@@ -367,10 +367,10 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         lights = (_default_light(view),)
     else:
         lights = tuple(
-            world_light(light, matrices[names[light.parent]] if light.parent else None)
+            light_types.world_light(light, matrices[names[light.parent]] if light.parent else None)
             for light in scene.lights
         )
-        check_area_lights(scene.lights, lights, src)  # a parent's scale may take them past float32
+        light_types.check_limits(scene.lights, lights, src)  # a parent's scale may take them past float32
     ratio = view.far / view.near
     if ratio > DEPTH_RATIO_WARNING and not all(view.planes_fitted):
         # 24-bit depth: resolution at distance z is about z^2 / (near * 2^24); measured in

@@ -32,9 +32,7 @@ NAMES = tuple(TABLE)
 # Defaults, each chosen from the measurements (README "Shadows"):
 DEFAULT_FILTER = "pcf"
 DEFAULT_KERNEL = 3  # texels across: pcf 3 halves the edge's stair steps for about 1.1x the none's cost
-# Texels a side: 2048 puts the edge within 0.1 px at 512x512; a point light draws six faces, and
-# 1024 a face costs 6.7x the unshadowed frame against 16x at 2048, for IoU 0.992 against 0.996.
-DEFAULT_RESOLUTION = {"directional": 2048, "spot": 2048, "point": 1024}
+# Texels a side: each light type's (scene/lights/: 2048 puts the edge within 0.1 px at 512x512).
 # Biases in texels of the map at the receiver, so they hold at any scene scale and resolution.
 DEFAULT_BIAS = 0.5  # constant depth offset
 DEFAULT_SLOPE_BIAS = 1.0  # times tan(angle of the light to the normal), clamped at SLOPE_CLAMP
@@ -42,9 +40,9 @@ DEFAULT_NORMAL_OFFSET = 1.0  # the lookup moved along the normal
 SLOPE_CLAMP = 10.0  # tan(84 degrees): grazing light would otherwise push the bias to infinity
 
 
-def resolution(shadow, light_type: str) -> int:
+def resolution(shadow, default: int) -> int:
     """A light's map resolution: its shadow.resolution, else its type's default."""
-    return shadow.resolution if shadow.resolution is not None else DEFAULT_RESOLUTION[light_type]
+    return shadow.resolution if shadow.resolution is not None else default
 
 
 def kernel_width(filter_name: str, kernel: int) -> int:

@@ -10,18 +10,10 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.scene import gbuffer_layouts, shading_models
-from lighthouse.scene.model import (
-    AREA_LIGHTS,
-    POST_OUTLINES,
-    SHADOW_VIEWS,
-    DirectionalLight,
-    Scene,
-    SpotLight,
-    shadow_of,
-)
+from lighthouse.scene import lights as light_types
+from lighthouse.scene.model import POST_OUTLINES, Scene, shadow_of
 from lighthouse.scene.primitives import PRIMITIVES
 from lighthouse.scene.source import Source
-from lighthouse.scene.world_lights import check_area_lights, world_light
 
 
 def _length(v) -> float:
@@ -90,16 +82,6 @@ def _check_area_samples(shading, path: tuple, src: Source) -> None:
         )
 
 
-def _check_area_light(light, path: tuple, src: Source) -> None:
-    """An area light's frame: a normal, and an up that gives the height edge a direction."""
-    for key in ("direction", "up"):
-        if _length(getattr(light, key)) == 0:
-            raise src.error(path + (key,), "must not be zero-length")
-    d, up = light.direction, light.up
-    if _length(np.cross(d, up)) <= 1e-6 * _length(d) * _length(up):
-        raise src.error(path + ("up",), "must not be parallel to direction (the light's normal)")
-
-
 def check_scene(scene: Scene, src: Source) -> None:
     _check_values(scene, src)
     cam = scene.camera
@@ -118,14 +100,10 @@ def check_scene(scene: Scene, src: Source) -> None:
     for i, o in enumerate(scene.objects):
         _check_area_samples(o.shading, ("objects", i, "shading"), src)
     for i, light in enumerate(scene.lights or ()):
-        if isinstance(light, (DirectionalLight, SpotLight)) and _length(light.direction) == 0:
-            raise src.error(("lights", i, "direction"), "must not be zero-length")
-        if light.type in AREA_LIGHTS:
-            _check_area_light(light, ("lights", i), src)
-        if isinstance(light, SpotLight) and light.inner > light.outer:
-            raise src.error(
-                ("lights", i, "inner"), f"inner ({light.inner:g}) must not exceed outer ({light.outer:g})"
-            )
+        check = light_types.TABLE[light.type].check
+        problem = check(light) if check is not None else None
+        if problem is not None:
+            raise src.error(("lights", i, problem[0]), problem[1])
         if getattr(light, "attenuation", (1,))[0:3] == (0, 0, 0):
             raise src.error(("lights", i, "attenuation"), "must not be all zero")
         if light.parent is not None and light.parent not in names:
@@ -133,8 +111,8 @@ def check_scene(scene: Scene, src: Source) -> None:
     # What the shaders compute over an area light, in float32: here for a light without a parent
     # (its world light is its own), at resolve for one under a parent's scale.
     lights = scene.lights or ()
-    placed = [world_light(li, None) if li.type in AREA_LIGHTS and not li.parent else None for li in lights]
-    check_area_lights(lights, placed, src)
+    placed = [None if li.parent else light_types.world_light(li, None) for li in lights]
+    light_types.check_limits(lights, placed, src)
     _check_shadows(scene, src)
     if cam.parent is not None and cam.parent not in names:
         raise src.error(("camera", "parent"), _unknown_parent(cam.parent, names))
@@ -226,6 +204,12 @@ def _unknown_parent(name: str, names: dict) -> str:
     return f"no object is named '{name}'" + (f" (did you mean '{hint[0]}'?)" if hint else "")
 
 
+def _views_each() -> str:
+    """The views each shadowed light type takes, in words: "a point light takes 6, ..."."""
+    each = [f"{t.name} {t.shadow.views}" for t in light_types.TABLE.values() if t.shadow is not None]
+    return "views a light takes: " + ", ".join(each)
+
+
 def _check_shadows(scene: Scene, src: Source) -> None:
     """A PCF kernel is centred on the lookup (odd); the shadow views fit the shader's arrays."""
     views = 0
@@ -235,12 +219,11 @@ def _check_shadows(scene: Scene, src: Source) -> None:
             continue
         if shadow.kernel % 2 == 0:
             raise src.error(("lights", i, "shadow", "kernel"), f"must be odd (centred), got {shadow.kernel}")
-        views += SHADOW_VIEWS[light.type]
+        views += light_types.shadow_views(light)
         if views > limits.SHADOW_VIEWS:
             raise src.error(
                 ("lights", i, "shadow"),
-                f"more than {limits.SHADOW_VIEWS} shadow-map views (a point light takes 6, a spot or "
-                "directional light 1): cast fewer shadows",
+                f"more than {limits.SHADOW_VIEWS} shadow-map views ({_views_each()}): cast fewer shadows",
             )
 
 

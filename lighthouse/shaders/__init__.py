@@ -18,13 +18,13 @@ def scene_programs(scene) -> list[tuple[str, tuple[str, str], dict, list[str], P
     files, its defines, the objects drawn with it, a custom model's file or None); ``render
     --explain`` and ``lighthouse shaders`` list these (an object in screen space has two, the
     geometry and the lighting pass's)."""
+    from lighthouse.scene.lights import TABLE as LIGHTS
     from lighthouse.shaders.assemble import defines_key
     from lighthouse.shaders.features import shadow_defines
 
     programs: dict[tuple, tuple] = {}
-    # The shadow pass's depth programs: every object into every view (radial: spot and point lights).
-    given = scene.file.scene.lights or ()
-    kinds = {li.type != "directional" for li in given if getattr(li, "shadow", False) is not False}
+    # The shadow pass's depth programs: every object into every view (radial: a cone's or a cube's).
+    kinds = {LIGHTS[li.type].shadow.radial for li in scene.lights if li.shadow is not None}
     for radial in sorted(kinds):
         names = [node.name for node in scene.nodes]
         programs[("shadow", radial)] = ("shadow", SHADOW_STAGES, shadow_defines(radial), names, None)

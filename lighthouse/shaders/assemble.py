@@ -29,6 +29,9 @@ _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 # Where lib/custom.glsl takes a custom model's file (shading.glsl): a name no file can be found by,
 # replaced by the file the program was assembled for, or by nothing.
 MODEL_INCLUDE = "<shading.glsl>"
+# Where lib/lights_pars.glsl takes the chunks of the light types a program lights (each type's
+# chunk in glsl/lights/, named by its table entry: shaders/light_defines.py light_chunks).
+LIGHTS_INCLUDE = "<lights>"
 
 
 def builtin_glsl_dir() -> Path:
@@ -190,6 +193,16 @@ def assemble(
                     out.append("")  # not a custom model's program: nothing here
                     continue
                 include(model_file.resolve(), model_file.name, (*stack, path), here, user_search)
+                out.append(line_directive(file_id, number + 1))
+                continue
+            if m.group(1) == LIGHTS_INCLUDE:
+                from lighthouse.shaders.light_defines import light_chunks
+
+                for chunk in light_chunks(defines):
+                    found_chunk = find_file(chunk, roots)
+                    if found_chunk is None:
+                        raise ShaderError(f"{here}: the light chunk {chunk} is not in the GLSL folders")
+                    include(*found_chunk, (*stack, path), here, roots)
                 out.append(line_directive(file_id, number + 1))
                 continue
             parent = Path(logical).parent.as_posix()

@@ -9,11 +9,13 @@ from pathlib import Path
 
 from lighthouse.scene import area_methods, gbuffer_layouts
 from lighthouse.scene.custom_model import ModelFile
-from lighthouse.scene.model import SHADOW_VIEWS, shadow_of
+from lighthouse.scene.lights import TABLE as LIGHTS
+from lighthouse.scene.lights import shadow_views as light_views
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders.assemble import defines_key
+from lighthouse.shaders.light_defines import light_defines
 
 # Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
 POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
@@ -34,13 +36,9 @@ class Features:
     model: str
     precision: str
     space: str
-    num_point_lights: int
-    num_dir_lights: int
-    num_spot_lights: int
     two_sided: bool
     orthographic: bool
-    num_rect_lights: int = 0  # area lights: each a polygon the model's RE_Direct_Area integrates
-    num_disk_lights: int = 0
+    light_counts: tuple[tuple[str, int], ...] = ()  # (type, lights of it): scene/lights/ names
     albedo_map: bool = False
     vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
@@ -65,11 +63,7 @@ class Features:
             SHADING_MODELS[self.model].macro: None,
             f"PRECISION_{_macro(self.precision)}": None,
             f"SPACE_{_macro(self.space)}": None,
-            "NUM_POINT_LIGHTS": str(self.num_point_lights),
-            "NUM_DIR_LIGHTS": str(self.num_dir_lights),
-            "NUM_SPOT_LIGHTS": str(self.num_spot_lights),
-            "NUM_RECT_LIGHTS": str(self.num_rect_lights),
-            "NUM_DISK_LIGHTS": str(self.num_disk_lights),
+            **light_defines(dict(self.light_counts), self.shadow_views > 0),
             "LIGHT_TEXTURE_WIDTH": str(LIGHT_TEXTURE_WIDTH),
             "POSITION_LOC": str(POSITION_LOC),
             "NORMAL_LOC": str(NORMAL_LOC),
@@ -152,11 +146,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         model=s.model,
         precision=s.precision,
         space=s.space,
-        num_point_lights=counts["point"],
-        num_dir_lights=counts["directional"],
-        num_spot_lights=counts["spot"],
-        num_rect_lights=counts["rect"],
-        num_disk_lights=counts["disk"],
+        light_counts=tuple(counts.items()),
         # Back faces of a closed mesh never show: two-sided lighting there would be wasted work.
         two_sided=s.two_sided and not node.mesh.closed,
         orthographic=scene.view.camera.projection == "orthographic",
@@ -178,15 +168,13 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
 
 def _area_method(scene: ResolvedScene, node: Node) -> str | None:
     """shading.area_method where it matters: a Phong-family model lit by a rect or disk light."""
-    counts = scene.light_counts
     has_lobe = SHADING_MODELS[node.shading.model].specular in ("phong", "blinn")
-    return node.shading.area_method if has_lobe and counts["rect"] + counts["disk"] else None
+    return node.shading.area_method if has_lobe and any(LIGHTS[li.type].area for li in scene.lights) else None
 
 
 def shadow_views(scene: ResolvedScene) -> int:
-    """The views of the scene's shadow maps: one a directional or spot light, six a point light."""
-    given = scene.file.scene.lights or ()
-    return sum(SHADOW_VIEWS[li.type] for li in given if shadow_of(li) is not None)
+    """The views of the scene's shadow maps (each type's shadow.views: a cube's six faces, or one)."""
+    return sum(light_views(li) for li in scene.lights)
 
 
 def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:

@@ -1,4 +1,4 @@
-"""A rect light under a parent scaled differently along each axis (lighthouse/scene/world_lights.py):
+"""A rect light under a parent scaled differently along each axis (lighthouse/scene/lights/rect.py):
 its world size, normal and up worked out by hand from the parent's matrix (docs/conventions.md:
 the axes carried by the world matrix, the normal the carried plane's, the size scaled with the
 carried axes), and the floor's irradiance under it.
@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from lighthouse.scene import resolve, scene_from_text
-from lighthouse.scene.world_lights import RectWorldLight
+from lighthouse.scene.lights.rect import RectWorldLight
 from tests.handderived.floor import SCENE, world_points
 
 N = np.array([0.0, 1.0, 0.0])

@@ -1,5 +1,5 @@
-"""The polygon a disk light is integrated as (glsl/lib/area_lights.glsl area_vertex, DISK_EDGES =
-32 in scene/world_lights.py): the regular 32-gon of the disk's area, its vertices at
+"""The polygon a disk light is integrated as (glsl/lib/area_lights.glsl area_vertex, EDGES =
+32 in scene/lights/disk.py): the regular 32-gon of the disk's area, its vertices at
 R = r sqrt(2 pi / (n sin(2 pi / n))) = 1.0032 r (docs/conventions.md), not the inscribed one
 (R = r, 0.64% short of the disk's area), whose far-field light would be 0.64% short.
 

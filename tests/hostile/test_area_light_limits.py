@@ -11,8 +11,10 @@ import pytest
 from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.scene import scene_from_text
-from lighthouse.scene.model import DiskLight, RectLight
-from lighthouse.scene.world_lights import AREA_SOLID_ANGLE, area_problem, world_light
+from lighthouse.scene.lights import world_light
+from lighthouse.scene.lights.area import AREA_SOLID_ANGLE
+from lighthouse.scene.lights.disk import DiskLight
+from lighthouse.scene.lights.rect import RectLight
 from tests.hostile.harness import assert_one_located_error, batch, lighthouse
 
 FRAME = "position: [0, 0, 3], direction: [0, 0, -1], up: [0, 1, 0]"
@@ -80,9 +82,9 @@ def test_a_parents_scale_counts_in_the_world_size():
     parent = np.diag([10.0, 10.0, 10.0, 1.0])
     size = limits.MAX_AREA_LIGHT_SIZE / 5
     rect = RectLight(size=(size, 1.0), direction=(0.0, 0.0, -1.0), up=(0.0, 1.0, 0.0))
-    assert area_problem(world_light(rect, None), False) is None
-    key, why = area_problem(world_light(rect, parent), True)
+    assert world_light(rect, None).limit_problem(False) is None
+    key, why = world_light(rect, parent).limit_problem(True)
     assert key == "size" and "its longer side under its parent's scale is 2e+18 world units" in why
     disk = DiskLight(radius=size / 2, direction=(0.0, 0.0, -1.0), up=(0.0, 1.0, 0.0))
-    assert area_problem(world_light(disk, None), False) is None
-    assert area_problem(world_light(disk, parent), True)[0] == "radius"
+    assert world_light(disk, None).limit_problem(False) is None
+    assert world_light(disk, parent).limit_problem(True)[0] == "radius"

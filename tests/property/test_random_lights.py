@@ -36,7 +36,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from lighthouse.scene import model
-from lighthouse.scene.model import SHADOW_VIEWS
+from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from tests.helpers import STEP
 from tests.property.test_random_scenes import (
     FLAT_DETAIL,
@@ -111,7 +111,7 @@ def any_light(draw, centres: list, far: bool, shadows: bool) -> dict:
     if draw(st.integers(0, 2)) == 0:
         return draw(area_light(centres))
     li = draw(ref_light(centres, far=far))
-    if shadows and li["type"] in SHADOW_VIEWS and draw(st.booleans()):
+    if shadows and LIGHT_TYPES[li["type"]].shadow is not None and draw(st.booleans()):
         li["shadow"] = True
     return li
 

@@ -1,36 +1,33 @@
-"""The typed world lights (lighthouse/scene/world_lights.py): each type has only its own fields, its
-texel count is the GLSL's, and pack_lights lays them out as glsl/lib/lights_pars.glsl reads them."""
+"""The typed world lights (lighthouse/scene/lights/): each type has only its own fields, the GLSL's
+record sizes and bases are its table's, and pack_lights lays them out as glsl/lights/ reads them."""
 
 from __future__ import annotations
 
-import re
 from dataclasses import fields
-from pathlib import Path
 
 import numpy as np
 
 from lighthouse.gpu.lights import WIDTH, pack_lights, texels_needed
 from lighthouse.scene import model, resolve, scene_from_text
-from lighthouse.scene.world_lights import (
-    WORLD_LIGHTS,
-    DirectionalWorldLight,
-    DiskWorldLight,
-    PointWorldLight,
-    RectWorldLight,
-    SpotWorldLight,
-)
+from lighthouse.scene.lights import TABLE
+from lighthouse.scene.lights.directional import DirectionalWorldLight
+from lighthouse.scene.lights.disk import DiskWorldLight
+from lighthouse.scene.lights.point import PointWorldLight
+from lighthouse.scene.lights.rect import RectWorldLight
+from lighthouse.scene.lights.spot import SpotWorldLight
+from lighthouse.shaders.light_defines import light_defines
 
-LIGHTS_PARS = Path(__file__).parents[2] / "glsl" / "lib" / "lights_pars.glsl"
-GLSL_NAMES = {"point": "POINT", "directional": "DIR", "spot": "SPOT", "rect": "RECT", "disk": "DISK"}
+WORLD_LIGHTS = {t: entry.world for t, entry in TABLE.items()}
 
 
 def test_the_table_is_the_scenes_light_types_in_the_textures_order():
     assert list(WORLD_LIGHTS) == list(model.LIGHT_TYPES) == ["point", "directional", "spot", "rect", "disk"]
     assert all(cls.type == t for t, cls in WORLD_LIGHTS.items())
+    assert all(model.LIGHT_TYPES[t] is entry.struct for t, entry in TABLE.items())
 
 
 def test_each_type_has_exactly_its_own_fields():
-    names = {t: {f.name for f in fields(cls)} for t, cls in WORLD_LIGHTS.items()}
+    names = {t: {f.name for f in fields(cls)} - {"shadow"} for t, cls in WORLD_LIGHTS.items()}
     assert names == {
         "point": {"radiance", "position", "attenuation", "range"},
         "directional": {"radiance", "direction"},
@@ -39,7 +36,7 @@ def test_each_type_has_exactly_its_own_fields():
         "disk": {"radiance", "position", "direction", "up", "radius"},
     }
     # The scene's keys of the type, colour and intensity made one radiance, the parent applied; the
-    # shadow settings stay the scene light's (frame/shadow_fit.py reads them there).
+    # shadow settings (every world light has ``shadow``: None where it casts none) are carried.
     for t, cls in model.LIGHT_TYPES.items():
         keys = set(cls.__struct_fields__) - {"color", "intensity", "parent", "shadow"}
         assert names[t] == keys | {"radiance"}, t
@@ -65,10 +62,14 @@ objects: [{mesh: sphere}]
     assert (spot.inner, spot.outer, point.range) == (10, 20, None)
 
 
-def test_texel_counts_are_the_glsls():
-    text = LIGHTS_PARS.read_text()
-    glsl = {m[1]: int(m[2]) for m in re.finditer(r"const int (\w+)_TEXELS = (\d+);", text)}
-    assert glsl == {GLSL_NAMES[t]: cls.TEXELS for t, cls in WORLD_LIGHTS.items()}
+def test_the_glsls_record_sizes_and_bases_are_the_tables():
+    """Two point lights (3 texels each), three directional (2), one spot (4), none of the area
+    types: the bases by hand, 0, 6, 12; an absent type has its count 0 and no record."""
+    d = light_defines({"point": 2, "directional": 3, "spot": 1}, shadows=False)
+    assert (d["POINT_TEXELS"], d["DIR_TEXELS"], d["SPOT_TEXELS"]) == ("3", "2", "4")
+    assert (d["POINT_BASE"], d["DIR_BASE"], d["SPOT_BASE"]) == ("0", "6", "12")
+    assert d["NUM_RECT_LIGHTS"] == d["NUM_DISK_LIGHTS"] == "0" and "RECT_BASE" not in d
+    assert (d["NUM_LIGHTS"], d["NUM_TILED_LIGHTS"], d["NUM_AREA_LIGHTS"]) == ("6", "3", "0")
     assert texels_needed({"point": 2, "directional": 3, "spot": 1}) == 2 * 3 + 3 * 2 + 4
 
 

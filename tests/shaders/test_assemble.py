@@ -11,7 +11,7 @@ from lighthouse.gpu.programs import ProgramCache
 from lighthouse.shaders import FORWARD_STAGES, assemble, builtin_glsl_dir
 from lighthouse.shaders.features import Features
 
-FEATURES = Features("blinn-phong", "fragment", "world", 1, 0, 0, False, False)
+FEATURES = Features("blinn-phong", "fragment", "world", False, False, (("point", 1),))
 
 
 def write(root: Path, files: dict[str, str]) -> Path:
@@ -87,7 +87,7 @@ def test_every_builtin_program_compiles(session):
     ctx = session.frame.ctx
     cache = ProgramCache(ctx)
     combos = [
-        Features(m, p, s, n, d, sp, two, ortho)
+        Features(m, p, s, two, ortho, (("point", n), ("directional", d), ("spot", sp)))
         for m in ("lambert", "half-lambert", "phong", "blinn-phong")
         for p in ("face", "vertex", "fragment")
         for s, n, d, sp, two, ortho in (

@@ -48,5 +48,5 @@ def test_one_program_per_distinct_feature_set(session):
     assert "u_lights" in names  # the light texture, read by the point lights' code
     from dataclasses import replace
 
-    dark = frame.programs.get(("forward.vert", "forward.frag"), replace(f, num_point_lights=0).defines())
+    dark = frame.programs.get(("forward.vert", "forward.frag"), replace(f, light_counts=()).defines())
     assert "u_lights" not in set(dark)  # no lights: no light code, no sampler
