@@ -341,10 +341,13 @@ class Session:
 class Sheet:
     """A comparison sheet: ``image`` (H, W, 3) uint8 as ``lighthouse compare`` draws it, ``table`` the
     cells' settings, times and errors (its --json), ``warnings`` the cells' warnings (each once),
-    ``save(path)`` (PNG, or EXR where the cells' floats were kept), ``_repr_png_``."""
+    ``content`` the sheet before drawing (lighthouse.output.sheet.Sheet: its grids of cells, each
+    cell's tile, float image and difference map, the headers and the difference maps' scale);
+    ``save(path)`` (PNG, or EXR where the cells' floats were kept), ``save_table(path)`` (the table
+    as JSON), ``_repr_png_``."""
 
     def __init__(self, sheet, table: dict, warnings: Sequence[str] = (), floats: bool = True) -> None:
-        self._sheet, self.table, self.warnings = sheet, table, list(warnings)
+        self.content, self.table, self.warnings = sheet, table, list(warnings)
         self._floats = floats  # whether the cells' float images were kept (what an EXR sheet holds)
         self._image: np.ndarray | None = None
 
@@ -353,15 +356,21 @@ class Sheet:
         if self._image is None:
             from lighthouse.output.sheet import draw
 
-            self._image = draw(self._sheet)
+            self._image = draw(self.content)
         return self._image
 
-    def save(self, path: str | Path) -> Path:
-        from lighthouse.output.formats import DEFAULT, FORMATS, format_of_suffix, keeps_floats
+    def save(self, path: str | Path, format: str | None = None) -> Path:
+        """Write the sheet to ``path``: drawn with its labels (PNG), or its raw linear cells (EXR);
+        the format is ``format``'s, else the suffix's (none: PNG). Returns the path."""
+        from lighthouse.output.formats import DEFAULT, FORMATS, NAMES, format_of_suffix, keeps_floats
         from lighthouse.output.sheet_file import write_sheet
 
         path = args.path_text("path", path)
-        fmt = format_of_suffix(path.suffix) if path.suffix else DEFAULT
+        if format is not None and format not in NAMES:
+            raise ArgumentError(
+                "format", f"{args.shown(format)} is not an output format ({', '.join(NAMES)})"
+            )
+        fmt = format or (format_of_suffix(path.suffix) if path.suffix else DEFAULT)
         if fmt is None:
             names = " or ".join(f.suffix for f in FORMATS.values())
             raise ArgumentError("path", f"a sheet is a {names} file, not {args.shown(path.suffix)}")
@@ -369,7 +378,16 @@ class Sheet:
             raise ArgumentError(
                 "path", f"a sheet in {fmt.upper()} needs the cells' float images: compare(keep_floats=True)"
             )
-        write_sheet(self._sheet, path, fmt)
+        write_sheet(self.content, path, fmt)
+        return path
+
+    def save_table(self, path: str | Path) -> Path:
+        """Write ``table`` as JSON (what compare --json writes), atomically; returns the path."""
+        from lighthouse.output.atomic import atomic_path
+
+        path = args.path_text("path", path)
+        with atomic_path(path) as tmp:
+            tmp.write_text(json.dumps(self.table, indent=2) + "\n")
         return path
 
     def _repr_png_(self) -> bytes:
@@ -403,26 +421,52 @@ def compare(
     (memory as the sheet's pixels); ``progress`` wraps the iteration over the cells (a progress
     bar); ``raise_errors``: a cell's exception propagates instead of becoming its error tile."""
     from lighthouse.jobs.comparison import sweep_sheet
+
+    options = dict(reference=reference, diff=diff, baseline=baseline, set=set, size=size, session=session)
+    options.update(jobs=jobs, keep_floats=keep_floats, progress=progress, raise_errors=raise_errors)
+    result, inner, meta = _swept(scene, vary, options)
+    sheet, table = sweep_sheet(
+        result, inner.gpu_info(), meta["scene"], "analytic" if meta["reference"] else None
+    )
+    warnings = dict.fromkeys(w for c in result.cells.values() for w in c.warnings)
+    return Sheet(sheet, table, warnings, meta["floats"])
+
+
+_COMPARE_OPTIONS = {
+    "reference": False, "diff": False, "baseline": None, "set": None, "size": None, "session": None,
+    "jobs": 1, "keep_floats": True, "progress": None, "raise_errors": False,
+}  # fmt: skip
+
+
+def _swept(scene, vary, options: dict, shard=None):
+    """compare's arguments checked and its cells rendered (only those of ``shard``, a Shard, where
+    given): (the Sweep, the session's inner Session, what the cells were made of)."""
     from lighthouse.jobs.sweep import sweep
 
-    path, varies, base = _compare_arguments(scene, vary, baseline)
-    reference, diff = args.flag("reference", reference), args.flag("diff", diff)
-    keep_floats, raise_errors = args.flag("keep_floats", keep_floats), args.flag("raise_errors", raise_errors)
+    unknown = sorted(k for k in options if k not in _COMPARE_OPTIONS)
+    if unknown:
+        raise TypeError(
+            f"unexpected keyword argument {unknown[0]!r} (compare's are {', '.join(_COMPARE_OPTIONS)})"
+        )
+    o = {**_COMPARE_OPTIONS, **options}
+    path, varies, base = _compare_arguments(scene, vary, o["baseline"])
+    reference, diff = args.flag("reference", o["reference"]), args.flag("diff", o["diff"])
+    floats, raises = args.flag("keep_floats", o["keep_floats"]), args.flag("raise_errors", o["raise_errors"])
+    session, progress = o["session"], o["progress"]
     if session is not None and not isinstance(session, Session):
         raise ArgumentError("session", f"a lighthouse.Session, not {args.shown(session)}")
-    jobs = args.whole("jobs", jobs, "a number of worker processes", 1, 256)  # --jobs's range
+    jobs = args.whole("jobs", o["jobs"], "a number of worker processes", 1, 256)  # --jobs's range
     if progress is not None and not callable(progress):
         raise ArgumentError(
             "progress", f"a callable wrapping an iterable (a progress bar), not {args.shown(progress)}"
         )
-    overrides = _overrides(set, size)
+    overrides = _overrides(o["set"], o["size"])
     inner = (session or _session())._session
     result = sweep(
-        inner, path, varies, overrides, reference, diff, base, progress, raise_errors, keep_floats, jobs,
+        inner, path, varies, overrides, reference, diff, base, progress, raises, floats, jobs, shard,
     )  # fmt: skip
-    sheet, table = sweep_sheet(result, inner.gpu_info(), path, "analytic" if reference else None)
-    warnings = dict.fromkeys(w for c in result.cells.values() for w in c.warnings)
-    return Sheet(sheet, table, warnings, keep_floats)
+    meta = {"scene": path, "varies": varies, "overrides": overrides, "reference": reference, "diff": diff}
+    return result, inner, {**meta, "baseline": base, "floats": floats}
 
 
 def _compare_arguments(scene, vary, baseline) -> tuple[Path, list[str], str | None]:

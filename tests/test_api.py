@@ -172,3 +172,12 @@ def test_compare_gives_the_clis_sheet_and_table(tmp_path):
     assert sheet.save(tmp_path / "api.png").is_file() and sheet._repr_png_()[:4] == b"\x89PNG"
     with pytest.raises(TypeError):
         lighthouse.compare("objects: [{mesh: sphere}]", {"shading.model": ["phong"]})
+
+
+def test_every_exported_name_resolves_to_its_module():
+    """Each name of ``lighthouse.__all__`` is found where the lazy table says (a name listed but
+    not defined in its module would fail only when first used)."""
+    for name in lighthouse.__all__:
+        value = getattr(lighthouse, name)
+        if name != "__version__":
+            assert value.__module__ == f"lighthouse.{lighthouse._HOME[name]}", name

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import click
 
+import lighthouse
 from lighthouse.cli.app import App, pass_app
 
 
@@ -11,8 +12,5 @@ from lighthouse.cli.app import App, pass_app
 @pass_app
 def command(app: App) -> None:
     """Print the backend, GL_RENDERER, GL_VERSION, max texture size and MSAA samples."""
-    from lighthouse.gpu.context import create_context
-
-    with create_context(app.backend) as gpu:
-        for key, value in gpu.info().items():
-            click.echo(f"{key}: {value}")
+    for key, value in lighthouse.gpu_info(app.backend).items():
+        click.echo(f"{key}: {value}")

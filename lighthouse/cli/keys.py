@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from lighthouse.errors import SceneError
+import lighthouse
 
 
 @click.command("keys")
@@ -14,10 +14,4 @@ def command(prefix: str) -> None:
 
     PREFIX keeps the keys that start with it, e.g. `lighthouse keys shading.` or `lighthouse keys lights[]`.
     """
-    from lighthouse.scene.keys import key_rows, key_table
-
-    keys = [k for k, *_ in key_rows()]
-    if not any(k.startswith(prefix) for k in keys):
-        tops = ", ".join(k for k in keys if "." not in k and "[" not in k)
-        raise SceneError(f"no scene key starts with '{prefix}' (each starts with one of {tops})")
-    click.echo(key_table(prefix=prefix))
+    click.echo(lighthouse.key_table(prefix))

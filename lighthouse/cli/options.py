@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import re
 import sys
 from contextlib import contextmanager
 from pathlib import Path
 
 import click
+
+import lighthouse
+from lighthouse.errors import SceneError
 
 set_option = click.option(
     "--set",
@@ -39,14 +43,8 @@ def _allow_read(ctx: click.Context, param: click.Parameter, folders: tuple[Path,
     """Each folder added to LIGHTHOUSE_ALLOW_READ of this process: the one setting every Session
     reads (lighthouse/scene/access.py), so worker processes (--jobs) inherit it and a Dask batch
     sends it with each task, without each command handing it down."""
-    import os
-
-    from lighthouse.scene.access import ENV
-
     _folder(ctx, param, folders)
-    if folders:
-        given = [p for p in os.environ.get(ENV, "").split(os.pathsep) if p]
-        os.environ[ENV] = os.pathsep.join([*given, *(str(f.resolve()) for f in folders)])
+    lighthouse.allow_reading(*folders)
 
 
 allow_read_option = click.option(
@@ -84,3 +82,13 @@ def jobs_option(what: str):
         help=f"Worker processes sharing {what}, each with its own context; the results are those of "
         "--jobs 1, the times then measured with the workers sharing the cores (default 1: times alone).",
     )
+
+
+def size_sets(text: str | None) -> list[str]:
+    """--size WxH as the --set of render.size: '640x480' -> ['render.size=[640, 480]']; none: []."""
+    if not text:
+        return []
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not m:
+        raise SceneError(f"--size {text}: expected WIDTHxHEIGHT, e.g. 512x512")
+    return [f"render.size=[{m.group(1)}, {m.group(2)}]"]

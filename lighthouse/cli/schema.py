@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from lighthouse.errors import LighthouseError
+import lighthouse
 
 
 @click.command("schema")
@@ -22,17 +22,7 @@ def command(output: Path | None) -> None:
 
     Point an editor at it with a first line `# yaml-language-server: $schema=PATH` in a scene.
     """
-    from lighthouse.scene.schema import schema_text
-
-    text = schema_text()
     if output is None:
-        click.echo(text, nl=False)
+        click.echo(lighthouse.scene_schema(), nl=False)
         return
-    from lighthouse.output.atomic import atomic_path
-
-    try:
-        with atomic_path(output) as tmp:
-            tmp.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise LighthouseError(f"cannot write {output}: {exc.strerror or exc}") from exc
-    click.echo(str(output))
+    click.echo(str(lighthouse.write_schema(output)))

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import click
 
+import lighthouse
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import allow_read_option, glsl_option, set_option
 
@@ -21,17 +22,5 @@ from lighthouse.cli.options import allow_read_option, glsl_option, set_option
 @pass_app
 def command(app: App, scene: Path, sets: tuple[str, ...], glsl_dir: Path | None, only_list: bool) -> None:
     """Print the assembled vertex and fragment sources of each distinct program SCENE compiles."""
-    from lighthouse.scene import load_scene, resolve
-    from lighthouse.shaders import assemble, scene_programs, search_path
-
-    resolved = resolve(load_scene(scene, sets))
-    for number, (name, stages, defines, users, model) in enumerate(scene_programs(resolved), start=1):
-        click.echo(f"// program {number} ({name} pass): {', '.join(users)}")
-        click.echo(f"// defines: {' '.join(k if v is None else f'{k}={v}' for k, v in defines.items())}")
-        if only_list:
-            continue
-        for stage in stages:
-            folder = glsl_dir or resolved.glsl_dir  # checked like a render's roots
-            src = assemble(stage, defines, search_path(folder), model)
-            click.echo(f"// ---- {stage} ({len(src.files)} files: {', '.join(p.name for p in src.files)})")
-            click.echo(src.source)
+    for line in lighthouse.shader_sources(scene, set=sets, glsl=glsl_dir, sources=not only_list):
+        click.echo(line)

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import click
 
+import lighthouse
 from lighthouse.cli.app import App, pass_app
 from lighthouse.cli.options import allow_read_option, glsl_option, set_option
 
@@ -40,23 +41,6 @@ def command(
     app: App, scene: Path, out: Path | None, glsl_dir: Path | None, sets: tuple[str, ...], port: int | None
 ) -> None:
     """Watch SCENE and everything it uses; re-render on every change until Ctrl-C."""
-    from lighthouse.live.renderer import LiveRenderer
-    from lighthouse.live.watch import watch
-    from lighthouse.output.targets import file_target
-
-    # -o as render reads it (its suffix names the format, or the scene's format adds one), checked
-    # before the first render; LiveRenderer writes through the same rule.
-    target = file_target(out, None).path if out else Path(f"{scene.stem}.png")
-    live = LiveRenderer(scene, target, glsl_dir, app.backend, sets)
-    live.traceback = app.traceback
-    state = server = None
-    if port is not None:
-        from lighthouse.live.server import LiveState, serve
-
-        state = LiveState()
-        server = serve(state, port)
-        live.keep_png = True
-        click.echo(f"serving http://127.0.0.1:{server.server_address[1]}/", err=True)
 
     def report(outcome) -> None:
         if outcome.ok:
@@ -64,27 +48,9 @@ def command(
         else:
             click.echo(f"error: {outcome.error}", err=True)
             click.echo(outcome.line, err=True)
-        publish(outcome)
 
-    def publish(outcome) -> None:
-        if state is not None:
-            clock = live.clock.message() if live.clock is not None else None
-            state.publish(live.version, live.png if outcome.ok else None, outcome.error, outcome.line, clock)
-
-    def idle() -> None:
-        """An animated scene's playback in the page: the frame due, after what the page asked."""
-        outcome = live.tick(*state.controls.take())
-        if outcome is not None:
-            publish(outcome)
-
-    try:
-        report(live.update())
-        ready = lambda: click.echo("watching (Ctrl-C to stop)", err=True)  # noqa: E731
-        watch(live, report, ready=ready, idle=idle if state is not None else None)
-    except KeyboardInterrupt:
-        pass
-    finally:
-        if state is not None:
-            state.close()
-            server.shutdown()
-        live.close()
+    lighthouse.watch(
+        scene, out, glsl=glsl_dir, set=sets, backend=app.backend, serve=port, raise_errors=app.traceback,
+        on_result=report, on_ready=lambda: click.echo("watching (Ctrl-C to stop)", err=True),
+        on_serving=lambda address: click.echo(f"serving {address}", err=True),
+    )  # fmt: skip
