@@ -38,7 +38,8 @@ from lighthouse.frame.uniforms import GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, bind
 from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.shaders import GEOMETRY_STAGES, LIGHTING_STAGES
-from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH, frame_gbuffer, program_features
+from lighthouse.shaders.features import LIGHT_TEXTURE_WIDTH, frame_gbuffer
+from lighthouse.shaders.program_set import program_set
 
 LIGHTS_UNIT, GBUFFER_UNIT, ALBEDO_OBJECT_UNIT, DEPTH_UNIT, TILES_UNIT = 2, 3, 4, 5, 6
 
@@ -98,7 +99,7 @@ class GeometryPass:
         view, proj = scene.view.view_matrix(), scene.view.projection_matrix(w / h)
         draws = []
         for i, node in enumerate(scene.screen_lit):
-            features = program_features(scene, node)
+            features = program_set(scene).of(node)
             program = self.programs.get(GEOMETRY_STAGES, features.geometry_defines())
             t = transform_values(scene, node, view, proj)
             values = {k: t[k] for k in ("u_mvp", "u_to_space", "u_normal_to_space")}
@@ -209,7 +210,7 @@ class LightingPass:
             shared.update(tile_values)
         draws = []
         for i, node in enumerate(scene.screen_lit):
-            features = program_features(scene, node)
+            features = program_set(scene).of(node)
             program = self.programs.get(LIGHTING_STAGES, features.lighting_defines(), features.model_path)
             values = {
                 **shading_values(scene, node, view),

@@ -21,7 +21,7 @@ from lighthouse.frame.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.gpu.lights import light_texture, pack_lights
 from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
-from lighthouse.shaders import FORWARD_STAGES, program_features
+from lighthouse.shaders import FORWARD_STAGES, program_set
 
 RAMP_UNIT, ALBEDO_UNIT, LIGHTS_UNIT = 0, 1, 2
 
@@ -83,7 +83,9 @@ def shading_values(scene: ResolvedScene, node, view: np.ndarray) -> dict[str, by
 
 def builtin_values(scene: ResolvedScene) -> dict[str, bytes]:
     """The built-ins of user GLSL (glsl/lib/common.glsl): the scene's time and frame, the image's
-    size in pixels and the camera's world position; every pass that runs user code supplies them."""
+    size in pixels and the camera's world position (scene/uniform_values.py BUILTINS: the one list,
+    which tests/shaders/test_uniform_handshake.py holds these to); every pass that runs user code
+    supplies them."""
     return {
         "u_time": _floats(scene.time),
         "u_frame": np.int32(scene.frame).tobytes(),
@@ -139,7 +141,7 @@ class ForwardPass:
         for node in scene.nodes:
             if node.shading.space == "screen":
                 continue  # the screen-space passes light it (frame/deferred.py)
-            f = program_features(scene, node)
+            f = program_set(scene).of(node)
             out.append((node, f, self.programs.get(FORWARD_STAGES, f.defines(), f.model_path)))
         return out
 

@@ -98,12 +98,8 @@ class Frame:
             )
 
     def _use_roots(self, scene: ResolvedScene) -> None:
-        from lighthouse.shaders import search_path
-
-        if self.search is not None or scene.file.scene.shaders is None:  # --glsl wins over shaders:
-            self.programs.search = self.search
-            return
-        self.programs.search = search_path(scene.glsl_dir)
+        # --glsl (the session's search) wins over the scene's shaders: folder.
+        self.programs.search = self.search if self.search is not None else scene.glsl_roots
 
     def check_uniforms(self, scene: ResolvedScene) -> None:
         """The scene's uniforms: against the user GLSL of its programs (frame/user_uniforms.py),

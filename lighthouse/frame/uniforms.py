@@ -16,13 +16,14 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from lighthouse.errors import ShaderError
+from lighthouse.scene import uniform_values
 
 _MODEL = "read only by the shading models that use it (shading_models.py); dropped by the others"
 _NO_LIGHT = "read by the light loop: dropped when the scene has no lights"
 # glsl/lib/common.glsl's built-ins for user GLSL: no built-in program reads them.
 BUILTINS: dict[str, str] = {
     name: "a built-in of user GLSL (a custom model, --glsl, shaders:): dropped where none reads it"
-    for name in ("u_time", "u_frame", "u_resolution", "u_camera_position")
+    for name in uniform_values.BUILTINS
 }
 
 # The forward pass (frame/forward.py), by name.

@@ -46,15 +46,13 @@ def _source_digest(stage: str, defines: dict, roots, model=None) -> bytes:
 
 
 def scene_hash(scene, search=None) -> str:
-    import msgspec
-
     from lighthouse import __version__
-    from lighthouse.shaders import scene_programs, search_path
+    from lighthouse.shaders import builtin_glsl_dir, scene_programs
 
     h = hashlib.sha256()
     h.update(__version__.encode())
-    h.update(msgspec.json.encode(scene.file.scene, order="sorted"))
-    roots = search if search is not None else search_path(scene.glsl_dir)
+    h.update(scene.settings)
+    roots = search if search is not None else (scene.glsl_roots or (builtin_glsl_dir(),))
     for _, stages, defines, _, model in scene_programs(scene):
         for stage in stages:
             h.update(_source_digest(stage, defines, roots, model))

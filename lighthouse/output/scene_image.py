@@ -17,12 +17,9 @@ def has_alpha(render) -> bool:
 
 def settings_text(scene) -> dict[str, str]:
     """The text chunks of a PNG: the lighthouse version and the validated scene, as JSON."""
-    import msgspec
-
     from lighthouse import __version__
 
-    settings = msgspec.json.encode(scene.file.scene, order="sorted").decode()
-    return {"Software": f"lighthouse {__version__}", "lighthouse:scene": settings}
+    return {"Software": f"lighthouse {__version__}", "lighthouse:scene": scene.settings.decode()}
 
 
 def metadata(scene, fmt: str) -> dict[str, str]:

@@ -132,6 +132,24 @@ class ResolvedScene:
     def render(self) -> Render:
         return self.file.scene.render
 
+    @cached_property
+    def glsl_roots(self) -> tuple[Path, ...] | None:
+        """The GLSL folders the scene's programs are assembled from: its shaders: folder over the
+        built-in glsl/, or None where it names none (the built-in alone, as every session has)."""
+        if self.glsl_dir is None:
+            return None
+        from lighthouse.shaders.assemble import builtin_glsl_dir
+
+        return (self.glsl_dir, builtin_glsl_dir())
+
+    @cached_property
+    def settings(self) -> bytes:
+        """The validated scene as JSON, keys sorted: what an output carries (a PNG's settings text)
+        and what a hash of the scene reads, encoded once."""
+        import msgspec
+
+        return msgspec.json.encode(self.file.scene, order="sorted")
+
     @property
     def name(self) -> str:
         return self.file.name

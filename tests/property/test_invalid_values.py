@@ -124,7 +124,7 @@ BOOL_KEYS = [("shading", "two_sided"), ("shading", "renormalize")]
 STRUCTS = {
     (): model.Scene,
     ("camera",): model.Camera,
-    ("lights", 0): model.PointLight,
+    ("lights", 0): model.LIGHT_TYPES["point"],
     ("objects", 0): model.Object,
     ("objects", 0, "material"): model.Material,
     ("shading",): model.Shading,
@@ -164,7 +164,7 @@ def _looks_numeric(s: str) -> bool:
 
 def _fields(struct) -> set[str]:
     names = {f.name for f in msgspec.structs.fields(struct)}
-    return names | ({"type"} if struct is model.PointLight else set())
+    return names | ({"type"} if struct is model.LIGHT_TYPES["point"] else set())
 
 
 @st.composite

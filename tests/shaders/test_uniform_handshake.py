@@ -276,3 +276,19 @@ def test_the_handshake_fails_where_it_should(session):
 def test_every_optional_name_says_why():
     for table in (FORWARD_OPTIONAL, GEOMETRY_OPTIONAL, LIGHTING_OPTIONAL, OUTLINE_OPTIONAL, POST_OPTIONAL):
         assert all(name.startswith("u_") and len(reason) > 20 for name, reason in table.items())
+
+
+def test_the_built_ins_of_user_glsl_are_one_list():
+    """scene/uniform_values.py's BUILTINS is the list: what a scene may not set, what the passes
+    supply (forward.builtin_values), what the handshake lets a program drop, and what
+    lib/common.glsl declares, by the type it names."""
+    import re
+
+    from lighthouse.frame.uniforms import BUILTINS as DROPPABLE
+    from lighthouse.scene.uniform_values import BUILTINS
+
+    scene = resolve(scene_from_text("objects: [{mesh: sphere}]"))
+    assert set(forward.builtin_values(scene)) == set(BUILTINS) == set(DROPPABLE)
+    common = (Path(__file__).parents[2] / "glsl" / "lib" / "common.glsl").read_text()
+    declared = dict((n, t) for t, n in re.findall(r"^uniform (\w+) (u_\w+);", common, re.M))
+    assert {n: declared.get(n) for n in BUILTINS} == {n: d.split(":")[0] for n, d in BUILTINS.items()}
