@@ -64,9 +64,9 @@ def main() -> int:
         return 0
     sys.path.insert(0, str(ROOT))
     from bench.scenes import area_lights as al
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
-    session = Session()
+    session = Renderer()
     errors = {}
     for case in al.CASES:
         expected, mask = al.exact(case)

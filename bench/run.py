@@ -43,8 +43,8 @@ def cold_start(runs: int, out: Path) -> dict:
 def frame_time(frames: int) -> dict:
     code = (
         "import sys, time, statistics\n"
-        "from lighthouse.frame import Session\n"
-        "s = Session(); sc = s.load(sys.argv[1])\n"
+        "from lighthouse.frame import Renderer\n"
+        "s = Renderer(); sc = s.load(sys.argv[1])\n"
         "for _ in range(3): s.render(sc)\n"
         "t = []\n"
         f"for _ in range({frames}):\n"

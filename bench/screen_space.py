@@ -72,10 +72,10 @@ def chart_layouts(result: dict, path: Path) -> None:
 
 def main() -> int:
     from bench.scenes import screen_space
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
     quick = "--quick" in sys.argv
-    with Session() as session:
+    with Renderer() as session:
         counts = (1, 16, 256) if quick else (1, 4, 16, 64, 256, 1024, 4096)
         lights = screen_space.light_counts(session, counts, 256 if quick else 512, 1 if quick else 3)
         for n, f, s, d in zip(

@@ -36,7 +36,7 @@ def _median_ms(fn, runs: int) -> float:
 
 
 def in_process() -> dict:
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
     from lighthouse.scene import load_scene
     from lighthouse.scene.load import Frames
     from lighthouse.scene.resolve import resolve
@@ -48,7 +48,7 @@ def in_process() -> dict:
     reload_ms = _median_ms(
         lambda k: load_scene(SCENE, [*SIZE, f"objects.rig.rotate=[0, {angle(k)!r}, 0]"]), FRAMES
     )
-    with Session() as session:
+    with Renderer() as session:
         still = resolve(frames.frame(0), session.resources)
         encode = (still.render.encoding, False)
         for _ in range(3):  # programs compiled, llvmpipe's JIT warm

@@ -77,12 +77,12 @@ def chart(result: dict, path: Path) -> None:
 
 def main() -> int:
     from bench.scenes import shadows as sh
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
     quick = "--quick" in sys.argv
     rounds = 3 if quick else 7
     result: dict = {"size": 512, "resolutions": list(RESOLUTIONS), "machine": "2 cores, llvmpipe"}
-    with Session() as session:
+    with Renderer() as session:
         result["cost"] = {}
         for light in ("directional", "spot", "point"):
             texts = {"off": sh.scene_text(light, shadow="false")}

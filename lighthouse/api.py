@@ -252,10 +252,10 @@ class Session:
     ``allow_read=`` adds to them; see the README's file-access policy)."""
 
     def __init__(self, backend: str | None = None, *, allow_read: Sequence[str | Path] = ()) -> None:
-        from lighthouse.frame.session import Session as _Session
+        from lighthouse.frame.renderer import Renderer
 
         args.backend(backend)
-        self._session = _Session(backend, allow_read=_folders(allow_read))
+        self._session = Renderer(backend, allow_read=_folders(allow_read))
 
     def render(
         self,

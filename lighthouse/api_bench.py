@@ -115,7 +115,7 @@ def bench(
     from lighthouse.benchmark.measure import Measurer
     from lighthouse.benchmark.suite import builtin_suite
     from lighthouse.benchmark.user_scenes import scene_rows
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
     scenes = [Path(s) for s in args.items_of("scenes", scenes, "a list of scene files")]
     frames = args.whole("frames", frames, "a number of timed frames", 1, 10**6)
@@ -126,7 +126,7 @@ def bench(
         raise SceneError("--shard splits the built-in suite's configurations, not SCENES")
     configs = builtin_suite(args.flag("quick", quick))
     ranks = [r for r in range(len(configs)) if shard is None or r % shard[1] == shard[0]]
-    with Session(backend) as session:
+    with Renderer(backend) as session:
         meta = report.machine(session.frame.gpu.info())
         measurer = Measurer(session, frames)
         if scenes:
@@ -166,12 +166,12 @@ def detail_table(*, frames: int = 7, backend: str | None = None, progress: Calla
     from lighthouse.benchmark import detail_table as dt
     from lighthouse.benchmark import report
     from lighthouse.benchmark.measure import Measurer
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
     frames = args.whole("frames", frames, "a number of timed frames", 1, 10**6)
     args.backend(backend)
     bar = progress or (lambda items, label: items)
-    with Session(backend) as session:
+    with Renderer(backend) as session:
         meta = report.machine(session.frame.gpu.info())
         table = dt.generate(Measurer(session, frames), lambda jobs: bar(jobs, "detail table"))
         return Path(dt.write(table, meta))

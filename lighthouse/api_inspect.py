@@ -94,10 +94,10 @@ class SpaceCheck:
 def check_spaces(scene: str | Path, *, set: Sequence[str] = (), backend: str | None = None) -> SpaceCheck:
     """The scene file ``scene`` rendered with its lighting in object, world, eye and screen space,
     and how far each pair disagrees (in 8-bit steps)."""
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
     from lighthouse.jobs.space_check import compare_spaces
 
-    with Session(backend) as session:
+    with Renderer(backend) as session:
         report = compare_spaces(session, Path(scene), list(set))
     lines = []
     for p in report.pairs:

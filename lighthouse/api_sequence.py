@@ -49,7 +49,7 @@ def render_sequence(
     task renders its own part); ``explain``, ``strict``, ``skip_existing`` as render's. Each file
     written goes to ``on_written``, each warning once to ``on_warning``, the explanation to
     ``on_explain``; ``progress(items, label)`` is a context manager iterating them (a bar)."""
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
     from lighthouse.jobs import sequence as seq
     from lighthouse.output.targets import output_targets, sequence_target
     from lighthouse.output.video import SUFFIXES
@@ -84,7 +84,7 @@ def render_sequence(
     report = seq.Reporter(
         on_warning or nothing, on_written or nothing, on_explain or nothing, progress or _no_bar
     )
-    with Session(backend, search) as session:
+    with Renderer(backend, search) as session:
         if turntable is not None:  # its centre is the resolved scene's, through the session's caches
             shots = seq.turntable_shots(animation, turntable, session.resources)
         if video is not None:

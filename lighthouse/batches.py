@@ -5,7 +5,7 @@
     batch.exit_code, batch.written, [r.error for r in batch.failed]
 
 The command is a thin user of this: it turns its options into these arguments and prints what
-``on_result`` hands it. One batch runs in this process (one Session, each image compressed and
+``on_result`` hands it. One batch runs in this process (one Renderer, each image compressed and
 written in a background thread while the next renders), in ``jobs`` worker processes, or on a Dask
 cluster (``dask``, an address); in each case ``on_result`` gets one ``Outcome`` a scene, in the
 batch's order, and a failing scene is reported there while the others go on.
@@ -27,7 +27,7 @@ from lighthouse.output.targets import Target, output_targets
 class Batch:
     """What a batch did: images written (or kept by ``skip_existing``), the scenes that failed
     (their Outcomes), and the exit status the command gives (2 for bad input over 1 for a failed
-    render over 0). ``stats``: the one process's Session counters (programs compiled, reused)."""
+    render over 0). ``stats``: the one process's Renderer counters (programs compiled, reused)."""
 
     written: int = 0
     failed: list[Outcome] = field(default_factory=list)
@@ -152,10 +152,10 @@ def render_files(
 
 
 def _in_this_process(tasks, backend, search, emit, raise_errors: bool, batch: Batch, allow=()) -> None:
-    """The batch in one Session; each image compressed and written in a background thread while
+    """The batch in one Renderer; each image compressed and written in a background thread while
     the next renders, a bounded few waiting (lighthouse/output/writer.py). A scene that fails goes
     through the writer's queue too (a job that raises), so every report keeps the batch's order."""
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
     from lighthouse.jobs.batch import prepare
     from lighthouse.output.writer import ImageWriter
     from lighthouse.signals import held
@@ -184,7 +184,7 @@ def _in_this_process(tasks, backend, search, emit, raise_errors: bool, batch: Ba
                 emit(outcome(*d.key, d.value, d.error))
 
     writer = ImageWriter()
-    with Session(backend, search, allow) as session:
+    with Renderer(backend, search, allow) as session:
         try:
             for index, (scene_path, target, overrides, explain, strict, skip_existing) in enumerate(tasks):
                 try:

@@ -27,9 +27,9 @@ def pytest_configure(config):
 
 @pytest.fixture(scope="session")
 def session():
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
-    s = Session()
+    s = Renderer()
     try:
         s.frame  # noqa: B018 - makes the context now, so a missing driver fails loudly here
     except ContextError as exc:

@@ -101,7 +101,7 @@ def test_a_session_renders_warm_and_gives_the_reference():
 
 def test_lighthouse_render_works_whether_or_not_the_package_was_imported():
     code = (
-        "import lighthouse, lighthouse.frame.session\n"  # the package named render is imported first
+        "import lighthouse, lighthouse.frame.renderer\n"  # the package named render is imported first
         "img = lighthouse.render('objects: [{mesh: cube}]\\nrender: {size: [8, 8]}\\n')\n"
         "print(img.size)\n"
     )

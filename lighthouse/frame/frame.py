@@ -57,12 +57,12 @@ class Frame:
         self.passes = tuple(t(res) for t in pass_types())  # in the order they run
         self.named = {p.name: p for p in self.passes}  # the bench and the tests reach one by name
         self.encoder = EncodePass(res)  # a readback of the result, not a scene's pass
-        self.last: FrameResult | None = None  # the latest render's (Session.nothing_visible reads it)
+        self.last: FrameResult | None = None  # the latest render's (Renderer.nothing_visible reads it)
         self._timer = None
         self._covered_query = None
         self._uniforms_checked = Plans(16)  # the scenes whose uniforms were checked
 
-    # The latest render's, for callers that render through Session.render and ask afterwards.
+    # The latest render's, for callers that render through Renderer.render and ask afterwards.
     @property
     def coverage(self) -> np.ndarray | None:
         return None if self.last is None else self.last.coverage
@@ -150,7 +150,7 @@ class Frame:
             raise ValueError("coverage needs the float image: ask for it or for the 8-bit encoding")
         self.check_limits(scene)
         size, samples = tuple(scene.render.size), scene.render.samples
-        self.gpu.use()  # another context (a second Session in this process) may be current
+        self.gpu.use()  # another context (a second Renderer in this process) may be current
         self._use_roots(scene)
         self.check_uniforms(scene)
         target = self.targets.get(size, samples, frame_gbuffer(scene), deferred=bool(scene.screen_lit))

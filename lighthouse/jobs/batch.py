@@ -3,7 +3,7 @@ explanation, the job that writes its image), and the same for N worker processes
 
 ``render`` runs ``prepare`` in its own process and hands each write to the background writer
 (lighthouse/output/writer.py). With ``--jobs N`` each of N worker processes (spawned: a GL context
-does not survive fork) holds its own Session (context, programs, caches), renders whole scenes and
+does not survive fork) holds its own Renderer (context, programs, caches), renders whole scenes and
 writes their images, and sends back an ``Outcome``: what the parent prints, in the batch's order,
 so the output is the same as one process's, byte for byte (tested). The parent keeps at most
 ``2 N`` scenes submitted (memory stays bounded), and on a signal cancels what has not started and
@@ -101,9 +101,9 @@ def _start_worker(backend, search, allow=()) -> None:
     global _session
     import atexit
 
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
-    _session = Session(backend, search, allow)
+    _session = Renderer(backend, search, allow)
     atexit.register(_session.close)
 
 
@@ -144,7 +144,7 @@ def in_workers(
     allow: tuple = (),
 ) -> None:
     """``work(index, *task, traceback)`` for each of ``tasks`` in one of ``jobs`` worker processes
-    (each with its own Session), ``emit`` getting the results in the tasks' order. At most
+    (each with its own Renderer), ``emit`` getting the results in the tasks' order. At most
     ``2 jobs`` tasks are submitted at a time (memory stays bounded). On an exception here (a
     signal), the tasks not started are cancelled and those under way finish and are emitted (an
     image they wrote is complete and has its line), then it propagates."""
@@ -204,5 +204,5 @@ def run_in_workers(
 
 
 def worker_session():
-    """The Session of this worker process (made by in_workers' initializer)."""
+    """The Renderer of this worker process (made by in_workers' initializer)."""
     return _session

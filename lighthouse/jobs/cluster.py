@@ -1,5 +1,5 @@
 """A batch on a Dask cluster (``render --dask ADDRESS``): each scene one task, run by a worker that
-holds one warm Session, its result sent back as the Outcome a worker process sends (batch.py).
+holds one warm Renderer, its result sent back as the Outcome a worker process sends (batch.py).
 
 Where the images are written, and why: **by the workers**, at the paths the command line names,
 which the workers see through a shared filesystem mounted at the same path (the client's folder: a
@@ -71,7 +71,7 @@ def client_for(address: str):
 
 
 class SessionPlugin(WorkerPlugin):
-    """One Session a worker, made and used on one thread of its own (see the module's docstring).
+    """One Renderer a worker, made and used on one thread of its own (see the module's docstring).
 
     ``idempotent``: registered again by a later batch with the same settings (its name says
     them), the running plugin stays, and with it the warm context and compiled programs."""
@@ -88,10 +88,10 @@ class SessionPlugin(WorkerPlugin):
         self.thread.submit(self._start)  # the context made before the first scene arrives
 
     def _start(self) -> None:
-        from lighthouse.frame import Session
+        from lighthouse.frame import Renderer
 
         if self.session is None:
-            self.session = Session(self.backend, self.search)
+            self.session = Renderer(self.backend, self.search)
 
     def run(self, tasks: list[tuple], cwd: str, allow: tuple[str, ...] = ()) -> list[Outcome]:
         return [self.thread.submit(self._run, task, cwd, allow).result() for task in tasks]
@@ -134,7 +134,7 @@ def chunk_size(scenes: int, workers: int) -> int:
 
 
 def plugin_name(backend: str | None, search) -> str:
-    """One plugin (one Session) a worker for each backend and GLSL search path."""
+    """One plugin (one Renderer) a worker for each backend and GLSL search path."""
     import hashlib
 
     return f"{PLUGIN}-{hashlib.sha1(repr((backend, search)).encode()).hexdigest()[:12]}"

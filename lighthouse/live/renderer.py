@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.errors import LighthouseError, internal_error, written_error
-from lighthouse.frame import Session
+from lighthouse.frame import Renderer
 from lighthouse.live.playback import Clock
 from lighthouse.scene.load import Frames
 from lighthouse.scene.resolve import resolve
@@ -36,7 +36,7 @@ class LiveRenderer:
         self.out = out
         self.glsl_dir = glsl_dir.resolve() if glsl_dir else None
         self.overrides = list(overrides)
-        self.session = Session(backend, search_path(glsl_dir) if glsl_dir else None)
+        self.session = Renderer(backend, search_path(glsl_dir) if glsl_dir else None)
         self.scene = None  # the last scene that loaded
         self.png: bytes | None = None  # the last good image, encoded, for the browser
         self.version = 0

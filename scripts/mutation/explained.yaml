@@ -241,24 +241,6 @@
   why: Only inner == outer divides by zero here. GLSL leaves that undefined, but llvmpipe gives IEEE infinities,
     which clamp takes to 0 or 1 exactly as the guard does (tests/render/test_lights.py's hard edge), so
     no test on this machine can see the guard; it stays for drivers that do not.
-- file: glsl/lib/light_loop.glsl
-  before: for (int i = 0; i < NUM_POINT_LIGHTS; ++i) RE_Direct(point_light(i, s.position), s, r);
-  after: for (int i = 0; i <= NUM_POINT_LIGHTS; ++i) RE_Direct(point_light(i, s.position), s, r);
-  why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
-    access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
-    machine can see it; a driver that returns garbage would show it at once in every lit test.'
-- file: glsl/lib/light_loop.glsl
-  before: for (int i = 0; i < NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
-  after: for (int i = 0; i <= NUM_DIR_LIGHTS; ++i) RE_Direct(directional_light(i), s, r);
-  why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
-    access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
-    machine can see it; a driver that returns garbage would show it at once in every lit test.'
-- file: glsl/lib/light_loop.glsl
-  before: for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) RE_Direct(spot_light(i, s.position), s, r);
-  after: for (int i = 0; i <= NUM_SPOT_LIGHTS; ++i) RE_Direct(spot_light(i, s.position), s, r);
-  why: 'One light past the end of its uniform array: GLSL leaves the read undefined, and llvmpipe (robust
-    access) returns zeros, so the extra light has zero radiance and adds nothing here. No test on this
-    machine can see it; a driver that returns garbage would show it at once in every lit test.'
 - file: glsl/lib/phong.glsl
   before: if (NL <= TERMINATOR_EPS) return;
   after: if (NL < TERMINATOR_EPS) return;

@@ -6,7 +6,7 @@ at every compile, so a mutant needs no re-import: a server process imports pytes
 rest once and forks one child per mutant (the child makes its own GL context; the server makes
 none, since llvmpipe's threads do not survive a fork).
 
-    python scripts/mutation/glsl.py [--files glob] [--limit N] [--json out.json] [--resume]
+    python scripts/mutation/glsl.py [--files globs] [--limit N] [--json out.json] [--resume]
 
 With --resume and --json, a run continues from the verdicts the file already holds (the file is
 rewritten after every mutant): a killed verdict is kept while its chunk's text and every test
@@ -201,7 +201,9 @@ def _pytest_in_child(args: list[str]) -> str:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--files", default="glsl/lib/*.glsl", help="glob under the repository root")
+    p.add_argument(
+        "--files", default="glsl/lib/*.glsl,glsl/lights/*.glsl", help="globs under the root, comma-separated"
+    )
     p.add_argument("--limit", type=int, default=0, help="at most this many mutants (0: all)")
     p.add_argument("--json", type=Path, help="write every mutant and its verdict here")
     p.add_argument(
@@ -220,7 +222,8 @@ def main(argv=None) -> int:
 
     import lighthouse.scene  # noqa: F401
 
-    mutants = [m for f in sorted(ROOT.glob(args.files)) for m in mutants_of(f)]
+    files = sorted({f for pattern in args.files.split(",") for f in ROOT.glob(pattern)})
+    mutants = [m for f in files for m in mutants_of(f)]
     if args.limit:
         mutants = mutants[: args.limit]
     tests = tests_hash()

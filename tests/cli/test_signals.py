@@ -79,9 +79,9 @@ def test_a_signal_mid_batch_leaves_only_complete_images(tmp_path, signum, jobs):
 
 def test_a_signal_during_the_sheets_cells_leaves_no_sheet(tmp_path, monkeypatch, capsys):
     """In process: the second cell sends SIGTERM to this process; the run exits 143 with nothing written."""
-    import lighthouse.frame.session as session_module
+    import lighthouse.frame.renderer as session_module
 
-    render = session_module.Session.render
+    render = session_module.Renderer.render
     calls = []
 
     def render_then_signal(self, scene):
@@ -90,7 +90,7 @@ def test_a_signal_during_the_sheets_cells_leaves_no_sheet(tmp_path, monkeypatch,
             os.kill(os.getpid(), signal.SIGTERM)
         return render(self, scene)
 
-    monkeypatch.setattr(session_module.Session, "render", render_then_signal)
+    monkeypatch.setattr(session_module.Renderer, "render", render_then_signal)
     before = signal.getsignal(signal.SIGTERM)
     monkeypatch.chdir(tmp_path)
     shutil.copy(SCENE, tmp_path / "x.yaml")

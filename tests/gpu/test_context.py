@@ -43,14 +43,14 @@ def test_sessions_of_both_backends_take_turns_in_one_process(session):
     the EGL session failed ("cannot create texture"), EGL skipping a make-current it thought done."""
     import numpy as np
 
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
     from lighthouse.scene import resolve, scene_from_text
 
     def scene(size):
         return resolve(scene_from_text(f"objects: [{{mesh: sphere}}]\nrender: {{size: [{size}, {size}]}}\n"))
 
     before = session.render(scene(40))
-    with Session(backend="osmesa") as other:
+    with Renderer(backend="osmesa") as other:
         theirs = other.render(scene(40))
         mine = session.render(scene(48))  # a new size: new objects made in the EGL context
     after = session.render(scene(40))

@@ -9,7 +9,7 @@ import json
 import pytest
 
 from lighthouse.cli import main
-from lighthouse.frame.session import Session
+from lighthouse.frame.renderer import Renderer
 from tests.hostile.harness import GOOD
 
 
@@ -24,16 +24,16 @@ def run(args, capsys) -> tuple[int, str, str]:
 
 @pytest.fixture
 def buggy(monkeypatch):
-    """Session.draw (every render's way in) raises IndexError for scenes named 'bug' (as a bug in a
+    """Renderer.draw (every render's way in) raises IndexError for scenes named 'bug' (as a bug in a
     stage would)."""
-    real = Session.draw
+    real = Renderer.draw
 
     def draw(self, scene, **asked):
         if scene.name == "bug":
             raise IndexError("index -1 is out of bounds\nfor axis 0")
         return real(self, scene, **asked)
 
-    monkeypatch.setattr(Session, "draw", draw)
+    monkeypatch.setattr(Renderer, "draw", draw)
 
 
 def test_a_bug_in_one_scene_is_that_scenes_internal_error(tmp_path, capsys, buggy):
@@ -56,14 +56,14 @@ def test_traceback_still_raises(tmp_path, capsys, buggy):
 
 
 def test_a_bug_in_one_cell_is_an_error_tile(tmp_path, capsys, monkeypatch):
-    real = Session.draw
+    real = Renderer.draw
 
     def draw(self, scene, **asked):
         if scene.file.scene.shading.model == "lambert":
             raise MemoryError()
         return real(self, scene, **asked)
 
-    monkeypatch.setattr(Session, "draw", draw)
+    monkeypatch.setattr(Renderer, "draw", draw)
     (tmp_path / "s.yaml").write_text(GOOD)
     sheet = tmp_path / "sheet.png"
     args = ["compare", str(tmp_path / "s.yaml"), "--vary", "shading.model=phong,lambert", "-o", str(sheet)]

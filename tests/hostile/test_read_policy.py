@@ -126,9 +126,9 @@ def _write_scene(scene_dir: Path, body: str) -> Path:
 
 @pytest.fixture(scope="module")
 def session():
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
-    with Session() as s:
+    with Renderer() as s:
         yield s
 
 

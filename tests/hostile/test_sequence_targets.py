@@ -42,12 +42,12 @@ def here(tmp_path, monkeypatch) -> Path:
 def refused(capsys, here: Path, monkeypatch, *args: str) -> str:
     """Run ``render anim.yaml ARGS``: refused with one line, the tree as it was, and no frame drawn
     (counted: a check met after the first frame has drawn one). Returns the line."""
-    from lighthouse.frame.session import Session
+    from lighthouse.frame.renderer import Renderer
 
     drawn = []
-    real_draw = Session.draw
+    real_draw = Renderer.draw
     monkeypatch.setattr(
-        Session, "draw", lambda self, scene, **asked: drawn.append(1) or real_draw(self, scene, **asked)
+        Renderer, "draw", lambda self, scene, **asked: drawn.append(1) or real_draw(self, scene, **asked)
     )
     before = snapshot(here)
     capsys.readouterr()

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from lighthouse.frame import Session
+from lighthouse.frame import Renderer
 from lighthouse.output.encode import to_8bit
 from lighthouse.scene import resolve, scene_from_text
 from tests.helpers import run_cli
@@ -64,7 +64,7 @@ def test_gpu_bytes_equal_the_cpu_encoding_within_a_step(session, name):
 
 
 def test_the_same_on_osmesa():
-    with Session(backend="osmesa") as osmesa:
+    with Renderer(backend="osmesa") as osmesa:
         for name in ("plain", "transparent", "linear"):
             compare(osmesa, name)
 

@@ -58,14 +58,14 @@ class Recorder:
 def test_a_pass_added_to_the_table_runs_and_reads_what_the_passes_before_it_published(
     monkeypatch, shadow, published
 ):
-    from lighthouse.frame import Session, frame
+    from lighthouse.frame import Renderer, frame
 
     table = passes.pass_types()
     extended = lambda: (table[0], Recorder, *table[1:])  # noqa: E731 - the table, one entry more
     monkeypatch.setattr(passes, "pass_types", extended)
     monkeypatch.setattr(frame, "pass_types", extended)
     Recorder.seen = []
-    s = Session()
+    s = Renderer()
     try:
         result = s.draw(resolve(scene_from_text(SCENE.format(shadow=shadow))))
     finally:

@@ -86,7 +86,7 @@ def test_time_renders_the_frame_at_those_seconds(tmp_path):
 
 
 def test_the_frames_share_the_programs_compiled_for_the_first(tmp_path):
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
     from lighthouse.jobs.sequence import Reporter, frame_shots, render_images
     from lighthouse.output.targets import output_targets
     from lighthouse.scene.load import Frames
@@ -94,7 +94,7 @@ def test_the_frames_share_the_programs_compiled_for_the_first(tmp_path):
     scene = write(tmp_path, "  - {key: 'lights[0].color', keys: [[0, [1, 1, 1]], [2, [1, 0, 0]]]}\n")
     frames = Frames.read(scene)
     written = []
-    with Session() as session:
+    with Renderer() as session:
         for count in (1, 8):
             shots = frame_shots(frames, f"0:{count}")
             targets = output_targets(f"{tmp_path}/f{count}/", [f"a.{s.number:04d}" for s in shots], None)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lighthouse.frame import Session
+from lighthouse.frame import Renderer
 from lighthouse.scene import resolve, scene_from_text
 
 SCENE = "objects: [{mesh: sphere, detail: 16}]\nrender: {size: [64, 64], background: [0, 0, 0, 0]}"
@@ -14,7 +14,7 @@ def test_a_second_session_in_the_same_process_does_not_disturb_the_first(session
     scene = resolve(scene_from_text(SCENE))
     before = session.render(scene)
     for backend in ("egl", "osmesa"):
-        with Session(backend) as other:
+        with Renderer(backend) as other:
             np.testing.assert_array_equal(other.render(scene), before)
     np.testing.assert_array_equal(session.render(scene), before)  # the first context is made current again
 

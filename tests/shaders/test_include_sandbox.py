@@ -159,10 +159,10 @@ def test_the_shaders_folder_must_exist_and_be_a_folder(tmp_path, session, shader
 
 
 def test_the_shaders_folder_may_be_the_root_only_where_allowed_and_is_refused_then(tmp_path):
-    from lighthouse.frame import Session
+    from lighthouse.frame import Renderer
 
     with (
-        Session(allow_read=(Path("/"),)) as allowed,
+        Renderer(allow_read=(Path("/"),)) as allowed,
         pytest.raises(SceneError, match=r"shaders: '/' is the file system's root"),
     ):
         allowed.load(scene_with(tmp_path, "/"))

@@ -1,4 +1,5 @@
-"""A run: one context, one program cache and one mesh cache for every scene it renders."""
+"""A renderer: one context, one program cache and one mesh cache for every scene it renders (the
+API's Session, lighthouse/api.py, wraps one)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from lighthouse.scene import ResolvedScene, load_scene, resolve
 from lighthouse.scene.resolve import Resources
 
 
-class Session:
+class Renderer:
     """``search``: the GLSL roots (a --glsl folder over the built-in glsl/), None for the built-in
     alone; ``allow_read``: folders its scenes may read beyond their own and the working directory
     (lighthouse/scene/access.py)."""
@@ -77,7 +78,7 @@ class Session:
             self._gpu.release()
             self._gpu = None
 
-    def __enter__(self) -> Session:
+    def __enter__(self) -> Renderer:
         return self
 
     def __exit__(self, *exc) -> None:
