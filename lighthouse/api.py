@@ -242,7 +242,7 @@ def _settings(resolved) -> dict:
     """The validated scene as plain JSON data: what the PNG's text chunk holds."""
     import msgspec
 
-    return msgspec.json.decode(msgspec.json.encode(resolved.file.scene))
+    return msgspec.json.decode(resolved.settings)
 
 
 class Session:

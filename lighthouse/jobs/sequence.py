@@ -97,7 +97,7 @@ def turntable_shots(frames: Frames, count: int, resources) -> list[Shot]:
     if count < 1:
         raise SceneError(f"--turntable {count}: give the number of frames (at least 1)")
     base = resolve(frames.at(0.0), resources)
-    if base.file.scene.camera.parent is not None:
+    if base.view.camera.parent is not None:
         raise frames.src.error(("camera", "parent"), "--turntable orbits a camera that has no parent")
     from lighthouse.scene import framing
 
