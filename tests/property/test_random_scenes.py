@@ -700,11 +700,11 @@ def texel_bound(scene, objects, j: int, P: np.ndarray) -> np.ndarray:
     """(n,) at least the world size of a texel of light ``j``'s shadow map at the points ``P``, from
     the light and its shadow settings (not from the renderer's fit): a spot's map spans its cone, a
     point light's faces 90 degrees, a directional map at most the scene's bounds."""
-    from lighthouse.scene.model import shadow_of
+    from lighthouse.scene.lights import TABLE
     from lighthouse.scene.shadow_filters import resolution
 
     li = scene.lights[j]
-    res = resolution(shadow_of(scene.file.scene.lights[j]), li.type)
+    res = resolution(li.shadow, TABLE[li.type].shadow.resolution)
     if li.type == "directional":
         cube = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
         world = np.concatenate(
