@@ -9,11 +9,15 @@ render command);
 (lighthouse/api_sheets.py: the other sheets of compare and merge); ``bench``, ``Bench``,
 ``detail_table``, ``merge_bench`` (lighthouse/api_bench.py); ``watch`` (lighthouse/api_watch.py);
 ``key_table``, ``scene_schema``, ``write_schema``, ``shader_sources``, ``gpu_info``,
-``check_spaces`` (lighthouse/api_inspect.py); ``allow_reading`` (lighthouse/api_access.py); and
+``check_spaces`` (lighthouse/api_inspect.py); ``allow_reading`` (lighthouse/api_access.py);
+``write_examples``, ``example_files`` (lighthouse/examples.py: the example scenes); and
 the errors. Each command of the command line is its options and one of these calls.
 """
 
 __version__ = "0.1.0"
+# The name on the package index (pip install lighthouse-shader): "lighthouse" there is another
+# project's. The import package and the command stay lighthouse.
+DISTRIBUTION = "lighthouse-shader"
 
 _MODULES = {
     "api": ("Image", "Session", "Sheet", "compare", "load", "reference", "render"),
@@ -32,6 +36,7 @@ _MODULES = {
         "write_schema",
     ),
     "api_access": ("allow_reading",),
+    "examples": ("example_files", "write_examples"),
     "errors": (
         "LighthouseError",
         "SceneError",

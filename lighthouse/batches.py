@@ -107,7 +107,7 @@ def render_files(
     strings) and ``size`` (width, height), as ``lighthouse render``.
 
     ``jobs`` > 1: that many worker processes, each with its own context; ``dask``: the workers of
-    the Dask cluster at that address (``pip install 'lighthouse[dask]'``; the workers write the
+    the Dask cluster at that address (``pip install 'lighthouse-shader[dask]'``; the workers write the
     images, so they must see the same folders). ``on_result`` gets each scene's Outcome in order,
     with signals held, so an interrupt never falls between an image written and its report.
     ``raise_errors``: a scene's exception propagates (in this process; from workers, its

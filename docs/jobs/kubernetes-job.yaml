@@ -21,7 +21,7 @@ spec:
           args:
             - >-
               apt-get update && apt-get install -y --no-install-recommends libegl1 libegl-mesa0 libgl1-mesa-dri &&
-              pip install /data/lighthouse-0.1.0-py3-none-any.whl &&
+              pip install /data/lighthouse_shader-0.1.0-py3-none-any.whl &&
               lighthouse render /data/scenes/*.yaml -o /data/renders/ --shard auto --skip-existing
           env:
             - name: LIGHTHOUSE_SHARD_COUNT

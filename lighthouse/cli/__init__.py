@@ -33,9 +33,21 @@ def cli(ctx: click.Context, backend: str | None, traceback: bool) -> None:
 
 
 def _register() -> None:
-    from lighthouse.cli import bench, check, compare, info, keys, merge, render, schema, shaders, watch
+    from lighthouse.cli import (
+        bench,
+        check,
+        compare,
+        examples,
+        info,
+        keys,
+        merge,
+        render,
+        schema,
+        shaders,
+        watch,
+    )
 
-    for module in (render, compare, merge, check, watch, bench, info, shaders, keys, schema):
+    for module in (render, compare, merge, check, watch, bench, info, shaders, keys, schema, examples):
         cli.add_command(module.command)
 
 

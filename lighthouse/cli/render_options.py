@@ -7,6 +7,7 @@ import os
 
 import click
 
+from lighthouse import DISTRIBUTION
 from lighthouse.cli.options import glsl_option, set_option
 from lighthouse.output.formats import NAMES
 from lighthouse.shards import COUNT_VARIABLE
@@ -72,7 +73,7 @@ OPTIONS = (
         envvar="LIGHTHOUSE_DASK",
         help="Render on the workers of a running Dask cluster: its scheduler's address (tcp://host:port) "
         "or scheduler file. The workers write the images, so they must see this folder at the same path "
-        "(a shared filesystem). Needs the extra: pip install 'lighthouse[dask]'. Env: LIGHTHOUSE_DASK.",
+        f"(a shared filesystem). Needs the extra: pip install '{DISTRIBUTION}[dask]'. Env: LIGHTHOUSE_DASK.",
     ),
     click.option(
         "--skip-existing",

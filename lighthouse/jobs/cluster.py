@@ -25,6 +25,7 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from lighthouse import DISTRIBUTION
 from lighthouse.errors import RenderError, SceneError
 from lighthouse.jobs.batch import Outcome, work
 from lighthouse.scene.access import env_roots
@@ -34,7 +35,7 @@ try:
 except ImportError:  # the extra is not installed: client_for says so before anything uses this
     WorkerPlugin = object
 
-EXTRA = "pip install 'lighthouse[dask]'"
+EXTRA = f"pip install '{DISTRIBUTION}[dask]'"
 PLUGIN = "lighthouse-session"
 CHUNK_MAX = 16
 RETRIED = "the Dask workers rendering it with other scenes died; rendered again alone"
