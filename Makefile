@@ -53,7 +53,7 @@ clean:
 	rm -rf $(VENV) out
 
 readme-keys: setup
-	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('README.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
+	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('docs/scenes.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
 
 # The scene file's JSON Schema for editors; a test keeps the committed copy equal to the command's output.
 schema: setup

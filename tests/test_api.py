@@ -134,23 +134,27 @@ def test_the_command_line_does_not_import_the_api_or_numpy():
     assert out.stdout.strip() == "[]"
 
 
-def test_the_readmes_python_examples_run_as_written(tmp_path, monkeypatch, capsys):
-    """Every ```python block of the README, in order, in one namespace, from a folder holding the
-    scenes (the examples name scenes/...); what they print is what their comments say."""
+@pytest.mark.parametrize("name", ["README.md", "docs/python.md"])
+def test_the_manuals_python_examples_run_as_written(tmp_path, monkeypatch, capsys, name):
+    """Every ```python block of the README and of the API's page, in order, in one namespace, from
+    a folder holding the scenes (the examples name scenes/...); what they print is what their
+    comments say."""
     import re
 
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / name).read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
-    assert len(blocks) >= 2
+    assert blocks
     (tmp_path / "scenes").symlink_to(ROOT / "scenes")
     monkeypatch.chdir(tmp_path)
     namespace: dict = {}
     for block in blocks:
-        exec(compile(block, "README.md", "exec"), namespace)
+        exec(compile(block, name, "exec"), namespace)
     printed = capsys.readouterr().out.splitlines()
     commented = [m.strip() for m in re.findall(r"print\(.*\)\s+# (.*)", "\n".join(blocks))]
     assert printed == commented
-    assert (tmp_path / "sphere.png").is_file() and (tmp_path / "lambert.png").is_file()
+    assert (tmp_path / "sphere.png").is_file()
+    if name == "docs/python.md":
+        assert (tmp_path / "lambert.png").is_file()
 
 
 def test_compare_gives_the_clis_sheet_and_table(tmp_path):

@@ -1,5 +1,6 @@
-"""The README stays true: its key table is the model's, it names the two set-up commands, and the
-figures it states as facts are measured or read from the code here."""
+"""The manual stays true (the README and the site's pages, tests/manual.py): its key table is the
+model's, the README names the two set-up commands, every image it shows exists, and the figures it
+states as facts are measured or read from the code here."""
 
 from __future__ import annotations
 
@@ -11,24 +12,34 @@ import pytest
 
 from lighthouse.scene.keys import key_table
 
-README = (Path(__file__).parents[1] / "README.md").read_text()
-FLAT = " ".join(README.split())  # the prose with its line breaks and indents as single spaces
+from tests.manual import PAGES, manual, page, section
+
+README = page("README.md")
+FLAT = " ".join(manual().split())  # the prose with its line breaks and indents as single spaces
 
 
 def test_key_table_is_generated_from_the_model():
-    table = re.search(r"<!-- keys:start -->\n(.*?)\n<!-- keys:end -->", README, re.S).group(1)
+    table = re.search(r"<!-- keys:start -->\n(.*?)\n<!-- keys:end -->", page("scenes.md"), re.S).group(1)
     assert table == key_table(), "run: make readme-keys"
 
 
 def test_setup_commands_and_images_exist():
     assert "make demo" in README and "make test" in README
-    for image in re.findall(r"\((docs/images/[^)]+\.png)\)", README):
-        assert (Path(__file__).parents[1] / image).is_file(), image
+    root = Path(__file__).parents[1]
+    for image in re.findall(r"\((docs/images/[^)]+\.(?:png|gif))\)", README):
+        assert (root / image).is_file(), image
+    for p in PAGES:
+        for image in re.findall(r"\]\((images/[^)]+\.(?:png|gif))\)", p.read_text()):
+            assert (root / "docs" / image).is_file(), (p.name, image)
+
+
+def test_the_readme_is_a_front_door():
+    """At most ~300 lines (it was 1,497): what it is, install, a first scene, commands, links."""
+    assert len(README.splitlines()) <= 300
 
 
 def _section(title: str) -> str:
-    """The README's text under ``## title``, up to the next ``## `` heading."""
-    return re.search(rf"^## {re.escape(title)}\n(.*?)(?=^## |\Z)", README, re.S | re.M).group(1)
+    return section(title)
 
 
 def _steps(cell: str) -> tuple[float, float]:
@@ -176,3 +187,16 @@ def test_the_detail_auto_table_is_what_auto_picks(session, bench_sphere_referenc
                 img, ref.rgba, session.frame.coverage > 0, ref.mask, expected_objects=ref.object_index
             ).rmse_steps
             assert got < 1.0 and abs(got - rmse) <= max(0.05 * rmse, 0.01), (got, rmse)
+
+
+@pytest.mark.parametrize("name", ["README.md", "index.md"])
+def test_the_first_scene_shown_is_the_example_file_and_its_image(name):
+    """The first scene's YAML is scenes/phong_sphere.yaml as shipped (less its comments), and its
+    image is that file rendered (docs/images/phong_sphere.png: make images renders scenes/*.yaml)."""
+    text = page(name)
+    shown = re.search(r"```yaml\n(.*?)```", text, re.S).group(1)
+    root = Path(__file__).parents[1]
+    lines = (root / "scenes" / "phong_sphere.yaml").read_text().splitlines()
+    assert shown.splitlines() == [ln for ln in lines if not ln.startswith("#")]
+    assert "lighthouse render ex/phong_sphere.yaml -o phong_sphere.png" in text
+    assert "images/phong_sphere.png)" in text

@@ -245,7 +245,7 @@ def test_the_readme_lists_the_fixed_keys_of_the_table():
     import re
     from pathlib import Path
 
-    readme = (Path(__file__).parents[2] / "README.md").read_text()
+    readme = (Path(__file__).parents[2] / "docs" / "animation.md").read_text()
     listed = re.search(r"<!-- fixed:start -->(.*?)<!-- fixed:end -->", readme, re.S).group(1)
     assert re.findall(r"`([^`]+)`", listed) == list(FIXED)
 

@@ -1,6 +1,6 @@
 """The key reference documents every key the model has: an independent walk of the model's types
 (msgspec.inspect, not the typing walk of keys.py) finds no key path that ``key_rows()`` lacks, and
-``key_rows()`` lists no key the model lacks. The README's table equals ``key_table()``
+``key_rows()`` lists no key the model lacks. The manual's table (docs/scenes.md) equals ``key_table()``
 (tests/test_readme.py). A key under a struct documented elsewhere counts as documented through its
 row's "(keys as `shading.*`)"."""
 
