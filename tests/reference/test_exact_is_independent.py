@@ -26,7 +26,8 @@ def imported(path: Path) -> set[str]:
 
 
 def test_the_exact_reference_imports_nothing_of_the_renderer():
-    allowed_roots = set(sys.stdlib_module_names) | {"numpy", "__future__"}
+    # mutmut: a mutation run's copy of a module imports its trampoline (make mutate).
+    allowed_roots = set(sys.stdlib_module_names) | {"numpy", "__future__", "mutmut"}
     for path in sorted(EXACT.glob("*.py")):
         for name in imported(path):
             if name.startswith("lighthouse.exact") or name.split(".")[0] in allowed_roots:
