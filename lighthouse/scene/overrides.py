@@ -38,6 +38,23 @@ def split_assignment(text: str) -> tuple[str, str]:
     return key.strip(), value
 
 
+def _no_item(items: list, name: str) -> str:
+    """``has no item named 'bal'``, with the nearest name the list's items have (difflib, as every
+    other unknown name here), or the names there are where none is near."""
+    import difflib
+
+    names = [item["name"] for item in items if isinstance(item, dict) and isinstance(item.get("name"), str)]
+    near = difflib.get_close_matches(name, names, n=1)
+    if near:
+        hint = f" (did you mean '{cut(near[0])}'?)"
+    elif names:
+        shown = ", ".join(repr(cut(n)) for n in names[:8]) + (", ..." if len(names) > 8 else "")
+        hint = f" (its items are named {shown})"
+    else:
+        hint = " (none of its items has a name: give an index, [0])"
+    return f"has no item named '{cut(name)}'{hint}"
+
+
 def _resolve_names(data: Any, path: tuple, label: str) -> KeyPath:
     """Replace list-item names by their indices, checking the path walks through the data."""
     out: list = []
@@ -51,7 +68,7 @@ def _resolve_names(data: Any, path: tuple, label: str) -> KeyPath:
                     None,
                 )
                 if idx is None:
-                    raise SceneError(f"{label}: {format_path(tuple(out))} has no item named '{cut(part)}'")
+                    raise SceneError(f"{label}: {format_path(tuple(out))} {_no_item(node, part)}")
                 part = idx
             elif not 0 <= part < len(node):
                 raise SceneError(f"{label}: {format_path(tuple(out))} has {len(node)} items, no [{part}]")

@@ -126,7 +126,7 @@ def _error(animate: str, base: str = BASE) -> str:
         ),
         (  # the error --set gives for the same path, located at the entry
             "animate:\n  - {key: objects.hand.rotate, keys: [[0, [0, 0, 0]]]}\n",
-            "anim.yaml:7:11: animate[0].key: objects has no item named 'hand'",
+            "anim.yaml:7:11: animate[0].key: objects has no item named 'hand' (its items are named 'rig', 'arm')",
         ),
         (
             "animate:\n  - {key: objects.arm.rotat, keys: [[0, [0, 0, 0]]]}\n",

@@ -43,3 +43,22 @@ def test_a_key_of_the_file_under_a_set_still_points_at_the_file():
 def test_a_key_path_that_is_almost_an_index_is_a_located_error(path, fragment):
     with pytest.raises(SceneError, match=re.escape(fragment)):
         scene_from_text("objects: [{mesh: sphere}]\n", overrides=[f"{path}=1"])
+
+
+@pytest.mark.parametrize(
+    ("names", "asked", "said"),
+    [
+        (["ball", "floor"], "bal", "has no item named 'bal' (did you mean 'ball'?)"),
+        (["rig", "arm"], "zzz", "has no item named 'zzz' (its items are named 'rig', 'arm')"),
+        ([None], "ball", "has no item named 'ball' (none of its items has a name: give an index, [0])"),
+    ],
+)
+def test_an_unknown_item_name_says_what_is_near_or_there(names, asked, said):
+    """issue #25: `objects.bal.scale` had no did-you-mean."""
+    from lighthouse.errors import SceneError
+    from lighthouse.scene import scene_from_text
+
+    objects = ", ".join("{mesh: sphere" + (f", name: {n}" if n else "") + "}" for n in names)
+    with pytest.raises(SceneError) as info:
+        scene_from_text(f"objects: [{objects}]\n", overrides=[f"objects.{asked}.scale=2"])
+    assert str(info.value) == f"--set objects.{asked}.scale: objects {said}"
