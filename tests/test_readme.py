@@ -11,7 +11,6 @@ from pathlib import Path
 import pytest
 
 from lighthouse.scene.keys import key_table
-
 from tests.manual import PAGES, manual, page, section
 
 README = page("README.md")

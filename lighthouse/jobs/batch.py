@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from lighthouse.errors import LighthouseError, RenderError, internal_error, written_error
+from lighthouse.errors import LighthouseError, RenderError, SceneError, internal_error, written_error
 from lighthouse.output.targets import Target
 
 
@@ -47,6 +47,8 @@ def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, s
     from lighthouse.output.images import not_finite
     from lighthouse.output.scene_image import png_request, write_scene_output
 
+    if strict and scene.file.advice:  # --strict: a warning about the file as written fails it
+        raise SceneError(f"{scene.file.advice[0]} (--strict)")
     warnings = list(scene.warnings)
     explained = []
     if explain:

@@ -12,7 +12,10 @@ Num = Annotated[float, Meta(description="number")]
 Pos = Annotated[float, Meta(gt=0)]
 NonNeg = Annotated[float, Meta(ge=0)]
 Vec3 = tuple[float, float, float]
-Color = tuple[NonNeg, NonNeg, NonNeg]
+# A colour: [r, g, b] in linear RGB, or '#rrggbb' in sRGB, which scene/colours.py turns into the
+# list before the model reads it (the string is here for the schema and the key table).
+Hex = Annotated[str, Meta(pattern=r"^#[0-9a-fA-F]{6}$")]
+Color = tuple[NonNeg, NonNeg, NonNeg] | Hex
 
 
 def doc(t, text: str):

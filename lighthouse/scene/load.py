@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from lighthouse.scene import colours
 from lighthouse.scene.convert import convert
 from lighthouse.scene.model import OUTLINE_TYPES, POST_OUTLINES, Outline, Scene, Shading, outline_keys
 from lighthouse.scene.overrides import apply_overrides, assign_value
@@ -25,6 +26,9 @@ class SceneFile:
     path: Path
     time: float = 0.0  # seconds on the scene's clock (time:): the frame of the animation this is
     frame: int = 0
+    # Warnings about the file as written that --strict makes errors (scene/colours.py: a colour in
+    # 0-255 values), each located; every render of it shows them among its warnings.
+    advice: tuple[str, ...] = ()
 
     @property
     def name(self) -> str:
@@ -80,13 +84,15 @@ def _default_methods(data: dict) -> None:
 def _typed(data: dict, src: Source, path: Path, time: float, frame: int) -> SceneFile:
     """Overridden data to the validated scene: shading and outlines inherited, converted, checked."""
     check_uniform_data(data, src)
+    colours.read_hex(data, src)
+    advice = tuple(colours.byte_colour_warnings(data, src))
     _inherit(data, src, "shading", Shading)
     # Post-process outlines belong to the frame; hull and wireframe are drawn per object.
     _default_methods(data)
     _inherit(data, src, "outline", Outline, lambda raw: raw["method"] not in POST_OUTLINES, _merge_outline)
     scene = convert(data, Scene, src)
     check_scene(scene, src)
-    return SceneFile(scene, src, path, time, frame)
+    return SceneFile(scene, src, path, time, frame, advice)
 
 
 class Frames:

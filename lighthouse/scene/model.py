@@ -47,7 +47,11 @@ LIGHT_TYPES = {name: t.struct for name, t in LIGHTS.items()}
 
 
 class Material(_Struct):
-    color: doc(Color, "surface (albedo) colour, linear RGB") = (0.8, 0.8, 0.8)
+    color: doc(Color, "surface (albedo) colour, linear RGB, each 0 to 1 (or '#rrggbb', sRGB)") = (
+        0.8,
+        0.8,
+        0.8,
+    )
     ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel, custom)") = 0.1
     kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong, custom)") = 0.7
     ks: doc(
@@ -144,7 +148,7 @@ class Shading(_Struct):
     ) = None
 
 
-OutlineColor = doc(Color, "outline colour, linear RGB")
+OutlineColor = doc(Color, "outline colour, linear RGB (or '#rrggbb', sRGB)")
 
 
 class _Outline(_Struct, tag_field="method"):
@@ -287,7 +291,10 @@ class Object(_Struct):
     ) = None
 
 
-Background = Annotated[list[Annotated[float, Meta(ge=0, le=1)]], Meta(min_length=3, max_length=4)]
+Background = (
+    Annotated[list[Annotated[float, Meta(ge=0, le=1)]], Meta(min_length=3, max_length=4)]
+    | Annotated[str, Meta(pattern=r"^#[0-9a-fA-F]{6}([0-9a-fA-F]{2})?$")]  # scene/colours.py reads it
+)
 
 
 class Render(_Struct):
@@ -296,9 +303,11 @@ class Render(_Struct):
         512,
     )
     samples: doc(Annotated[int, Meta(ge=1, le=64)], "MSAA samples per pixel (1 = off)") = 1
-    background: doc(Background, "[r, g, b] or [r, g, b, a]; alpha < 1 writes an RGBA PNG") = msgspec.field(
-        default_factory=lambda: [0.0, 0.0, 0.0]
-    )
+    background: doc(
+        Background,
+        "[r, g, b] or [r, g, b, a], linear, each 0 to 1 (or '#rrggbb', '#rrggbbaa': sRGB); "
+        "alpha < 1 writes an RGBA PNG",
+    ) = msgspec.field(default_factory=lambda: [0.0, 0.0, 0.0])
     format: doc(Literal[tuple(FORMATS)], " or ".join(f"{f.name} ({f.short})" for f in FORMATS.values())) = (
         "png"
     )

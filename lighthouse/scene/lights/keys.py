@@ -12,7 +12,7 @@ from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, doc
 
 
 class SceneLight(Struct, tag_field="type"):
-    color: doc(Color, "linear RGB colour") = (1.0, 1.0, 1.0)
+    color: doc(Color, "linear RGB colour, each 0 to 1 (or '#rrggbb', sRGB)") = (1.0, 1.0, 1.0)
     intensity: doc(NonNeg, "scales the colour") = 1.0
     parent: doc(str | None, "object whose world matrix carries the light") = None
 
