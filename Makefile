@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test stress mutate bench lint readme-keys schema clean
+.PHONY: setup demo test docs stress mutate bench lint readme-keys schema clean
 
 setup: $(STAMP)
 
@@ -12,19 +12,26 @@ $(STAMP): pyproject.toml scripts/ensure-gl
 	./scripts/ensure-gl
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[test,dask]'
+	$(BIN)/pip install -q -e '.[test,dask,docs]'
 	$(BIN)/python -m compileall -q lighthouse  # bytecode now, even where PYTHONDONTWRITEBYTECODE is set
 	touch $(STAMP)
 
 demo: setup
 	$(BIN)/lighthouse render scenes/*.yaml -o out/
 
-# pytest, then the wheel installed without extras into a fresh venv, every command run once outside
-# the checkout (scripts/smoke-install, about 30 s; not a pytest test, so mutation runs skip it).
+# pytest, then the documentation site built strictly (make docs), then the wheel installed without
+# extras into a fresh venv, every command run once outside the checkout (scripts/smoke-install,
+# about 30 s; not a pytest test, so mutation runs skip it).
 test: setup
 	./scripts/ensure-browser
 	$(BIN)/python -m pytest -q
+	$(MAKE) docs
 	$(BIN)/python scripts/smoke-install
+
+# The documentation site into site/ (mkdocs.yml; 15 to 25 s here, 8 of them the gallery's renders
+# of every example scene): --strict, so a broken link, anchor or image or a failed example fails it.
+docs: setup
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict -q -d site
 
 # The live tests 20 times in a row with every core busy (scripts/stress): flakes show here.
 stress: setup
@@ -50,7 +57,7 @@ lint: setup
 	$(BIN)/ruff check lighthouse tests bench
 
 clean:
-	rm -rf $(VENV) out
+	rm -rf $(VENV) out site
 
 readme-keys: setup
 	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('docs/scenes.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
