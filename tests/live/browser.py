@@ -21,8 +21,8 @@ def need_chromium() -> None:
 
 
 @contextmanager
-def page_at(address: str) -> Iterator:
-    """A browser page opened at ``address``, every wait bounded by WAIT_MS; closed after."""
+def chromium() -> Iterator:
+    """Debian's headless Chromium driven by playwright, closed after (the live and docs tests)."""
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:
@@ -30,9 +30,22 @@ def page_at(address: str) -> Iterator:
             executable_path=CHROMIUM, args=["--no-sandbox", "--headless=new"], timeout=WAIT_MS
         )
         try:
-            page = browser.new_page()
-            page.set_default_timeout(WAIT_MS)
-            page.goto(address, timeout=WAIT_MS)
-            yield page
+            yield browser
         finally:
             browser.close()
+
+
+def new_page(browser):
+    """A page of ``browser`` whose every wait is bounded by WAIT_MS."""
+    page = browser.new_page()
+    page.set_default_timeout(WAIT_MS)
+    return page
+
+
+@contextmanager
+def page_at(address: str) -> Iterator:
+    """A browser page opened at ``address``, every wait bounded by WAIT_MS; closed after."""
+    with chromium() as browser:
+        page = new_page(browser)
+        page.goto(address, timeout=WAIT_MS)
+        yield page
