@@ -44,6 +44,7 @@ _MODULES = {
         "ShaderError",
         "ContextError",
         "RenderError",
+        "SceneWarning",
     ),
 }
 _HOME = {name: module for module, names in _MODULES.items() for name in names}

@@ -103,8 +103,7 @@ def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None =
     """The validated scene file (lighthouse.scene.SceneFile) of a path, a YAML string or a dict;
     ``frame`` (a number at the scene's fps) or ``time`` (seconds): that frame of its animation
     (its time: and animate: keys), built as render --frames builds it (default: time 0)."""
-    from lighthouse.scene.load import Frames
-    from lighthouse.scene.overrides import apply_overrides
+    from lighthouse.scene.load import Frames, overridden
 
     if frame is not None and time is not None:
         raise ArgumentError("frame", "give frame= or time=, not both")
@@ -112,7 +111,8 @@ def load(scene: SceneLike, *, set=None, size=None, base_dir: str | Path | None =
     overrides = _overrides(set, size)
     base = args.folder("base_dir", base_dir) if base_dir is not None else Path.cwd()
     data, src, path = _scene_data(scene, base)
-    frames = Frames(apply_overrides(data, overrides, src), src, path)
+    data, notes = overridden(data, overrides, src)
+    frames = Frames(data, src, path, notes)
     if number is not None:
         return frames.frame(number)
     if seconds and frames.timeline is not None:
@@ -238,6 +238,17 @@ def _rgba_array(array) -> np.ndarray:
     return out if out.dtype == np.float32 else out.astype(np.float32)
 
 
+def _warn(lines) -> None:
+    """Each of a scene's warnings as a Python warning (errors.SceneWarning) at the caller's line:
+    what the command line prints as ``warning: ...``."""
+    import warnings
+
+    from lighthouse.errors import SceneWarning
+
+    for line in lines:
+        warnings.warn(line, SceneWarning, stacklevel=4)
+
+
 def _settings(resolved) -> dict:
     """The validated scene as plain JSON data: what the PNG's text chunk holds."""
     import msgspec
@@ -273,6 +284,7 @@ class Session:
         that frame of its animation (``load``); ``allow_read``: more folders it may read."""
         resolved = self._resolve(scene, set, size, base_dir, frame, time, allow_read)
         image = self._session.render(resolved)  # as render's: the same floats the PNG encodes
+        _warn(resolved.warnings)
         settings = _settings(resolved)
         return Image(np.ascontiguousarray(image), settings, resolved, self)
 

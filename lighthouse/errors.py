@@ -52,6 +52,11 @@ class ContextError(LighthouseError):
     """No headless OpenGL context could be made; the message names the packages to install."""
 
 
+class SceneWarning(UserWarning):
+    """A scene's warning in the Python API (the line the command line prints as ``warning: ...``):
+    a key an override left out, a colour in 0-255 values, a view with nothing visible."""
+
+
 class RenderError(LighthouseError):
     """A render failed after the scene was accepted."""
 

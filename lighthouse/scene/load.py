@@ -11,8 +11,8 @@ from typing import Any
 from lighthouse.scene import colours
 from lighthouse.scene.convert import convert
 from lighthouse.scene.model import OUTLINE_TYPES, POST_OUTLINES, Outline, Scene, Shading, outline_keys
-from lighthouse.scene.overrides import apply_overrides, assign_value
-from lighthouse.scene.source import Source, parse_yaml, read_yaml
+from lighthouse.scene.overrides import apply_overrides, assign_value, parse_key_path
+from lighthouse.scene.source import Source, format_path, parse_yaml, read_yaml
 from lighthouse.scene.uniform_values import check_uniform_data
 from lighthouse.scene.validate import check_scene
 
@@ -29,6 +29,7 @@ class SceneFile:
     # Warnings about the file as written that --strict makes errors (scene/colours.py: a colour in
     # 0-255 values), each located; every render of it shows them among its warnings.
     advice: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()  # the file's keys an override made inapplicable, left out (overridden)
 
     @property
     def name(self) -> str:
@@ -81,7 +82,34 @@ def _default_methods(data: dict) -> None:
             _outline_method(holder["outline"])
 
 
-def _typed(data: dict, src: Source, path: Path, time: float, frame: int) -> SceneFile:
+_CAUSES = ("model", "method", "samples")
+
+
+def overridden(data: Any, overrides, src: Source) -> tuple[Any, tuple[str, ...]]:
+    """``data`` with ``overrides`` applied, and the one rule every way in shares (render, watch,
+    compare, the API): a key of the file that an override makes inapplicable (``shading.ramp``
+    once ``--set shading.model=blinn-phong``) is left out, with a note naming the override; a key
+    the file itself holds where nothing reads it stays the file's error."""
+    from lighthouse.scene import vary
+
+    before = vary.inapplicable(data) if overrides else ()
+    data = apply_overrides(data, overrides, src)
+    if not overrides or before or not isinstance(data, dict):
+        return data, ()
+    given = [o if isinstance(o, tuple) else ("--set", o) for o in overrides]  # (option, key=value)
+    # What can make a key inapplicable: a model, an outline method, a sample count; name those.
+    causes = [g for g in given if g[1].partition("=")[0].strip().rsplit(".", 1)[-1] in _CAUSES] or given
+    labels = ", ".join(f"{option} {text}" for option, text in causes)
+    # A key an override itself sets is the override's to answer for (an error), never left out.
+    set_paths = [format_path(parse_key_path(text.partition("=")[0].strip())) for _, text in given]
+    probe = vary.inapplicable(data)
+    if any(lo.path.startswith(p) or p.startswith(lo.path) for lo in probe for p in set_paths):
+        return data, ()
+    left = vary.leave_out(data, src)
+    return data, tuple(f"{labels}: {lo.path} left out: {lo.reason}" for lo in left)
+
+
+def _typed(data: dict, src: Source, path: Path, time: float, frame: int, notes=()) -> SceneFile:
     """Overridden data to the validated scene: shading and outlines inherited, converted, checked."""
     check_uniform_data(data, src)
     colours.read_hex(data, src)
@@ -92,7 +120,7 @@ def _typed(data: dict, src: Source, path: Path, time: float, frame: int) -> Scen
     _inherit(data, src, "outline", Outline, lambda raw: raw["method"] not in POST_OUTLINES, _merge_outline)
     scene = convert(data, Scene, src)
     check_scene(scene, src)
-    return SceneFile(scene, src, path, time, frame, advice)
+    return SceneFile(scene, src, path, time, frame, advice, tuple(notes))
 
 
 class Frames:
@@ -103,12 +131,12 @@ class Frames:
     Every value written in ``animate:`` is checked here once, in the scene at the time it is
     written for (lighthouse/scene/animation.py)."""
 
-    def __init__(self, data, src: Source, path: Path) -> None:
+    def __init__(self, data, src: Source, path: Path, notes: tuple[str, ...] = ()) -> None:
         from lighthouse.scene.animation import read_timeline
 
         if not isinstance(data, dict):
             raise src.error((), "expected a mapping of scene keys (camera, lights, objects, shading, render)")
-        self.data, self.src, self.path = data, src, path
+        self.data, self.src, self.path, self.notes = data, src, path, notes
         self.timeline = read_timeline(data, src)
         for t in self.timeline.key_times() if self.timeline else ():
             self.at(t)
@@ -117,7 +145,8 @@ class Frames:
     def read(cls, path: str | Path, overrides=()) -> Frames:
         path = Path(path)
         data, src = read_yaml(path)
-        return cls(apply_overrides(data, overrides, src), src, path)
+        data, notes = overridden(data, overrides, src)
+        return cls(data, src, path, notes)
 
     def need_time(self, asked: str) -> None:
         """An error, located at the file, when ``asked`` (an option) needs a clock the scene lacks."""
@@ -150,7 +179,7 @@ class Frames:
             frame = self.timeline.frame_of(time) if frame is None else frame
         for path, value, label in extra:
             assign_value(data, src, path, value, label, label)
-        return _typed(data, src, self.path, float(time), frame or 0)
+        return _typed(data, src, self.path, float(time), frame or 0, self.notes)
 
     def frame(self, k: int, extra=()) -> SceneFile:
         """Frame ``k`` (at k / fps seconds)."""
@@ -162,8 +191,8 @@ def build_scene(
     data: Any, src: Source, path: Path, overrides=(), time: float = 0.0, asked: str = "time"
 ) -> SceneFile:
     """The validated scene of ``data`` with ``overrides``, at ``time`` on its clock (a still: 0)."""
-    data = apply_overrides(data, overrides, src)
-    return Frames(data, src, path).at(time, copy_data=False, asked=asked)
+    data, notes = overridden(data, overrides, src)
+    return Frames(data, src, path, notes).at(time, copy_data=False, asked=asked)
 
 
 def load_scene(path: str | Path, overrides=()) -> SceneFile:

@@ -365,7 +365,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     res.read.clear()  # this resolve's files only (a failed one leaves what it tried, for watch)
     names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
     matrices = _world_matrices(scene, names, src)
-    nodes, warnings = [], list(file.advice)
+    nodes, warnings = [], [*file.advice, *file.notes]
     for i, obj in enumerate(scene.objects):
         if obj.mesh is None:
             continue

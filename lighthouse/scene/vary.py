@@ -127,6 +127,18 @@ def frame_time(assignments) -> tuple[list, float]:
     return rest, at
 
 
+def leave_out(data: dict, src: Source) -> tuple[LeftOut, ...]:
+    """What ``data``'s settings cannot use, taken out of it (and of ``src``'s locations)."""
+    return _leave_out(data, src)
+
+
+def inapplicable(data) -> tuple[LeftOut, ...]:
+    """What ``data``'s settings cannot use, leaving ``data`` as it is."""
+    if not isinstance(data, dict):
+        return ()
+    return _leave_out(copy.deepcopy(data), Source("", {}, {}))
+
+
 def _drop(holder: dict, key: str, src: Source, path: tuple) -> None:
     del holder[key]
     for table in (src.values, src.keys):

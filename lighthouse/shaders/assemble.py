@@ -57,14 +57,26 @@ class Assembled:
 
 
 def display_path(path: Path, roots: tuple[Path, ...] = ()) -> str:
-    """``glsl/lib/phong.glsl`` for built-in files, the path relative to a root otherwise."""
-    for root in (*roots, builtin_glsl_dir()):
+    """``glsl/lib/phong.glsl`` for built-in files; a file of yours (in a root of yours) as a path you
+    can open from where you are: relative to the working folder when it lies inside it, else
+    absolute (a name relative to its root alone was neither: issue #25)."""
+    builtin = builtin_glsl_dir()
+    for root in (*roots, builtin):
         try:
             rel = path.relative_to(root)
         except ValueError:
             continue
-        return f"{root.name}/{rel.as_posix()}"
+        if root == builtin:
+            return f"{root.name}/{rel.as_posix()}"
+        return _from_here(path)
     return str(path)
+
+
+def _from_here(path: Path) -> str:
+    try:
+        return path.relative_to(Path.cwd().resolve()).as_posix()
+    except (ValueError, OSError):  # outside the working folder, or it is gone
+        return str(path)
 
 
 class EscapeError(ValueError):

@@ -59,7 +59,9 @@ def test_exit_status_one_for_a_failed_render(tmp_path):
         "render", str(ROOT / "scenes" / "phong_sphere.yaml"), "--glsl", str(tmp_path / "glsl"), "-o", str(out)
     )
     assert r.returncode == 1 and not out.exists()
-    assert r.stderr.startswith("error: glsl/lib/phong.glsl:2: "), r.stderr
+    # Your --glsl file, as a path from the working folder (here outside it: absolute), never the
+    # built-in glsl/ name it overrides.
+    assert r.stderr.startswith(f"error: {tmp_path.resolve()}/glsl/lib/phong.glsl:2: "), r.stderr
     assert "fragment shader" in r.stderr.splitlines()[0]
 
 

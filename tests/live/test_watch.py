@@ -136,7 +136,8 @@ def test_a_custom_models_file_recompiles_on_each_save_and_its_errors_name_it(tmp
         good = w.out.read_bytes()
         line_no = next(i for i, t in enumerate(model.read_text().splitlines(), 1) if "custom_ambient" in t)
         w.edit(model, "vec3(0.0, 0.4, 0.0); }", "vec3(0.0, 0.4, 0.0) oops; }")
-        w.wait_line(lambda s: s.startswith(f"error: {tmp_path.name}/custom_wrap.glsl:{line_no}: "))
+        # The watcher runs in tmp_path: the file as a path from there.
+        w.wait_line(lambda s: s.startswith(f"error: custom_wrap.glsl:{line_no}: "))
         w.wait_line(lambda s: "keeping the last good image" in s)
         assert w.out.read_bytes() == good
         w.edit(model, " oops; }", "; }")

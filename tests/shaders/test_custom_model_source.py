@@ -51,7 +51,7 @@ def test_a_compile_error_names_the_file_and_its_own_line(tmp_path, capsys, space
         capsys,
     )
     first = err.splitlines()[0]
-    assert code == 1 and first.startswith(f"error: {tmp_path.name}/model.glsl:2: "), err
+    assert code == 1 and first.startswith(f"error: {tmp_path.resolve()}/model.glsl:2: "), err
     assert "> " + "   2 | " in err  # the offending line of the user's file, marked
 
 
@@ -61,7 +61,7 @@ def test_an_error_in_a_file_the_model_includes_names_that_file(tmp_path, capsys)
     )
     (tmp_path / "model.glsl").write_text('#include "helpers.glsl"\n' + GOOD)
     code, err = run(["render", str(scene_file(tmp_path)), "-o", str(tmp_path / "o.png")], capsys)
-    assert code == 1 and err.splitlines()[0].startswith(f"error: {tmp_path.name}/helpers.glsl:2: "), err
+    assert code == 1 and err.splitlines()[0].startswith(f"error: {tmp_path.resolve()}/helpers.glsl:2: "), err
 
 
 def test_includes_resolve_beside_the_file_then_in_glsl_and_override_nothing(tmp_path):
@@ -94,3 +94,16 @@ def test_two_files_and_an_edited_file_are_different_programs(session, tmp_path):
     second, key2 = render(GOOD.replace("return vec3(0.0); }", "return vec3(0.5); }"))
     assert key1 != key2
     assert np.abs(second - first)[..., :3].max() == pytest.approx(0.5, abs=1e-6)  # not the first's program
+
+
+def test_a_compile_error_names_your_file_as_a_path_from_where_you_are(tmp_path, capsys, monkeypatch):
+    """Relative to the working folder when the file is inside it, else absolute (above): a name
+    relative to the scene's GLSL root alone opened nothing from either (issue #25)."""
+    (tmp_path / "model.glsl").write_text(GOOD.replace("max(dot(N, L), 0.0);", "max(dot(N, L), 0.0) +;"))
+    scene = scene_file(tmp_path)
+    monkeypatch.chdir(tmp_path.parent)
+    code, err = run(["render", str(scene), "-o", str(tmp_path / "o.png")], capsys)
+    assert code == 1 and err.splitlines()[0].startswith(f"error: {tmp_path.name}/model.glsl:2: "), err
+    monkeypatch.chdir(tmp_path)
+    code, err = run(["render", str(scene), "-o", str(tmp_path / "o.png")], capsys)
+    assert code == 1 and err.splitlines()[0].startswith("error: model.glsl:2: "), err
