@@ -71,10 +71,33 @@ def font(size: int):
     return _FONTS[size]
 
 
+# Characters labels may hold that Pillow's default font draws as a missing-glyph box, drawn as
+# ones it has: the no-break space keeping "80.8 ms" on one line (jobs/comparison.py time_note) as
+# a space; a scene's own text (a name, a warning) may hold the others.
+_AS_DRAWN = str.maketrans(
+    {
+        "\u00a0": " ",
+        "\u00d7": "x",  # multiplication sign
+        "\u2014": "-",  # em dash
+        "\u2013": "-",  # en dash
+        "\u2264": "<=",
+        "\u2265": ">=",
+        "\u00b2": "^2",
+        "\u2192": "->",
+        "\u00b5": "u",  # micro sign
+    }
+)
+
+
+def drawable(text: str) -> str:
+    """``text`` as the sheet draws it: each character one its font has (tests/output/test_sheet_glyphs.py)."""
+    return text.translate(_AS_DRAWN)
+
+
 def text_size(text: str, kind: str) -> tuple[int, int]:
     if not text:
         return 0, 0
-    return int(font(SIZES[kind]).getbbox(text)[2]), int(SIZES[kind] * 1.35)
+    return int(font(SIZES[kind]).getbbox(drawable(text))[2]), int(SIZES[kind] * 1.35)
 
 
 def wrap(text: str, kind: str, width: int) -> list[str]:
@@ -216,7 +239,7 @@ def draw_image(sheet: Sheet, lay: Layout | None = None):
     d = ImageDraw.Draw(canvas)
     colours = {"title": FG, "heading": FG, "header": FG, "label": FG, "note": MUTED, "footer": MUTED}
     for kind, text, xy in lay.texts:
-        d.text(xy, text, fill=colours[kind], font=font(SIZES[kind]))
+        d.text(xy, drawable(text), fill=colours[kind], font=font(SIZES[kind]))
     return canvas
 
 
