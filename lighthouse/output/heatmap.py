@@ -19,15 +19,20 @@ def colormap(t: np.ndarray) -> np.ndarray:
     return np.round(rgb * 255).astype(np.uint8)
 
 
+# The most two 8-bit values can differ by: a scale's end past it names differences no pixel has.
+MAX_STEPS = 255.0
+
+
 def nice_scale(max_value: float) -> float:
-    """A round upper end for the scale (in 8-bit steps), at least one step."""
+    """A round upper end for the scale (in 8-bit steps), at least one step, and never past the 255
+    steps 8-bit values can differ by when the differences are within them (the scale read "500
+    steps" for a difference of 300: issue #25); float images may differ by more."""
     if max_value <= 1.0:
         return 1.0
     magnitude = 10 ** np.floor(np.log10(max_value))
-    for m in (1, 2, 5, 10):
-        if max_value <= m * magnitude:
-            return float(m * magnitude)
-    return float(10 * magnitude)
+    ends = (float(m * magnitude) for m in (1, 2, 5, 10))
+    nice = next(end for end in ends if max_value <= end)
+    return min(nice, MAX_STEPS) if max_value <= MAX_STEPS else nice
 
 
 def heatmap(diff_steps: np.ndarray, scale: float) -> np.ndarray:

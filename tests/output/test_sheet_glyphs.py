@@ -45,3 +45,14 @@ def test_a_compare_sheets_every_label_is_drawn_with_glyphs_the_font_has():
     assert "\u00a0ms" in drawn  # the times are there, kept on one line
     missing = {c for kind, text, _ in texts for c in sheets.drawable(text) if _missing(c, sheets.SIZES[kind])}
     assert not missing, missing
+
+
+@pytest.mark.parametrize(
+    ("worst", "scale"),
+    [(0.4, 1.0), (3.0, 5.0), (17.0, 20.0), (180.0, 200.0), (201.0, 255.0), (255.0, 255.0), (300.0, 500.0)],
+)
+def test_the_heat_maps_scale_ends_where_8_bit_values_can(worst, scale):
+    """A round end, but never past 255 steps for differences within them (it read 500 steps)."""
+    from lighthouse.output.heatmap import nice_scale
+
+    assert nice_scale(worst) == scale
