@@ -363,6 +363,12 @@ class Sheet:
         self._floats = floats  # whether the cells' float images were kept (what an EXR sheet holds)
         self._image: np.ndarray | None = None
 
+    def __repr__(self) -> str:
+        """What a console shows (a notebook shows the sheet: _repr_png_)."""
+        cells = len(self.table.get("cells", ()))  # the cells rendered (the reference's tiles apart)
+        h, w = self.image.shape[:2]
+        return f"<lighthouse.Sheet {w}x{h}, {cells} cell{'s' if cells != 1 else ''}>"
+
     @property
     def image(self) -> np.ndarray:
         if self._image is None:

@@ -174,6 +174,9 @@ def test_compare_gives_the_clis_sheet_and_table(tmp_path):
     with PILImage.open(out) as im:
         assert im.size == (sheet.image.shape[1], sheet.image.shape[0])
     assert sheet.save(tmp_path / "api.png").is_file() and sheet._repr_png_()[:4] == b"\x89PNG"
+    h, w = sheet.image.shape[:2]
+    cells = len(cli["cells"])
+    assert repr(sheet) == f"<lighthouse.Sheet {w}x{h}, {cells} cells>"  # not <lighthouse.api.Sheet at 0x...>
     with pytest.raises(TypeError):
         lighthouse.compare("objects: [{mesh: sphere}]", {"shading.model": ["phong"]})
 
