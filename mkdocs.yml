@@ -73,7 +73,9 @@ plugins:
             heading_level: 2
 
 nav:
-  - Getting started: index.md
+  - Getting started:
+      - index.md
+      - mistakes.md
   - Scene files: scenes.md
   - Guides:
       - lighting.md
