@@ -33,7 +33,8 @@ def sweep_sheet(result: Sweep, info: dict, scene_path: Path, reference) -> tuple
                 label = "\n".join(f"{k.rsplit('.', 1)[-1]}={val}" for k, val in res.settings.items())
                 notes = []
                 if res.stats is not None:
-                    notes.append(res.stats.short() + " steps")
+                    outlines = ", outline left out" if res.outline_pixels else ""
+                    notes.append(res.stats.short() + " steps" + outlines)
                 if res.no_reference is not None:
                     notes.append(res.no_reference)
                 if res.seconds is not None:
@@ -48,6 +49,7 @@ def sweep_sheet(result: Sweep, info: dict, scene_path: Path, reference) -> tuple
                         "render_s": res.seconds,
                         "error": res.stats.as_dict() if res.stats else None,
                         "no_reference": res.no_reference,
+                        "outline_pixels_left_out": res.outline_pixels,
                         "left_out": [{"key": o.key, "reason": o.reason} for o in res.left_out],
                     }
                 )

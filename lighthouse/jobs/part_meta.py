@@ -95,6 +95,7 @@ CELL = record(
         "seconds": nullable(number()),
         "stats": nullable(record({f.name: _typed(f.type) for f in fields(ErrorStats)})),
         "no_reference": nullable(text),
+        "outline_pixels": integer(0),
         "left_out": list_of(record({f.name: _typed(f.type) for f in fields(LeftOut)})),
         "warnings": list_of(text),
     }

@@ -33,6 +33,7 @@ class CellResult:
     left_out: tuple[LeftOut, ...] = ()  # settings this cell cannot use, left out of it
     warnings: tuple[str, ...] = ()  # its scene's
     no_reference: str | None = None  # why the exact reference cannot know this cell (custom shading)
+    outline_pixels: int = 0  # the pixels its outlines draw, left out of its error (the reference has none)
 
 
 @dataclass
@@ -50,6 +51,12 @@ class Sweep:
             for w in dict.fromkeys(cell.warnings):
                 warned[w] = warned.get(w, 0) + 1
         notes = footnotes([cell.left_out for cell in self.cells.values()])
+        outlined = sum(cell.outline_pixels > 0 for cell in self.cells.values())
+        if outlined:
+            notes.append(
+                f"outlines: the exact reference draws none, so the error figures of {outlined} "
+                f"cell{'s' if outlined != 1 else ''} leave out the pixels their outlines cover"
+            )
         return notes + [f"warning ({n} cell{'s' if n != 1 else ''}): {w}" for w, n in warned.items()]
 
 
@@ -73,6 +80,19 @@ def no_reference(scene) -> str | None:
     return f"no exact reference: custom shading is your own GLSL ({custom[0]})"
 
 
+def outline_pixels(session, scene, image: np.ndarray, covered: np.ndarray) -> np.ndarray | None:
+    """(H, W) bool: the pixels the scene's outlines change (its image against the same scene drawn
+    with none), None for a scene without outlines. The exact reference draws no outline, so these
+    pixels are no error of the shading (an outlined cell's figures were its outline's ring)."""
+    from dataclasses import replace
+
+    if scene.post_outline is None and all(n.outline is None for n in scene.nodes):
+        return None
+    plain = replace(scene, post_outline=None, nodes=tuple(replace(n, outline=None) for n in scene.nodes))
+    drawn = session.draw(plain, coverage=True)
+    return np.any(image != drawn.image, axis=-1) | (covered != (drawn.coverage > 0))
+
+
 def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: bool) -> CellResult:
     """One cell rendered and timed, with its error against its exact reference where asked."""
     from lighthouse.exact.scene import reference_image
@@ -91,8 +111,13 @@ def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: b
         if reference and cell.no_reference is None:
             ref = reference_image(scene)
             cell.reference = ref.rgba
+            compared = cell.coverage
+            outlined = outline_pixels(session, scene, cell.image, cell.coverage)
+            if outlined is not None:  # the reference draws no outline: its ring would be the error
+                compared = cell.coverage & ~outlined
+                cell.outline_pixels = int(outlined.sum())
             cell.stats = error_stats(
-                cell.image, ref.rgba, cell.coverage, ref.mask, expected_objects=ref.object_index
+                cell.image, ref.rgba, compared, ref.mask, expected_objects=ref.object_index
             )
     except Exception as exc:
         _fail(cell, exc, traceback)

@@ -57,6 +57,7 @@ def write_part(result, path: Path, meta: dict, info: dict) -> Path:
                 "seconds": cell.seconds,
                 "stats": cell.stats.as_dict() if cell.stats else None,
                 "no_reference": cell.no_reference,
+                "outline_pixels": cell.outline_pixels,
                 "left_out": [asdict(o) for o in cell.left_out],
                 "warnings": list(cell.warnings),
             }
@@ -237,7 +238,7 @@ def merge(paths: list[Path], floats: bool | None = None):
             cell = CellResult(index, c["settings"], failed=c["failed"], exit_code=c["exit_code"])
             cell.seconds, cell.warnings = c["seconds"], tuple(c["warnings"])
             cell.stats = ErrorStats(**c["stats"]) if c["stats"] else None
-            cell.no_reference = c["no_reference"]
+            cell.no_reference, cell.outline_pixels = c["no_reference"], c["outline_pixels"]
             cell.left_out = tuple(LeftOut(**o) for o in c["left_out"])
             cell.image, cell.diff, cell.reference = (
                 arrays.get(f"{k}_{n}") for k in ("image", "diff", "reference")
