@@ -129,27 +129,39 @@ def test_samples_must_be_a_power_of_two():
         scene_from_text("render: {samples: 3}\n" + SPHERE)
 
 
-def test_a_parent_chain_of_100000_is_checked_in_linear_time():
-    """Before: 2000 parents took 19 s (a cubic cycle check) and the world matrices recursed."""
+def _chain_seconds(n: int) -> tuple[float, float]:
+    """(the parent check's, the world matrices') seconds for a chain of ``n`` objects, each link
+    its own transform (nothing shared); the best of three, against a loaded machine's noise."""
     from lighthouse.scene.model import Object, Scene
     from lighthouse.scene.resolve import _world_matrices
     from lighthouse.scene.source import Source
     from lighthouse.scene.validate import _check_objects
 
-    n = 100_000
     objects = [Object(name="o0")] + [
         Object(name=f"o{i}", parent=f"o{i - 1}", translate=(1e-6 * i, 0.0, 0.0), rotate=(0.0, 1e-3 * i, 0.0))
         for i in range(1, n)
-    ]  # every link its own transform: nothing shared
+    ]
     scene, names = Scene(objects=objects), {f"o{i}": i for i in range(n)}
-    start = time.perf_counter()
-    _check_objects(scene, Source("s"), names)
-    checked = time.perf_counter() - start  # measured 0.12 s on a loaded 2-core machine
-    start = time.perf_counter()
-    matrices = _world_matrices(scene, names, Source("s"))
-    composed = time.perf_counter() - start
-    # composed: measured 0.4 s (the local matrices built at once in NumPy; one by one, 4.4 s)
-    assert len(matrices) == n and checked < 1.0 and composed < 2.0, (checked, composed)
+    checked = composed = float("inf")
+    for _ in range(3):
+        start = time.perf_counter()
+        _check_objects(scene, Source("s"), names)
+        checked = min(checked, time.perf_counter() - start)
+        start = time.perf_counter()
+        matrices = _world_matrices(scene, names, Source("s"))
+        composed = min(composed, time.perf_counter() - start)
+    assert len(matrices) == n
+    return checked, composed
+
+
+def test_a_parent_chain_of_100000_is_checked_in_linear_time():
+    """Before: 2000 parents took 19 s (a cubic cycle check) and the world matrices recursed. Timed
+    as a ratio in one run (a chain ten times longer), never as seconds: linear work takes about
+    10x (measured 12.8x for the check, 10.9x for the matrices, under load); a quadratic step would
+    take 100x."""
+    short, long = _chain_seconds(10_000), _chain_seconds(100_000)
+    ratios = [b / max(a, 1e-6) for a, b in zip(short, long, strict=True)]
+    assert all(r < 30 for r in ratios), ratios
 
 
 def test_a_cycle_in_a_long_chain_is_still_named():
