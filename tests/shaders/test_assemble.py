@@ -11,6 +11,14 @@ from lighthouse.gpu.programs import ProgramCache
 from lighthouse.shaders import FORWARD_STAGES, assemble, builtin_glsl_dir
 from lighthouse.shaders.features import Features
 
+
+@pytest.fixture(autouse=True)
+def _from_the_roots_folder(tmp_path, monkeypatch):
+    """Run from the folder holding the tests' GLSL roots: a file of yours is named from the working
+    folder (shaders/assemble.py display_path), so these read as the roots' names, u/..., glsl/..."""
+    monkeypatch.chdir(tmp_path)
+
+
 FEATURES = Features("blinn-phong", "fragment", "world", False, False, (("point", 1),))
 
 

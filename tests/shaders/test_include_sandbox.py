@@ -17,6 +17,14 @@ from PIL import Image
 from lighthouse.errors import SceneError, ShaderError
 from lighthouse.shaders import assemble, builtin_glsl_dir, search_path
 
+
+@pytest.fixture(autouse=True)
+def _from_the_roots_folder(tmp_path, monkeypatch):
+    """Run from the folder holding the tests' GLSL roots: a file of yours is named from the working
+    folder (shaders/assemble.py display_path), so these read as the roots' names, u/..., glsl/..."""
+    monkeypatch.chdir(tmp_path)
+
+
 SECRET = "s3cret-do-not-show"
 SCENE = (Path(__file__).parents[2] / "scenes" / "reference_sphere.yaml").read_text()
 SCENE = SCENE.replace("size: [512, 512]", "size: [32, 32]")
