@@ -239,14 +239,19 @@ def _rgba_array(array) -> np.ndarray:
 
 
 def _warn(lines) -> None:
-    """Each of a scene's warnings as a Python warning (errors.SceneWarning) at the caller's line:
-    what the command line prints as ``warning: ...``."""
+    """Each of a scene's warnings as a Python warning (errors.SceneWarning) at the caller's line,
+    the first frame outside this package (lighthouse.render and Session.render sit at different
+    depths): what the command line prints as ``warning: ...``."""
+    import sys
     import warnings
 
     from lighthouse.errors import SceneWarning
 
+    level, frame = 2, sys._getframe(1)  # 2: _warn's caller
+    while frame is not None and frame.f_globals.get("__name__", "").startswith("lighthouse."):
+        level, frame = level + 1, frame.f_back
     for line in lines:
-        warnings.warn(line, SceneWarning, stacklevel=4)
+        warnings.warn(line, SceneWarning, stacklevel=level)
 
 
 def _settings(resolved) -> dict:

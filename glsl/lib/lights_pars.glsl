@@ -36,6 +36,14 @@ float attenuate(vec3 att, float d_world, float inv_range) {
 
 const Incident NO_LIGHT = Incident(vec3(0.0), vec3(0.0));
 
+// A ranged light's first test, on its field 0 (position, 1/range): the vector to it from
+// ``position`` and its world distance; false beyond its range (the other fetches are then skipped).
+bool within_range(vec4 p, vec3 position, out vec3 to_light, out float d) {
+    to_light = p.xyz - position;
+    d = length(to_light) * u_length_to_world;
+    return d * p.w < 1.0;
+}
+
 #if NUM_AREA_LIGHTS > 0
 // An emitter with an area is not a direction and a radiance: the loop hands it whole to the model's
 // RE_Direct_Area (lib/light_loop.glsl), which integrates over it (lib/area_lights.glsl). Its

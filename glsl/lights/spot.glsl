@@ -5,9 +5,9 @@ Incident spot_light(int i, vec3 position) {
     const int n = NUM_SPOT_LIGHTS;
     int k = SPOT_BASE + i;
     vec4 p = light_texel(k);
-    vec3 to_light = p.xyz - position;
-    float d = length(to_light) * u_length_to_world;
-    if (d * p.w >= 1.0) return NO_LIGHT;
+    vec3 to_light;
+    float d;
+    if (!within_range(p, position, to_light, d)) return NO_LIGHT;
     vec4 radiance_inner = light_texel(k + n);
     vec4 att_outer = light_texel(k + 2 * n);
     vec3 L = safe_normalize(to_light);

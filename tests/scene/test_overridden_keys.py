@@ -49,3 +49,11 @@ def test_a_files_own_inapplicable_key_is_still_its_error(tmp_path):
     path.write_text("objects: [{mesh: sphere}]\nshading: {model: blinn-phong, ramp: {steps: 3}}\n")
     with pytest.raises(SceneError, match=r"own\.yaml:2:37: shading\.ramp: applies to cel and cel-gooch"):
         load_scene(path, ["render.size=[16, 16]"])
+
+
+def test_a_sessions_warning_is_at_the_callers_line_too():
+    """Session.render sits one call shallower than lighthouse.render: both warn at the caller."""
+    with warnings.catch_warnings(record=True) as caught, lighthouse.Session() as session:
+        warnings.simplefilter("always")
+        session.render(TOON, set={"shading.model": "blinn-phong"}, size=(16, 16))
+    assert [w.filename for w in caught if issubclass(w.category, SceneWarning)] == [__file__] * 2
