@@ -14,8 +14,9 @@ import pytest
 import lighthouse
 
 PAGE = (Path(__file__).parents[1] / "docs" / "mistakes.md").read_text()
-# (the file a ```yaml block is, named by the sentence before it) and each ```text block's command
-SCENES = re.findall(r"`([\w.]+\.yaml)`:\n\n```yaml\n(.*?)```", PAGE, re.S)
+# (the file a block is, named by the sentence before it: a scene, or a mesh file) and each
+# ```text block's command
+SCENES = re.findall(r"`([\w.]+\.(?:yaml|obj))`[^\n]*?:\n\n```\w+\n(.*?)```", PAGE, re.S)
 RUNS = re.findall(r"```text\n\$ (lighthouse [^\n]*)\n(.*?)```", PAGE, re.S)
 
 
@@ -29,7 +30,7 @@ def folder(tmp_path_factory):
 
 
 def test_the_page_has_its_examples():
-    assert len(SCENES) == 3 and len(RUNS) == 5
+    assert len(SCENES) == 5 and len(RUNS) == 7
 
 
 @pytest.mark.parametrize(("command", "said"), RUNS, ids=[c for c, _ in RUNS])

@@ -47,8 +47,8 @@ def prepare_scene(session, scene, target: Target, explain: bool, strict: bool, s
     from lighthouse.output.images import not_finite
     from lighthouse.output.scene_image import png_request, write_scene_output
 
-    if strict and scene.file.advice:  # --strict: a warning about the file as written fails it
-        raise SceneError(f"{scene.file.advice[0]} (--strict)")
+    if strict and scene.advice:  # --strict: a warning about the files as written fails it
+        raise SceneError(f"{scene.advice[0]} (--strict)")
     warnings = list(scene.warnings)
     explained = []
     if explain:

@@ -1,6 +1,7 @@
 """What a mesh file names and how it is cut, checked before trimesh reads it, so that every failure
-is a sentence about the file (a truncated GLB, a glTF without its .bin, an OBJ's missing .mtl or
-texture) rather than the loader's own text (``Expecting ',' delimiter``, a bare ``TestScene.bin``).
+is a sentence about the file (a truncated GLB, a glTF without its .bin) rather than the loader's own
+text (``Expecting ',' delimiter``, a bare ``TestScene.bin``). A missing material library or texture
+is a warning instead: the file is drawn without it.
 
 Also reads what trimesh does not keep of a glTF: its samplers' wrap modes, exact base colour
 factors and the material features the lighting models cannot use.
@@ -36,11 +37,16 @@ class FileFacts:
     """What the checks learnt: the files read beside the mesh, and glTF materials by name."""
 
     shown: str  # the mesh file as messages name it
-    files: list[Path] = field(default_factory=list)
+    files: list[Path] = field(default_factory=list)  # the missing ones too (watch sees them arrive)
     materials: dict[str, GltfMaterial] = field(default_factory=dict)
     node_order: list[str] = field(default_factory=list)  # glTF node names, in the file's order
     textures: dict[str, Path] = field(default_factory=dict)  # OBJ: map_Kd by material (trimesh
     # reads no map options such as -s, and drops such a texture)
+    # A material library or texture the file names that is not there: drawn without it, as every
+    # viewer does, each one a warning (--strict: an error), not a failure.
+    missing: list[str] = field(default_factory=list)
+    library_missing: bool = False  # OBJ: a library is missing; its materials are the object's
+    defined: set[str] = field(default_factory=set)  # OBJ: the materials the libraries read define
 
 
 def _truncated(shown: str, have: int, want: int) -> SceneError:
@@ -172,7 +178,14 @@ def _check_gltf(
                 continue  # in the GLB's binary chunk, or embedded
             # The policy first: a file outside the roots is not looked at, so no fact about it is told.
             path = access.path(unquote(uri), f"mesh file {shown}: its {kind}")
-            if not path.is_file():
+            if not path.is_file() and kind == "texture":
+                facts.missing.append(
+                    f"mesh file {shown}: the texture '{unquote(uri)}' it names is missing; "
+                    "its material is drawn without it"
+                )
+                facts.files.append(path)  # watched: its arrival reloads the file
+                continue
+            if not path.is_file():  # the geometry itself: nothing can be drawn without it
                 raise SceneError(f"mesh file {shown}: the {kind} '{unquote(uri)}' it names is missing")
             size = limits.check_regular_file(
                 path, f"the {kind} of mesh file {shown}", limits.MAX_MESH_FILE_BYTES
@@ -225,26 +238,42 @@ def _check_obj(path: Path, shown: str, facts: FileFacts, access: ReadAccess) -> 
         for name in names:
             lib = _beside(access, name, what)
             if lib is None:
-                raise SceneError(f"mesh file {shown}: the material library '{name}' it names is missing")
+                facts.missing.append(
+                    f"mesh file {shown}: the material library '{name}' it names is missing; "
+                    "its materials are drawn as the object's material"
+                )
+                facts.library_missing = True
+                facts.files.append(access.path(name, what))  # watched: its arrival reloads the file
+                continue
             limits.check_regular_file(
                 lib, f"the material library of mesh file {shown}", limits.MAX_MESH_FILE_BYTES
             )
             facts.files.append(lib)
-            material = ""
-            for mline in lib.read_text(encoding="utf-8", errors="replace").splitlines():
-                if mline.strip().startswith("newmtl"):
-                    material = mline.strip()[len("newmtl") :].strip()
-                if mline.strip().startswith("map_Kd"):
-                    for tex in _obj_names(mline.strip(), "map_Kd"):
-                        tpath = _beside(
-                            access.at(lib.parent), tex.replace("\\", "/"), f"mesh file {shown}: its texture"
-                        )
-                        if tpath is None:
-                            raise SceneError(
-                                f"mesh file {shown}: the texture '{tex}' (map_Kd in {name}) is missing"
-                            )
-                        facts.files.append(tpath)
-                        facts.textures[material] = tpath
+            _check_library(lib, name, facts, access.at(lib.parent))
+
+
+def _check_library(lib: Path, name: str, facts: FileFacts, access: ReadAccess) -> None:
+    """An MTL's materials and the textures its map_Kd lines name (relative to the MTL's folder)."""
+    shown, material = facts.shown, ""
+    for mline in lib.read_text(encoding="utf-8", errors="replace").splitlines():
+        mline = mline.strip()
+        if mline.startswith("newmtl"):
+            material = mline[len("newmtl") :].strip()
+            facts.defined.add(material)
+        if not mline.startswith("map_Kd"):
+            continue
+        for tex in _obj_names(mline, "map_Kd"):
+            what = f"mesh file {shown}: its texture"
+            tpath = _beside(access, tex.replace("\\", "/"), what)
+            if tpath is None:
+                facts.missing.append(
+                    f"mesh file {shown}: the texture '{tex}' (map_Kd in {name}) is missing; "
+                    f"material '{material}' is drawn without it"
+                )
+                facts.files.append(access.path(tex.replace("\\", "/"), what))  # watched, as above
+                continue
+            facts.files.append(tpath)
+            facts.textures[material] = tpath
 
 
 def _check_stl(path: Path, shown: str) -> None:

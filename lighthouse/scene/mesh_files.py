@@ -47,7 +47,9 @@ class FilePart:
 class MeshFile:
     path: Path
     parts: tuple[FilePart, ...]
-    files: tuple[Path, ...]  # every file read: the mesh, buffers, material libraries, textures
+    files: tuple[Path, ...]  # every file read: the mesh, buffers, material libraries, textures (and
+    # those it names that are missing: their arrival reloads it)
+    warnings: tuple[str, ...] = ()  # files it names that are missing, drawn without (unlocated)
 
 
 @contextlib.contextmanager
@@ -88,6 +90,8 @@ def _material(visual, facts: FileFacts, gltf: bool) -> FileMaterial | None:
         unused = known.unused if known is not None else ()
         wrap = known.wrap if known is not None else "repeat"
         return FileMaterial(name, color, None if tex is None else _rgba(tex), wrap, unused)
+    if facts.library_missing and name not in facts.defined:
+        return None  # trimesh's stand-in (grey, a 2x2 texture) for a material it never read
     diffuse = getattr(m, "diffuse", None)  # SimpleMaterial (OBJ's Kd, 8-bit)
     color = None if diffuse is None else tuple(srgb_to_linear(np.asarray(diffuse)[:3] / 255).tolist())
     image = getattr(m, "image", None)
@@ -219,4 +223,4 @@ def load_mesh_file(path: Path, shown: str, access: ReadAccess) -> MeshFile:
     areas = [np.linalg.norm(face_normals(p.mesh.positions, p.mesh.faces), axis=1) for p in parts]
     if not any(np.any(a > 0) for a in areas):
         raise SceneError(f"mesh file {shown} has no face of non-zero area")
-    return MeshFile(path, tuple(parts), (path, *facts.files))
+    return MeshFile(path, tuple(parts), (path, *facts.files), tuple(facts.missing))

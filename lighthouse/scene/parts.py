@@ -21,6 +21,7 @@ from lighthouse.errors import SceneError
 from lighthouse.scene.mesh_files import FilePart, MeshFile
 from lighthouse.scene.meshes import NormalsError
 from lighthouse.scene.model import Material
+from lighthouse.scene.source import format_path
 
 KEYS = ("color", "ka", "kd", "ks", "shininess", "albedo_map", "albedo_wrap")
 
@@ -83,6 +84,8 @@ def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMateria
         raise src.error(("objects", i, "normals"), str(exc)) from None
     except SceneError as exc:
         raise src.error(("objects", i, "mesh"), str(exc)) from None
+    where = ("objects", i, "mesh")
+    res.advice.extend(f"{src.where(where)}: {format_path(where)}: {w}" for w in mesh.warnings)
     names = [p.name for p in mesh.parts]
     for unknown in [n for n in (obj.parts or {}) if n not in names]:
         raise src.error(

@@ -73,6 +73,7 @@ class Resources:
 
     def __init__(self, allow=(), glsl=()) -> None:
         self.read: set[Path] = set()
+        self.advice: list[str] = []  # the last resolve's warnings that --strict fails (a missing .mtl)
         self.meshes = MeshCache(self.read)
         self.images = ImageCache(self.read)
         self.allow = tuple(allow)  # folders a scene may read beyond its own and the working directory
@@ -120,6 +121,7 @@ class ResolvedScene:
     view: View
     lights: tuple[WorldLight, ...]
     warnings: tuple[str, ...]
+    advice: tuple[str, ...] = ()  # those of its warnings that --strict makes errors
     # The scene's own uniforms: (each object's, over these, are its node's).
     uniforms: tuple[GivenUniform, ...] = ()
     post_outline: SobelOutline | CannyOutline | None = None  # over the whole frame
@@ -363,6 +365,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     scene, src = file.scene, file.source
     res = resources or Resources()
     res.read.clear()  # this resolve's files only (a failed one leaves what it tried, for watch)
+    res.advice.clear()
     names = {o.name: i for i, o in enumerate(scene.objects) if o.name is not None}
     matrices = _world_matrices(scene, names, src)
     nodes, warnings = [], [*file.advice, *file.notes]
@@ -377,6 +380,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
                 "use shading.space: world or eye"
             )
         nodes.extend(parts)
+    warnings += res.advice
     w, h = scene.render.size
     cam_parent = matrices[names[scene.camera.parent]] if scene.camera.parent else None
     view = _view(scene.camera, nodes, w / h, cam_parent)
@@ -409,6 +413,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
         view,
         lights,
         tuple(warnings),
+        advice=(*file.advice, *res.advice),
         uniforms=scene_uniforms,
         post_outline=post,
         files=frozenset(res.read),

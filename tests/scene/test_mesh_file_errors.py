@@ -21,6 +21,16 @@ def error_of(tmp_path, mesh: str, extra: str = "") -> str:
     return text.split(": ", 1)[1]  # the key path and message, after the location
 
 
+def warned(tmp_path, mesh: str, extra: str = "", res=None):
+    """(its one warning, after the location and key path; its resolved scene) for a file that draws."""
+    (tmp_path / "s.yaml").write_text(f"objects:\n  - {{mesh: '{mesh}'{extra}}}\n")
+    scene = resolve(load_scene(tmp_path / "s.yaml"), res)
+    [warning] = scene.warnings
+    prefix = f"{tmp_path / 's.yaml'}:2:12: objects[0].mesh: "
+    assert warning.startswith(prefix) and scene.advice == (warning,)  # --strict fails on it
+    return warning[len(prefix) :], scene
+
+
 def glb(tmp_path, name="m.glb", **kw):
     return write_gltf(tmp_path / name, [{**quad(), **kw.pop("mesh", {})}], [{"name": "q", "mesh": 0}], **kw)
 
@@ -58,29 +68,80 @@ def test_a_gltf_with_a_short_bin(tmp_path):
     write_gltf(tmp_path / "m.gltf", [quad()], [{"mesh": 0}], bin_name="b.bin")
     data = (tmp_path / "b.bin").read_bytes()
     (tmp_path / "b.bin").write_bytes(data[:10])
-    assert error_of(tmp_path, "m.gltf").endswith(f"its buffer 'b.bin' is truncated: 10 of its {len(data)} bytes")
+    assert error_of(tmp_path, "m.gltf").endswith(
+        f"its buffer 'b.bin' is truncated: 10 of its {len(data)} bytes"
+    )
 
 
-def test_a_texture_a_gltf_names_that_is_missing(tmp_path):
-    path = write_gltf(tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}],
-                      [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
-                      textures=[{"source": 0}])
+def test_a_texture_a_gltf_names_that_is_missing_is_drawn_without(tmp_path):
+    """Every viewer draws the file with its base colour factor: so does lighthouse, with a warning."""
+    path = write_gltf(
+        tmp_path / "m.gltf",
+        [{**quad(), "material": 0}],
+        [{"mesh": 0}],
+        [
+            {
+                "name": "paint",
+                "pbrMetallicRoughness": {
+                    "baseColorTexture": {"index": 0},
+                    "baseColorFactor": [0.5, 0.25, 0.125, 1],
+                },
+            }
+        ],
+        textures=[{"source": 0}],
+    )
     text = path.read_text().replace('"textures"', '"images": [{"uri": "paint%20job.png"}], "textures"')
     path.write_text(text)
-    assert error_of(tmp_path, "m.gltf").endswith("m.gltf: the texture 'paint job.png' it names is missing")
-
-
-def test_an_obj_whose_mtl_or_texture_is_missing(tmp_path):
-    (tmp_path / "m.obj").write_text("mtllib my mat.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n")
-    assert error_of(tmp_path, "m.obj").endswith("m.obj: the material library 'my mat.mtl' it names is missing")
-    (tmp_path / "my mat.mtl").write_text("newmtl a\nKd 1 0 0\nmap_Kd wood grain.png\n")
-    assert error_of(tmp_path, "m.obj").endswith(
-        "m.obj: the texture 'wood grain.png' (map_Kd in my mat.mtl) is missing"
+    said, scene = warned(tmp_path, "m.gltf")
+    assert said == (
+        f"mesh file {tmp_path / 'm.gltf'}: the texture 'paint job.png' it names is missing; "
+        "its material is drawn without it"
     )
-    (tmp_path / "wood grain.png").write_bytes(png_bytes([1, 2, 3])[:20])
+    [node] = scene.nodes
+    assert node.albedo is None and node.material.color == (0.5, 0.25, 0.125)
+
+
+def test_an_obj_whose_mtl_is_missing_is_drawn_in_the_object_material(tmp_path):
+    (tmp_path / "m.obj").write_text("mtllib my mat.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n")
+    said, scene = warned(tmp_path, "m.obj", ", material: {color: [0.1, 0.6, 0.3]}")
+    assert said == (
+        f"mesh file {tmp_path / 'm.obj'}: the material library 'my mat.mtl' it names is missing; "
+        "its materials are drawn as the object's material"
+    )
+    # not trimesh's stand-in for the material it could not read (grey, with a 2x2 grey texture)
+    [node] = scene.nodes
+    assert node.material.color == (0.1, 0.6, 0.3) and node.albedo is None and node.material_from == "scene"
+    said, scene = warned(tmp_path, "m.obj")
+    assert scene.nodes[0].material.color == (0.8, 0.8, 0.8)  # the model's default material
+
+
+def test_an_mtl_whose_texture_is_missing_keeps_its_colour(tmp_path):
+    (tmp_path / "m.obj").write_text("mtllib my mat.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n")
+    (tmp_path / "my mat.mtl").write_text("newmtl a\nKd 1 0 0\nmap_Kd wood grain.png\n")
+    said, scene = warned(tmp_path, "m.obj")
+    assert said == (
+        f"mesh file {tmp_path / 'm.obj'}: the texture 'wood grain.png' (map_Kd in my mat.mtl) is missing; "
+        "material 'a' is drawn without it"
+    )
+    [node] = scene.nodes
+    assert node.material.color == (1.0, 0.0, 0.0) and node.albedo is None
+    (tmp_path / "wood grain.png").write_bytes(png_bytes([1, 2, 3])[:20])  # there, but not an image
     assert error_of(tmp_path, "m.obj").endswith(
         "m.obj: the texture 'wood grain.png' (material 'a') is not a readable image"
     )
+
+
+def test_a_missing_library_that_arrives_is_read(tmp_path):
+    """watch's case: the mesh cache stamps the missing file too, so its arrival reloads the mesh."""
+    from lighthouse.scene.resolve import Resources
+
+    res = Resources()
+    (tmp_path / "m.obj").write_text("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n")
+    _, scene = warned(tmp_path, "m.obj", res=res)
+    assert tmp_path / "m.mtl" in scene.files  # watched
+    (tmp_path / "m.mtl").write_text("newmtl a\nKd 0 0 1\n")
+    scene = resolve(load_scene(tmp_path / "s.yaml"), res)
+    assert scene.warnings == () and scene.nodes[0].material.color == (0.0, 0.0, 1.0)
 
 
 def test_a_truncated_binary_stl(tmp_path):

@@ -8,7 +8,7 @@ import pytest
 
 from lighthouse.scene import load_scene, resolve
 from lighthouse.scene.mesh_checks import _obj_names
-from tests.scene.test_mesh_file_errors import error_of
+from tests.scene.test_mesh_file_errors import warned
 
 FACE = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
 
@@ -38,22 +38,26 @@ def test_a_keyword_with_no_name_names_nothing():
 
 def test_a_library_after_other_lines_is_checked(tmp_path):
     (tmp_path / "m.obj").write_text("# made by hand\no part\n" + "mtllib gone.mtl\n" + FACE)
-    assert error_of(tmp_path, "m.obj").endswith("m.obj: the material library 'gone.mtl' it names is missing")
+    said, _ = warned(tmp_path, "m.obj")
+    assert said.startswith(
+        f"mesh file {tmp_path / 'm.obj'}: the material library 'gone.mtl' it names is missing;"
+    )
 
 
 def test_several_libraries_on_one_line_are_each_read(tmp_path):
     (tmp_path / "a.mtl").write_text("newmtl a\nKd 1 0 0\n")
     (tmp_path / "b.mtl").write_text("newmtl b\nKd 0 1 0\nmap_Kd -s 1 1 1 lost paint.png\n")
     (tmp_path / "m.obj").write_text("mtllib a.mtl b.mtl\n" + FACE)
-    assert error_of(tmp_path, "m.obj").endswith(
-        "m.obj: the texture 'lost paint.png' (map_Kd in b.mtl) is missing"
-    )
+    said, scene = warned(tmp_path, "m.obj")
+    assert "m.obj: the texture 'lost paint.png' (map_Kd in b.mtl) is missing;" in said
+    assert {tmp_path / "a.mtl", tmp_path / "b.mtl"} <= scene.files
 
 
 def test_one_library_whose_name_has_spaces(tmp_path):
     (tmp_path / "my lib.mtl").write_text("newmtl a\nKd 1 0 0\nmap_Kd -o 0 0 0 gone.png\n")
     (tmp_path / "m.obj").write_text("mtllib my lib.mtl\n" + FACE)
-    assert error_of(tmp_path, "m.obj").endswith("the texture 'gone.png' (map_Kd in my lib.mtl) is missing")
+    said, _ = warned(tmp_path, "m.obj")
+    assert "the texture 'gone.png' (map_Kd in my lib.mtl) is missing;" in said
 
 
 def test_bytes_that_are_not_utf8_are_read_past(tmp_path):
