@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass
 
 from lighthouse.errors import SceneError
-from lighthouse.scene import eases
+from lighthouse.scene import colours, eases
 from lighthouse.scene.convert import convert
 from lighthouse.scene.model import Animate, Time
 from lighthouse.scene.overrides import assign_value, resolve_key
@@ -192,18 +192,22 @@ def _track(data: dict, src: Source, i: int, entry: Animate) -> Track:
     why = why_fixed(path)
     if why is not None:
         raise src.error(at + ("key",), f"{format_path(path)}: {why}")
+    keys = list(entry.keys)
+    if path[-1] in colours.KEYS and "uniforms" not in path:  # '#rrggbb' keys, eased in linear RGB
+        keys = [
+            (t, colours.hex_colour(v, path[-1], src, at + ("keys", j, 1)) if isinstance(v, str) else v)
+            for j, (t, v) in enumerate(keys)
+        ]
     numeric = eases.TABLE[entry.ease].numeric
-    first = entry.keys[0][1]
-    for j, (t, value) in enumerate(entry.keys):
-        if j and t < entry.keys[j - 1][0]:
-            raise src.error(
-                at + ("keys", j, 0), f"t {t:g} comes before {entry.keys[j - 1][0]:g}: keys ascend in t"
-            )
+    first = keys[0][1]
+    for j, (t, value) in enumerate(keys):
+        if j and t < keys[j - 1][0]:
+            raise src.error(at + ("keys", j, 0), f"t {t:g} comes before {keys[j - 1][0]:g}: keys ascend in t")
         if numeric:
             problem = _numeric_problem(value, first)
             if problem:
                 raise src.error(at + ("keys", j, 1), f"{problem} (ease: step holds any value)")
-    return Track(i, path, tuple((float(t), v) for t, v in entry.keys), entry.ease)
+    return Track(i, path, tuple((float(t), v) for t, v in keys), entry.ease)
 
 
 def _number(v) -> bool:

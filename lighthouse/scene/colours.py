@@ -42,15 +42,20 @@ def read_hex(data: Any, src: Source) -> None:
     """Every ``'#rrggbb'`` (or ``'#rrggbbaa'`` for the background) at a colour key, in place, as its
     linear [r, g, b] (alpha as given); any other string there is an error saying what a colour is."""
     for path, holder, key in list(_colour_values(data)):
-        value = holder[key]
-        if not isinstance(value, str):
-            continue
-        m = _HEX.fullmatch(value.strip())
-        if m is None or (m.group(2) and key != "background"):
-            shown = value if len(value) <= 40 else value[:39] + "…"
-            raise src.error(path, f"{shown!r} is not a colour: {WHAT}")
-        rgb = [srgb_to_linear(int(m.group(1)[k : k + 2], 16) / 255) for k in (0, 2, 4)]
-        holder[key] = rgb + ([int(m.group(2), 16) / 255] if m.group(2) else [])
+        if isinstance(holder[key], str):
+            holder[key] = hex_colour(holder[key], key, src, path)
+
+
+def hex_colour(value: str, key: str, src: Source, path: tuple) -> list[float]:
+    """``'#rrggbb'`` written at colour key ``key`` as linear [r, g, b] (and alpha, for the
+    background); any other string an error at ``path`` saying what a colour is. Also what an
+    animated colour's keys are read by (lighthouse/scene/animation.py), so they ease in linear RGB."""
+    m = _HEX.fullmatch(value.strip())
+    if m is None or (m.group(2) and key != "background"):
+        shown = value if len(value) <= 40 else value[:39] + "…"
+        raise src.error(path, f"{shown!r} is not a colour: {WHAT}")
+    rgb = [srgb_to_linear(int(m.group(1)[k : k + 2], 16) / 255) for k in (0, 2, 4)]
+    return rgb + ([int(m.group(2), 16) / 255] if m.group(2) else [])
 
 
 def looks_like_bytes(value: Any) -> bool:

@@ -93,3 +93,31 @@ def test_strict_makes_it_the_scenes_error(tmp_path, capsys):
     err = capsys.readouterr().err
     assert info.value.code == 2 and err.count("\n") == 1 and err.rstrip().endswith("(--strict)")
     assert not (tmp_path / "s.png").exists()
+
+
+def test_an_animated_colour_takes_hex_keys_and_eases_in_linear_rgb():
+    from tests.scene.test_animation import frames
+
+    f = frames(
+        "animate:\n"
+        "  - {key: 'objects.arm.material.color', keys: [[0, '#e64d33'], [2, '#000000']]}\n"
+        "  - {key: 'lights[0].color', keys: [[0, [1, 1, 1]], [2, '#ffffff']]}\n"
+    )
+    # A quarter of the way (t 0.5 of 2): 3/4 of each linear component, not of the sRGB ones.
+    arm = f.at(0.5).scene.objects[1]
+    assert arm.material.color == pytest.approx([0.75 * c for c in HAND], abs=2e-4)
+    assert f.at(0.5).scene.lights[0].color == pytest.approx((1, 1, 1))
+
+
+def test_an_animated_colour_key_that_is_not_a_colour_says_what_one_is():
+    from tests.scene.test_animation import frames
+
+    with pytest.raises(SceneError) as exc:
+        frames("animate:\n  - {key: 'objects.arm.material.color', keys: [[0, '#e64d33'], [2, red]]}\n")
+    assert str(exc.value).endswith(
+        "animate[0].keys[1][1]: 'red' is not a colour: a colour is [r, g, b] in linear RGB, "
+        "each from 0 to 1, or '#rrggbb' (sRGB)"
+    )
+    assert str(exc.value).startswith("anim.yaml:7:")
+    with pytest.raises(SceneError, match="eases interpolate numbers and lists of numbers, not str '#e64d33'"):
+        frames("animate:\n  - {key: 'objects.arm.translate', keys: [[0, '#e64d33'], [2, [0, 0, 0]]]}\n")
