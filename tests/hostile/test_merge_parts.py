@@ -116,12 +116,25 @@ class Bounded:
     cores does not count against it), and tracemalloc's peak, of each refusal."""
 
     def __init__(self, good) -> None:
+        self.baseline = self._measured(good, traced=False)
+        # tracemalloc triples the CPU a merge takes: a traced refusal is held to a traced merge
+        # (an untraced baseline let a 3-times-slower refusal of a cheap field fail under load).
+        self.baseline_traced = self._measured(good, traced=True)
+
+    @staticmethod
+    def _measured(good, traced: bool) -> float:
         runs = []
         for _ in range(3):
+            if traced:
+                tracemalloc.start()
             t = time.process_time()
-            good()
-            runs.append(time.process_time() - t)
-        self.baseline = max(runs)
+            try:
+                good()
+            finally:
+                runs.append(time.process_time() - t)
+                if traced:
+                    tracemalloc.stop()
+        return max(runs)
 
     def refused(self, call, name: str, field: str, traced: bool = True) -> str:
         """As ``refused``, in time; ``traced``: its memory too (tracemalloc costs 3 times the CPU, so
@@ -135,7 +148,8 @@ class Bounded:
             took = time.process_time() - t
             peak = tracemalloc.get_traced_memory()[1] if traced else 0
             tracemalloc.stop()
-        assert took < TIME_FACTOR * self.baseline, (field, took, self.baseline)
+        baseline = self.baseline_traced if traced else self.baseline
+        assert took < TIME_FACTOR * baseline, (field, took, baseline)
         assert peak < PEAK, (field, peak)
         return line
 
