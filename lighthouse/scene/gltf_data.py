@@ -1,7 +1,7 @@
 """Where a glTF's bytes are and how many it asks for: its buffers (a GLB's binary chunk, a data: URI
-or a file beside it), the buffer views inside them and the accessors inside the views, within the
-limits on what trimesh allocates and copies before it allocates anything; and the vertex indices,
-read from the bytes where they are in hand (lighthouse indexes the vertices with them)."""
+or a file beside it), the buffer views inside them and the accessors (and their sparse
+substitutions) inside the views, within the limits on what is allocated and copied, before
+anything is; and the vertex indices, read from the bytes where they are in hand."""
 
 from __future__ import annotations
 
@@ -134,9 +134,37 @@ def check_accessors(d: Doc, views) -> list[tuple[int, str, int, int | None, int]
                 )
         for key in ("min", "max"):
             d.numbers(a, key, at, TYPES[kind])
-        d.obj(a, "sparse", at)  # trimesh reads none of it
+        _check_sparse(d, a, at, (comp, kind, count), views)
         out.append((comp, kind, count, view, offset))
     return out
+
+
+def _check_sparse(d: Doc, a: dict, at: str, shape: tuple[int, str, int], views) -> None:
+    """A sparse accessor's substitutions (glTF 2.0, 3.6.2.3): their count, and their indices and
+    values inside their views; the indices' own values are checked where they are read
+    (gltf_read.py: each below the accessor's count, strictly increasing)."""
+    comp, kind, count = shape
+    sparse = d.obj(a, "sparse", at)
+    if sparse is None:
+        return
+    at = f"{at}.sparse"
+    n = d.integer(sparse, "count", at, lo=1, required=True)
+    if n > count:
+        raise d.error(f"{at}.count", f"{n} substitutions, more than the accessor's {count} elements")
+    for key in ("indices", "values"):
+        part, pa = d.obj(sparse, key, at, required=True), f"{at}.{key}"
+        view = d.index(part, "bufferView", pa, "bufferViews", required=True)
+        offset = d.integer(part, "byteOffset", pa, default=0)
+        if key == "indices":
+            size = COMPONENTS[d.choice(part, "componentType", pa, UNSIGNED, required=True)][1]
+        else:
+            size = COMPONENTS[comp][1] * TYPES[kind]
+        if offset + n * size > views[view][2]:
+            raise d.error(
+                pa,
+                f"{n} elements of {size} bytes from byteOffset {offset} need {offset + n * size} bytes, "
+                f"more than bufferViews[{view}] holds ({views[view][2]})",
+            )
 
 
 def _decoded(d: Doc, i: int, length: int, uri: str) -> bytes:

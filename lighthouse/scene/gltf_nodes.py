@@ -163,3 +163,14 @@ def check_scenes(d: Doc, parent: list[int]) -> None:
                     f"scenes[{i}].nodes[{k}]", f"nodes[{n}] is a child of nodes[{parent[n]}], not a root"
                 )
     d.index(d.doc, "scene", "", "scenes")
+
+
+def world_matrices(doc: dict, shown: str) -> np.ndarray:
+    """(nodes, 4, 4): each node's matrix through its parents, of a document check_nodes passed."""
+    d = Doc(doc, shown)
+    nodes = d.items("nodes")
+    parent = [-1] * len(nodes)
+    for i, node in enumerate(nodes):
+        for k in node.get("children", []):
+            parent[k] = i
+    return _worlds(_locals(d, nodes), parent, _depths(d, parent))

@@ -58,6 +58,14 @@ def _asset(d: Doc) -> None:
     for key in ("extensionsUsed", "extensionsRequired"):
         ok = lambda v: isinstance(v, list) and all(isinstance(x, str) for x in v)  # noqa: E731
         d.value(d.doc, key, "", ok, "a list of strings")
+    for k, name in enumerate(d.doc.get("extensionsRequired") or []):
+        # 3.12: a loader that does not support a required extension must not load the file (a
+        # Draco-compressed mesh drawn without Draco is no mesh at all).
+        raise d.error(
+            f"extensionsRequired[{k}]",
+            f"{limits.cut(name)}: the file requires an extension lighthouse does not read "
+            "(glTF 2.0 says not to draw it without)",
+        )
     d.obj(d.doc, "extensions", "")
     for key in ARRAYS:
         d.items(key)

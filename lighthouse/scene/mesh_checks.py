@@ -3,8 +3,8 @@ is a sentence about the file (a truncated GLB, a glTF without its .bin) rather t
 text (``Expecting ',' delimiter``, a bare ``TestScene.bin``). A missing material library or texture
 is a warning instead: the file is drawn without it.
 
-Also reads what trimesh does not keep of a glTF: its samplers' wrap modes, exact base colour
-factors and the material features the lighting models cannot use.
+A glTF is then read by gltf_read.py, from the document and bytes kept here; the other formats by
+trimesh.
 """
 
 from __future__ import annotations
@@ -20,26 +20,14 @@ from lighthouse.errors import SceneError
 from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.mesh_headers import check_counts, check_obj_cost, check_off, check_ply
 
-REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
-
-
-@dataclass(frozen=True)
-class GltfMaterial:
-    """One glTF material as the file wrote it (trimesh rounds factors to 8 bits, drops samplers)."""
-
-    factor: tuple[float, float, float] | None
-    wrap: str  # repeat or clamp
-    unused: tuple[str, ...]
-
 
 @dataclass
 class FileFacts:
-    """What the checks learnt: the files read beside the mesh, and glTF materials by name."""
+    """What the checks learnt: the files read beside the mesh, and a glTF's document and bytes."""
 
     shown: str  # the mesh file as messages name it
     files: list[Path] = field(default_factory=list)  # the missing ones too (watch sees them arrive)
-    materials: dict[str, GltfMaterial] = field(default_factory=dict)
-    node_order: list[str] = field(default_factory=list)  # glTF node names, in the file's order
+    gltf: tuple[dict, bytes | None, dict[str, Path]] | None = None  # (document, GLB chunk, file by URI)
     textures: dict[str, Path] = field(default_factory=dict)  # OBJ: map_Kd by material (trimesh
     # reads no map options such as -s, and drops such a texture)
     # A material library or texture the file names that is not there: drawn without it, as every
@@ -90,29 +78,6 @@ def _json(text: str, shown: str) -> dict:
     if not isinstance(doc, dict) or "asset" not in doc:
         raise SceneError(f"mesh file {shown} is not glTF (its JSON has no 'asset')")
     return doc
-
-
-def _gltf_material(m: dict, doc: dict) -> GltfMaterial:
-    pbr = m.get("pbrMetallicRoughness", {})
-    unused = []
-    if "metallicFactor" in pbr or "roughnessFactor" in pbr or "metallicRoughnessTexture" in pbr:
-        unused.append("metallic-roughness")
-    if any(m.get("emissiveFactor", [0, 0, 0])) or "emissiveTexture" in m:
-        unused.append("emissive")
-    unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
-    if m.get("alphaMode", "OPAQUE") != "OPAQUE":
-        unused.append("transparency")
-    wrap = "repeat"
-    tex = pbr.get("baseColorTexture")
-    if tex is not None:
-        sampler = (doc.get("textures") or [{}])[tex.get("index", 0)].get("sampler")
-        s = (doc.get("samplers") or [])[sampler] if sampler is not None else {}
-        modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
-        wrap = "clamp" if CLAMP_TO_EDGE in modes else "repeat"
-        if MIRRORED_REPEAT in modes:
-            unused.append("mirrored-repeat wrap (drawn as repeat)")
-    factor = pbr.get("baseColorFactor")
-    return GltfMaterial(None if factor is None else tuple(float(c) for c in factor[:3]), wrap, tuple(unused))
 
 
 def _image_bytes(item: dict, doc: dict, binary: bytes | None, beside: dict[str, Path]) -> bytes | None:
@@ -198,10 +163,7 @@ def _check_gltf(
                     f"mesh file {shown}: its buffer '{unquote(uri)}' is truncated: {size} of its {want} bytes"
                 )
     _check_textures(doc, binary, beside, shown)
-    for m in doc.get("materials") or []:
-        if "name" in m:
-            facts.materials[m["name"]] = _gltf_material(m, doc)
-    facts.node_order = [n.get("name", "") for n in doc.get("nodes") or []]
+    facts.gltf = (doc, binary, beside)
 
 
 def _obj_names(line: str, keyword: str) -> list[str]:

@@ -41,6 +41,9 @@ class FilePart:
     has_normals: bool
     matrix: np.ndarray  # 4x4, the part's place in the file (node transforms composed)
     material: FileMaterial | None
+    # The crease normals: auto gives it where the file has no normals; None: the object's
+    # crease_angle (a glTF's are flat, 0: its spec asks for flat normals).
+    crease: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -74,22 +77,12 @@ def _rgba(image) -> np.ndarray:
     return a
 
 
-def _material(visual, facts: FileFacts, gltf: bool) -> FileMaterial | None:
+def _material(visual, facts: FileFacts) -> FileMaterial | None:
+    """An OBJ's material (its Kd, 8-bit, and map_Kd) as trimesh read it."""
     m = getattr(visual, "material", None)
     if m is None:
         return None
     name = getattr(m, "name", None)
-    if hasattr(m, "baseColorFactor"):  # PBRMaterial (glTF)
-        known = facts.materials.get(name)
-        factor = getattr(m, "baseColorFactor", None)
-        color = known.factor if known is not None else None
-        if color is None and factor is not None:
-            color = tuple(float(c) / 255 for c in np.asarray(factor)[:3])
-        color = color or (1.0, 1.0, 1.0)  # glTF's default factor: the texture (or white) as it is
-        tex = getattr(m, "baseColorTexture", None)
-        unused = known.unused if known is not None else ()
-        wrap = known.wrap if known is not None else "repeat"
-        return FileMaterial(name, color, None if tex is None else _rgba(tex), wrap, unused)
     if facts.library_missing and name not in facts.defined:
         return None  # trimesh's stand-in (grey, a 2x2 texture) for a material it never read
     diffuse = getattr(m, "diffuse", None)  # SimpleMaterial (OBJ's Kd, 8-bit)
@@ -116,7 +109,8 @@ def _material(visual, facts: FileFacts, gltf: bool) -> FileMaterial | None:
     return FileMaterial(name, color, None if image is None else _rgba(image), "repeat")
 
 
-def _part(name: str, geom, matrix: np.ndarray, facts: FileFacts, gltf: bool) -> FilePart | None:
+def _part(name: str, geom, facts: FileFacts) -> FilePart | None:
+    """A part of an OBJ, PLY, STL or OFF file, as trimesh read it."""
     faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
     if len(faces) == 0:
         return None
@@ -137,49 +131,90 @@ def _part(name: str, geom, matrix: np.ndarray, facts: FileFacts, gltf: bool) -> 
         colors = np.repeat(np.asarray(visual.face_colors, dtype=np.float64)[:, :3] / 255, 3, axis=0)
         positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1, 2)
         faces = np.arange(faces.size).reshape(-1, 3)
-    if colors is not None and not gltf:
+    if colors is not None:  # 8-bit display values (PLY's and OBJ's vertex colours)
         colors = srgb_to_linear(colors)
     # trimesh keeps the normals a file gave in its cache; reading vertex_normals otherwise computes them.
     has_normals = "vertex_normals" in geom._cache and kind != "face"
     normals = np.asarray(geom.vertex_normals, dtype=np.float64) if has_normals else None
+    mesh = _mesh(positions, normals, faces, uvs, colors)
+    material = _material(visual, facts) if kind not in ("vertex", "face") else None
+    return FilePart(name, mesh, has_normals, np.eye(4), material)
+
+
+def _mesh(positions, normals, faces, uvs, colors) -> MeshData:
     if normals is None:
         normals = np.zeros_like(positions)
         np.add.at(normals, faces, face_normals(positions, faces)[:, None, :])
         normals = normalize_rows(normals)  # a stand-in: normals: auto creases them (meshes.py)
-    mesh = MeshData.build(positions, normals, faces, uvs, is_closed(positions, faces), colors)
-    material = _material(visual, facts, gltf) if kind not in ("vertex", "face") else None
-    return FilePart(name, mesh, has_normals, np.asarray(matrix, dtype=np.float64), material)
+    return MeshData.build(positions, normals, faces, uvs, is_closed(positions, faces), colors)
 
 
-def _file_index(node: str, index: dict[str, int], count: int) -> int:
-    """The glTF node index behind a trimesh node name: its name, or for an unnamed node trimesh's
-    ``<index>`` (``<index>_<k>`` for each primitive of a mesh with several); ``index`` maps each
-    node name to its first index, ``count`` is the number of nodes (a dict, where a list's ``in``
-    and ``index`` for every node were quadratic in the nodes)."""
-    base = node if node in index else node.rsplit("_", 1)[0]
-    if base in index:
-        return index[base]
-    return int(base) if base.isdigit() else count
+def _gltf_parts(facts: FileFacts) -> list[FilePart]:
+    """Each primitive of the scene's nodes (gltf_read.py), with its material by index; nodes
+    sharing a mesh share its arrays (and GPU buffers)."""
+    from lighthouse.scene import gltf_read
+    from lighthouse.scene.gltf_nodes import world_matrices
+
+    doc, binary, beside = facts.gltf
+    f = gltf_read.GltfFile(doc, binary, beside, facts.shown)
+    images: dict[int, np.ndarray | None] = {}
+    meshes: dict[tuple[int, int], MeshData] = {}
+    parts = []
+    for p in gltf_read.primitives(f, world_matrices(doc, facts.shown)):
+        m = gltf_read.material(doc, p.material)
+        image, wrap = None, "repeat"
+        if m.texture is not None:
+            k, wrap = m.texture
+            if k not in images:
+                images[k] = f.image(k, f"its texture '{gltf_read.image_name(doc, k)}'")
+            image = images[k]
+        if p.key not in meshes:
+            meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
+        material = FileMaterial(m.name, m.color, image, wrap, m.unused)
+        crease = None if p.normals is not None else 0.0
+        parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))
+    facts.missing.extend(f.warnings)
+    return parts
 
 
-def _named(found: list[tuple[str, FilePart]], order: list[str], path: Path, gltf: bool) -> list[FilePart]:
-    """Parts named for --set and explain: a glTF node's name; an unnamed node's mesh name (trimesh's
-    geometry name), numbered where it repeats; the one part of an OBJ, PLY or STL the file's stem."""
-    if not gltf and len(found) == 1:
-        return [replace(found[0][1], name=path.stem)]
-    named = {n for n in order if n}
+def _named(parts: list[FilePart]) -> list[FilePart]:
+    """Parts named for --set and explain, numbered where a name repeats (name, name_2, ...)."""
     out, seen, tried = [], set(), {}
-    for geom, part in found:
-        name = part.name if part.name in named or part.name.rsplit("_", 1)[0] in named else geom
+    for part in parts:
         # Numbering goes on from the last number this name took (from 2 each time was quadratic
         # where many parts share a name; name_2 ... name_k-1 are all taken either way).
-        unique, k = name, tried.get(name, 2)
+        unique, k = part.name, tried.get(part.name, 2)
         while unique in seen:
-            unique, k = f"{name}_{k}", k + 1
+            unique, k = f"{part.name}_{k}", k + 1
         seen.add(unique)
-        tried[name] = k
+        tried[part.name] = k
         out.append(replace(part, name=unique))
     return out
+
+
+def _trimesh_parts(path: Path, facts: FileFacts, access: ReadAccess) -> list[FilePart]:
+    """An OBJ's groups (or the one part of a PLY, STL or OFF: named by the file's stem)."""
+    import trimesh  # heavy (about 0.4 s): only scenes with such files pay for it
+
+    from lighthouse.scene.mesh_resolver import PolicyResolver
+
+    with _quiet():
+        try:
+            scene = trimesh.load_scene(str(path), process=False, resolver=PolicyResolver(path, access))
+        except Exception:  # trimesh raises many types for unreadable files; none of it is for the user
+            fmt = path.suffix[1:].upper()
+            raise SceneError(
+                f"mesh file {facts.shown} is not a readable {fmt} file (truncated or corrupt)"
+            ) from None
+        found = []
+        for node in scene.graph.nodes_geometry:
+            matrix, geom_name = scene.graph[node]
+            part = _part(geom_name, scene.geometry[geom_name], facts)
+            if part is not None:
+                found.append(replace(part, matrix=np.asarray(matrix, dtype=np.float64)))
+    if len(found) == 1:
+        return [replace(found[0], name=path.stem)]
+    return found
 
 
 def load_mesh_file(path: Path, shown: str, access: ReadAccess) -> MeshFile:
@@ -189,34 +224,10 @@ def load_mesh_file(path: Path, shown: str, access: ReadAccess) -> MeshFile:
 
     limits.check_regular_file(path, "mesh file", limits.MAX_MESH_FILE_BYTES)
     facts = check_mesh_file(path, shown, access)
-    import trimesh  # heavy (about 0.4 s): only scenes with mesh files pay for it
-
-    from lighthouse.scene.mesh_resolver import PolicyResolver
-
-    gltf = path.suffix.lower() in (".glb", ".gltf")
-    fmt = path.suffix[1:].upper()
-    with _quiet():
-        try:
-            scene = trimesh.load_scene(str(path), process=False, resolver=PolicyResolver(path, access))
-        except Exception:  # trimesh raises many types for unreadable files; none of it is for the user
-            raise SceneError(
-                f"mesh file {shown} is not a readable {fmt} file (truncated or corrupt)"
-            ) from None
-        found, built, index = [], {}, {}
-        for k, name in enumerate(facts.node_order):
-            index.setdefault(name, k)
-        for node in scene.graph.nodes_geometry:
-            matrix, geom_name = scene.graph[node]
-            if geom_name not in built:  # nodes sharing a mesh share its arrays (and GPU buffers)
-                built[geom_name] = _part(node, scene.geometry[geom_name], np.eye(4), facts, gltf)
-            if built[geom_name] is not None:
-                part = replace(built[geom_name], name=node, matrix=np.asarray(matrix, dtype=np.float64))
-                found.append((_file_index(node, index, len(facts.node_order)), geom_name, part))
+    found = _gltf_parts(facts) if facts.gltf is not None else _trimesh_parts(path, facts, access)
     if not found:
         raise SceneError(f"mesh file {shown} has no faces")
-    # Parts in the file's node order (trimesh's graph has its own), so explain and --set read as the file.
-    found.sort(key=lambda f: f[0])
-    parts = _named([(geom, part) for _, geom, part in found], facts.node_order, path, gltf)
+    parts = _named(found)
     for p in parts:  # the GPU reads them as float32: beyond its range they would draw as nothing
         if not np.all(np.abs(p.mesh.positions) <= limits.FLOAT32_MAX):
             raise SceneError(f"mesh file {shown} has vertex coordinates beyond float32's finite range")

@@ -116,7 +116,8 @@ class MeshCache:
             try:
                 for p in loaded.parts:
                     if id(p.mesh) not in done:
-                        done[id(p.mesh)] = with_normals(p.mesh, p.has_normals, normals, crease)
+                        own = crease if p.crease is None else p.crease  # a glTF's: flat, by its spec
+                        done[id(p.mesh)] = with_normals(p.mesh, p.has_normals, normals, own)
                 parts = tuple(replace(p, mesh=done[id(p.mesh)]) for p in loaded.parts)
             except NormalsError as exc:
                 raise NormalsError(f"mesh file {shown(path)} {exc}") from None

@@ -511,13 +511,14 @@ def test_every_field_mutated_renders_or_is_one_located_line(base, tmp_path):
 
 def test_indices_in_a_bin_beside_the_gltf_past_the_vertices_are_one_located_line(tmp_path):
     """check_shapes reads no file beside the .gltf (only mesh_checks may, under the access policy):
-    the loaded faces are checked in mesh_files._part before anything indexes with them (an
-    IndexError before), for every format."""
+    the indices are checked where gltf_read.py reads them, before anything indexes with them (an
+    IndexError before), and named as check_shapes names those it can read."""
     tri = {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 7]}
     write_gltf(tmp_path / "m.gltf", [tri], [{"mesh": 0}], bin_name="m.bin")
     (tmp_path / "hostile.yaml").write_text("objects: [{mesh: m.gltf}]\n")
     run = batch(tmp_path, "hostile.yaml")
-    assert_one_located_error(run, tmp_path, 2, "a face names vertex 7, and it has 3", "hostile.yaml:1:18:")
+    said = "meshes[0].primitives[0].indices: accessors[1] holds the vertex index 7, past the 3 vertices of POSITION"
+    assert_one_located_error(run, tmp_path, 2, said, "hostile.yaml:1:18:")
 
 
 def test_an_objects_scale_times_its_files_node_scale_past_float32_is_one_located_line(tmp_path):
@@ -527,6 +528,8 @@ def test_an_objects_scale_times_its_files_node_scale_past_float32_is_one_located
     write_gltf(tmp_path / "m.glb", [tri], [{"mesh": 0, "scale": [1e20, 1e20, 1e20]}])
     (tmp_path / "hostile.yaml").write_text("objects: [{mesh: m.glb, scale: 1e20}]\n")
     run = batch(tmp_path, "hostile.yaml")
-    line = assert_one_located_error(run, tmp_path, 2, "times its mesh file's own transforms is beyond float32")
+    line = assert_one_located_error(
+        run, tmp_path, 2, "times its mesh file's own transforms is beyond float32"
+    )
     assert line.startswith("error: hostile.yaml:1:") and " objects[0].scale: " in line, line
     assert not [e for e in run.err if "RuntimeWarning" in e]

@@ -1,0 +1,278 @@
+"""A glTF 2.0 file read by its specification, once gltf_shapes.py has checked its JSON: the parts
+(each primitive of each node of the scene, placed by the node's matrix or TRS through its
+parents) with their vertex data and their materials, by index.
+
+What the spec says and a general loader loses (issue #26):
+- accessors of every component type the spec allows, ``normalized`` integers, ``byteStride`` and
+  sparse substitutions (3.6.2);
+- COLOR_0 (VEC3 or VEC4; float, or normalized unsigned byte or short) is linear and multiplies
+  the base colour, material or not (3.7.2.1); the texture coordinates are the set the base colour
+  texture names (``texCoord``);
+- a material's factors exactly as written, by index, named or not; a primitive without a material
+  has the spec's default one (base colour factor 1: its vertex colours as they are);
+- a primitive without normals is drawn flat (3.7.2.1: "client implementations MUST calculate flat
+  normals"); triangle strips and fans are triangulated with their winding (3.7.2.1).
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from lighthouse import limits
+from lighthouse.errors import SceneError
+from lighthouse.scene.gltf_data import COMPONENTS, TYPES
+
+DTYPES = {5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}
+TRIANGLES, STRIP, FAN = 4, 5, 6
+REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
+
+
+@dataclass(frozen=True)
+class Primitive:
+    """One primitive of one node, as the file gives it (positions in the node's space)."""
+
+    label: str  # the part's name before numbering: the node's, else its mesh's, else node<i>, and
+    # for the k-th primitive (from 0) of a mesh with several, k > 0, that name with _<k>
+    node: int
+    key: tuple[int, int]  # (mesh, primitive): nodes sharing a mesh share its arrays
+    matrix: np.ndarray  # 4x4, the node's world matrix in the file
+    positions: np.ndarray  # (n, 3)
+    normals: np.ndarray | None
+    faces: np.ndarray  # (m, 3) int64
+    uvs: np.ndarray | None  # (n, 2), v up (lighthouse's), from the set the base colour texture reads
+    colors: np.ndarray | None  # (n, 3) linear
+    material: int | None  # index into materials
+
+
+class GltfFile:
+    """The document's bytes, read lazily: each buffer once, each accessor as float64."""
+
+    def __init__(self, doc: dict, binary: bytes | None, beside: dict[str, Path], shown: str) -> None:
+        self.doc, self.binary, self.beside, self.shown = doc, binary, beside, shown
+        self._buffers: dict[int, bytes] = {}
+        self.warnings: list[str] = []  # textures that could not be read, drawn without
+
+    def error(self, where: str, text: str) -> SceneError:
+        return SceneError(f"mesh file {self.shown}: {where}: {text}")
+
+    def buffer(self, i: int) -> bytes:
+        if i not in self._buffers:
+            b = self.doc["buffers"][i]
+            uri = b.get("uri")
+            if uri is None:
+                data = self.binary or b""
+            elif uri.startswith("data:"):
+                data = base64.b64decode(uri[uri.find("base64,") + 7 :])
+            else:
+                data = self.beside[uri].read_bytes()  # held to the access policy by mesh_checks
+            if len(data) < b["byteLength"]:
+                raise self.error(f"buffers[{i}]", f"holds {len(data)} of its {b['byteLength']} bytes")
+            self._buffers[i] = data
+        return self._buffers[i]
+
+    def _elements(self, view: int | None, offset: int, count: int, comp: int, n: int) -> np.ndarray:
+        """(count, n) of the component type, read from ``view`` at ``offset`` with its stride."""
+        if view is None:
+            return np.zeros((count, n), DTYPES[comp])  # 3.6.2.3: an accessor without a view is zeros
+        v = self.doc["bufferViews"][view]
+        data = self.buffer(v["buffer"])
+        item = np.dtype(DTYPES[comp]).itemsize
+        stride = v.get("byteStride") or item * n
+        start = v.get("byteOffset", 0) + offset
+        return np.ndarray((count, n), DTYPES[comp], data, start, (stride, item))
+
+    def accessor(self, k: int, normalized: bool | None = None) -> np.ndarray:
+        """(count, components) float64; integers mapped to [0, 1] or [-1, 1] where normalized
+        (``normalized``: the attribute's semantics decide, else the accessor's own flag)."""
+        a = self.doc["accessors"][k]
+        comp, n, count = a["componentType"], TYPES[a["type"]], a["count"]
+        values = self._elements(a.get("bufferView"), a.get("byteOffset", 0), count, comp, n)
+        if "sparse" in a:
+            values = values.copy()
+            s, at = a["sparse"], f"accessors[{k}].sparse"
+            idx = s["indices"]
+            where = self._elements(
+                idx["bufferView"], idx.get("byteOffset", 0), s["count"], idx["componentType"], 1
+            )
+            where = where[:, 0].astype(np.int64)
+            if where.max() >= count:
+                raise self.error(f"{at}.indices", f"substitutes element {where.max()} of {count}")
+            if np.any(np.diff(where) <= 0):
+                raise self.error(f"{at}.indices", "are not strictly increasing (glTF 2.0 requires it)")
+            vals = s["values"]
+            values[where] = self._elements(vals["bufferView"], vals.get("byteOffset", 0), s["count"], comp, n)
+        out = values.astype(np.float64)
+        if comp != 5126 and (a.get("normalized", False) if normalized is None else normalized):
+            bits = COMPONENTS[comp][1] * 8
+            if comp in (5121, 5123, 5125):
+                out /= 2.0**bits - 1
+            else:
+                out = np.maximum(out / (2.0 ** (bits - 1) - 1), -1.0)
+        return out
+
+    def image(self, i: int, what: str) -> np.ndarray | None:
+        """(H, W, 4) uint8 RGBA of images[i], row 0 at the top (its size was checked from its
+        header), or None for a file that is missing (mesh_checks warned of it) or not an image."""
+        from lighthouse.scene.images import open_image
+
+        item = self.doc["images"][i]
+        if "uri" in item and not item["uri"].startswith("data:") and item["uri"] not in self.beside:
+            return None
+        if "bufferView" in item:
+            v = self.doc["bufferViews"][item["bufferView"]]
+            start = v.get("byteOffset", 0)
+            data = self.buffer(v["buffer"])[start : start + v["byteLength"]]
+        elif item["uri"].startswith("data:"):
+            data = base64.b64decode(item["uri"].split(",", 1)[1])
+        else:
+            data = self.beside[item["uri"]].read_bytes()
+        try:
+            with open_image(io.BytesIO(data), what) as im:
+                a = np.ascontiguousarray(np.asarray(im.convert("RGBA"), dtype=np.uint8))
+        except (SceneError, OSError, ValueError, SyntaxError):
+            # As a missing one: drawn without, as a viewer draws it, and said (--strict: an error).
+            self.warnings.append(
+                f"mesh file {self.shown}: {what} is not a readable image; its material is drawn without it"
+            )
+            return None
+        a.setflags(write=False)
+        return a
+
+
+def scene_nodes(doc: dict) -> list[int]:
+    """The nodes the file's scene draws (its ``scene``, else the first; without scenes, every root),
+    in the file's order."""
+    nodes = doc.get("nodes") or []
+    scenes = doc.get("scenes") or []
+    if scenes:
+        roots = scenes[doc.get("scene", 0)].get("nodes", [])
+    else:
+        children = {c for n in nodes for c in n.get("children", [])}
+        roots = [i for i in range(len(nodes)) if i not in children]
+    seen, stack = set(), list(roots)
+    while stack:
+        i = stack.pop()
+        if i not in seen:
+            seen.add(i)
+            stack.extend(nodes[i].get("children", []))
+    return sorted(seen)
+
+
+def _faces(f: GltfFile, prim: dict, count: int, at: str) -> np.ndarray | None:
+    """(m, 3) triangles of a triangle, strip or fan primitive (3.7.2.1's orders); None for points
+    and lines, which are not drawn."""
+    mode = prim.get("mode", TRIANGLES)
+    if mode not in (TRIANGLES, STRIP, FAN):
+        return None
+    k = prim.get("indices")
+    idx = np.arange(count) if k is None else f.accessor(k)[:, 0].astype(np.int64)
+    if len(idx) and idx.max() >= count:
+        raise f.error(
+            f"{at}.indices",
+            f"accessors[{k}] holds the vertex index {idx.max()}, past the {count} vertices of POSITION",
+        )
+    if mode == TRIANGLES:
+        return idx.reshape(-1, 3)
+    t = np.arange(max(len(idx) - 2, 0))
+    if mode == STRIP:  # triangle i: p_i, p_{i+1+i%2}, p_{i+2-i%2}, keeping every other's winding
+        return np.stack([idx[t], idx[t + 1 + t % 2], idx[t + 2 - t % 2]], axis=1)
+    return np.stack([idx[t + 1], idx[t + 2], np.full_like(t, idx[0])], axis=1)  # a fan: p_{i+1}, p_{i+2}, p_0
+
+
+def _texcoord_set(doc: dict, material: int | None) -> int:
+    if material is None:
+        return 0
+    info = (doc["materials"][material].get("pbrMetallicRoughness") or {}).get("baseColorTexture") or {}
+    return info.get("texCoord", 0)
+
+
+def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
+    """Every drawn primitive of the scene's nodes, in node order then primitive order; each
+    primitive's arrays read once, however many nodes draw its mesh."""
+    doc, out, read = f.doc, [], {}
+    meshes = doc.get("meshes") or []
+    for i in scene_nodes(doc):
+        node = doc["nodes"][i]
+        if "mesh" not in node:
+            continue
+        mesh = meshes[node["mesh"]]
+        label = node.get("name") or mesh.get("name") or f"node{i}"
+        for j, prim in enumerate(mesh["primitives"]):
+            key = (node["mesh"], j)
+            if key not in read:
+                read[key] = _arrays(f, prim, f"meshes[{key[0]}].primitives[{j}]")
+            if read[key] is None:
+                continue
+            name = f"{label}_{j}" if j else label  # the second primitive of a mesh: <name>_1, ...
+            out.append(Primitive(name, i, key, worlds[i], *read[key], prim.get("material")))
+    return out
+
+
+def _arrays(f: GltfFile, prim: dict, at: str) -> tuple | None:
+    """(positions, normals, faces, uvs, colors) of a primitive, or None where it draws no triangle."""
+    attrs = prim["attributes"]
+    positions = f.accessor(attrs["POSITION"])
+    faces = _faces(f, prim, len(positions), at)
+    if faces is None or len(faces) == 0:
+        return None
+    uv_key = f"TEXCOORD_{_texcoord_set(f.doc, prim.get('material'))}"
+    uvs = f.accessor(attrs[uv_key], normalized=True) if uv_key in attrs else None
+    if uvs is not None:
+        uvs = np.column_stack([uvs[:, 0], 1.0 - uvs[:, 1]])  # glTF's v runs down
+    colors = f.accessor(attrs["COLOR_0"], normalized=True)[:, :3] if "COLOR_0" in attrs else None
+    normals = f.accessor(attrs["NORMAL"]) if "NORMAL" in attrs else None
+    return positions, normals, faces, uvs, colors
+
+
+@dataclass(frozen=True)
+class Material:
+    """A glTF material as its file writes it, and what of it no lighting model here draws."""
+
+    name: str | None
+    color: tuple[float, float, float]  # baseColorFactor's RGB, exact
+    texture: tuple[int, str] | None  # (images index, its wrap: repeat or clamp)
+    unused: tuple[str, ...]
+
+
+DEFAULT = Material(None, (1.0, 1.0, 1.0), None, ())  # 3.9.6: a primitive without a material
+
+
+def material(doc: dict, i: int | None) -> Material:
+    if i is None:
+        return DEFAULT
+    m = doc["materials"][i]
+    pbr = m.get("pbrMetallicRoughness") or {}
+    unused = []
+    if "metallicFactor" in pbr or "roughnessFactor" in pbr or "metallicRoughnessTexture" in pbr:
+        unused.append("metallic-roughness")
+    if any(m.get("emissiveFactor", [0, 0, 0])) or "emissiveTexture" in m:
+        unused.append("emissive")
+    unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
+    if m.get("alphaMode", "OPAQUE") != "OPAQUE":
+        unused.append("transparency")
+    texture = None
+    tex = pbr.get("baseColorTexture")
+    if tex is not None:
+        t = doc["textures"][tex["index"]]
+        s = doc["samplers"][t["sampler"]] if "sampler" in t else {}
+        modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+        if MIRRORED_REPEAT in modes:
+            unused.append("mirrored-repeat wrap (drawn as repeat)")
+        if "KHR_texture_transform" in (tex.get("extensions") or {}):
+            unused.append("texture transform (KHR_texture_transform)")
+        if "source" in t:
+            texture = (t["source"], "clamp" if CLAMP_TO_EDGE in modes else "repeat")
+    factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
+    return Material(m.get("name"), tuple(float(c) for c in factor[:3]), texture, tuple(unused))
+
+
+def image_name(doc: dict, i: int) -> str:
+    from urllib.parse import unquote
+
+    item = doc["images"][i]
+    return limits.cut(item.get("name") or unquote(item.get("uri", "")) or f"images[{i}]")
