@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test docs stress mutate bench lint readme-keys schema clean
+.PHONY: setup demo test docs stress mutate bench lint readme-keys readme-images schema clean
 
 setup: $(STAMP)
 
@@ -73,6 +73,8 @@ readme-images: setup
 		--vary shading.precision=face,vertex,fragment --reference analytic --diff --size 144x144 -o docs/images/sheet_precision.png
 	$(LH) compare scenes/reference_sphere.yaml --vary shading.model=lambert,half-lambert,phong,blinn-phong \
 		--reference analytic --size 176x176 -o docs/images/sheet_models.png
+	$(LH) compare scenes/reference_sphere.yaml --set shading.model=physical --vary 'objects[0].material.metallic=0,1' \
+		--vary 'objects[0].material.roughness=0.2,0.5,1' --reference analytic --size 224x224 -o docs/images/sheet_physical.png
 	$(LH) compare scenes/light_point.yaml --vary 'lights[0]={type: point, position: [0.8, 1.2, 0.6], attenuation: [1, 0.2, 0.6]},{type: directional, direction: [-1, -2, -1]},{type: spot, position: [0, 3, 0], direction: [0, -1, 0]}' \
 		--size 256x192 -o docs/images/sheet_lights.png
 	$(BIN)/python -c "import lighthouse; lighthouse.render('scenes/reference_sphere.yaml', size=(256, 256), \

@@ -142,7 +142,7 @@ def test_the_bench_accuracy_figures_are_what_the_suite_measures(session, bench_s
 def test_figures_that_describe_the_code_are_its_constants():
     """How `detail: auto` decides ("under 60% of auto_tolerance", "within half a pixel"), the cel
     table's 1024 entries, a comparison cell's "median of 3 warm frames", and the bench suite's
-    1008 configurations (18 quick) over subdivisions 0 to 7."""
+    1152 configurations (18 quick) over subdivisions 0 to 7."""
     from lighthouse.benchmark.suite import DETAILS, builtin_suite
     from lighthouse.jobs.sweep import TIMED_FRAMES
     from lighthouse.scene import auto_detail
@@ -154,8 +154,8 @@ def test_figures_that_describe_the_code_are_its_constants():
     assert auto_detail.SILHOUETTE_PX == 0.5
     assert "one baked table of 1024 entries" in FLAT and RAMP_SIZE == 1024
     assert "median of 3 warm frames" in FLAT and TIMED_FRAMES == 3
-    assert "1008 configurations (`--quick`: 18)" in FLAT
-    assert len(builtin_suite()) == 1008 and len(builtin_suite(quick=True)) == 18
+    assert "1152 configurations (`--quick`: 18)" in FLAT
+    assert len(builtin_suite()) == 1152 and len(builtin_suite(quick=True)) == 18
     assert "subdivisions 0 to 7: 20 to 327 680 triangles" in FLAT
     assert tuple(range(8)) == DETAILS and 20 * 4 ** DETAILS[-1] == 327_680
 

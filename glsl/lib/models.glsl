@@ -7,4 +7,5 @@
 #include "blinn_phong.glsl"
 #include "cel.glsl"
 #include "gooch.glsl"
+#include "physical.glsl"
 #include "custom.glsl"

@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike
 
 from lighthouse.exact import area as reference_area
 from lighthouse.exact import area_specular as reference_area_specular
+from lighthouse.exact import physical as reference_physical
 from lighthouse.exact.mesh import RefMesh, nearest_hits, surface
 
 Vec3 = tuple[float, float, float]
@@ -34,10 +35,10 @@ TERMINATOR_EPS = 1e-5
 # calls; kept small so that a run's arrays stay in the cache (4096 lights on 96x72 pixels: 3.2 s
 # one light at a time, 3.2 s at 2^14, 3.7 s at 2^16, 6.7 s at 2^21; the arithmetic is the cost).
 RUN_VALUES = 2**14
-MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch")
+MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "cel-gooch", "physical")
 AREA_LIGHTS = ("rect", "disk")
 # The models whose diffuse is max(0, N.L): an area light is cut to their horizon (conventions.md).
-HORIZON_CLIPPED = ("lambert", "phong", "blinn-phong")
+HORIZON_CLIPPED = ("lambert", "phong", "blinn-phong", "physical")
 
 
 @dataclass(frozen=True)
@@ -59,6 +60,8 @@ class RefMaterial:
     kd: float
     ks: float
     shininess: float
+    metallic: float = 0.0  # physical
+    roughness: float = 0.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -292,6 +295,8 @@ def shade(
     out = np.zeros(shape)
     if model in ("phong", "blinn-phong", "cel"):
         out += material.ka * albedo
+    if model == "physical":
+        out += reference_physical.ambient(albedo, material.metallic, material.ka)
     npr = npr or RefNPR()
     # A negative exponent would make 0^a infinite; conventions only define a >= 0.
     a = max(float(material.shininess), 0.0)
@@ -318,6 +323,10 @@ def _direct(model, N, V, L, NL, radiance, albedo, material: RefMaterial, a, blin
     """Each light's reflection, (k, ..., 3), for the lights of a run."""
     if model == "lambert":
         return radiance * albedo * np.maximum(NL, 0.0)
+    if model == "physical":
+        return radiance * reference_physical.reflected(
+            N, V, L, NL, albedo, material.metallic, material.roughness, TERMINATOR_EPS
+        )
     if model == "half-lambert":
         return radiance * albedo * _serialized(NL, L)
     if model == "cel":

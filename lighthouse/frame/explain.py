@@ -34,7 +34,7 @@ def _unused_file_features(scene: ResolvedScene) -> list[str]:
         return []
     who = {f: ", ".join(names) if len(names) <= 3 else f"{len(names)} parts" for f, names in unused.items()}
     said = "; ".join(f"{f} ({names})" for f, names in who.items())
-    return [f"  not drawn from mesh files (no lighting model uses them): {said}"]
+    return [f"  not drawn from mesh files (their parts' lighting models do not use them): {said}"]
 
 
 # How each shadow projection (scene/lights/entry.py PROJECTIONS) is described.
@@ -78,6 +78,10 @@ def explain(scene: ResolvedScene) -> list[str]:
         m = SHADING_MODELS[s.model]
         e = m.exponent(s, node.material)
         lobe = "no specular" if e is None else f"specular exponent {e:g}"
+        if m.physical:  # its lobe is GGX's: say its parameters, and the width as an exponent
+            mat = node.material
+            lobe = f"metallic {mat.metallic:g}, roughness {mat.roughness:g}: a GGX lobe"
+            lobe += f" as wide as exponent {e:.3g}"
         if node.model_file is not None:  # yours: what it computes is in the file
             lobe = f"your GLSL: {s.glsl}"
             if node.uniforms:

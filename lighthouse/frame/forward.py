@@ -67,6 +67,8 @@ def shading_values(scene: ResolvedScene, node, view: np.ndarray) -> dict[str, by
         "u_kd": _floats(m.kd),
         "u_ks": _floats(m.ks),
         "u_shininess": _floats(m.shininess),
+        "u_metallic": _floats(m.metallic),
+        "u_roughness": _floats(m.roughness),
         "u_blinn_exponent": _floats(s.blinn_exponent),
         "u_cel_specular": _floats(s.cel_specular or 0.0),
         "u_gooch_cool": _floats(g.cool),

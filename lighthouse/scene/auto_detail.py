@@ -42,6 +42,10 @@ def table() -> dict | None:
 
 def effective_exponent(shading, material) -> float:
     """The exponent of the specular term that sharpens the error, 0 without one."""
+    if shading.model == "physical":  # its lobe's width from roughness (shading_models.exponent)
+        from lighthouse.scene.shading_models import TABLE
+
+        return TABLE["physical"].exponent(shading, material)
     if material.ks <= 0:
         return 0.0
     if shading.model == "phong":

@@ -11,6 +11,7 @@ from msgspec import Meta
 Num = Annotated[float, Meta(description="number")]
 Pos = Annotated[float, Meta(gt=0)]
 NonNeg = Annotated[float, Meta(ge=0)]
+Unit = Annotated[float, Meta(ge=0, le=1)]
 Vec3 = tuple[float, float, float]
 # A colour: [r, g, b] in linear RGB, or '#rrggbb' in sRGB, which scene/colours.py turns into the
 # list before the model reads it (the string is here for the schema and the key table).

@@ -236,7 +236,9 @@ class Material:
     name: str | None
     color: tuple[float, float, float]  # baseColorFactor's RGB, exact
     texture: tuple[int, str] | None  # (images index, its wrap: repeat or clamp)
-    unused: tuple[str, ...]
+    unused: tuple[str, ...]  # "metallic-roughness": the factors, which only the physical model draws
+    metallic: float = 1.0  # the spec's defaults (3.9.2)
+    roughness: float = 1.0
 
 
 DEFAULT = Material(None, (1.0, 1.0, 1.0), None, ())  # 3.9.6: a primitive without a material
@@ -248,8 +250,10 @@ def material(doc: dict, i: int | None) -> Material:
     m = doc["materials"][i]
     pbr = m.get("pbrMetallicRoughness") or {}
     unused = []
-    if "metallicFactor" in pbr or "roughnessFactor" in pbr or "metallicRoughnessTexture" in pbr:
+    if "metallicFactor" in pbr or "roughnessFactor" in pbr:
         unused.append("metallic-roughness")
+    if "metallicRoughnessTexture" in pbr:
+        unused.append("metallic-roughness texture")
     if any(m.get("emissiveFactor", [0, 0, 0])) or "emissiveTexture" in m:
         unused.append("emissive")
     unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
@@ -268,7 +272,9 @@ def material(doc: dict, i: int | None) -> Material:
         if "source" in t:
             texture = (t["source"], "clamp" if CLAMP_TO_EDGE in modes else "repeat")
     factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
-    return Material(m.get("name"), tuple(float(c) for c in factor[:3]), texture, tuple(unused))
+    color = tuple(float(c) for c in factor[:3])
+    metal, rough = float(pbr.get("metallicFactor", 1.0)), float(pbr.get("roughnessFactor", 1.0))
+    return Material(m.get("name"), color, texture, tuple(unused), metal, rough)
 
 
 def image_name(doc: dict, i: int) -> str:

@@ -31,7 +31,9 @@ class FileMaterial:
     color: tuple[float, float, float] | None  # linear RGB
     image: np.ndarray | None  # (H, W, 4) uint8 sRGB, row 0 at the top
     wrap: str  # repeat or clamp
-    unused: tuple[str, ...] = ()  # features the lighting models cannot use (metallic-roughness, ...)
+    unused: tuple[str, ...] = ()  # features the lighting models cannot use (emissive, ...)
+    metallic: float | None = None  # glTF's metallicFactor and roughnessFactor (the physical model's)
+    roughness: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -170,7 +172,7 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
             image = images[k]
         if p.key not in meshes:
             meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
-        material = FileMaterial(m.name, m.color, image, wrap, m.unused)
+        material = FileMaterial(m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness)
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))
     facts.missing.extend(f.warnings)

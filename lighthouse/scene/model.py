@@ -15,7 +15,7 @@ from msgspec import Meta
 from lighthouse.output.formats import FORMATS
 from lighthouse.scene.area_methods import NAMES as AREA_METHODS
 from lighthouse.scene.eases import NAMES as EASES
-from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, Vec3, doc
+from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, Unit, Vec3, doc
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.lights import TABLE as LIGHTS
 from lighthouse.scene.lights.keys import Shadow, shadow_of  # noqa: F401 (the model's names)
@@ -52,13 +52,19 @@ class Material(_Struct):
         0.8,
         0.8,
     )
-    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel, custom)") = 0.1
+    ka: doc(NonNeg, "ambient coefficient (read by phong, blinn-phong, cel, physical, custom)") = 0.1
     kd: doc(NonNeg, "diffuse coefficient (read by phong, blinn-phong, custom)") = 0.7
     ks: doc(
         NonNeg,
         "specular coefficient (read by phong, blinn-phong, cel, cel-gooch, custom; cel: the band's height)",
     ) = 0.5
     shininess: doc(NonNeg, "specular exponent alpha") = 32.0
+    metallic: doc(
+        Unit, "physical: 0 a dielectric (F0 0.04), 1 a metal (F0 the colour); a glTF file's metallicFactor"
+    ) = 0.0
+    roughness: doc(
+        Unit, "physical: perceptual roughness r, GGX alpha = r^2 (at least 0.001); a glTF's roughnessFactor"
+    ) = 0.5
     albedo_map: doc(
         str | None,
         "an image (sRGB, mipmapped) multiplying the colour, sampled with the mesh's "
@@ -74,7 +80,6 @@ RAMP_MODELS = tuple(name for name, m in SHADING_MODELS.items() if m.ramp)
 BUILTIN_MODELS = tuple(name for name, m in SHADING_MODELS.items() if not m.custom)
 PRECISIONS = ("face", "vertex", "fragment")
 SPACES = ("object", "world", "eye", "screen")
-Unit = Annotated[float, Meta(ge=0, le=1)]
 
 
 class Ramp(_Struct):

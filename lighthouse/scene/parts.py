@@ -23,7 +23,7 @@ from lighthouse.scene.meshes import NormalsError
 from lighthouse.scene.model import Material
 from lighthouse.scene.source import format_path
 
-KEYS = ("color", "ka", "kd", "ks", "shininess", "albedo_map", "albedo_wrap")
+KEYS = ("color", "ka", "kd", "ks", "shininess", "metallic", "roughness", "albedo_map", "albedo_wrap")
 
 
 @dataclass(frozen=True)
@@ -56,10 +56,14 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
             values[key], sources[key] = tuple(file_color), "file"
         elif key == "albedo_wrap" and fm is not None and file_image is not None:
             values[key], sources[key] = fm.wrap, "file"
+        elif key in ("metallic", "roughness") and fm is not None and getattr(fm, key) is not None:
+            values[key], sources[key] = getattr(fm, key), "file"
         else:
             values[key], sources[key] = getattr(Material(), key), "default"
     image = None
     unused = list(fm.unused) if fm is not None else []
+    if obj.shading.model == "physical":  # the factors are its own inputs; their texture is not yet
+        unused = [u for u in unused if u != "metallic-roughness"]
     # albedo_map: null written in the scene turns the file's texture off (the scene's word wins).
     if values["albedo_map"] is None and sources["albedo_map"] != "scene" and file_image is not None:
         if part.mesh.uvs is not None:

@@ -36,6 +36,8 @@ KEYS: dict[str, Key] = {
         Key("material.kd", False, "diffuse weight of the Phong family"),
         Key("material.ks", False, "specular weight"),
         Key("material.shininess", False, "specular exponent alpha"),
+        Key("material.metallic", False, "physical: 0 a dielectric (F0 = 0.04), 1 a metal (F0 = colour)"),
+        Key("material.roughness", False, "physical: perceptual roughness r, GGX alpha = r^2"),
         Key("shading.blinn_exponent", False, "b in (N.H)^(b alpha)"),
         # The same image either way (tested), so it may stand in a scene whose models differ.
         Key("shading.cel_method", False, "how the ramp is looked up"),
@@ -47,6 +49,9 @@ KEYS: dict[str, Key] = {
 }
 
 BAND_SWITCH = "shading.cel_specular"
+# GGX's alpha (roughness^2) at least this: at alpha 0 its lobe is a delta the pixels cannot sample
+# (0/0 at N.H = 1). The GLSL (lib/physical.glsl) and the reference (exact/physical.py) both clamp.
+ALPHA_MIN = 1e-3
 CUSTOM_FILE = "shading.glsl"
 
 
@@ -64,6 +69,8 @@ class ShadingModel:
     # The user's own: shading.glsl's custom_direct and custom_ambient (lib/custom.glsl calls them),
     # which may read every material uniform, so every material key is read.
     custom: bool = False
+    # glTF 2.0's metallic-roughness BRDF (its Appendix B): GGX lobes, material.metallic and roughness.
+    physical: bool = False
 
     @property
     def macro(self) -> str:
@@ -73,6 +80,7 @@ class ShadingModel:
     def reads(self) -> frozenset[str]:
         """Every model-dependent key (of KEYS) this model reads, some only under a condition."""
         keys = {"material.ka"} if self.ambient else set()
+        keys |= {"material.metallic", "material.roughness"} if self.physical else set()
         keys |= {"material.kd"} if self.diffuse_kd else set()
         if self.specular is not None:
             keys |= {"material.ks", "material.shininess"}
@@ -96,12 +104,16 @@ class ShadingModel:
 
     def has_specular(self, shading) -> bool:
         band = self.specular == "band" and shading.cel_specular is not None
-        return self.specular in ("phong", "blinn") or band
+        return self.specular in ("phong", "blinn") or band or self.physical
 
     def exponent(self, shading, material) -> float | None:
-        """The specular exponent (phong: shininess; Blinn and the band: blinn_exponent * shininess)."""
+        """The specular exponent (phong: shininess; Blinn and the band: blinn_exponent * shininess;
+        physical: the Blinn-Phong exponent of a GGX lobe as wide, 2 / alpha^2 - 2, Walter et al. 2007)."""
         if not self.has_specular(shading):
             return None
+        if self.physical:
+            alpha = max(material.roughness**2, ALPHA_MIN)
+            return 2.0 / alpha**2 - 2.0
         return material.shininess * (1.0 if self.specular == "phong" else shading.blinn_exponent)
 
 
@@ -116,6 +128,8 @@ TABLE: dict[str, ShadingModel] = {
         ShadingModel("gooch", "lib/gooch.glsl", gooch=True),
         # Gooch et al. put highlights over the cool-to-warm blend; the band is cel's hard-edged one.
         ShadingModel("cel-gooch", "lib/gooch.glsl", specular="band", ramp=True, gooch=True),
+        # glTF's metallic-roughness model: k_a * c_diff ambient, as the Phong family's k_a * albedo.
+        ShadingModel("physical", "lib/physical.glsl", ambient=True, physical=True),
         # Yours: shading.glsl defines one light's contribution and the ambient term (README).
         ShadingModel("custom", "lib/custom.glsl", custom=True),
     )

@@ -168,4 +168,7 @@ def test_explain_names_each_parts_material_source_and_what_is_not_drawn(tmp_path
     assert "car/body: car.glb" in text and "material from file" in text.split("car/body")[1].split("\n")[0]
     assert "material from scene" in text.split("car/wheel")[1].split("\n")[0]
     assert text.count("metallic-roughness") == 1
-    assert "not drawn from mesh files (no lighting model uses them): metallic-roughness (car/body)" in text
+    assert (
+        "not drawn from mesh files (their parts' lighting models do not use them): metallic-roughness (car/body)"
+        in text
+    )

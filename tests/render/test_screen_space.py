@@ -68,7 +68,9 @@ def steps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def assert_within_a_step(name: str, eye: np.ndarray, screen: np.ndarray, model: str) -> None:
     d = steps(eye, screen)
-    assert eye[..., :3].max() > 0.3, "the scene is lit: agreement is not of two black images"
+    # (physical's diffuse carries a BRDF's 1/pi, which the lecture's models leave out)
+    lit = 0.3 / np.pi if model == "physical" else 0.3
+    assert eye[..., :3].max() > lit, "the scene is lit: agreement is not of two black images"
     if model in RAMP_MODELS:
         beyond = (d > 1.0).mean()
         assert beyond <= 0.002, f"{name}: {beyond:.3%} of pixels beyond a step (band edges)"

@@ -68,7 +68,7 @@ def test_bad_set_override_is_located_at_the_option(capsys, tmp_path):
     assert code == 2
     assert err.strip() == (
         "error: --set shading.model: shading.model: 'phongg' is not one of lambert, "
-        "half-lambert, phong, blinn-phong, cel, gooch, cel-gooch, custom (did you mean 'phong'?)"
+        "half-lambert, phong, blinn-phong, cel, gooch, cel-gooch, physical, custom (did you mean 'phong'?)"
     )
     code, _, err = run_cli(["render", str(scene), "--set", "objects[3].scale=2"], capsys)
     assert code == 2 and err.strip() == "error: --set objects[3].scale: objects has 1 items, no [3]"

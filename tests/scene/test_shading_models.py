@@ -24,7 +24,7 @@ from lighthouse.shaders import program_features
 from tests.helpers import STEP, assert_close, covered
 
 GLSL = Path(__file__).parents[2] / "glsl"
-# Custom models: a Blinn-Phong of the user's (it reads every material key), and another file.
+# Custom models: a Blinn-Phong of the user's reading every material uniform, and another file.
 CUSTOM = Path(__file__).parents[1] / "render" / "data"
 
 # A changed value for every model-dependent key: a key added to KEYS without one fails here.
@@ -33,6 +33,8 @@ CHANGED = {
     "material.kd": 0.3,
     "material.ks": 1.0,
     "material.shininess": 4.0,
+    "material.metallic": 1.0,
+    "material.roughness": 0.9,
     "shading.blinn_exponent": 1.0,
     "shading.cel_method": "branches",
     "shading.ramp": {"steps": 5},
@@ -52,7 +54,7 @@ def base(name: str, band: bool = True) -> dict:
     if m.specular == "band" and band:
         shading["cel_specular"] = BAND
     if m.custom:
-        shading["glsl"] = str(CUSTOM / "custom_blinn_phong.glsl")
+        shading["glsl"] = str(CUSTOM / "custom_every_material.glsl")
     return {
         "camera": {"position": [0, 0, 3.5]},
         "lights": [{"type": "directional", "direction": [-1, -1, -1]}],
