@@ -57,5 +57,9 @@ vec3 shade(Surface s) {
     ADD_TILED_LIGHTS(s, r)
 #endif
     ADD_OTHER_LIGHTS(s, r)
+#ifdef USE_EMISSIVE
+    return r.diffuse + r.specular + RE_Ambient(s) + u_emissive;  // material.emissive, after lighting
+#else
     return r.diffuse + r.specular + RE_Ambient(s);
+#endif
 }

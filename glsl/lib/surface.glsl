@@ -8,6 +8,7 @@ uniform float u_shininess;
 uniform float u_blinn_exponent;
 uniform float u_metallic;     // physical: material.metallic and roughness
 uniform float u_roughness;
+uniform vec3 u_emissive;     // material.emissive, linear (USE_EMISSIVE)
 
 uniform vec3 u_eye;          // eye position in lighting space
 uniform vec3 u_view_dir;     // toward the viewer, for PROJECTION_ORTHOGRAPHIC

@@ -62,6 +62,7 @@ class RefMaterial:
     shininess: float
     metallic: float = 0.0  # physical
     roughness: float = 0.5
+    emissive: Vec3 = (0.0, 0.0, 0.0)  # added after lighting, every model
 
 
 @dataclass(frozen=True, eq=False)
@@ -297,6 +298,7 @@ def shade(
         out += material.ka * albedo
     if model == "physical":
         out += reference_physical.ambient(albedo, material.metallic, material.ka)
+    out += np.asarray(material.emissive, dtype=np.float64)
     npr = npr or RefNPR()
     # A negative exponent would make 0^a infinite; conventions only define a >= 0.
     a = max(float(material.shininess), 0.0)

@@ -80,7 +80,9 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
             RefObject(
                 ANALYTIC.get(mesh, "mesh"),
                 node.matrix,
-                RefMaterial(tuple(m.color), m.ka, m.kd, m.ks, m.shininess, m.metallic, m.roughness),
+                RefMaterial(
+                    tuple(m.color), m.ka, m.kd, m.ks, m.shininess, m.metallic, m.roughness, tuple(m.emissive)
+                ),
                 node.shading.model,
                 node.shading.blinn_exponent,
                 node.shading.two_sided and not node.mesh.closed,

@@ -69,6 +69,7 @@ def shading_values(scene: ResolvedScene, node, view: np.ndarray) -> dict[str, by
         "u_shininess": _floats(m.shininess),
         "u_metallic": _floats(m.metallic),
         "u_roughness": _floats(m.roughness),
+        "u_emissive": _floats(m.emissive),
         "u_blinn_exponent": _floats(s.blinn_exponent),
         "u_cel_specular": _floats(s.cel_specular or 0.0),
         "u_gooch_cool": _floats(g.cool),

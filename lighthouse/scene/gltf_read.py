@@ -239,6 +239,7 @@ class Material:
     unused: tuple[str, ...]  # "metallic-roughness": the factors, which only the physical model draws
     metallic: float = 1.0  # the spec's defaults (3.9.2)
     roughness: float = 1.0
+    emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
 
 
 DEFAULT = Material(None, (1.0, 1.0, 1.0), None, ())  # 3.9.6: a primitive without a material
@@ -254,8 +255,8 @@ def material(doc: dict, i: int | None) -> Material:
         unused.append("metallic-roughness")
     if "metallicRoughnessTexture" in pbr:
         unused.append("metallic-roughness texture")
-    if any(m.get("emissiveFactor", [0, 0, 0])) or "emissiveTexture" in m:
-        unused.append("emissive")
+    if "emissiveTexture" in m:
+        unused.append("emissive texture")
     unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
     if m.get("alphaMode", "OPAQUE") != "OPAQUE":
         unused.append("transparency")
@@ -274,7 +275,10 @@ def material(doc: dict, i: int | None) -> Material:
     factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
     color = tuple(float(c) for c in factor[:3])
     metal, rough = float(pbr.get("metallicFactor", 1.0)), float(pbr.get("roughnessFactor", 1.0))
-    return Material(m.get("name"), color, texture, tuple(unused), metal, rough)
+    ext = (m.get("extensions") or {}).get("KHR_materials_emissive_strength") or {}
+    strength = ext.get("emissiveStrength", 1.0)
+    emissive = tuple(float(c) * float(strength) for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
+    return Material(m.get("name"), color, texture, tuple(unused), metal, rough, emissive)
 
 
 def image_name(doc: dict, i: int) -> str:

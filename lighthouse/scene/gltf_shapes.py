@@ -123,6 +123,9 @@ def _materials(d: Doc) -> None:
             d.number(occlusion, "strength", f"{at}.occlusionTexture", 0, 1)
         _texture_info(d, m, "emissiveTexture", at)
         d.numbers(m, "emissiveFactor", at, 3, 0, 1)
+        ext = d.obj(m.get("extensions") or {}, "KHR_materials_emissive_strength", f"{at}.extensions")
+        if ext is not None:  # read by gltf_read.material
+            d.number(ext, "emissiveStrength", f"{at}.extensions.KHR_materials_emissive_strength", 0)
         d.choice(m, "alphaMode", at, ("OPAQUE", "MASK", "BLEND"))
         d.number(m, "alphaCutoff", at, 0)
         d.boolean(m, "doubleSided", at)

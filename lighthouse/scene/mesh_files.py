@@ -34,6 +34,7 @@ class FileMaterial:
     unused: tuple[str, ...] = ()  # features the lighting models cannot use (emissive, ...)
     metallic: float | None = None  # glTF's metallicFactor and roughnessFactor (the physical model's)
     roughness: float | None = None
+    emissive: tuple[float, float, float] | None = None  # glTF's emissiveFactor x emissive strength
 
 
 @dataclass(frozen=True, eq=False)
@@ -172,7 +173,7 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
             image = images[k]
         if p.key not in meshes:
             meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
-        material = FileMaterial(m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness)
+        material = FileMaterial(m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive)
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))
     facts.missing.extend(f.warnings)

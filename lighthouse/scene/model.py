@@ -62,6 +62,11 @@ class Material(_Struct):
     metallic: doc(
         Unit, "physical: 0 a dielectric (F0 0.04), 1 a metal (F0 the colour); a glTF file's metallicFactor"
     ) = 0.0
+    emissive: doc(
+        Color,
+        "light the surface gives off, linear RGB added after lighting (every model); a glTF's "
+        "emissiveFactor (times KHR_materials_emissive_strength)",
+    ) = (0.0, 0.0, 0.0)
     roughness: doc(
         Unit, "physical: perceptual roughness r, GGX alpha = r^2 (at least 0.001); a glTF's roughnessFactor"
     ) = 0.5

@@ -23,7 +23,9 @@ from lighthouse.scene.meshes import NormalsError
 from lighthouse.scene.model import Material
 from lighthouse.scene.source import format_path
 
-KEYS = ("color", "ka", "kd", "ks", "shininess", "metallic", "roughness", "albedo_map", "albedo_wrap")
+KEYS = (
+    "color", "ka", "kd", "ks", "shininess", "metallic", "roughness", "emissive", "albedo_map", "albedo_wrap",
+)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -56,7 +58,7 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
             values[key], sources[key] = tuple(file_color), "file"
         elif key == "albedo_wrap" and fm is not None and file_image is not None:
             values[key], sources[key] = fm.wrap, "file"
-        elif key in ("metallic", "roughness") and fm is not None and getattr(fm, key) is not None:
+        elif key in ("metallic", "roughness", "emissive") and fm is not None and getattr(fm, key) is not None:
             values[key], sources[key] = getattr(fm, key), "file"
         else:
             values[key], sources[key] = getattr(Material(), key), "default"

@@ -41,6 +41,7 @@ class Features:
     light_counts: tuple[tuple[str, int], ...] = ()  # (type, lights of it): scene/lights/ names
     albedo_map: bool = False
     vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
+    emissive: bool = False  # material.emissive is not black: added after lighting
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
@@ -84,6 +85,7 @@ class Features:
             "PROJECTION_ORTHOGRAPHIC": self.orthographic,
             "USE_ALBEDO_MAP": self.albedo_map,
             "USE_VERTEX_COLOR": self.vertex_color,
+            "USE_EMISSIVE": self.emissive,
             "USE_CEL_SPECULAR": self.cel_specular,
             "GOOCH_RESERIALIZE": self.gooch_reserialize,
             "USE_GBUFFER": self.gbuffer,
@@ -152,6 +154,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         orthographic=scene.view.camera.projection == "orthographic",
         albedo_map=node.albedo is not None,
         vertex_color=node.mesh.colors is not None,
+        emissive=any(c > 0 for c in node.material.emissive),
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,

@@ -23,8 +23,13 @@ MATERIALS = [
     },
 ]
 NODES = [
-    {"name": "body", "mesh": 0, "translation": [1, 0, 0], "rotation": [0, 0.7071068, 0, 0.7071068],
-     "children": [1]},
+    {
+        "name": "body",
+        "mesh": 0,
+        "translation": [1, 0, 0],
+        "rotation": [0, 0.7071068, 0, 0.7071068],
+        "children": [1],
+    },
     {"name": "wheels", "mesh": 0, "translation": [0, 2, 0], "scale": [2, 2, 2]},
     {"name": "paint", "mesh": 1},
     {"name": "sticker", "mesh": 2},
@@ -38,8 +43,13 @@ def car(tmp_path, suffix=".glb", wrap=33071):
         {**quad(), "material": 1},
     ]
     return write_gltf(
-        tmp_path / f"car{suffix}", meshes, NODES, MATERIALS, images=[png_bytes([200, 40, 30])],
-        samplers=[{"wrapS": wrap, "wrapT": wrap}], textures=[{"source": 0, "sampler": 0}],
+        tmp_path / f"car{suffix}",
+        meshes,
+        NODES,
+        MATERIALS,
+        images=[png_bytes([200, 40, 30])],
+        samplers=[{"wrapS": wrap, "wrapT": wrap}],
+        textures=[{"source": 0, "sampler": 0}],
         bin_name="car.bin" if suffix == ".gltf" else None,
     )
 
@@ -73,7 +83,8 @@ def test_each_part_has_its_files_material(tmp_path):
     # A texture without a factor: glTF's default factor 1; the sampler's clamp carried over.
     assert sticker.material.color == (1.0, 1.0, 1.0) and sticker.material.albedo_wrap == "clamp"
     assert sticker.albedo.shape == (4, 4, 4) and tuple(sticker.albedo[0, 0]) == (200, 40, 30, 255)
-    assert body.unused == ("metallic-roughness",) and sticker.unused == ("emissive", "normal map")
+    assert body.unused == ("metallic-roughness",) and sticker.unused == ("normal map",)
+    assert sticker.material.emissive == (1.0, 0.0, 0.0)  # its emissiveFactor, drawn under every model
 
 
 def test_repeat_is_a_samplers_default(tmp_path):
@@ -203,7 +214,10 @@ def test_nodes_carry_the_mesh_as_written_and_explain_reads_it_from_them(tmp_path
         "box": ("cube", 3, 1.0),
     }
     lines = {ln.split(":")[0].strip(): ln for ln in explain(r) if ln.startswith("    ") and ": " in ln}
-    assert lines["car/body"].startswith("    car/body: meshes/car.glb, ") and "(detail default)" in lines["car/body"]
+    assert (
+        lines["car/body"].startswith("    car/body: meshes/car.glb, ")
+        and "(detail default)" in lines["car/body"]
+    )
     assert lines["ball"].startswith("    ball: sphere, ") and "<= 2.5" in lines["ball"]
     assert lines["box"].startswith("    box: cube, ") and lines["box"].endswith("(detail 3)")
     # From the node, not the scene file: a node's own mesh name is what explain says.

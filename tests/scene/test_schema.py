@@ -146,7 +146,7 @@ objects:
     translate: [1, 0, 0]
     rotate: [0, 0, 10]
     scale: [1, 2, 1]
-    material: {color: [0.8, 0.2, 0.2], ka: 0.1, kd: 0.7, ks: 0.4, shininess: 16, metallic: 0.2, roughness: 0.7,
+    material: {color: [0.8, 0.2, 0.2], ka: 0.1, kd: 0.7, ks: 0.4, shininess: 16, metallic: 0.2, roughness: 0.7, emissive: [0, 0, 0.1],
                albedo_map: textures/checker.png, albedo_wrap: clamp}
     shading: {model: cel, ramp: {stops: [[0, 0.2], [0.5, 1]]}, area_method: sampled, area_samples: 64}
     outline: {method: hull, color: [0, 0, 0], width: 0.05, units: world}
@@ -269,7 +269,10 @@ def test_every_key_has_a_description_and_every_optional_key_a_default():
             assert valid_for(prop, prop["default"]), prop
     assert SCHEMA["$defs"]["Render"]["properties"]["background"]["default"] == [0.0, 0.0, 0.0]  # a factory's
     assert SCHEMA["$defs"]["SpotLight"]["properties"]["type"]["enum"] == ["spot"]
-    assert "point, directional, spot, rect or disk" in SCHEMA["$defs"]["SpotLight"]["properties"]["type"]["description"]
+    assert (
+        "point, directional, spot, rect or disk"
+        in SCHEMA["$defs"]["SpotLight"]["properties"]["type"]["description"]
+    )
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])

@@ -100,6 +100,9 @@ def forward_variants(tmp_path: Path):
             model,
             extra="objects: [{mesh: sphere, detail: 4, material: {albedo_map: textures/checker.png}}]\n",
         )
+        yield scene(
+            model, extra="objects: [{mesh: sphere, detail: 4, material: {emissive: [0.2, 0.1, 0]}}]\n"
+        )
         for precision in ("face", "vertex", "fragment"):
             yield car_for(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
     for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
