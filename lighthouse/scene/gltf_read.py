@@ -30,6 +30,7 @@ from lighthouse.scene.gltf_data import COMPONENTS, TYPES
 DTYPES = {5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}
 TRIANGLES, STRIP, FAN = 4, 5, 6
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
+NEAREST = 9728  # NEAREST_MIPMAP_NEAREST 9984, NEAREST_MIPMAP_LINEAR 9986 sample nearest within a level
 
 
 @dataclass(frozen=True)
@@ -268,6 +269,8 @@ def material(doc: dict, i: int | None) -> Material:
         modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
         if MIRRORED_REPEAT in modes:
             unused.append("mirrored-repeat wrap (drawn as repeat)")
+        if s.get("magFilter") == NEAREST or s.get("minFilter") in (NEAREST, 9984, 9986):
+            unused.append("nearest filtering (drawn linear, mipmapped)")  # the albedo map's sampler
         if "KHR_texture_transform" in (tex.get("extensions") or {}):
             unused.append("texture transform (KHR_texture_transform)")
         if "source" in t:

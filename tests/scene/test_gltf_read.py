@@ -233,3 +233,23 @@ def test_a_required_extension_refuses_the_file(tmp_path):
     del doc["extensionsRequired"]  # only used: drawn
     path.write_text(json.dumps(doc))
     assert len(nodes_of(tmp_path, "m.gltf")) == 1
+
+
+def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
+    from tests.mesh_builders import png_bytes
+
+    def unused(sampler: dict) -> tuple:
+        write_gltf(
+            tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}],
+            [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+            images=[png_bytes([64, 128, 192])], samplers=[sampler], textures=[{"source": 0, "sampler": 0}],
+        )  # fmt: skip
+        return nodes_of(tmp_path, "m.gltf")[0].unused
+
+    assert unused({}) == ()
+    assert unused({"magFilter": 9728}) == ("nearest filtering (drawn linear, mipmapped)",)
+    assert unused({"minFilter": 9986, "wrapS": 33648}) == (
+        "mirrored-repeat wrap (drawn as repeat)",
+        "nearest filtering (drawn linear, mipmapped)",
+    )
+    assert unused({"magFilter": 9729, "minFilter": 9987}) == ()  # linear, trilinear: as drawn
