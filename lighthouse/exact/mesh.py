@@ -22,6 +22,7 @@ class RefMesh:
     faces: np.ndarray  # (m, 3) vertex indices
     normals: np.ndarray | None = None  # (n, 3); None: each face's own (flat) normal
     colors: np.ndarray | None = None  # (n, 3) linear RGB, multiplying the material colour
+    uvs: np.ndarray | None = None  # (n, 2) texture coordinates, v up (an albedo map's)
 
 
 def nearest_hits(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -59,7 +60,8 @@ def nearest_hits(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarra
 
 def surface(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """At each ray's nearest hit (every ray must hit): the object-space shading normal (not unit),
-    whether the triangle is seen from its back (clockwise on screen), and the vertex colour."""
+    whether the triangle is seen from its back (clockwise on screen), and the vertex colour; the
+    texture coordinates there are ``uv_at``'s."""
     _, f, u, v = nearest_hits(mesh, o, d)
     faces = np.asarray(mesh.faces, dtype=np.int64)[f]
     w = np.stack([1.0 - u - v, u, v], axis=1)[:, :, None]  # barycentric weights of the 3 corners
@@ -74,3 +76,11 @@ def surface(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np
     if mesh.colors is not None:
         colors = np.sum(np.asarray(mesh.colors, dtype=np.float64)[faces] * w, axis=1)
     return normal, back, colors
+
+
+def uv_at(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """(N, 2) texture coordinates at each ray's nearest hit: the corners' by barycentric weights."""
+    _, f, u, v = nearest_hits(mesh, o, d)
+    faces = np.asarray(mesh.faces, dtype=np.int64)[f]
+    w = np.stack([1.0 - u - v, u, v], axis=1)[:, :, None]
+    return np.sum(np.asarray(mesh.uvs, dtype=np.float64)[faces] * w, axis=1)

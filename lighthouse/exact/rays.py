@@ -25,7 +25,9 @@ from numpy.typing import ArrayLike
 from lighthouse.exact import area as reference_area
 from lighthouse.exact import area_specular as reference_area_specular
 from lighthouse.exact import physical as reference_physical
-from lighthouse.exact.mesh import RefMesh, nearest_hits, surface
+from lighthouse.exact.mesh import RefMesh, nearest_hits, surface, uv_at
+from lighthouse.exact.textures import primitive_uv
+from lighthouse.exact.textures import sample as sample_texture
 
 Vec3 = tuple[float, float, float]
 # N.L at or below this is the unlit side (glsl/lib/common.glsl: float rounding of a light in the
@@ -92,6 +94,11 @@ class RefObject:
     npr: RefNPR | None = None
     mesh: RefMesh | None = None  # shape "mesh": its triangles (exact/mesh.py)
     area: tuple[str, int] = ("representative", 16)  # shading.area_method and area_samples
+    # An albedo map: (H, W, 3) linear texels (exact/textures.py), its wrap, and the primitive whose
+    # analytic texture coordinates it reads (sphere, icosphere, plane; a mesh's are its own).
+    albedo: np.ndarray | None = None
+    albedo_wrap: str = "repeat"
+    uv_shape: str | None = None
 
 
 @dataclass(frozen=True)
@@ -519,6 +526,14 @@ def render_reference(
                 material = replace(material, color=np.asarray(material.color) * colors)
         else:
             n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
+        if obj.albedo is not None:  # the map's texel at this point multiplies the colour
+            o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
+            if obj.shape == "mesh":
+                uv = uv_at(obj.mesh, o_obj, d_obj)
+            else:
+                uv = primitive_uv(obj.uv_shape, o_obj + t * d_obj)
+            texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
+            material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
         n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
         if obj.shape == "plane" and obj.two_sided:
             n = np.where(_dot(n, d) > 0.0, -n, n)

@@ -25,6 +25,7 @@ from lighthouse.exact.rays import (
     RefObject,
     render_reference,
 )
+from lighthouse.exact.textures import linear_texels
 from lighthouse.scene.meshes import is_file_mesh
 from lighthouse.scene.resolve import ResolvedScene
 
@@ -42,7 +43,7 @@ def _triangles(node) -> RefMesh:
     """A mesh file's triangles as they are: they are its exact surface (per face: flat normals)."""
     flat = node.shading.precision == "face"
     mesh = node.mesh
-    return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors)
+    return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors, mesh.uvs)
 
 
 def _ref_light(li) -> RefLight:
@@ -89,6 +90,9 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 _npr(node),
                 None if mesh in ANALYTIC else _triangles(node),
                 (node.shading.area_method, node.shading.area_samples),
+                None if node.albedo is None else linear_texels(node.albedo),
+                node.material.albedo_wrap,
+                mesh if mesh in ANALYTIC else None,
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]

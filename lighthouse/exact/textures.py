@@ -1,0 +1,66 @@
+"""Albedo maps in the exact reference: the texture at each hit's texture coordinates, sampled from
+its full-resolution image by bilinear interpolation of the sRGB-decoded texels (the texture's own
+value at the pixel's centre; the renderer's mipmaps average a pixel's footprint instead, which is
+where a high-frequency texture's two images differ), with the map's repeat or clamp.
+
+Written from the definitions, sharing only names with the renderer: the primitives' texture
+coordinates are worked out here from the analytic surface point (the renderer stores them per
+vertex), a mesh's are its vertices' interpolated by the hit's barycentric weights (exact/mesh.py).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def srgb_decode(c: np.ndarray) -> np.ndarray:
+    """IEC 61966-2-1's sRGB to linear, as a GL SRGB8_ALPHA8 texture decodes each texel."""
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def linear_texels(rgba8: np.ndarray) -> np.ndarray:
+    """(H, W, 3) float64 linear RGB of an (H, W, 4) 8-bit sRGB image (row 0 at the top)."""
+    return srgb_decode(np.asarray(rgba8, dtype=np.float64)[..., :3] / 255.0)
+
+
+def primitive_uv(shape: str, p: np.ndarray) -> np.ndarray:
+    """(N, 2) texture coordinates (v up) at object-space points p of a primitive's exact surface:
+    the UV sphere's longitude and latitude (u = phi / 2 pi from +z toward +x, v = 1 - theta / pi
+    from the +y pole), the icosphere's (u = 1/2 + atan2(x, z) / 2 pi, v = 1/2 + asin(y) / pi), the
+    plane's x and z mapped from [-1, 1] (v = 1 at z = -1)."""
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    if shape == "sphere":
+        r = np.linalg.norm(p, axis=1)
+        phi = np.mod(np.arctan2(x, z), 2 * np.pi)
+        theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 1))
+        return np.stack([phi / (2 * np.pi), 1 - theta / np.pi], 1)
+    if shape == "icosphere":
+        r = np.linalg.norm(p, axis=1)
+        return np.stack(
+            [0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, 1)) / np.pi], 1
+        )
+    if shape == "plane":
+        return np.stack([(x + 1) / 2, 1 - (z + 1) / 2], 1)
+    raise ValueError(f"no texture coordinates for {shape!r}")
+
+
+def sample(texels: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarray:
+    """(N, 3) bilinear samples of ``texels`` (H, W, 3) at uv (N, 2), v up, texel centres at
+    (i + 1/2) / size; ``wrap``: repeat (the neighbours across an edge are the opposite edge's) or
+    clamp (the edge texel continues)."""
+    h, w = texels.shape[:2]
+    x = uv[:, 0] * w - 0.5
+    y = (1.0 - uv[:, 1]) * h - 0.5
+    x0, y0 = np.floor(x), np.floor(y)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+
+    def at(ix, iy):
+        if wrap == "repeat":
+            ix, iy = np.mod(ix, w), np.mod(iy, h)
+        else:
+            ix, iy = np.clip(ix, 0, w - 1), np.clip(iy, 0, h - 1)
+        return texels[iy.astype(np.int64), ix.astype(np.int64)]
+
+    top = at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx
+    bottom = at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx
+    return top * (1 - fy) + bottom * fy
