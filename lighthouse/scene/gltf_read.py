@@ -57,6 +57,7 @@ class GltfFile:
         self.doc, self.binary, self.beside, self.shown = doc, binary, beside, shown
         self._buffers: dict[int, bytes] = {}
         self.warnings: list[str] = []  # textures that could not be read, drawn without
+        self.skipped = 0  # primitives() counts those of points and lines
 
     def error(self, where: str, text: str) -> SceneError:
         return SceneError(f"mesh file {self.shown}: {where}: {text}")
@@ -196,6 +197,7 @@ def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
     """Every drawn primitive of the scene's nodes, in node order then primitive order; each
     primitive's arrays read once, however many nodes draw its mesh."""
     doc, out, read = f.doc, [], {}
+    f.skipped = 0  # drawn primitives of points or lines (their nodes' instances), which no pass draws
     meshes = doc.get("meshes") or []
     for i in scene_nodes(doc):
         node = doc["nodes"][i]
@@ -208,6 +210,7 @@ def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
             if key not in read:
                 read[key] = _arrays(f, prim, f"meshes[{key[0]}].primitives[{j}]")
             if read[key] is None:
+                f.skipped += prim.get("mode", TRIANGLES) not in (TRIANGLES, STRIP, FAN)
                 continue
             name = f"{label}_{j}" if j else label  # the second primitive of a mesh: <name>_1, ...
             out.append(Primitive(name, i, key, worlds[i], *read[key], prim.get("material")))
@@ -243,7 +246,9 @@ class Material:
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
 
 
-DEFAULT = Material(None, (1.0, 1.0, 1.0), None, ())  # 3.9.6: a primitive without a material
+SINGLE_SIDED = "back-face culling (doubleSided: false)"
+# 3.9.6: a primitive without a material has the default one, single-sided like any by default
+DEFAULT = Material(None, (1.0, 1.0, 1.0), None, (SINGLE_SIDED,))
 
 
 def material(doc: dict, i: int | None) -> Material:
@@ -261,6 +266,8 @@ def material(doc: dict, i: int | None) -> Material:
     unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
     if m.get("alphaMode", "OPAQUE") != "OPAQUE":
         unused.append("transparency")
+    if not m.get("doubleSided", False):  # 3.9.5: back faces culled; an open mesh's are drawn and lit
+        unused.append(SINGLE_SIDED)
     texture = None
     tex = pbr.get("baseColorTexture")
     if tex is not None:

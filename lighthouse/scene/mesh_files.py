@@ -177,6 +177,11 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))
     facts.missing.extend(f.warnings)
+    if f.skipped and parts:  # said once, on the first part: --explain lists what is not drawn
+        first = parts[0]
+        said = f"points and lines ({f.skipped} primitive{'s' if f.skipped > 1 else ''})"
+        unused = (*(first.material.unused if first.material else ()), said)
+        parts[0] = replace(first, material=replace(first.material, unused=unused))
     return parts
 
 

@@ -66,6 +66,8 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
     unused = list(fm.unused) if fm is not None else []
     if obj.shading.model == "physical":  # the factors are its own inputs; their texture is not yet
         unused = [u for u in unused if u != "metallic-roughness"]
+    if part.mesh.closed:  # a closed mesh's back faces never show: culling them changes nothing
+        unused = [u for u in unused if not u.startswith("back-face culling")]
     # albedo_map: null written in the scene turns the file's texture off (the scene's word wins).
     if values["albedo_map"] is None and sources["albedo_map"] != "scene" and file_image is not None:
         if part.mesh.uvs is not None:

@@ -241,7 +241,7 @@ def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
     def unused(sampler: dict) -> tuple:
         write_gltf(
             tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}],
-            [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+            [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}, "doubleSided": True}],
             images=[png_bytes([64, 128, 192])], samplers=[sampler], textures=[{"source": 0, "sampler": 0}],
         )  # fmt: skip
         return nodes_of(tmp_path, "m.gltf")[0].unused
@@ -253,3 +253,25 @@ def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
         "nearest filtering (drawn linear, mipmapped)",
     )
     assert unused({"magFilter": 9729, "minFilter": 9987}) == ()  # linear, trilinear: as drawn
+
+
+def test_single_sided_open_meshes_and_points_and_lines_are_listed_as_not_drawn(tmp_path):
+    """The spec culls a single-sided (doubleSided: false, the default) material's back faces and
+    draws points and lines; lighthouse draws the first from both sides and the second not at all,
+    and --explain says so: on an open mesh only (a closed one's back faces never show), and the
+    points and lines once, on the file's first part (the corpus's MeshPrimitiveModes has 4)."""
+    from pathlib import Path
+
+    corpus = Path(__file__).parents[1] / "corpus" / "files"
+    (tmp_path / "s.yaml").write_text(f"objects: [{{mesh: {corpus / 'MeshPrimitiveModes.gltf'}}}]\n")
+    from lighthouse.scene.resolve import Resources
+
+    nodes = resolve(load_scene(tmp_path / "s.yaml"), Resources(allow=(corpus,))).nodes
+    assert len(nodes) == 3 and "points and lines (4 primitives)" in nodes[0].unused
+    assert not any("points" in u for n in nodes[1:] for u in n.unused)
+    write_gltf(tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}], [{}])  # open, single-sided
+    write_gltf(tmp_path / "n.gltf", [quad()], [{"mesh": 0}])  # the default material: single-sided too
+    write_gltf(tmp_path / "d.gltf", [{**quad(), "material": 0}], [{"mesh": 0}], [{"doubleSided": True}])
+    assert nodes_of(tmp_path, "m.gltf")[0].unused == ("back-face culling (doubleSided: false)",)
+    assert nodes_of(tmp_path, "n.gltf")[0].unused == ("back-face culling (doubleSided: false)",)
+    assert nodes_of(tmp_path, "d.gltf")[0].unused == ()
