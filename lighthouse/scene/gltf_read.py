@@ -186,11 +186,28 @@ def _faces(f: GltfFile, prim: dict, count: int, at: str) -> np.ndarray | None:
     return np.stack([idx[t + 1], idx[t + 2], np.full_like(t, idx[0])], axis=1)  # a fan: p_{i+1}, p_{i+2}, p_0
 
 
-def _texcoord_set(doc: dict, material: int | None) -> int:
+def _base_texture(doc: dict, material: int | None) -> dict:
     if material is None:
-        return 0
-    info = (doc["materials"][material].get("pbrMetallicRoughness") or {}).get("baseColorTexture") or {}
-    return info.get("texCoord", 0)
+        return {}
+    return (doc["materials"][material].get("pbrMetallicRoughness") or {}).get("baseColorTexture") or {}
+
+
+def _texcoord_set(doc: dict, material: int | None) -> int:
+    info = _base_texture(doc, material)
+    transform = (info.get("extensions") or {}).get("KHR_texture_transform") or {}
+    return transform.get("texCoord", info.get("texCoord", 0))  # the extension's set overrides
+
+
+def texture_transform(uv: np.ndarray, transform: dict) -> np.ndarray:
+    """KHR_texture_transform's uv' = T R S uv, in glTF's texture space (v down): S the scale, R a
+    rotation by ``rotation`` radians ([[cos, sin], [-sin, cos]]), T the offset. Exact on the
+    vertices: the map is affine, so interpolating the transformed coordinates is the same."""
+    sx, sy = transform.get("scale", (1.0, 1.0))
+    r = transform.get("rotation", 0.0)
+    ox, oy = transform.get("offset", (0.0, 0.0))
+    c, s = np.cos(r), np.sin(r)
+    u, v = uv[:, 0] * sx, uv[:, 1] * sy
+    return np.column_stack([c * u + s * v + ox, -s * u + c * v + oy])
 
 
 def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
@@ -227,6 +244,11 @@ def _arrays(f: GltfFile, prim: dict, at: str) -> tuple | None:
     uv_key = f"TEXCOORD_{_texcoord_set(f.doc, prim.get('material'))}"
     uvs = f.accessor(attrs[uv_key], normalized=True) if uv_key in attrs else None
     if uvs is not None:
+        transform = (_base_texture(f.doc, prim.get("material")).get("extensions") or {}).get(
+            "KHR_texture_transform"
+        )
+        if transform is not None:
+            uvs = texture_transform(uvs, transform)
         uvs = np.column_stack([uvs[:, 0], 1.0 - uvs[:, 1]])  # glTF's v runs down
     colors = f.accessor(attrs["COLOR_0"], normalized=True)[:, :3] if "COLOR_0" in attrs else None
     normals = f.accessor(attrs["NORMAL"]) if "NORMAL" in attrs else None
@@ -278,8 +300,6 @@ def material(doc: dict, i: int | None) -> Material:
             unused.append("mirrored-repeat wrap (drawn as repeat)")
         if s.get("magFilter") == NEAREST or s.get("minFilter") in (NEAREST, 9984, 9986):
             unused.append("nearest filtering (drawn linear, mipmapped)")  # the albedo map's sampler
-        if "KHR_texture_transform" in (tex.get("extensions") or {}):
-            unused.append("texture transform (KHR_texture_transform)")
         if "source" in t:
             texture = (t["source"], "clamp" if CLAMP_TO_EDGE in modes else "repeat")
     factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])

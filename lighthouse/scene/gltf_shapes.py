@@ -102,7 +102,14 @@ def _texture_info(d: Doc, obj: dict, key: str, at: str) -> dict | None:
     if info is not None:
         d.index(info, "index", f"{at}.{key}", "textures", required=True)
         d.integer(info, "texCoord", f"{at}.{key}")
-        d.obj(info, "extensions", f"{at}.{key}")
+        ext = d.obj(info, "extensions", f"{at}.{key}") or {}
+        t = d.obj(ext, "KHR_texture_transform", f"{at}.{key}.extensions")
+        if t is not None:  # read by gltf_read.texture_transform
+            ta = f"{at}.{key}.extensions.KHR_texture_transform"
+            d.numbers(t, "offset", ta, 2)
+            d.number(t, "rotation", ta)
+            d.numbers(t, "scale", ta, 2)
+            d.integer(t, "texCoord", ta)
     return info
 
 

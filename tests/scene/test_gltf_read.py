@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import base64
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -275,3 +276,31 @@ def test_single_sided_open_meshes_and_points_and_lines_are_listed_as_not_drawn(t
     assert nodes_of(tmp_path, "m.gltf")[0].unused == ("back-face culling (doubleSided: false)",)
     assert nodes_of(tmp_path, "n.gltf")[0].unused == ("back-face culling (doubleSided: false)",)
     assert nodes_of(tmp_path, "d.gltf")[0].unused == ()
+
+
+def test_the_texture_transform_moves_the_coordinates(tmp_path):
+    """KHR_texture_transform, worked by hand at the quad's corner whose glTF coordinates are (1, 0)
+    (lighthouse's (1, 1): v runs down in glTF): scale (0.5, 0.5) gives (0.5, 0); a quarter turn,
+    [[cos, sin], [-sin, cos]] = [[0, 1], [-1, 0]], gives (0, -0.5); the offset (0.5, 0) gives
+    (0.5, -0.5), which is lighthouse's (0.5, 1.5). The transform is drawn, so not listed."""
+    from tests.mesh_builders import png_bytes
+
+    transform = {"offset": [0.5, 0.0], "rotation": math.pi / 2, "scale": [0.5, 0.5]}
+    write_gltf(
+        tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}],
+        [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform": transform}}},
+          "doubleSided": True}],
+        images=[png_bytes([64, 128, 192])], textures=[{"source": 0}],
+    )  # fmt: skip
+    [node] = nodes_of(tmp_path, "m.gltf")
+    corner = np.flatnonzero(np.all(np.isclose(quad()["uvs"], [1, 1]), axis=1))[0]
+    np.testing.assert_allclose(node.mesh.uvs[corner], [0.5, 1.5], atol=1e-6)
+    assert node.unused == ()
+    bad = {"offset": [0.5], "rotation": 0}
+    write_gltf(
+        tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}],
+        [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform": bad}}}}],
+        images=[png_bytes([64, 128, 192])], textures=[{"source": 0}],
+    )  # fmt: skip
+    with pytest.raises(SceneError, match=r"KHR_texture_transform\.offset: expected 2 numbers"):
+        nodes_of(tmp_path, "m.gltf")
