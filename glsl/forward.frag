@@ -1,14 +1,19 @@
 // Forward pass, fragment stage: per-fragment lighting from the interpolated, renormalised normal,
 // or (PRECISION_VERTEX) the interpolated shading value as it arrives.
 #include "lib/common.glsl"
+// Outside the precision's branches: the assembler includes each file once, wherever it stands.
+#include "lib/surface.glsl"
+#include "lib/alpha_mask.glsl"
 
 #ifdef PRECISION_VERTEX
 in vec3 v_color;
 #ifdef USE_TWO_SIDED
 in vec3 v_color_back;
 #endif
+#if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
+in vec2 v_uv;  // the cut-out reads the map per fragment, as every precision does
+#endif
 #else
-#include "lib/surface.glsl"
 #include "lib/fragment_surface.glsl"
 #include "lib/lights_pars.glsl"
 #include "lib/models.glsl"
@@ -23,6 +28,13 @@ layout(location = 1) out vec4 f_gbuffer;
 #endif
 
 void main() {
+#ifdef USE_ALPHA_MASK
+#ifdef USE_ALBEDO_MAP
+    alpha_test(v_uv);
+#else
+    alpha_test(vec2(0.0));
+#endif
+#endif
 #ifdef PRECISION_VERTEX
 #ifdef USE_TWO_SIDED
     vec3 color = gl_FrontFacing ? v_color : v_color_back;

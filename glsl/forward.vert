@@ -26,6 +26,9 @@ out vec3 v_color;
 #ifdef USE_TWO_SIDED
 out vec3 v_color_back;
 #endif
+#if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
+out vec2 v_uv;
+#endif
 #else
 out vec3 v_position;
 #ifdef USE_ALBEDO_MAP
@@ -58,6 +61,9 @@ void main() {
     albedo = with_vertex_color(albedo, a_color);
 #endif
     Surface s = make_surface(P, safe_normalize(N), albedo);
+#if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
+    v_uv = a_uv;
+#endif
     v_color = shade(s);
 #ifdef USE_TWO_SIDED
     s.normal = -s.normal;

@@ -6,6 +6,7 @@
 #include "lib/surface.glsl"
 #include "lib/fragment_surface.glsl"
 #include "lib/gbuffer_codec.glsl"
+#include "lib/alpha_mask.glsl"
 
 uniform float u_object;  // the object's index: whose material the lighting pass applies here
 
@@ -13,6 +14,13 @@ layout(location = 0) out vec4 f_gbuffer;
 layout(location = 1) out vec4 f_albedo_object;
 
 void main() {
+#ifdef USE_ALPHA_MASK
+#ifdef USE_ALBEDO_MAP
+    alpha_test(v_uv);
+#else
+    alpha_test(vec2(0.0));
+#endif
+#endif
     f_gbuffer = gbuffer_encode(fragment_normal(), -v_position.z);
     f_albedo_object = vec4(fragment_albedo(), u_object);
 }

@@ -99,6 +99,11 @@ class RefObject:
     albedo: np.ndarray | None = None
     albedo_wrap: str = "repeat"
     uv_shape: str | None = None
+    # A cut-out (alpha_mode: mask): not there where alpha (times the map's alpha, (H, W, 1)) is
+    # under the cutoff, for the eye's rays and the shadow rays alike; None: opaque.
+    alpha_cutoff: float | None = None
+    alpha: float = 1.0
+    alpha_map: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -410,6 +415,54 @@ def _roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
     raise ValueError(f"unknown shape {obj.shape!r}")
 
 
+# Cut-out layers a ray steps through on a mesh before it gives up (a hit past them is not seen).
+MAX_CUT_LAYERS = 16
+
+
+def _uv(obj: RefObject, o: np.ndarray, d: np.ndarray, t: np.ndarray) -> np.ndarray:
+    return uv_at(obj.mesh, o, d) if obj.shape == "mesh" else primitive_uv(obj.uv_shape, o + t[:, None] * d)
+
+
+def _kept(obj: RefObject, o: np.ndarray, d: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Whether the hits at t (object space rays; t finite) are drawn: alpha at or over the cutoff."""
+    alpha = np.full(len(t), obj.alpha)
+    if obj.alpha_map is not None:
+        alpha = alpha * sample_texture(obj.alpha_map, _uv(obj, o, d, t), obj.albedo_wrap)[:, 0]
+    return alpha >= obj.alpha_cutoff
+
+
+def _drawn_roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
+    """_roots less the points a cut-out leaves out; on a mesh, the nearest drawn hit, found by
+    stepping past each cut-out one (nearest_hits gives the nearest alone)."""
+    roots = _roots(obj, o, d)
+    if obj.alpha_cutoff is None:
+        return roots
+    if obj.shape != "mesh":
+        out = []
+        for t in roots:
+            t = t.copy()
+            hit = np.isfinite(t)
+            t[np.flatnonzero(hit)[~_kept(obj, o[hit], d[hit], t[hit])]] = np.nan
+            out.append(t)
+        return out
+    found = np.full(len(o), np.nan)
+    base, origin = np.zeros(len(o)), o.copy()
+    todo = np.arange(len(o))
+    for _ in range(MAX_CUT_LAYERS):
+        if not len(todo):
+            break
+        t = nearest_hits(obj.mesh, origin[todo], d[todo])[0]
+        hit = np.isfinite(t)
+        todo, t = todo[hit], t[hit]
+        kept = _kept(obj, origin[todo], d[todo], t)
+        found[todo[kept]] = base[todo[kept]] + t[kept]
+        todo, t = todo[~kept], t[~kept]
+        step = t + 1e-7 * np.maximum(1.0, np.abs(t))  # just past the cut-out triangle
+        base[todo] += step
+        origin[todo] = origin[todo] + step[:, None] * d[todo]
+    return [found]
+
+
 # A shadow ray starts this far along (relative to the point's distance from the origin, at least
 # 1e-6 world units): past the surface it leaves, whose own root is at t = 0 up to rounding.
 SHADOW_T_MIN = 1e-6
@@ -447,7 +500,7 @@ def _clear(objects: Sequence[RefObject], inverses, p: np.ndarray, d: np.ndarray,
     seen = np.ones(len(p), dtype=bool)
     for obj, inv in zip(objects, inverses, strict=True):
         o, dd = p @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
-        for t in _roots(obj, o, dd):
+        for t in _drawn_roots(obj, o, dd):
             with np.errstate(invalid="ignore"):
                 seen &= ~((t > t_min) & (t < t_max))
     return seen
@@ -501,7 +554,7 @@ def render_reference(
     inverses = [np.linalg.inv(np.asarray(obj.matrix, dtype=np.float64)) for obj in objects]
     for k, (obj, inv) in enumerate(zip(objects, inverses, strict=True)):
         o, d = ro @ inv[:3, :3].T + inv[:3, 3], rd @ inv[:3, :3].T
-        for t in _roots(obj, o, d):
+        for t in _drawn_roots(obj, o, d):
             depth = depth0 + t * depth_rate
             # Each root is clipped on its own, like GL: a near plane cutting a sphere shows its back.
             ok = (depth >= camera.near) & (depth <= camera.far) & (ortho | (t > 0.0))
@@ -518,16 +571,19 @@ def render_reference(
         t, o, d = best_t[sel, None], ro[sel], rd[sel]
         p = o + t * d
         material = obj.material
+        o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
+        if obj.shape == "mesh" and obj.alpha_cutoff is not None:
+            # The drawn hit may lie behind cut-out triangles: ask the mesh from just before it.
+            o_obj = o_obj + (t * (1 - 1e-6)) * d_obj
         if obj.shape == "sphere":
-            n_obj = (o @ inv[:3, :3].T + inv[:3, 3]) + t * (d @ inv[:3, :3].T)
+            n_obj = o_obj + t * d_obj
         elif obj.shape == "mesh":
-            n_obj, back, colors = surface(obj.mesh, o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T)
+            n_obj, back, colors = surface(obj.mesh, o_obj, d_obj)
             if colors is not None:  # a colour per point: shade broadcasts it like the uniform one
                 material = replace(material, color=np.asarray(material.color) * colors)
         else:
             n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
         if obj.albedo is not None:  # the map's texel at this point multiplies the colour
-            o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
             if obj.shape == "mesh":
                 uv = uv_at(obj.mesh, o_obj, d_obj)
             else:

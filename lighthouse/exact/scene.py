@@ -25,7 +25,7 @@ from lighthouse.exact.rays import (
     RefObject,
     render_reference,
 )
-from lighthouse.exact.textures import linear_texels
+from lighthouse.exact.textures import alpha_texels, linear_texels
 from lighthouse.scene.meshes import is_file_mesh
 from lighthouse.scene.resolve import ResolvedScene
 
@@ -93,6 +93,9 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 None if node.albedo is None else linear_texels(node.albedo),
                 node.material.albedo_wrap,
                 mesh if mesh in ANALYTIC else None,
+                node.material.alpha_cutoff if node.material.alpha_mode == "mask" else None,
+                node.material.alpha,
+                None if node.albedo is None else alpha_texels(node.albedo),
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]

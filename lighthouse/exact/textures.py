@@ -23,6 +23,11 @@ def linear_texels(rgba8: np.ndarray) -> np.ndarray:
     return srgb_decode(np.asarray(rgba8, dtype=np.float64)[..., :3] / 255.0)
 
 
+def alpha_texels(rgba8: np.ndarray) -> np.ndarray:
+    """(H, W, 1) float64 alpha of an (H, W, 4) 8-bit image: linear as stored (sRGB is colour only)."""
+    return np.asarray(rgba8, dtype=np.float64)[..., 3:] / 255.0
+
+
 def primitive_uv(shape: str, p: np.ndarray) -> np.ndarray:
     """(N, 2) texture coordinates (v up) at object-space points p of a primitive's exact surface:
     the UV sphere's longitude and latitude (u = phi / 2 pi from +z toward +x, v = 1 - theta / pi

@@ -99,7 +99,13 @@ def builtin_values(scene: ResolvedScene) -> dict[str, bytes]:
 
 def surface_values(node) -> dict[str, bytes]:
     """The surface colour: the material's, and the albedo map's unit."""
-    return {"u_albedo": _floats(node.material.color), "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes()}
+    m = node.material
+    return {
+        "u_albedo": _floats(m.color),
+        "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes(),
+        "u_alpha": _floats(m.alpha),
+        "u_alpha_cutoff": _floats(m.alpha_cutoff),
+    }
 
 
 def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:

@@ -68,7 +68,7 @@ class ShadowPass:
     covers = False  # it draws into its own maps, not the frame
 
     def __init__(self, res) -> None:
-        self.ctx, self.programs, self.meshes = res.ctx, res.programs, res.meshes
+        self.ctx, self.programs, self.meshes, self.textures = res.ctx, res.programs, res.meshes, res.textures
         # An atlas is large (a point light's six 2048^2 faces: 100 MB): keep the latest two.
         self.plans = Plans(2, release=lambda plan: plan[0].release())
 
@@ -98,12 +98,26 @@ class ShadowPass:
         fbo = self.ctx.framebuffer(depth_attachment=atlas)
         draws = {}
         for radial in {v.origin[3] > 0 for v in layout.views}:
-            program = self.programs.get(SHADOW_STAGES, shadow_defines(radial))
-            draws[radial] = tuple(
-                (self.meshes.get(n.mesh, flat=False).vao(program), maths.gl_bytes(n.matrix))
-                for n in scene.nodes
-            )
+            draws[radial] = tuple(self._draw(n, radial) for n in scene.nodes)
         return [ShadowPlan(layout, fbo, atlas, draws)]
+
+    def _draw(self, node, radial: bool) -> tuple:
+        """(program, vertex array, model matrix, a cut-out's (values, texture) or None)."""
+        mask = node.material.alpha_mode == "mask"
+        mapped = mask and node.albedo is not None
+        program = self.programs.get(SHADOW_STAGES, shadow_defines(radial, mask, mapped))
+        vao = self.meshes.get(node.mesh, flat=False).vao(program)
+        cut = None
+        if mask:
+            from lighthouse.frame.forward import ALBEDO_UNIT  # forward imports this module
+
+            m = node.material
+            values = {"u_alpha": _floats(m.alpha), "u_alpha_cutoff": _floats(m.alpha_cutoff)}
+            texture = self.textures.albedo(node.albedo, m.albedo_wrap) if mapped else None
+            if mapped:
+                values["u_albedo_map"] = np.int32(ALBEDO_UNIT).tobytes()
+            cut = (values, texture, ALBEDO_UNIT)
+        return program, vao, maths.gl_bytes(node.matrix), cut
 
     def run(self, scene: ResolvedScene, target, outputs: dict) -> None:
         from lighthouse.frame.passes import SHADOW_ATLAS
@@ -117,12 +131,17 @@ class ShadowPass:
         for view in plan.layout.views:
             ctx.viewport = (*view.corner, view.resolution, view.resolution)
             radial = view.origin[3] > 0
-            program = self.programs.get(SHADOW_STAGES, shadow_defines(radial))
-            program["u_light_matrix"].write(maths.gl_bytes(view.matrix))
-            if radial:
-                program["u_origin"].write(_floats(view.origin))
-            for vao, model in plan.draws[radial]:
+            for program, vao, model, cut in plan.draws[radial]:
+                program["u_light_matrix"].write(maths.gl_bytes(view.matrix))
+                if radial:
+                    program["u_origin"].write(_floats(view.origin))
                 program["u_model"].write(model)
+                if cut is not None:
+                    values, texture, unit = cut
+                    for name, value in values.items():
+                        program[name].write(value)
+                    if texture is not None:
+                        texture.use(unit)
                 vao.render()
         ctx.viewport = viewport
         outputs[SHADOW_ATLAS] = plan.atlas  # the lighting passes read it

@@ -53,6 +53,8 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_ramp_edges": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_ramp_values": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_albedo_map": "the albedo map's sampler: only with material.albedo_map (USE_ALBEDO_MAP)",
+    "u_alpha": "a cut-out's alpha: only with material.alpha_mode: mask (USE_ALPHA_MASK)",
+    "u_alpha_cutoff": "a cut-out's threshold: only with material.alpha_mode: mask (USE_ALPHA_MASK)",
     **BUILTINS,
 }
 
@@ -61,6 +63,8 @@ FORWARD_OPTIONAL: dict[str, str] = {
 GEOMETRY_OPTIONAL: dict[str, str] = {
     "u_to_space": "the eye position: the depth-buffer layouts store none (the depth buffer has it)",
     "u_albedo_map": FORWARD_OPTIONAL["u_albedo_map"],
+    "u_alpha": FORWARD_OPTIONAL["u_alpha"],
+    "u_alpha_cutoff": FORWARD_OPTIONAL["u_alpha_cutoff"],
     **BUILTINS,
 }
 

@@ -266,6 +266,7 @@ class Material:
     metallic: float = 1.0  # the spec's defaults (3.9.2)
     roughness: float = 1.0
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
+    alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode (BLEND: opaque), cutoff
 
 
 SINGLE_SIDED = "back-face culling (doubleSided: false)"
@@ -286,8 +287,8 @@ def material(doc: dict, i: int | None) -> Material:
     if "emissiveTexture" in m:
         unused.append("emissive texture")
     unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
-    if m.get("alphaMode", "OPAQUE") != "OPAQUE":
-        unused.append("transparency")
+    if m.get("alphaMode", "OPAQUE") == "BLEND":
+        unused.append("transparency (alphaMode BLEND: drawn opaque)")
     if not m.get("doubleSided", False):  # 3.9.5: back faces culled; an open mesh's are drawn and lit
         unused.append(SINGLE_SIDED)
     texture = None
@@ -308,7 +309,9 @@ def material(doc: dict, i: int | None) -> Material:
     ext = (m.get("extensions") or {}).get("KHR_materials_emissive_strength") or {}
     strength = ext.get("emissiveStrength", 1.0)
     emissive = tuple(float(c) * float(strength) for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
-    return Material(m.get("name"), color, texture, tuple(unused), metal, rough, emissive)
+    mode = "mask" if m.get("alphaMode") == "MASK" else "opaque"
+    alpha = (float(factor[3]) if len(factor) > 3 else 1.0, mode, float(m.get("alphaCutoff", 0.5)))
+    return Material(m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha)
 
 
 def image_name(doc: dict, i: int) -> str:

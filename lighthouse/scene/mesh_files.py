@@ -35,6 +35,9 @@ class FileMaterial:
     metallic: float | None = None  # glTF's metallicFactor and roughnessFactor (the physical model's)
     roughness: float | None = None
     emissive: tuple[float, float, float] | None = None  # glTF's emissiveFactor x emissive strength
+    alpha: float | None = None  # baseColorFactor[3]
+    alpha_mode: str | None = None  # "mask" for alphaMode MASK, "opaque" for OPAQUE (BLEND: not drawn yet)
+    alpha_cutoff: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -173,7 +176,9 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
             image = images[k]
         if p.key not in meshes:
             meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
-        material = FileMaterial(m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive)
+        material = FileMaterial(
+            m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha
+        )
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))
     facts.missing.extend(f.warnings)

@@ -70,6 +70,13 @@ class Material(_Struct):
     roughness: doc(
         Unit, "physical: perceptual roughness r, GGX alpha = r^2 (at least 0.001); a glTF's roughnessFactor"
     ) = 0.5
+    alpha: doc(Unit, "the base colour's alpha (a glTF's baseColorFactor[3]), times the albedo map's") = 1.0
+    alpha_mode: doc(
+        Literal["opaque", "mask"],
+        "opaque, or mask: a cut-out where alpha (times the map's) is under alpha_cutoff, in every pass "
+        "(shadows too; glTF's alphaMode MASK)",
+    ) = "opaque"
+    alpha_cutoff: doc(Unit, "alpha_mode: mask's threshold (glTF's alphaCutoff)") = 0.5
     albedo_map: doc(
         str | None,
         "an image (sRGB, mipmapped) multiplying the colour, sampled with the mesh's "

@@ -24,8 +24,10 @@ from lighthouse.scene.model import Material
 from lighthouse.scene.source import format_path
 
 KEYS = (
-    "color", "ka", "kd", "ks", "shininess", "metallic", "roughness", "emissive", "albedo_map", "albedo_wrap",
+    "color", "ka", "kd", "ks", "shininess", "metallic", "roughness", "emissive", "alpha", "alpha_mode",
+    "alpha_cutoff", "albedo_map", "albedo_wrap",
 )  # fmt: skip
+FILE_KEYS = ("metallic", "roughness", "emissive", "alpha", "alpha_mode", "alpha_cutoff")  # a glTF's, by name
 
 
 @dataclass(frozen=True)
@@ -58,7 +60,7 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
             values[key], sources[key] = tuple(file_color), "file"
         elif key == "albedo_wrap" and fm is not None and file_image is not None:
             values[key], sources[key] = fm.wrap, "file"
-        elif key in ("metallic", "roughness", "emissive") and fm is not None and getattr(fm, key) is not None:
+        elif key in FILE_KEYS and fm is not None and getattr(fm, key) is not None:
             values[key], sources[key] = getattr(fm, key), "file"
         else:
             values[key], sources[key] = getattr(Material(), key), "default"

@@ -42,6 +42,7 @@ class Features:
     albedo_map: bool = False
     vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
     emissive: bool = False  # material.emissive is not black: added after lighting
+    alpha_mask: bool = False  # material.alpha_mode: mask, a cut-out below alpha_cutoff
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
@@ -86,6 +87,7 @@ class Features:
             "USE_ALBEDO_MAP": self.albedo_map,
             "USE_VERTEX_COLOR": self.vertex_color,
             "USE_EMISSIVE": self.emissive,
+            "USE_ALPHA_MASK": self.alpha_mask,
             "USE_CEL_SPECULAR": self.cel_specular,
             "GOOCH_RESERIALIZE": self.gooch_reserialize,
             "USE_GBUFFER": self.gbuffer,
@@ -108,6 +110,7 @@ class Features:
             "USE_TWO_SIDED",
             "USE_ALBEDO_MAP",
             "USE_VERTEX_COLOR",
+            "USE_ALPHA_MASK",
             "SKIP_RENORMALIZE",
             "POSITION_LOC",
             "NORMAL_LOC",
@@ -155,6 +158,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         albedo_map=node.albedo is not None,
         vertex_color=node.mesh.colors is not None,
         emissive=any(c > 0 for c in node.material.emissive),
+        alpha_mask=node.material.alpha_mode == "mask",
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,
@@ -188,10 +192,16 @@ def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:
     return gbuffer_layouts.TABLE["f32"] if scene.post_outline is not None else None
 
 
-def shadow_defines(radial: bool) -> dict[str, str | None]:
+def shadow_defines(radial: bool, mask: bool = False, albedo_map: bool = False) -> dict[str, str | None]:
     """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position, and
-    SHADOW_RADIAL for a spot or point light's views (the distance to the light as the depth)."""
-    return {"POSITION_LOC": str(POSITION_LOC), **({"SHADOW_RADIAL": None} if radial else {})}
+    SHADOW_RADIAL for a spot or point light's views (the distance to the light as the depth); a
+    cut-out (USE_ALPHA_MASK) casts only where it is drawn, reading its map's alpha."""
+    d = {"POSITION_LOC": str(POSITION_LOC), **({"SHADOW_RADIAL": None} if radial else {})}
+    if mask:
+        d["USE_ALPHA_MASK"] = None
+        if albedo_map:
+            d.update({"USE_ALBEDO_MAP": None, "UV_LOC": str(UV_LOC)})
+    return d
 
 
 def outline_features(node: Node) -> dict[str, str | None]:

@@ -103,6 +103,12 @@ def forward_variants(tmp_path: Path):
         yield scene(
             model, extra="objects: [{mesh: sphere, detail: 4, material: {emissive: [0.2, 0.1, 0]}}]\n"
         )
+        for precision in ("vertex", "fragment"):  # USE_ALPHA_MASK, with the map's alpha and without
+            cut = "albedo_map: textures/checker.png, alpha_mode: mask"
+            yield scene(
+                model, precision, extra=f"objects: [{{mesh: sphere, detail: 4, material: {{{cut}}}}}]\n"
+            )
+            yield scene(model, precision, extra="objects: [{mesh: plane, material: {alpha_mode: mask}}]\n")
         for precision in ("face", "vertex", "fragment"):
             yield car_for(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
     for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
