@@ -179,6 +179,11 @@ def screen_variants(tmp_path: Path):
             space="screen",
             extra="objects: [{mesh: sphere, detail: 4, material: {albedo_map: textures/checker.png}}]\n",
         )
+        cut = "albedo_map: textures/checker.png, alpha_mode: mask"  # the geometry pass's USE_ALPHA_MASK
+        yield scene(
+            model, space="screen", extra=f"objects: [{{mesh: sphere, detail: 4, material: {{{cut}}}}}]\n"
+        )
+        yield scene(model, space="screen", extra="objects: [{mesh: plane, material: {alpha_mode: mask}}]\n")
         yield car_for(tmp_path, model, "fragment", ["shading.space=screen"])
     for layout, lights in itertools.product(gbuffer_layouts.TABLE, MIXES):
         yield scene(space="screen", lights=lights, render=f", gbuffer: {layout}")
