@@ -131,10 +131,13 @@ class ShadowPass:
         for view in plan.layout.views:
             ctx.viewport = (*view.corner, view.resolution, view.resolution)
             radial = view.origin[3] > 0
+            light, origin, current = maths.gl_bytes(view.matrix), _floats(view.origin), None
             for program, vao, model, cut in plan.draws[radial]:
-                program["u_light_matrix"].write(maths.gl_bytes(view.matrix))
-                if radial:
-                    program["u_origin"].write(_floats(view.origin))
+                if program is not current:  # the view's values once a program (most share one)
+                    program["u_light_matrix"].write(light)
+                    if radial:
+                        program["u_origin"].write(origin)
+                    current = program
                 program["u_model"].write(model)
                 if cut is not None:
                     values, texture, unit = cut

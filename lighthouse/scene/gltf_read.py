@@ -57,7 +57,7 @@ class GltfFile:
         self.doc, self.binary, self.beside, self.shown = doc, binary, beside, shown
         self._buffers: dict[int, bytes] = {}
         self.warnings: list[str] = []  # textures that could not be read, drawn without
-        self.skipped = 0  # primitives() counts those of points and lines
+        self.skipped = 0  # primitives() counts the drawn primitives of points and lines, which no pass draws
 
     def error(self, where: str, text: str) -> SceneError:
         return SceneError(f"mesh file {self.shown}: {where}: {text}")
@@ -214,7 +214,6 @@ def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
     """Every drawn primitive of the scene's nodes, in node order then primitive order; each
     primitive's arrays read once, however many nodes draw its mesh."""
     doc, out, read = f.doc, [], {}
-    f.skipped = 0  # drawn primitives of points or lines (their nodes' instances), which no pass draws
     meshes = doc.get("meshes") or []
     for i in scene_nodes(doc):
         node = doc["nodes"][i]
