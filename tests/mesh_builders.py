@@ -35,6 +35,21 @@ def quad(size=1.0, z=0.0) -> dict:
     }
 
 
+# One triangle's positions, (0,0,0) (1,0,0) (0,1,0), as 36 bytes at the start of buffer view 0.
+TRIANGLE_BYTES = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+
+
+def triangle_accessor(view: int = 0) -> dict:
+    return {
+        "bufferView": view,
+        "componentType": 5126,
+        "count": 3,
+        "type": "VEC3",
+        "min": [0, 0, 0],
+        "max": [1, 1, 0],
+    }
+
+
 def write_gltf(path: Path, meshes, nodes, materials=(), images=(), samplers=(), textures=(), bin_name=None):
     """A glTF 2.0 file (.glb binary, or .gltf with its buffer as ``bin_name`` or a data URI).
 
@@ -100,8 +115,10 @@ def write_gltf(path: Path, meshes, nodes, materials=(), images=(), samplers=(), 
         total = 12 + 8 + len(text) + 8 + len(data)
         path.write_bytes(
             struct.pack("<4sII", b"glTF", 2, total)
-            + struct.pack("<I4s", len(text), b"JSON") + text
-            + struct.pack("<I4s", len(data), b"BIN\0") + data
+            + struct.pack("<I4s", len(text), b"JSON")
+            + text
+            + struct.pack("<I4s", len(data), b"BIN\0")
+            + data
         )
         return path
     if bin_name is None:
@@ -126,9 +143,7 @@ def write_stl(path: Path, positions, faces) -> Path:
     p = np.asarray(positions, dtype=np.float64)[np.asarray(faces)]
     n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
     n /= np.linalg.norm(n, axis=1, keepdims=True)
-    rows = b"".join(
-        struct.pack("<12fH", *n[i], *p[i].reshape(-1), 0) for i in range(len(p))
-    )
+    rows = b"".join(struct.pack("<12fH", *n[i], *p[i].reshape(-1), 0) for i in range(len(p)))
     Path(path).write_bytes(b"\0" * 80 + struct.pack("<I", len(p)) + rows)
     return Path(path)
 

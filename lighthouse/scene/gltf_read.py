@@ -117,22 +117,28 @@ class GltfFile:
                 out = np.maximum(out / (2.0 ** (bits - 1) - 1), -1.0)
         return out
 
+    def image_bytes(self, i: int) -> bytes | None:
+        """images[i] as its file encodes it (a buffer view of any buffer, a data: URI or a file
+        beside), or None for a file that is missing (mesh_checks warned of it)."""
+        item = self.doc["images"][i]
+        if "bufferView" in item:
+            v = self.doc["bufferViews"][item["bufferView"]]
+            start = v.get("byteOffset", 0)
+            return self.buffer(v["buffer"])[start : start + v["byteLength"]]
+        uri = item["uri"]  # check_shapes holds that an image has one or the other
+        if uri.startswith("data:"):
+            return base64.b64decode(uri.split(",", 1)[1])
+        path = self.beside.get(uri)
+        return None if path is None else path.read_bytes()
+
     def image(self, i: int, what: str) -> np.ndarray | None:
         """(H, W, 4) uint8 RGBA of images[i], row 0 at the top (its size was checked from its
         header), or None for a file that is missing (mesh_checks warned of it) or not an image."""
         from lighthouse.scene.images import open_image
 
-        item = self.doc["images"][i]
-        if "uri" in item and not item["uri"].startswith("data:") and item["uri"] not in self.beside:
+        data = self.image_bytes(i)
+        if data is None:
             return None
-        if "bufferView" in item:
-            v = self.doc["bufferViews"][item["bufferView"]]
-            start = v.get("byteOffset", 0)
-            data = self.buffer(v["buffer"])[start : start + v["byteLength"]]
-        elif item["uri"].startswith("data:"):
-            data = base64.b64decode(item["uri"].split(",", 1)[1])
-        else:
-            data = self.beside[item["uri"]].read_bytes()
         try:
             with open_image(io.BytesIO(data), what) as im:
                 a = np.ascontiguousarray(np.asarray(im.convert("RGBA"), dtype=np.uint8))
@@ -317,4 +323,6 @@ def image_name(doc: dict, i: int) -> str:
     from urllib.parse import unquote
 
     item = doc["images"][i]
-    return limits.cut(item.get("name") or unquote(item.get("uri", "")) or f"images[{i}]")
+    uri = item.get("uri", "")
+    file = "" if uri.startswith("data:") else unquote(uri)  # an embedded image's URI is its bytes
+    return limits.cut(item.get("name") or file or f"images[{i}]")

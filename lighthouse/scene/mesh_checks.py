@@ -13,12 +13,16 @@ import json
 import struct
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 from urllib.parse import unquote
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.mesh_headers import check_counts, check_obj_cost, check_off, check_ply
+
+if TYPE_CHECKING:
+    from lighthouse.scene.gltf_read import GltfFile
 
 
 @dataclass
@@ -27,7 +31,7 @@ class FileFacts:
 
     shown: str  # the mesh file as messages name it
     files: list[Path] = field(default_factory=list)  # the missing ones too (watch sees them arrive)
-    gltf: tuple[dict, bytes | None, dict[str, Path]] | None = None  # (document, GLB chunk, file by URI)
+    gltf: GltfFile | None = None  # a glTF's document and bytes, for gltf_read
     textures: dict[str, Path] = field(default_factory=dict)  # OBJ: map_Kd by material (trimesh
     # reads no map options such as -s, and drops such a texture)
     # A material library or texture the file names that is not there: drawn without it, as every
@@ -80,53 +84,30 @@ def _json(text: str, shown: str) -> dict:
     return doc
 
 
-def _image_bytes(item: dict, doc: dict, binary: bytes | None, beside: dict[str, Path]) -> bytes | None:
-    """A glTF image's encoded bytes (its header, for a file): from the GLB's binary chunk, a data:
-    URI, or a file beside it (``beside``: each URI's file, already held to the access policy)."""
-    if "bufferView" in item and binary is not None:
-        views = doc.get("bufferViews") or []
-        view = views[item["bufferView"]] if 0 <= item["bufferView"] < len(views) else {}
-        start = view.get("byteOffset", 0)
-        return binary[start : start + view.get("byteLength", 0)]
-    uri = item.get("uri") or ""
-    if uri.startswith("data:") and "," in uri:
-        import base64
-        import binascii
-
-        try:
-            return base64.b64decode(uri.split(",", 1)[1], validate=False)
-        except (binascii.Error, ValueError):
-            return None
-    path = beside.get(uri)
-    if path is None:
-        return None
-    with open(path, "rb") as f:
-        return f.read(65536)  # the header is enough to tell its size
-
-
-def _check_textures(doc: dict, binary: bytes | None, beside: dict[str, Path], shown: str) -> None:
+def _check_textures(doc: dict, binary: bytes | None, beside: dict[str, Path], shown: str) -> GltfFile:
     """Each texture's size from its header, against the pixel budget, before anything decodes it
     (trimesh decodes every image of the file while loading)."""
     import io
 
     from PIL import Image, UnidentifiedImageError
 
-    for k, item in enumerate(doc.get("images") or []):
-        data = _image_bytes(item, doc, binary, beside)
-        if not data:
+    from lighthouse.scene.gltf_read import GltfFile, image_name
+
+    file = GltfFile(doc, binary, beside, shown)
+    for k in range(len(doc.get("images") or [])):
+        data = file.image_bytes(k)  # the buffers' bytes are checked (check_shapes); a data: URI's
+        if not data:  # a missing file (warned of), or an empty data: URI: nothing to decode
             continue
         try:
-            with Image.open(io.BytesIO(data)) as im:
-                size = im.size
+            with Image.open(io.BytesIO(data)) as im:  # the header only: no pixel is decoded
+                problem = limits.pixels_problem(*im.size)
         except Image.DecompressionBombError:  # past twice Pillow's own bound: it will not say the size
-            size, problem = None, f"over the limit of {limits.MAX_IMAGE_PIXELS} pixels"
+            problem = f"over the limit of {limits.MAX_IMAGE_PIXELS} pixels"
         except (UnidentifiedImageError, OSError, ValueError):
-            size, problem = None, None  # not an image Pillow knows: trimesh's loader words that failure
-        else:
-            problem = limits.pixels_problem(*size)
+            problem = None  # not an image Pillow knows: the reader warns of it and draws without
         if problem:
-            name = item.get("name") or unquote(item.get("uri", "")) or f"images[{k}]"
-            raise SceneError(f"mesh file {shown}: its texture '{limits.cut(name)}' is {problem}")
+            raise SceneError(f"mesh file {shown}: its texture '{image_name(doc, k)}' is too large: {problem}")
+    return file  # the reader's: a buffer read here is not read again
 
 
 def _check_gltf(
@@ -162,8 +143,7 @@ def _check_gltf(
                 raise SceneError(
                     f"mesh file {shown}: its buffer '{unquote(uri)}' is truncated: {size} of its {want} bytes"
                 )
-    _check_textures(doc, binary, beside, shown)
-    facts.gltf = (doc, binary, beside)
+    facts.gltf = _check_textures(doc, binary, beside, shown)
 
 
 def _obj_names(line: str, keyword: str) -> list[str]:

@@ -161,8 +161,8 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
     from lighthouse.scene import gltf_read
     from lighthouse.scene.gltf_nodes import world_matrices
 
-    doc, binary, beside = facts.gltf
-    f = gltf_read.GltfFile(doc, binary, beside, facts.shown)
+    f = facts.gltf
+    doc = f.doc
     images: dict[int, np.ndarray | None] = {}
     meshes: dict[tuple[int, int], MeshData] = {}
     parts = []

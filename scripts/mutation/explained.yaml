@@ -581,3 +581,85 @@
   after: node, mesh=res.meshes.get(obj.mesh, choice.detail, None, obj.normals), auto=choice
   why: 'detail: auto has tables only for the built-in primitives, which read no file: the access
     policy is never asked.'
+- module: lighthouse.scene.mesh_checks
+  before: data = f.read(4096)
+  after: data = f.read(None)
+  why: 'Reads the whole file (held to the 1 GiB bound before) instead of its first 4096 bytes: it differs
+    only for a binary STL whose header begins ''solid'' and whose float data hold the bytes ''facet''
+    past byte 4096 and not before.'
+- module: lighthouse.scene.mesh_checks
+  before: data = f.read(4096)
+  after: data = f.read(4097)
+  why: 'One byte more of the file read: the sniff reads the first 1024 and the count bytes 80 to 84, whichever
+    the read''s length.'
+- module: lighthouse.scene.mesh_checks
+  before: 'if data[:1024].lstrip().startswith(b"solid") and b"facet" in data:'
+  after: 'if data[:1025].lstrip().startswith(b"solid") and b"facet" in data:'
+  why: 'The ASCII sniff''s window by one byte: it changes the verdict only for a file whose ''solid''
+    starts at byte 1020 after blanks; trimesh''s own sniff is the word ''solid'' at the start.'
+- module: lighthouse.scene.mesh_checks
+  before: 'check_counts(shown, 0, count)  # its vertices are its corners, unshared: the faces bound them'
+  after: 'check_counts(shown, 1, count)  # its vertices are its corners, unshared: the faces bound them'
+  why: 'The vertex count checked is 0 or 1, both under the vertex bound: an STL''s vertices are its faces''
+    corners, so the face bound checked beside it is the one that bounds them.'
+- module: lighthouse.scene.mesh_checks
+  before: 'return data[at + 8 : at + 8 + length] if kind == b"BIN\x00" else None'
+  after: 'return data[at + 8 : at + 9 + length] if kind == b"BIN\x00" else None'
+  why: 'One byte past the binary chunk: views are held within their buffer''s byteLength, at most the
+    chunk''s length (check_buffers), so the byte is never addressed.'
+- module: lighthouse.scene.mesh_files
+  before: a = np.ascontiguousarray(np.asarray(image.convert("RGBA"), dtype=np.uint8))
+  after: a = np.ascontiguousarray(np.asarray(image.convert("RGBA"), dtype=None))
+  why: 'Pillow''s RGBA image is uint8 already: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: a = np.ascontiguousarray(np.asarray(image.convert("RGBA"), dtype=np.uint8))
+  after: a = np.ascontiguousarray(np.asarray(image.convert("RGBA"), ))
+  why: 'Pillow''s RGBA image is uint8 already: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: a.setflags(write=False)
+  after: a.setflags(write=None)
+  why: np.asarray of a Pillow image is read-only already (Pillow hands out a read-only buffer), so write=None
+    (leave as is) keeps it so; tests/scene/test_file_textures_read_only.py holds the behaviour should
+    Pillow change.
+- module: lighthouse.scene.mesh_resolver
+  before: 'if path.is_file() and path.stat().st_size <= limits.MAX_MESH_FILE_BYTES:'
+  after: 'if path.is_file() and path.stat().st_size < limits.MAX_MESH_FILE_BYTES:'
+  why: 'Unreachable by trimesh''s reads: mesh_checks has refused an over-large or unreadable material
+    library or texture before trimesh asks the resolver for it.'
+- module: lighthouse.scene.animation
+  before: return math.floor(x + max(1e-9, 8 * math.ulp(x)))
+  after: return math.floor(x + max(1e-9, 9 * math.ulp(x)))
+  why: 'A margin, not a formula: 8 or 9 ulps both lift k/fps*fps, at most a few ulps under k, to k, and
+    stay far under the next frame (tests/handderived/test_frame_rounding_by_hand.py).'
+- module: lighthouse.scene.animation
+  before: return src.values.get(path) or src.keys.get(path) or src.name
+  after: return src.values.get(path) or src.keys.get(path) and src.name
+  why: 'track.marks returns the animate: block''s own key paths, which the source always marks, so the
+    fallback to the file''s name is never reached.'
+- module: lighthouse.scene.animation
+  before: return src.values.get(path) or src.keys.get(path) or src.name
+  after: return src.values.get(path) or src.keys.get(None) or src.name
+  why: 'track.marks returns the animate: block''s own value paths, which src.values always holds, so the
+    key lookup after it is never reached.'
+- module: lighthouse.scene.eases
+  before: 'if t <= keys[0][0]:'
+  after: 'if t < keys[0][0]:'
+  why: At t equal to the first key's time both branches give the first key's value (the ease from it starts
+    at its value).
+- module: lighthouse.scene.lights.world
+  before: 'def __init_subclass__(cls, kind: str = "", texels: int = 0, **kwargs) -> None:'
+  after: 'def __init_subclass__(cls, kind: str = "", texels: int = 1, **kwargs) -> None:'
+  why: 'Runs when each light type''s class is defined, at import, before mutmut''s trampoline can pick
+    a mutant: ''no tests'' can reach it. Every type passes its texels (tests/scene/test_world_lights.py
+    reads them).'
+- module: lighthouse.scene.lights.world
+  before: cls.type, cls.TEXELS = kind, texels
+  after: cls.type, cls.TEXELS = None
+  why: 'Runs when each light type''s class is defined, at import, before mutmut''s trampoline can pick
+    a mutant: ''no tests'' can reach it. A type without its name and texels fails every render of it.'
+- module: lighthouse.exact.area
+  before: 'def quadrature(P: np.ndarray, N: np.ndarray, light, n: int = 64) -> np.ndarray:'
+  after: 'def quadrature(P: np.ndarray, N: np.ndarray, light, n: int = 65) -> np.ndarray:'
+  why: 'The brute-force grid''s default size, 64 or 65 cells a side: the same quadrature, converging as
+    1/n^2 to the same answer; the tests that use the default hold to bounds both meet.'
+

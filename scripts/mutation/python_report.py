@@ -28,9 +28,11 @@ def results() -> dict[str, str]:
 def change(name: str) -> tuple[str, str]:
     """(before, after): the one line mutmut changed, stripped."""
     diff = subprocess.run([MUTMUT, "show", name], capture_output=True, text=True, check=True).stdout
-    # Changed lines of code are indented, so a diff line reads "- " or "+ " then the code.
-    minus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("- ")]
-    plus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("+ ")]
+    # A changed line reads "-" or "+" then the code (a def of the function itself is not indented:
+    # "-def f(x=0):"); the file names read "--- " and "+++ ".
+    lines = diff.splitlines()
+    minus = [ln[1:].strip() for ln in lines if ln.startswith("-") and not ln.startswith("--- ")]
+    plus = [ln[1:].strip() for ln in lines if ln.startswith("+") and not ln.startswith("+++ ")]
     return " / ".join(minus), " / ".join(plus)
 
 
@@ -47,11 +49,12 @@ def main() -> int:
     status = results()
     per = Counter()
     alive = Counter()
-    unexplained = []
+    unexplained, timeouts = [], 0
     for name, verdict in sorted(status.items()):
         mod = module(name)
         per[mod] += 1
-        if verdict == "killed":
+        if verdict in ("killed", "timeout"):  # a run that does not finish is a failing run
+            timeouts += verdict == "timeout"
             continue
         alive[mod] += 1
         before, after = change(name)
@@ -69,6 +72,7 @@ def main() -> int:
     print(f"python: {total - survivors}/{total} mutants killed ({(total - survivors) / max(total, 1):.1%})")
     for mod in sorted(per):
         print(f"  {mod}: {per[mod] - alive[mod]}/{per[mod]} killed, {alive[mod]} explained or surviving")
+    print(f"  {timeouts} of the killed timed out (a mutant that never finishes, such as an endless loop)")
     print(f"  {survivors - len(unexplained)} survivors explained in scripts/mutation/explained.yaml")
     for name, verdict, before, after in unexplained:
         print(f"  {verdict}: {name}\n    - {before}\n    + {after}")

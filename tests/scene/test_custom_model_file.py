@@ -93,3 +93,22 @@ def test_two_files_of_the_same_text_are_two_programs(tmp_path):
         _resolve(tmp_path, f"{{model: custom, glsl: {n}}}").nodes[0].model_file for n in ("a.glsl", "b.glsl")
     )
     assert a.digest != b.digest and a.define != b.define
+
+
+def test_a_file_that_fails_to_read_says_why_in_words(tmp_path, monkeypatch):
+    """A read that fails after the checks (EACCES for another user: this suite runs as root, which
+    permission bits do not stop, so the failure is the OS's own error raised in its place)."""
+    from pathlib import Path
+
+    (tmp_path / "m.glsl").write_text("// mine\n")
+    real = Path.read_bytes
+
+    def denied(self):
+        if self.name == "m.glsl":
+            raise PermissionError(13, "Permission denied", str(self))
+        return real(self)
+
+    monkeypatch.setattr(Path, "read_bytes", denied)
+    with pytest.raises(SceneError) as err:
+        _resolve(tmp_path, "{model: custom, glsl: m.glsl}")
+    assert str(err.value).endswith(": shading.glsl: 'm.glsl' cannot be read: Permission denied")

@@ -32,6 +32,12 @@ def test_each_map_option_is_skipped_with_its_arguments(options):
     assert _obj_names(f"map_Kd {options} my tex.png", "map_Kd") == ["my tex.png"]
 
 
+def test_a_one_word_name_after_options_is_the_name_alone():
+    """Counted from the option, not from the end: a name of two words would hide the difference."""
+    assert _obj_names("map_Kd -s 1 1 1 tex.png", "map_Kd") == ["tex.png"]
+    assert _obj_names("map_Kd -mm 0 1 -o 1 1 1 tex.png", "map_Kd") == ["tex.png"]
+
+
 def test_a_keyword_with_no_name_names_nothing():
     assert _obj_names("mtllib", "mtllib") == [] and _obj_names("map_Kd -s 1 1 1", "map_Kd") == []
 
