@@ -206,8 +206,11 @@ def _texcoord_set(doc: dict, material: int | None) -> int:
 
 def texture_transform(uv: np.ndarray, transform: dict) -> np.ndarray:
     """KHR_texture_transform's uv' = T R S uv, in glTF's texture space (v down): S the scale, R a
-    rotation by ``rotation`` radians ([[cos, sin], [-sin, cos]]), T the offset. Exact on the
-    vertices: the map is affine, so interpolating the transformed coordinates is the same."""
+    rotation by ``rotation`` radians ([[cos, sin], [-sin, cos]] by rows), T the offset. The README's
+    GLSL listing builds the transpose (its mat3 is by columns); glTF issue 1563 says so, and the
+    Sample Viewer, Babylon, three.js and Blender all rotate as here: counter-clockwise as the image
+    is seen (v down). Exact on the vertices: the map is affine, so interpolating the transformed
+    coordinates is the same."""
     sx, sy = transform.get("scale", (1.0, 1.0))
     r = transform.get("rotation", 0.0)
     ox, oy = transform.get("offset", (0.0, 0.0))

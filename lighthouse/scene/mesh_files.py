@@ -220,11 +220,13 @@ def _trimesh_parts(path: Path, facts: FileFacts, access: ReadAccess) -> list[Fil
                 f"mesh file {facts.shown} is not a readable {fmt} file (truncated or corrupt)"
             ) from None
         found = []
+        # These formats have no node transforms: trimesh places each geometry once, at the
+        # identity, so each part keeps _part's identity matrix.
         for node in scene.graph.nodes_geometry:
-            matrix, geom_name = scene.graph[node]
+            _, geom_name = scene.graph[node]
             part = _part(geom_name, scene.geometry[geom_name], facts)
             if part is not None:
-                found.append(replace(part, matrix=np.asarray(matrix, dtype=np.float64)))
+                found.append(part)
     if len(found) == 1:
         return [replace(found[0], name=path.stem)]
     return found

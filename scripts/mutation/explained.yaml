@@ -663,3 +663,151 @@
   why: 'The brute-force grid''s default size, 64 or 65 cells a side: the same quadrature, converging as
     1/n^2 to the same answer; the tests that use the default hold to bounds both meet.'
 
+- module: lighthouse.scene.mesh_files
+  before: scene = trimesh.load_scene(str(path), process=False, resolver=PolicyResolver(path, access))
+  after: scene = trimesh.load_scene(str(path), process=None, resolver=PolicyResolver(path, access))
+  why: 'trimesh reads process=None as False (its Trimesh tests ''if process''): the same unprocessed mesh.'
+- module: lighthouse.scene.mesh_files
+  before: scene = trimesh.load_scene(str(path), process=False, resolver=PolicyResolver(path, access))
+  after: scene = trimesh.load_scene(str(path), process=False, resolver=None)
+  why: 'The policy is held twice: mesh_checks refuses any library or texture outside the scene''s folders
+    before trimesh runs (tests/scene/test_mtl_partly_missing.py, tests/hostile/test_read_policy.py), so
+    trimesh''s own resolver would read only what was allowed.'
+- module: lighthouse.scene.mesh_files
+  before: scene = trimesh.load_scene(str(path), process=False, resolver=PolicyResolver(path, access))
+  after: scene = trimesh.load_scene(str(path), process=False, )
+  why: 'The policy is held twice: mesh_checks refuses any library or texture outside the scene''s folders
+    before trimesh runs (tests/scene/test_mtl_partly_missing.py, tests/hostile/test_read_policy.py), so
+    trimesh''s own resolver would read only what was allowed.'
+- module: lighthouse.scene.mesh_checks
+  before: 'for mline in lib.read_text(encoding="utf-8", errors="replace").splitlines():'
+  after: 'for mline in lib.read_text(encoding=None, errors="replace").splitlines():'
+  why: 'Python''s default encoding is UTF-8 here and in CI (UTF-8 locale): the same text.'
+- module: lighthouse.scene.mesh_checks
+  before: 'for mline in lib.read_text(encoding="utf-8", errors="replace").splitlines():'
+  after: 'for mline in lib.read_text(errors="replace").splitlines():'
+  why: 'Python''s default encoding is UTF-8 here and in CI (UTF-8 locale): the same text.'
+- module: lighthouse.scene.mesh_checks
+  before: 'facts.files.append(access.path(tex.replace("\\", "/"), what))  # watched, as above'
+  after: 'facts.files.append(access.path(tex.replace("\\", "/"), None))  # watched, as above'
+  why: Reached only for a texture inside the scene's folders (one outside is refused a line above, with
+    the wording), where access.path raises nothing and its wording is unused.
+- module: lighthouse.scene.mesh_checks
+  before: continue
+  after: break
+  why: _obj_names returns at most one name (the rest of the line), so break and continue both end that
+    loop.
+- module: lighthouse.exact.physical
+  before: VH = np.clip(np.abs(_dot(V, H)), 0.0, 1.0)
+  after: VH = np.clip(np.abs(_dot(V, H)), None, 1.0)
+  why: '|V.H| is at least 0: a lower bound of 0 or none is the same.'
+- module: lighthouse.exact.physical
+  before: VH = np.clip(np.abs(_dot(V, H)), 0.0, 1.0)
+  after: VH = np.clip(np.abs(_dot(V, H)), 0.0, None)
+  why: '|V.H| of unit vectors exceeds 1 by at most an ulp, where (1 - V.H)^5 is -1e-80: no bound or a
+    bound of 2 gives the same F.'
+- module: lighthouse.exact.physical
+  before: VH = np.clip(np.abs(_dot(V, H)), 0.0, 1.0)
+  after: VH = np.clip(np.abs(_dot(V, H)), 0.0, 2.0)
+  why: '|V.H| of unit vectors exceeds 1 by at most an ulp, where (1 - V.H)^5 is -1e-80: no bound or a
+    bound of 2 gives the same F.'
+- module: lighthouse.exact.physical
+  before: albedo = np.asarray(albedo, dtype=np.float64)
+  after: albedo = np.asarray(albedo, dtype=None)
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.physical
+  before: albedo = np.asarray(albedo, dtype=np.float64)
+  after: albedo = np.asarray(albedo, )
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.physical
+  before: safe_nl = np.where(lit, NL, 1.0)
+  after: safe_nl = np.where(lit, NL, 2.0)
+  why: 'The stand-in N.L of unlit points (kept finite for the division) is discarded by the last np.where:
+    1 or 2 gives the same image.'
+- module: lighthouse.exact.physical
+  before: return ka * np.asarray(albedo, dtype=np.float64) * (1.0 - metallic)
+  after: return ka * np.asarray(albedo, dtype=None) * (1.0 - metallic)
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.physical
+  before: return ka * np.asarray(albedo, dtype=np.float64) * (1.0 - metallic)
+  after: return ka * np.asarray(albedo, ) * (1.0 - metallic)
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.textures
+  before: return srgb_decode(np.asarray(rgba8, dtype=np.float64)[..., :3] / 255.0)
+  after: return srgb_decode(np.asarray(rgba8, dtype=None)[..., :3] / 255.0)
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.textures
+  before: return srgb_decode(np.asarray(rgba8, dtype=np.float64)[..., :3] / 255.0)
+  after: return srgb_decode(np.asarray(rgba8, )[..., :3] / 255.0)
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.textures
+  before: return np.asarray(rgba8, dtype=np.float64)[..., 3:] / 255.0
+  after: return np.asarray(rgba8, dtype=None)[..., 3:] / 255.0
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.textures
+  before: return np.asarray(rgba8, dtype=np.float64)[..., 3:] / 255.0
+  after: return np.asarray(rgba8, )[..., 3:] / 255.0
+  why: 'The input is float already (a float64 colour, or uint8 divided by 255.0, which NumPy makes float64):
+    the dtype changes nothing.'
+- module: lighthouse.exact.textures
+  before: return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+  after: return np.where(c < 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+  why: sRGB's two pieces meet at 0.04045 to within 1e-8 (tests/handderived/test_reference_textures_by_hand.py),
+    and no 8-bit value is 0.04045 (10/255 = 0.0392, 11/255 = 0.0431).
+- module: lighthouse.exact.textures
+  before: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 1))
+  after: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), None, 1))
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 1))
+  after: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, None))
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 1))
+  after: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -2, 1))
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 1))
+  after: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 2))
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, 1)) / np.pi], 1'
+  after: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, None, 1)) / np.pi], 1'
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, 1)) / np.pi], 1'
+  after: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, None)) / np.pi], 1'
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, 1)) / np.pi], 1'
+  after: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -2, 1)) / np.pi], 1'
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, 1)) / np.pi], 1'
+  after: '[0.5 + np.arctan2(x, z) / (2 * np.pi), 0.5 + np.arcsin(np.clip(y / r, -1, 2)) / np.pi], 1'
+  why: 'Guards float noise only: the points are on the unit surface, where |y / r| <= 1 holds exactly
+    in IEEE arithmetic (r = sqrt(x^2 + y^2 + z^2) rounds to at least |y|), so no clip bound is ever met.'
+- module: lighthouse.exact.textures
+  before: theta = np.arccos(np.clip(y / np.where(r > 0, r, 1), -1, 1))
+  after: theta = np.arccos(np.clip(y / np.where(r > 0, r, 2), -1, 1))
+  why: 'The stand-in radius at the centre divides y = 0: 0 / 1 and 0 / 2 are both 0.'
+- module: lighthouse.exact.area_specular
+  before: 'def exact(model, P, N, V, light, shininess, blinn_exponent=4.0, n: int = 256) -> np.ndarray:'
+  after: 'def exact(model, P, N, V, light, shininess, blinn_exponent=4.0, n: int = 257) -> np.ndarray:'
+  why: 'The brute-force grid''s default size, 256 or 257 cells a side: the same quadrature, converging
+    as 1/n^2; every test that uses the default holds to bounds both meet.'
+
