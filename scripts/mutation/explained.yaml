@@ -811,3 +811,22 @@
   why: 'The brute-force grid''s default size, 256 or 257 cells a side: the same quadrature, converging
     as 1/n^2; every test that uses the default holds to bounds both meet.'
 
+- module: lighthouse.scene.auto_detail
+  before: return TABLE["physical"].exponent(shading, material)
+  after: return TABLE["physical"].exponent(None, material)
+  why: 'The physical model''s exponent reads the material''s roughness alone: has_specular asks the shading
+    only of the cel models, so None in its place gives the same (tests/handderived/test_auto_physical_exponent_by_hand.py).'
+- module: lighthouse.scene.animation
+  before: (t, colours.hex_colour(v, path[-1], src, at + ("keys", j, 1)) if isinstance(v, str) else v)
+  after: (t, colours.hex_colour(v, path[+1], src, at + ("keys", j, 1)) if isinstance(v, str) else v)
+  why: The only colour key whose name matters is render.background, a path of two parts, where path[+1]
+    is path[-1] (tests/scene/test_animated_background_hex.py kills the other indices).
+- module: lighthouse.scene.mesh_checks
+  before: text = path.read_text(encoding="utf-8", errors="replace")
+  after: text = path.read_text(encoding=None, errors="replace")
+  why: 'Python''s default encoding is UTF-8 here and in CI (UTF-8 locale): the same text.'
+- module: lighthouse.scene.mesh_checks
+  before: text = path.read_text(encoding="utf-8", errors="replace")
+  after: text = path.read_text(errors="replace")
+  why: 'Python''s default encoding is UTF-8 here and in CI (UTF-8 locale): the same text.'
+
