@@ -100,6 +100,13 @@ def is_uniform_scale(m: np.ndarray, tol: float = 1e-6) -> bool:
     return bool(np.allclose(g, s * np.eye(3), atol=tol * max(s, np.finfo(np.float64).tiny)))
 
 
+def mirrors(m: np.ndarray) -> bool:
+    """Whether the matrix turns space inside out (a negative determinant: a glTF node's scale of
+    -1, say): its triangles' winding is then reversed on screen, so their front faces are the
+    clockwise ones (glTF 2.0, 3.7.4; GL's culling and gl_FrontFacing follow the winding)."""
+    return bool(np.linalg.det(m[:3, :3]) < 0)
+
+
 def uniform_scale_factor(m: np.ndarray) -> float:
     return float(abs(np.linalg.det(m[:3, :3])) ** (1.0 / 3.0))
 

@@ -113,7 +113,8 @@ class GeometryPass:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
             cull = node.mesh.closed and not features.two_sided
-            draws.append(Draw(gpu.vao(program), uniforms, cull, tuple(textures)))
+            front = "cw" if maths.mirrors(node.matrix) else "ccw"
+            draws.append(Draw(gpu.vao(program), uniforms, cull, front, tuple(textures)))
         return draws
 
     def run(self, scene: ResolvedScene, target, outputs: dict) -> None:

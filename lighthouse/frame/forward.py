@@ -31,6 +31,7 @@ class Draw:
     vao: object
     uniforms: tuple[tuple[object, bytes], ...]  # (uniform, packed value) for what the program uses
     cull: bool
+    front: str  # "ccw", or "cw" for a mirrored object (maths.mirrors): which winding faces forward
     textures: tuple[tuple[object, int], ...] = ()  # (texture, unit)
     owned: tuple[object, ...] = ()  # GPU objects of this plan alone (light textures): released with it
 
@@ -185,7 +186,8 @@ class ForwardPass:
             if "u_lights" in program:
                 textures.append((light_textures[key], LIGHTS_UNIT))
             cull = node.mesh.closed and not features.two_sided
-            draws.append(Draw(gpu.vao(program), uniforms, cull, tuple(textures)))
+            front = "cw" if maths.mirrors(node.matrix) else "ccw"
+            draws.append(Draw(gpu.vao(program), uniforms, cull, front, tuple(textures)))
         if draws and light_textures:
             draws[0] = replace(draws[0], owned=tuple(light_textures.values()))
         return draws
@@ -222,4 +224,6 @@ def draw_objects(ctx, draws: list[Draw]) -> None:
         for texture, unit in draw.textures:
             texture.use(unit)
         ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0))
+        ctx.front_face = draw.front
         draw.vao.render()
+    ctx.front_face = "ccw"

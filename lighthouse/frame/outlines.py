@@ -36,6 +36,7 @@ class OutlineDraw:
     vao: object
     uniforms: tuple[tuple[object, bytes], ...]
     width: float
+    front: str = "ccw"  # "cw" for a mirrored object: the hull culls the faces that face the eye
     owned: tuple = ()  # GPU objects of this plan alone (the wireframe's edge buffer), released with it
 
 
@@ -129,14 +130,16 @@ class OutlinePass:
         uniforms = tuple(bind(program, values, OUTLINE_OPTIONAL, what, overridden(self.programs)))
         if o.method == "hull":
             vao = self.meshes.get(node.mesh, flat=False).hull_vao(program)
-            return OutlineDraw(o.method, vao, uniforms, o.width)
+            return OutlineDraw(
+                o.method, vao, uniforms, o.width, "cw" if maths.mirrors(node.matrix) else "ccw"
+            )
         lines = wire_edges(node.mesh, _viewer(scene, node))
         if len(lines) == 0:
             return OutlineDraw(o.method, None, uniforms, o.width)
         ctx = self.meshes.ctx
         buffer = ctx.buffer(lines.tobytes())
         vao = ctx.vertex_array(program, [(buffer, "3f 3f", "a_position", "a_normal")])
-        return OutlineDraw(o.method, vao, uniforms, o.width, (vao, buffer))
+        return OutlineDraw(o.method, vao, uniforms, o.width, owned=(vao, buffer))
 
     def plan(self, scene: ResolvedScene) -> list[OutlineDraw]:
         return self.plans.get(scene, self._build)
@@ -174,6 +177,6 @@ class OutlinePass:
                 ctx.depth_func = "<"
             else:
                 ctx.enable_only(ctx.DEPTH_TEST | ctx.CULL_FACE)
-                ctx.cull_face = "front"
+                ctx.cull_face, ctx.front_face = "front", d.front
                 d.vao.render()
-                ctx.cull_face = "back"
+                ctx.cull_face, ctx.front_face = "back", "ccw"
