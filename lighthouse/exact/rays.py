@@ -104,6 +104,10 @@ class RefObject:
     alpha_cutoff: float | None = None
     alpha: float = 1.0
     alpha_map: np.ndarray | None = None
+    # Single-sided (material.double_sided false) and open: the eye's rays pass through its back
+    # faces (the authored winding's back, as GL culls them); shadow rays do not, as the shadow pass
+    # draws both faces.
+    culled: bool = False
 
 
 @dataclass(frozen=True)
@@ -431,18 +435,34 @@ def _kept(obj: RefObject, o: np.ndarray, d: np.ndarray, t: np.ndarray) -> np.nda
     return alpha >= obj.alpha_cutoff
 
 
-def _drawn_roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
-    """_roots less the points a cut-out leaves out; on a mesh, the nearest drawn hit, found by
-    stepping past each cut-out one (nearest_hits gives the nearest alone)."""
+def _front(obj: RefObject, d: np.ndarray, faces: np.ndarray | None) -> np.ndarray:
+    """Whether each hit (a mesh's ``faces``, or the plane's) is on its front side: its authored
+    winding's normal against the ray, as GL culls."""
+    if obj.shape == "plane":
+        return d[:, 1] <= 0.0  # the plane's front is +y, its object space's
+    p = np.asarray(obj.mesh.positions, dtype=np.float64)[np.asarray(obj.mesh.faces, dtype=np.int64)[faces]]
+    return np.sum(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]) * d, axis=1) <= 0.0
+
+
+def _drawn_roots(obj: RefObject, o: np.ndarray, d: np.ndarray, eye: bool = False) -> list[np.ndarray]:
+    """_roots less the points a cut-out leaves out and, for the eye's rays (``eye``), the back
+    faces a single-sided object culls; on a mesh, the nearest drawn hit, found by stepping past each
+    one left out (nearest_hits gives the nearest alone)."""
     roots = _roots(obj, o, d)
-    if obj.alpha_cutoff is None:
+    cull = eye and obj.culled
+    if obj.alpha_cutoff is None and not cull:
         return roots
     if obj.shape != "mesh":
         out = []
         for t in roots:
             t = t.copy()
             hit = np.isfinite(t)
-            t[np.flatnonzero(hit)[~_kept(obj, o[hit], d[hit], t[hit])]] = np.nan
+            kept = np.ones(int(hit.sum()), dtype=bool)
+            if obj.alpha_cutoff is not None:
+                kept &= _kept(obj, o[hit], d[hit], t[hit])
+            if cull:
+                kept &= _front(obj, d[hit], None)
+            t[np.flatnonzero(hit)[~kept]] = np.nan
             out.append(t)
         return out
     found = np.full(len(o), np.nan)
@@ -451,10 +471,14 @@ def _drawn_roots(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarra
     for _ in range(MAX_CUT_LAYERS):
         if not len(todo):
             break
-        t = nearest_hits(obj.mesh, origin[todo], d[todo])[0]
+        t, faces = nearest_hits(obj.mesh, origin[todo], d[todo])[:2]
         hit = np.isfinite(t)
-        todo, t = todo[hit], t[hit]
-        kept = _kept(obj, origin[todo], d[todo], t)
+        todo, t, faces = todo[hit], t[hit], faces[hit]
+        kept = np.ones(len(t), dtype=bool)
+        if obj.alpha_cutoff is not None:
+            kept &= _kept(obj, origin[todo], d[todo], t)
+        if cull:
+            kept &= _front(obj, d[todo], faces)
         found[todo[kept]] = base[todo[kept]] + t[kept]
         todo, t = todo[~kept], t[~kept]
         step = t + 1e-7 * np.maximum(1.0, np.abs(t))  # just past the cut-out triangle
@@ -554,7 +578,7 @@ def render_reference(
     inverses = [np.linalg.inv(np.asarray(obj.matrix, dtype=np.float64)) for obj in objects]
     for k, (obj, inv) in enumerate(zip(objects, inverses, strict=True)):
         o, d = ro @ inv[:3, :3].T + inv[:3, 3], rd @ inv[:3, :3].T
-        for t in _drawn_roots(obj, o, d):
+        for t in _drawn_roots(obj, o, d, eye=True):
             depth = depth0 + t * depth_rate
             # Each root is clipped on its own, like GL: a near plane cutting a sphere shows its back.
             ok = (depth >= camera.near) & (depth <= camera.far) & (ortho | (t > 0.0))
@@ -572,8 +596,8 @@ def render_reference(
         p = o + t * d
         material = obj.material
         o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
-        if obj.shape == "mesh" and obj.alpha_cutoff is not None:
-            # The drawn hit may lie behind cut-out triangles: ask the mesh from just before it.
+        if obj.shape == "mesh" and (obj.alpha_cutoff is not None or obj.culled):
+            # The drawn hit may lie behind cut-out or culled triangles: ask the mesh from just before it.
             o_obj = o_obj + (t * (1 - 1e-6)) * d_obj
         if obj.shape == "sphere":
             n_obj = o_obj + t * d_obj

@@ -96,6 +96,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 node.material.alpha_cutoff if node.material.alpha_mode == "mask" else None,
                 node.material.alpha,
                 None if node.albedo is None else alpha_texels(node.albedo),
+                not node.material.double_sided and not node.mesh.closed,
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]

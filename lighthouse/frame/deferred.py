@@ -112,7 +112,8 @@ class GeometryPass:
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
-            cull = node.mesh.closed and not features.two_sided
+            # A closed mesh's back faces never show; a single-sided material's are not drawn.
+            cull = (node.mesh.closed and not features.two_sided) or not node.material.double_sided
             front = "cw" if maths.mirrors(node.matrix) else "ccw"
             draws.append(Draw(gpu.vao(program), uniforms, cull, front, tuple(textures)))
         return draws

@@ -105,6 +105,8 @@ def explain(scene: ResolvedScene) -> list[str]:
             text += f" (detail {node.detail if node.detail is not None else 'default'})"
         if node.material_from is not None:  # a mesh file's part: whose material it wears
             text += f"; material from {node.material_from}"
+        if not node.material.double_sided and not node.mesh.closed:
+            text += "; single-sided: back faces culled"
         lines.append(text)
     lines += _unused_file_features(scene)
     programs = scene_programs(scene)

@@ -185,7 +185,8 @@ class ForwardPass:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
             if "u_lights" in program:
                 textures.append((light_textures[key], LIGHTS_UNIT))
-            cull = node.mesh.closed and not features.two_sided
+            # A closed mesh's back faces never show; a single-sided material's are not drawn.
+            cull = (node.mesh.closed and not features.two_sided) or not node.material.double_sided
             front = "cw" if maths.mirrors(node.matrix) else "ccw"
             draws.append(Draw(gpu.vao(program), uniforms, cull, front, tuple(textures)))
         if draws and light_textures:

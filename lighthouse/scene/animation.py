@@ -46,6 +46,8 @@ FIXED: dict[str, str] = {
     "objects[].material.albedo_wrap": "the texture is read once",
     "objects[].parts.<name>.material.albedo_map": "the texture is read once",
     "objects[].parts.<name>.material.albedo_wrap": "the texture is read once",
+    "objects[].material.double_sided": _PROGRAM,
+    "objects[].parts.<name>.material.double_sided": _PROGRAM,
     "shading.model": _PROGRAM,
     "shading.glsl": _PROGRAM,
     "shading.area_method": _PROGRAM,

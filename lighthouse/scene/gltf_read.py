@@ -275,11 +275,11 @@ class Material:
     roughness: float = 1.0
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
     alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode (BLEND: opaque), cutoff
+    double_sided: bool = False  # 3.9.5: a single-sided material's back faces are culled
 
 
-SINGLE_SIDED = "back-face culling (doubleSided: false)"
 # 3.9.6: a primitive without a material has the default one, single-sided like any by default
-DEFAULT = Material(None, (1.0, 1.0, 1.0), None, (SINGLE_SIDED,))
+DEFAULT = Material(None, (1.0, 1.0, 1.0), None, ())
 
 
 def material(doc: dict, i: int | None) -> Material:
@@ -297,8 +297,6 @@ def material(doc: dict, i: int | None) -> Material:
     unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
     if m.get("alphaMode", "OPAQUE") == "BLEND":
         unused.append("transparency (alphaMode BLEND: drawn opaque)")
-    if not m.get("doubleSided", False):  # 3.9.5: back faces culled; an open mesh's are drawn and lit
-        unused.append(SINGLE_SIDED)
     texture = None
     tex = pbr.get("baseColorTexture")
     if tex is not None:
@@ -319,7 +317,8 @@ def material(doc: dict, i: int | None) -> Material:
     emissive = tuple(float(c) * float(strength) for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
     mode = "mask" if m.get("alphaMode") == "MASK" else "opaque"
     alpha = (float(factor[3]) if len(factor) > 3 else 1.0, mode, float(m.get("alphaCutoff", 0.5)))
-    return Material(m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha)
+    double = bool(m.get("doubleSided", False))
+    return Material(m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha, double)
 
 
 def image_name(doc: dict, i: int) -> str:

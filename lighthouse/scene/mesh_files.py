@@ -38,6 +38,7 @@ class FileMaterial:
     alpha: float | None = None  # baseColorFactor[3]
     alpha_mode: str | None = None  # "mask" for alphaMode MASK, "opaque" for OPAQUE (BLEND: not drawn yet)
     alpha_cutoff: float | None = None
+    double_sided: bool | None = None  # glTF's doubleSided (false: back faces culled)
 
 
 @dataclass(frozen=True, eq=False)
@@ -177,8 +178,9 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
         if p.key not in meshes:
             meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
         material = FileMaterial(
-            m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha
-        )
+            m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
+            m.double_sided,
+        )  # fmt: skip
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))
     facts.missing.extend(f.warnings)

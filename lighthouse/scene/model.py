@@ -77,6 +77,11 @@ class Material(_Struct):
         "(shadows too; glTF's alphaMode MASK)",
     ) = "opaque"
     alpha_cutoff: doc(Unit, "alpha_mode: mask's threshold (glTF's alphaCutoff)") = 0.5
+    double_sided: doc(
+        bool,
+        "draw an open mesh's back faces (lit as shading.two_sided says); false culls them, as a glTF "
+        "material's doubleSided: false does (its shadows are cast by both faces)",
+    ) = True
     albedo_map: doc(
         str | None,
         "an image (sRGB, mipmapped) multiplying the colour, sampled with the mesh's "

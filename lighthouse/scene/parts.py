@@ -25,9 +25,10 @@ from lighthouse.scene.source import format_path
 
 KEYS = (
     "color", "ka", "kd", "ks", "shininess", "metallic", "roughness", "emissive", "alpha", "alpha_mode",
-    "alpha_cutoff", "albedo_map", "albedo_wrap",
+    "alpha_cutoff", "double_sided", "albedo_map", "albedo_wrap",
 )  # fmt: skip
-FILE_KEYS = ("metallic", "roughness", "emissive", "alpha", "alpha_mode", "alpha_cutoff")  # a glTF's, by name
+# A glTF's, by name:
+FILE_KEYS = ("metallic", "roughness", "emissive", "alpha", "alpha_mode", "alpha_cutoff", "double_sided")
 
 
 @dataclass(frozen=True)
@@ -68,8 +69,6 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
     unused = list(fm.unused) if fm is not None else []
     if obj.shading.model == "physical":  # the factors are its own inputs; their texture is not yet
         unused = [u for u in unused if u != "metallic-roughness"]
-    if part.mesh.closed:  # a closed mesh's back faces never show: culling them changes nothing
-        unused = [u for u in unused if not u.startswith("back-face culling")]
     # albedo_map: null written in the scene turns the file's texture off (the scene's word wins).
     if values["albedo_map"] is None and sources["albedo_map"] != "scene" and file_image is not None:
         if part.mesh.uvs is not None:

@@ -153,7 +153,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         space=s.space,
         light_counts=tuple(counts.items()),
         # Back faces of a closed mesh never show: two-sided lighting there would be wasted work.
-        two_sided=s.two_sided and not node.mesh.closed,
+        two_sided=s.two_sided and not node.mesh.closed and node.material.double_sided,
         orthographic=scene.view.camera.projection == "orthographic",
         albedo_map=node.albedo is not None,
         vertex_color=node.mesh.colors is not None,

@@ -232,7 +232,7 @@ def _pattern(key: str) -> str:
 
 def test_every_fixed_key_is_a_key_of_the_model_and_the_rest_can_move():
     keys = {_pattern(k) for k, *_ in key_rows()} | {
-        "objects[].parts.<name>.material." + k for k in ("albedo_map", "albedo_wrap")
+        "objects[].parts.<name>.material." + k for k in ("albedo_map", "albedo_wrap", "double_sided")
     }
     assert set(FIXED) - keys == set()
     assert why_fixed(("objects", 0, "translate")) is None and why_fixed(("lights", 2, "color")) is None

@@ -256,11 +256,11 @@ def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
     assert unused({"magFilter": 9729, "minFilter": 9987}) == ()  # linear, trilinear: as drawn
 
 
-def test_single_sided_open_meshes_and_points_and_lines_are_listed_as_not_drawn(tmp_path):
-    """The spec culls a single-sided (doubleSided: false, the default) material's back faces and
-    draws points and lines; lighthouse draws the first from both sides and the second not at all,
-    and --explain says so: on an open mesh only (a closed one's back faces never show), and the
-    points and lines once, on the file's first part (the corpus's MeshPrimitiveModes has 4)."""
+def test_points_and_lines_are_listed_as_not_drawn_and_single_sided_is_drawn_culled(tmp_path):
+    """The spec draws points and lines, which lighthouse does not: --explain says so, once, on the
+    file's first part (the corpus's MeshPrimitiveModes has 4). A single-sided material (doubleSided:
+    false, the default) is drawn as the spec says, culled (tests/render/test_single_sided.py), so
+    it is not listed."""
     from pathlib import Path
 
     corpus = Path(__file__).parents[1] / "corpus" / "files"
@@ -273,9 +273,9 @@ def test_single_sided_open_meshes_and_points_and_lines_are_listed_as_not_drawn(t
     write_gltf(tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}], [{}])  # open, single-sided
     write_gltf(tmp_path / "n.gltf", [quad()], [{"mesh": 0}])  # the default material: single-sided too
     write_gltf(tmp_path / "d.gltf", [{**quad(), "material": 0}], [{"mesh": 0}], [{"doubleSided": True}])
-    assert nodes_of(tmp_path, "m.gltf")[0].unused == ("back-face culling (doubleSided: false)",)
-    assert nodes_of(tmp_path, "n.gltf")[0].unused == ("back-face culling (doubleSided: false)",)
-    assert nodes_of(tmp_path, "d.gltf")[0].unused == ()
+    for name, double in (("m.gltf", False), ("n.gltf", False), ("d.gltf", True)):
+        [node] = nodes_of(tmp_path, name)
+        assert node.unused == () and node.material.double_sided is double, name
 
 
 def test_the_texture_transform_moves_the_coordinates(tmp_path):

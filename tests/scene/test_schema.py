@@ -147,7 +147,7 @@ objects:
     rotate: [0, 0, 10]
     scale: [1, 2, 1]
     material: {color: [0.8, 0.2, 0.2], ka: 0.1, kd: 0.7, ks: 0.4, shininess: 16, metallic: 0.2, roughness: 0.7, emissive: [0, 0, 0.1],
-               alpha: 0.9, alpha_mode: mask, alpha_cutoff: 0.4,
+               alpha: 0.9, alpha_mode: mask, alpha_cutoff: 0.4, double_sided: false,
                albedo_map: textures/checker.png, albedo_wrap: clamp}
     shading: {model: cel, ramp: {stops: [[0, 0.2], [0.5, 1]]}, area_method: sampled, area_samples: 64}
     outline: {method: hull, color: [0, 0, 0], width: 0.05, units: world}
