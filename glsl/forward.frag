@@ -42,6 +42,9 @@ void main() {
     vec3 color = v_color;
 #endif
 #else
+#ifdef USE_MATERIAL_MAPS
+    read_material_maps(v_uv, false);
+#endif
     vec3 color = shade(make_surface(v_position, fragment_normal(), fragment_albedo()));
 #endif
     f_color = vec4(color, 1.0);

@@ -5,8 +5,8 @@
 
 layout(location = POSITION_LOC) in vec3 a_position;
 layout(location = NORMAL_LOC) in vec3 a_normal;
-#ifdef USE_ALBEDO_MAP
-layout(location = UV_LOC) in vec2 a_uv;
+#ifdef USE_UV
+layout(location = UV_LOC) in vec2 a_uv;  // an albedo map's or the file's other maps'
 #endif
 #ifdef USE_VERTEX_COLOR
 layout(location = COLOR_LOC) in vec3 a_color;
@@ -31,7 +31,7 @@ out vec2 v_uv;
 #endif
 #else
 out vec3 v_position;
-#ifdef USE_ALBEDO_MAP
+#ifdef USE_UV
 out vec2 v_uv;
 #endif
 #ifdef USE_VERTEX_COLOR
@@ -61,6 +61,9 @@ void main() {
     albedo = with_vertex_color(albedo, a_color);
 #endif
     Surface s = make_surface(P, safe_normalize(N), albedo);
+#ifdef USE_MATERIAL_MAPS
+    read_material_maps(a_uv, true);
+#endif
 #if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
     v_uv = a_uv;
 #endif
@@ -79,7 +82,7 @@ void main() {
     // scale (normalising first doubles the error there; tests/stability/test_object_space_scale.py).
     v_normal = N;
 #endif
-#ifdef USE_ALBEDO_MAP
+#ifdef USE_UV
     v_uv = a_uv;
 #endif
 #ifdef USE_VERTEX_COLOR

@@ -4,7 +4,7 @@
 #include "albedo.glsl"
 
 in vec3 v_position;
-#ifdef USE_ALBEDO_MAP
+#ifdef USE_UV
 in vec2 v_uv;
 #endif
 #ifdef USE_VERTEX_COLOR

@@ -28,6 +28,9 @@
 #ifdef USE_SHADOWS
 #include "shadows.glsl"
 #endif
+#ifdef USE_MATERIAL_MAPS
+#include "material_maps.glsl"
+#endif
 
 void add_direct(Incident light, Surface s, inout Reflected r) {
     if (light.radiance != vec3(0.0)) RE_Direct(light, s, r);
@@ -57,9 +60,16 @@ vec3 shade(Surface s) {
     ADD_TILED_LIGHTS(s, r)
 #endif
     ADD_OTHER_LIGHTS(s, r)
-#ifdef USE_EMISSIVE
-    return r.diffuse + r.specular + RE_Ambient(s) + u_emissive;  // material.emissive, after lighting
+#ifdef USE_OCCLUSION_MAP
+    vec3 ambient = RE_Ambient(s) * map_occlusion;  // the file's occlusion: the ambient term alone
 #else
-    return r.diffuse + r.specular + RE_Ambient(s);
+    vec3 ambient = RE_Ambient(s);
+#endif
+#if defined(USE_EMISSIVE) && defined(USE_EMISSIVE_MAP)
+    return r.diffuse + r.specular + ambient + u_emissive * map_emission;  // after lighting
+#elif defined(USE_EMISSIVE)
+    return r.diffuse + r.specular + ambient + u_emissive;  // material.emissive, after lighting
+#else
+    return r.diffuse + r.specular + ambient;
 #endif
 }

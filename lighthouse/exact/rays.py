@@ -108,6 +108,10 @@ class RefObject:
     # faces (the authored winding's back, as GL culls them); shadow rays do not, as the shadow pass
     # draws both faces.
     culled: bool = False
+    # A mesh file's occlusion map ((H, W, 1) linear, with its strength) and emissive map ((H, W, 3)
+    # linear), read at the mesh's texture coordinates each with its own wrap.
+    occlusion: tuple[np.ndarray, str, float] | None = None
+    emissive_map: tuple[np.ndarray, str] | None = None
 
 
 @dataclass(frozen=True)
@@ -614,6 +618,14 @@ def render_reference(
                 uv = primitive_uv(obj.uv_shape, o_obj + t * d_obj)
             texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
             material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
+        if obj.occlusion is not None:  # glTF 3.9.4: the ambient term times 1 + strength (R - 1)
+            texels, wrap, strength = obj.occlusion
+            r = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)[:, :1]
+            material = replace(material, ka=material.ka * (1.0 + strength * (r - 1.0)))
+        if obj.emissive_map is not None:  # the emissive factor times the map's (linear) colour
+            texels, wrap = obj.emissive_map
+            texel = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)
+            material = replace(material, emissive=np.asarray(material.emissive, dtype=np.float64) * texel)
         n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
         if obj.shape == "plane" and obj.two_sided:
             n = np.where(_dot(n, d) > 0.0, -n, n)
@@ -622,8 +634,9 @@ def render_reference(
         v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
         plain = [li for li in lights if not li.shadow]
         rgb[sel] = shade(obj.model, p, n, v, material, plain, obj.blinn_exponent, obj.npr, obj.area)
-        # A shadowed light's term alone (no ambient: ka 0) times its visibility, 0 or 1, per point.
-        alone = replace(material, ka=0.0)
+        # A shadowed light's term alone (no ambient, no emission: added once, above) times its
+        # visibility, 0 or 1, per point.
+        alone = replace(material, ka=0.0, emissive=(0.0, 0.0, 0.0))
         for light in (li for li in lights if li.shadow):
             seen = sees(objects, inverses, p, n, light)
             term = shade(obj.model, p, n, v, alone, [light], obj.blinn_exponent, obj.npr, obj.area)

@@ -97,9 +97,23 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 node.material.alpha,
                 None if node.albedo is None else alpha_texels(node.albedo),
                 not node.material.double_sided and not node.mesh.closed,
+                *_maps(node),
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]
+
+
+def _maps(node) -> tuple:
+    """(occlusion, emissive map) of RefObject: a mesh file's other maps, as its program draws them
+    (an emissive map only where the emissive factor is not black: features.py's rule)."""
+    maps = {kind: (image, wrap) for kind, image, wrap in node.maps}
+    occlusion = emissive = None
+    if "occlusion" in maps:
+        image, wrap = maps["occlusion"]
+        occlusion = (np.asarray(image, dtype=np.float64)[..., :1] / 255.0, wrap, node.occlusion_strength)
+    if "emissive" in maps:
+        emissive = (linear_texels(maps["emissive"][0]), maps["emissive"][1])
+    return occlusion, emissive
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:

@@ -19,6 +19,7 @@ from lighthouse.frame.shadows import SHADOW_UNIT, shadow_values
 from lighthouse.frame.space import lighting_space
 from lighthouse.frame.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.gpu.lights import light_texture, pack_lights
+from lighthouse.scene import material_maps
 from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import FORWARD_STAGES, program_set
@@ -99,13 +100,15 @@ def builtin_values(scene: ResolvedScene) -> dict[str, bytes]:
 
 
 def surface_values(node) -> dict[str, bytes]:
-    """The surface colour: the material's, and the albedo map's unit."""
+    """The surface colour: the material's, the albedo map's unit, and the file's other maps'."""
     m = node.material
     return {
         "u_albedo": _floats(m.color),
         "u_albedo_map": np.int32(ALBEDO_UNIT).tobytes(),
         "u_alpha": _floats(m.alpha),
         "u_alpha_cutoff": _floats(m.alpha_cutoff),
+        **{k.uniform: np.int32(k.unit).tobytes() for k in material_maps.TABLE.values()},
+        "u_occlusion_strength": _floats(node.occlusion_strength),
     }
 
 
@@ -183,6 +186,10 @@ class ForwardPass:
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
+            for kind, image, wrap in node.maps:
+                if kind in features.maps:
+                    k = material_maps.TABLE[kind]
+                    textures.append((self.textures.albedo(image, wrap, srgb=k.srgb), k.unit))
             if "u_lights" in program:
                 textures.append((light_textures[key], LIGHTS_UNIT))
             # A closed mesh's back faces never show; a single-sided material's are not drawn.

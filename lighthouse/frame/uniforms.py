@@ -55,6 +55,9 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_albedo_map": "the albedo map's sampler: only with material.albedo_map (USE_ALBEDO_MAP)",
     "u_alpha": "a cut-out's alpha: only with material.alpha_mode: mask (USE_ALPHA_MASK)",
     "u_alpha_cutoff": "a cut-out's threshold: only with material.alpha_mode: mask (USE_ALPHA_MASK)",
+    "u_occlusion_map": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",
+    "u_occlusion_strength": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",
+    "u_emissive_map": "a mesh file's emissive map: only where a part has one (USE_EMISSIVE_MAP)",
     **BUILTINS,
 }
 
@@ -65,6 +68,10 @@ GEOMETRY_OPTIONAL: dict[str, str] = {
     "u_albedo_map": FORWARD_OPTIONAL["u_albedo_map"],
     "u_alpha": FORWARD_OPTIONAL["u_alpha"],
     "u_alpha_cutoff": FORWARD_OPTIONAL["u_alpha_cutoff"],
+    **{
+        k: "screen space draws no occlusion or emissive map (scene/material_maps.py)"
+        for k in ("u_occlusion_map", "u_occlusion_strength", "u_emissive_map")
+    },
     **BUILTINS,
 }
 

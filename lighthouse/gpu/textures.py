@@ -29,13 +29,15 @@ class TextureCache:
         self._textures.move_to_end(key)
         return self._textures[key][1]
 
-    def albedo(self, image: np.ndarray, wrap: str):
-        """An sRGB8_ALPHA8 texture (so sampling returns linear values), mipmapped, trilinear."""
-        key = ("albedo", id(image), wrap)
+    def albedo(self, image: np.ndarray, wrap: str, srgb: bool = True):
+        """An sRGB8_ALPHA8 texture (so sampling returns linear values), mipmapped, trilinear; with
+        ``srgb`` false an RGBA8 one, for data stored linear (an occlusion map)."""
+        key = ("albedo" if srgb else "data", id(image), wrap)
         if key not in self._textures:
             h, w = image.shape[:2]
             rows = np.ascontiguousarray(image[::-1])  # GL's first row is the bottom (v = 0)
-            tex = self.ctx.texture((w, h), 4, rows.tobytes(), internal_format=GL_SRGB8_ALPHA8)
+            kind = {"internal_format": GL_SRGB8_ALPHA8} if srgb else {}
+            tex = self.ctx.texture((w, h), 4, rows.tobytes(), **kind)
             tex.build_mipmaps()
             tex.filter = (self.ctx.LINEAR_MIPMAP_LINEAR, self.ctx.LINEAR)
             tex.repeat_x = tex.repeat_y = wrap == "repeat"

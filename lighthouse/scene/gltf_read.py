@@ -25,6 +25,7 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.scene import material_maps
 from lighthouse.scene.gltf_data import COMPONENTS, TYPES
 
 DTYPES = {5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}
@@ -199,9 +200,7 @@ def _base_texture(doc: dict, material: int | None) -> dict:
 
 
 def _texcoord_set(doc: dict, material: int | None) -> int:
-    info = _base_texture(doc, material)
-    transform = (info.get("extensions") or {}).get("KHR_texture_transform") or {}
-    return transform.get("texCoord", info.get("texCoord", 0))  # the extension's set overrides
+    return _texcoord_of(_base_texture(doc, material))
 
 
 def texture_transform(uv: np.ndarray, transform: dict) -> np.ndarray:
@@ -276,6 +275,8 @@ class Material:
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
     alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode (BLEND: opaque), cutoff
     double_sided: bool = False  # 3.9.5: a single-sided material's back faces are culled
+    maps: tuple[tuple[str, int, str], ...] = ()  # (material_maps kind, images index, wrap)
+    occlusion_strength: float = 1.0
 
 
 # 3.9.6: a primitive without a material has the default one, single-sided like any by default
@@ -292,33 +293,63 @@ def material(doc: dict, i: int | None) -> Material:
         unused.append("metallic-roughness")
     if "metallicRoughnessTexture" in pbr:
         unused.append("metallic-roughness texture")
-    if "emissiveTexture" in m:
-        unused.append("emissive texture")
-    unused += [f"{k[:-7]} map" for k in ("normalTexture", "occlusionTexture") if k in m]
+    if "normalTexture" in m:
+        unused.append("normal map")
     if m.get("alphaMode", "OPAQUE") == "BLEND":
         unused.append("transparency (alphaMode BLEND: drawn opaque)")
-    texture = None
     tex = pbr.get("baseColorTexture")
-    if tex is not None:
-        t = doc["textures"][tex["index"]]
-        s = doc["samplers"][t["sampler"]] if "sampler" in t else {}
-        modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
-        if MIRRORED_REPEAT in modes:
-            unused.append("mirrored-repeat wrap (drawn as repeat)")
-        if s.get("magFilter") == NEAREST or s.get("minFilter") in (NEAREST, 9984, 9986):
-            unused.append("nearest filtering (drawn linear, mipmapped)")  # the albedo map's sampler
-        if "source" in t:
-            texture = (t["source"], "clamp" if CLAMP_TO_EDGE in modes else "repeat")
+    texture = None if tex is None else _texture(doc, tex, unused)
+    maps = []
+    for kind in material_maps.TABLE.values():
+        info = m.get(kind.gltf)
+        if info is None:
+            continue
+        # The part's one set of texture coordinates is the base colour texture's (_texcoord_set):
+        # a map on another set, or moved by another transform, is not drawn.
+        same = _texcoord_of(info) == _texcoord_set(doc, i) and _transform_of(info) == _transform_of(tex or {})
+        ref = _texture(doc, info, unused) if same else None
+        if ref is not None:
+            maps.append((kind.name, *ref))
+        else:
+            unused.append(f"{kind.name} map ({'no image' if same else 'its own texture coordinates'})")
+    strength = float((m.get("occlusionTexture") or {}).get("strength", 1.0))
     factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
     color = tuple(float(c) for c in factor[:3])
     metal, rough = float(pbr.get("metallicFactor", 1.0)), float(pbr.get("roughnessFactor", 1.0))
     ext = (m.get("extensions") or {}).get("KHR_materials_emissive_strength") or {}
-    strength = ext.get("emissiveStrength", 1.0)
-    emissive = tuple(float(c) * float(strength) for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
+    emissive_strength = float(ext.get("emissiveStrength", 1.0))
+    emissive = tuple(float(c) * emissive_strength for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
     mode = "mask" if m.get("alphaMode") == "MASK" else "opaque"
     alpha = (float(factor[3]) if len(factor) > 3 else 1.0, mode, float(m.get("alphaCutoff", 0.5)))
     double = bool(m.get("doubleSided", False))
-    return Material(m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha, double)
+    name, maps_ = m.get("name"), tuple(maps)
+    unused_ = tuple(unused)
+    return Material(name, color, texture, unused_, metal, rough, emissive, alpha, double, maps_, strength)
+
+
+def _texture(doc: dict, info: dict, unused: list[str]) -> tuple[int, str] | None:
+    """(images index, wrap: repeat or clamp) of a textureInfo, its sampler's modes lighthouse does
+    not draw added to ``unused``; None where its texture has no image."""
+    t = doc["textures"][info["index"]]
+    s = doc["samplers"][t["sampler"]] if "sampler" in t else {}
+    modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+    notes = []
+    if MIRRORED_REPEAT in modes:
+        notes.append("mirrored-repeat wrap (drawn as repeat)")
+    if s.get("magFilter") == NEAREST or s.get("minFilter") in (NEAREST, 9984, 9986):
+        notes.append("nearest filtering (drawn linear, mipmapped)")  # the maps' sampler
+    unused.extend(n for n in notes if n not in unused)
+    return (t["source"], "clamp" if CLAMP_TO_EDGE in modes else "repeat") if "source" in t else None
+
+
+def _texcoord_of(info: dict) -> int:
+    transform = (info.get("extensions") or {}).get("KHR_texture_transform") or {}
+    return transform.get("texCoord", info.get("texCoord", 0))  # the extension's set overrides
+
+
+def _transform_of(info: dict) -> dict | None:
+    t = (info.get("extensions") or {}).get("KHR_texture_transform")
+    return None if t is None else {k: v for k, v in t.items() if k != "texCoord"}
 
 
 def image_name(doc: dict, i: int) -> str:

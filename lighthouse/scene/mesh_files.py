@@ -39,6 +39,8 @@ class FileMaterial:
     alpha_mode: str | None = None  # "mask" for alphaMode MASK, "opaque" for OPAQUE (BLEND: not drawn yet)
     alpha_cutoff: float | None = None
     double_sided: bool | None = None  # glTF's doubleSided (false: back faces culled)
+    maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # (material_maps kind, RGBA image, wrap)
+    occlusion_strength: float = 1.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -175,11 +177,17 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
             if k not in images:
                 images[k] = f.image(k, f"its texture '{gltf_read.image_name(doc, k)}'")
             image = images[k]
+        maps = []
+        for kind, k, map_wrap in m.maps:
+            if k not in images:
+                images[k] = f.image(k, f"its texture '{gltf_read.image_name(doc, k)}'")
+            if images[k] is not None:
+                maps.append((kind, images[k], map_wrap))
         if p.key not in meshes:
             meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
         material = FileMaterial(
             m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
-            m.double_sided,
+            m.double_sided, tuple(maps), m.occlusion_strength,
         )  # fmt: skip
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))

@@ -37,6 +37,8 @@ class PartMaterial:
     image: np.ndarray | None  # the file's own texture when no albedo_map is written
     source: str  # scene, file, default, or a mix such as "scene color, file texture"
     unused: tuple[str, ...]  # what the file's material has that the lighting models cannot use
+    maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # its other maps (scene/material_maps.py)
+    occlusion_strength: float = 1.0
 
 
 def _written(src, path: tuple) -> bool:
@@ -75,12 +77,21 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
             image, sources["albedo_map"] = file_image, "file"
         else:
             unused.append("a base colour texture without texcoords")
+    maps = fm.maps if fm is not None else ()
+    if maps and part.mesh.uvs is None:
+        unused += [f"{kind} map (no texcoords)" for kind, _, _ in maps]
+        maps = ()
+    elif maps and obj.shading.space == "screen":  # the geometry buffer holds no room for them
+        unused += [f"{kind} map (not drawn in screen space)" for kind, _, _ in maps]
+        maps = ()
     used = [("color", sources["color"])]
     if values["albedo_map"] is not None or image is not None or sources["albedo_map"] == "scene":
         used.append(("texture", sources["albedo_map"]))
     kinds = {s for _, s in used}
     text = kinds.pop() if len(kinds) == 1 else ", ".join(f"{s} {name}" for name, s in used)
-    return PartMaterial(msgspec.structs.replace(obj.material, **values), image, text, tuple(unused))
+    strength = fm.occlusion_strength if fm is not None else 1.0
+    material = msgspec.structs.replace(obj.material, **values)
+    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength)
 
 
 def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMaterial, np.ndarray | None]]:

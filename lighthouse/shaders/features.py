@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from lighthouse.scene import area_methods, gbuffer_layouts
+from lighthouse.scene import area_methods, gbuffer_layouts, material_maps
 from lighthouse.scene.custom_model import ModelFile
 from lighthouse.scene.lights import TABLE as LIGHTS
 from lighthouse.scene.lights import shadow_views as light_views
@@ -43,6 +43,7 @@ class Features:
     vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
     emissive: bool = False  # material.emissive is not black: added after lighting
     alpha_mask: bool = False  # material.alpha_mode: mask, a cut-out below alpha_cutoff
+    maps: tuple[str, ...] = ()  # the file's other maps (scene/material_maps.py) this part draws
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
@@ -94,6 +95,10 @@ class Features:
             "SKIP_RENORMALIZE": self.skip_renormalize,
         }
         d.update({k: None for k, on in flags.items() if on})
+        if self.albedo_map or self.maps:  # the texture coordinates, for whichever map reads them
+            d["USE_UV"] = None
+        if self.maps:
+            d.update({"USE_MATERIAL_MAPS": None, **{material_maps.TABLE[k].macro: None for k in self.maps}})
         if self.gbuffer_layout is not None:
             d[gbuffer_layouts.TABLE[self.gbuffer_layout].macro] = None
         if self.area_method is not None:
@@ -109,6 +114,7 @@ class Features:
             f"PRECISION_{_macro(self.precision)}",
             "USE_TWO_SIDED",
             "USE_ALBEDO_MAP",
+            "USE_UV",
             "USE_VERTEX_COLOR",
             "USE_ALPHA_MASK",
             "SKIP_RENORMALIZE",
@@ -159,6 +165,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         vertex_color=node.mesh.colors is not None,
         emissive=any(c > 0 for c in node.material.emissive),
         alpha_mask=node.material.alpha_mode == "mask",
+        maps=_maps(node),
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,
@@ -171,6 +178,13 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         area_samples=s.area_samples if area == "sampled" else 0,
         shadow_views=shadow_views(scene),
     )
+
+
+def _maps(node: Node) -> tuple[str, ...]:
+    """The file's other maps a part's program draws: an emissive map scales the emissive factor,
+    so with a black factor it adds nothing and is not compiled."""
+    glows = any(c > 0 for c in node.material.emissive)
+    return tuple(k for k, _, _ in node.maps if k != "emissive" or glows)
 
 
 def _area_method(scene: ResolvedScene, node: Node) -> str | None:

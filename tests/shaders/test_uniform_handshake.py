@@ -70,6 +70,21 @@ def car_for(tmp_path: Path, model: str, precision: str, overrides=()):
     return car(tmp_path, model, precision, [*overrides, *custom])
 
 
+def maps_for(tmp_path: Path, model: str, precision: str, space: str = "world"):
+    """A glTF quad with occlusion and emissive maps (USE_OCCLUSION_MAP, USE_EMISSIVE_MAP)."""
+    from tests.render.test_material_maps import write
+
+    folder = tmp_path / f"maps-{model}-{precision}-{space}"
+    folder.mkdir(exist_ok=True)
+    write(folder)
+    glsl = f", glsl: {CUSTOM}" if model == "custom" else ""
+    text = (
+        f"lights: [{LIGHTS['point']}]\nshading: {{model: {model}, precision: {precision}, space: {space}{glsl}}}\n"
+        "render: {size: [16, 16]}\nobjects: [{mesh: m.gltf}]\n"
+    )
+    return resolve(scene_from_text(text, str(folder / "s.yaml")))
+
+
 def handshake(active: set[str], supplied: set[str], optional: dict[str, str]) -> list[str]:
     """What is wrong between one program and its pass: uniforms nobody supplies, supplied names the
     program lacks that may not be missing."""
@@ -111,6 +126,7 @@ def forward_variants(tmp_path: Path):
             yield scene(model, precision, extra="objects: [{mesh: plane, material: {alpha_mode: mask}}]\n")
         for precision in ("face", "vertex", "fragment"):
             yield car_for(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
+            yield maps_for(tmp_path, model, precision)  # USE_OCCLUSION_MAP, USE_EMISSIVE_MAP
     for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
         shading = f", cel_method: {method}" + (", cel_specular: 0.9" if band else "")
         yield scene(model, shading=shading)
@@ -152,6 +168,8 @@ def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
         "SKIP_RENORMALIZE",
         "GOOCH_RESERIALIZE",
         "USE_SHADOWS",
+        "USE_OCCLUSION_MAP",
+        "USE_EMISSIVE_MAP",
     }
     defined = {name for k in seen for name, _ in k}
     assert flags <= defined, f"flags no variant set: {flags - defined}; keys: {keys[:1]}"
@@ -185,6 +203,7 @@ def screen_variants(tmp_path: Path):
         )
         yield scene(model, space="screen", extra="objects: [{mesh: plane, material: {alpha_mode: mask}}]\n")
         yield car_for(tmp_path, model, "fragment", ["shading.space=screen"])
+        yield maps_for(tmp_path, model, "fragment", "screen")  # the maps' uniforms, supplied and not read
     for layout, lights in itertools.product(gbuffer_layouts.TABLE, MIXES):
         yield scene(space="screen", lights=lights, render=f", gbuffer: {layout}")
     for model, method in itertools.product([m for m in MODELS if m.startswith("cel")], ("ramp", "branches")):
