@@ -28,9 +28,6 @@
 #ifdef USE_SHADOWS
 #include "shadows.glsl"
 #endif
-#ifdef USE_MATERIAL_MAPS
-#include "material_maps.glsl"
-#endif
 
 void add_direct(Incident light, Surface s, inout Reflected r) {
     if (light.radiance != vec3(0.0)) RE_Direct(light, s, r);

@@ -1,12 +1,16 @@
-// A mesh file's occlusion and emissive maps (lighthouse/scene/material_maps.py, the one table),
-// each compiled only where a part has one (USE_OCCLUSION_MAP, USE_EMISSIVE_MAP). They are read
-// into two values at the surface, before the light loop, which applies them:
+// A mesh file's occlusion, emissive and metallic-roughness maps (lighthouse/scene/material_maps.py,
+// the one table), each compiled only where a part has one (USE_OCCLUSION_MAP, USE_EMISSIVE_MAP,
+// USE_METAL_ROUGH_MAP). They are read into values at the surface before the light loop, which
+// (and the physical model) apply them:
 //   map_occlusion  the ambient term's factor: 1 + strength (R - 1), R the map's red (linear data)
 //   map_emission   the emissive factor's: the map's RGB (an sRGB texture: linear when sampled)
+//   map_metallic, map_roughness  the physical model's factors': the map's B and G (linear data)
 // Globals, not Surface fields: a custom model's contract (lib/custom.glsl) is unchanged.
 
 float map_occlusion = 1.0;
 vec3 map_emission = vec3(1.0);
+float map_metallic = 1.0;
+float map_roughness = 1.0;
 
 #ifdef USE_OCCLUSION_MAP
 uniform sampler2D u_occlusion_map;
@@ -14,6 +18,9 @@ uniform float u_occlusion_strength;
 #endif
 #ifdef USE_EMISSIVE_MAP
 uniform sampler2D u_emissive_map;
+#endif
+#ifdef USE_METAL_ROUGH_MAP
+uniform sampler2D u_metal_rough_map;
 #endif
 
 // lod0: the vertex stage has no derivatives to pick a mip level with (as surface_albedo_lod0).
@@ -24,5 +31,10 @@ void read_material_maps(vec2 uv, bool lod0) {
 #endif
 #ifdef USE_EMISSIVE_MAP
     map_emission = lod0 ? textureLod(u_emissive_map, uv, 0.0).rgb : texture(u_emissive_map, uv).rgb;
+#endif
+#ifdef USE_METAL_ROUGH_MAP
+    vec4 mr = lod0 ? textureLod(u_metal_rough_map, uv, 0.0) : texture(u_metal_rough_map, uv);
+    map_metallic = mr.b;
+    map_roughness = mr.g;
 #endif
 }

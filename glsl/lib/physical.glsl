@@ -13,7 +13,16 @@
 const float PHYSICAL_PI = 3.14159265358979;
 const float PHYSICAL_ALPHA_MIN = 1e-3;  // shading_models.ALPHA_MIN: alpha 0 is a delta lobe
 
-vec3 physical_c_diff(vec3 albedo) { return mix(albedo, vec3(0.0), u_metallic); }
+// The material's factors, times the file's metallic-roughness map where it has one.
+#ifdef USE_METAL_ROUGH_MAP
+float physical_metallic() { return u_metallic * map_metallic; }
+float physical_roughness() { return u_roughness * map_roughness; }
+#else
+float physical_metallic() { return u_metallic; }
+float physical_roughness() { return u_roughness; }
+#endif
+
+vec3 physical_c_diff(vec3 albedo) { return mix(albedo, vec3(0.0), physical_metallic()); }
 
 void RE_Direct(Incident light, Surface s, inout Reflected r) {
     float NL = dot(s.normal, light.direction);
@@ -22,9 +31,10 @@ void RE_Direct(Incident light, Surface s, inout Reflected r) {
     vec3 H = safe_normalize(light.direction + s.view);
     float NH = max(dot(s.normal, H), 0.0);
     float VH = clamp(abs(dot(s.view, H)), 0.0, 1.0);
-    float alpha = max(u_roughness * u_roughness, PHYSICAL_ALPHA_MIN);
+    float rough = physical_roughness();
+    float alpha = max(rough * rough, PHYSICAL_ALPHA_MIN);
     float a2 = alpha * alpha;
-    vec3 f0 = mix(vec3(0.04), s.albedo, u_metallic);
+    vec3 f0 = mix(vec3(0.04), s.albedo, physical_metallic());
     float m = 1.0 - VH;
     vec3 F = f0 + (1.0 - f0) * (m * m * m * m * m);
     float d = NH * NH * (a2 - 1.0) + 1.0;

@@ -37,3 +37,8 @@ vec3 view_direction(vec3 position) {
 Surface make_surface(vec3 position, vec3 normal, vec3 albedo) {
     return Surface(position, normal, view_direction(position), albedo);
 }
+
+// Here, before the models, which read its values (the physical model its metallic-roughness).
+#ifdef USE_MATERIAL_MAPS
+#include "material_maps.glsl"
+#endif

@@ -32,7 +32,7 @@ def smith_g(NL, NV, a2) -> np.ndarray:
 
 def reflected(N, V, L, NL, albedo, metallic: float, roughness: float, terminator: float) -> np.ndarray:
     """f(L, V) N.L per unit radiance, (..., 3): zero where N.L <= ``terminator``."""
-    alpha = max(roughness * roughness, ALPHA_MIN)
+    alpha = np.maximum(np.asarray(roughness, dtype=np.float64) ** 2, ALPHA_MIN)  # per point, with a map
     a2 = alpha * alpha
     s = L + V
     H = s / np.maximum(np.linalg.norm(s, axis=-1, keepdims=True), 1e-300)

@@ -112,6 +112,7 @@ class RefObject:
     # linear), read at the mesh's texture coordinates each with its own wrap.
     occlusion: tuple[np.ndarray, str, float] | None = None
     emissive_map: tuple[np.ndarray, str] | None = None
+    metal_rough: tuple[np.ndarray, str] | None = None  # (H, W, 4) linear: B metalness, G roughness
 
 
 @dataclass(frozen=True)
@@ -626,6 +627,11 @@ def render_reference(
             texels, wrap = obj.emissive_map
             texel = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)
             material = replace(material, emissive=np.asarray(material.emissive, dtype=np.float64) * texel)
+        if obj.metal_rough is not None:  # the physical model's factors times the map's B and G
+            texels, wrap = obj.metal_rough
+            texel = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)
+            metallic, roughness = material.metallic * texel[:, 2:3], material.roughness * texel[:, 1:2]
+            material = replace(material, metallic=metallic, roughness=roughness)
         n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
         if obj.shape == "plane" and obj.two_sided:
             n = np.where(_dot(n, d) > 0.0, -n, n)

@@ -104,7 +104,8 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
 
 
 def _maps(node) -> tuple:
-    """(occlusion, emissive map) of RefObject: a mesh file's other maps, as its program draws them
+    """(occlusion, emissive map, metallic-roughness map) of RefObject: a mesh file's other maps, as
+    its program draws them
     (an emissive map only where the emissive factor is not black: features.py's rule)."""
     maps = {kind: (image, wrap) for kind, image, wrap in node.maps}
     occlusion = emissive = None
@@ -113,7 +114,11 @@ def _maps(node) -> tuple:
         occlusion = (np.asarray(image, dtype=np.float64)[..., :1] / 255.0, wrap, node.occlusion_strength)
     if "emissive" in maps:
         emissive = (linear_texels(maps["emissive"][0]), maps["emissive"][1])
-    return occlusion, emissive
+    metal_rough = None
+    if "metallic-roughness" in maps:  # data: linear as stored, B and G read
+        image, wrap = maps["metallic-roughness"]
+        metal_rough = (np.asarray(image, dtype=np.float64)[..., :3] / 255.0, wrap)
+    return occlusion, emissive, metal_rough
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:

@@ -58,6 +58,7 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_occlusion_map": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",
     "u_occlusion_strength": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",
     "u_emissive_map": "a mesh file's emissive map: only where a part has one (USE_EMISSIVE_MAP)",
+    "u_metal_rough_map": "a mesh file's metallic-roughness map, under physical (USE_METAL_ROUGH_MAP)",
     **BUILTINS,
 }
 
@@ -69,8 +70,8 @@ GEOMETRY_OPTIONAL: dict[str, str] = {
     "u_alpha": FORWARD_OPTIONAL["u_alpha"],
     "u_alpha_cutoff": FORWARD_OPTIONAL["u_alpha_cutoff"],
     **{
-        k: "screen space draws no occlusion or emissive map (scene/material_maps.py)"
-        for k in ("u_occlusion_map", "u_occlusion_strength", "u_emissive_map")
+        k: "screen space draws none of a file's other maps (scene/material_maps.py)"
+        for k in ("u_occlusion_map", "u_occlusion_strength", "u_emissive_map", "u_metal_rough_map")
     },
     **BUILTINS,
 }

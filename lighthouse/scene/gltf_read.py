@@ -291,8 +291,6 @@ def material(doc: dict, i: int | None) -> Material:
     unused = []
     if "metallicFactor" in pbr or "roughnessFactor" in pbr:
         unused.append("metallic-roughness")
-    if "metallicRoughnessTexture" in pbr:
-        unused.append("metallic-roughness texture")
     if "normalTexture" in m:
         unused.append("normal map")
     if m.get("alphaMode", "OPAQUE") == "BLEND":
@@ -301,7 +299,7 @@ def material(doc: dict, i: int | None) -> Material:
     texture = None if tex is None else _texture(doc, tex, unused)
     maps = []
     for kind in material_maps.TABLE.values():
-        info = m.get(kind.gltf)
+        info = kind.info(m)
         if info is None:
             continue
         # The part's one set of texture coordinates is the base colour texture's (_texcoord_set):

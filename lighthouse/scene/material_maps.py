@@ -15,12 +15,19 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class MapKind:
     name: str  # as --explain and the docs name it
-    gltf: str  # the material's textureInfo key
+    gltf: str  # the material's textureInfo key (a dotted path under the material)
     macro: str  # its #define: compiled only where a part has one
     uniform: str  # its sampler
     unit: int  # its texture unit in the forward pass (the pass's own use 0 to 2; shadows 7)
     srgb: bool  # colour, stored sRGB (the GPU decodes it), or data, stored linear
     what: str
+
+    def info(self, material: dict) -> dict | None:
+        """The material's textureInfo for this map, or None."""
+        node = material
+        for key in self.gltf.split("."):
+            node = (node or {}).get(key)
+        return node
 
 
 TABLE: dict[str, MapKind] = {
@@ -33,6 +40,11 @@ TABLE: dict[str, MapKind] = {
         MapKind(
             "emissive", "emissiveTexture", "USE_EMISSIVE_MAP", "u_emissive_map", 4, True,
             "RGB, sRGB: times material.emissive (the emissiveFactor), added after lighting",
+        ),
+        MapKind(
+            "metallic-roughness", "pbrMetallicRoughness.metallicRoughnessTexture", "USE_METAL_ROUGH_MAP",
+            "u_metal_rough_map", 5, False,
+            "B metalness, G roughness, linear: times material.metallic and roughness (the physical model's)",
         ),
     )
 }  # fmt: skip

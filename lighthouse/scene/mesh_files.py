@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from lighthouse import limits
 from lighthouse.errors import SceneError
 from lighthouse.output.encode import srgb_to_linear
 from lighthouse.scene.access import ReadAccess
@@ -96,8 +97,9 @@ def _material(visual, facts: FileFacts) -> FileMaterial | None:
         return None  # trimesh's stand-in (grey, a 2x2 texture) for a material it never read
     diffuse = getattr(m, "diffuse", None)  # SimpleMaterial (OBJ's Kd, 8-bit)
     color = None if diffuse is None else tuple(srgb_to_linear(np.asarray(diffuse)[:3] / 255).tolist())
-    image = getattr(m, "image", None)
-    if image is None and name in facts.textures:
+    # The texture is read here, held to the pixel budget before it is decoded: trimesh opens it
+    # lazily (a header claiming 9000 x 9000 pixels, or cut short, failed only when converted).
+    if name in facts.textures:
         from lighthouse.scene.images import open_image
 
         try:
@@ -115,7 +117,17 @@ def _material(visual, facts: FileFacts) -> FileMaterial | None:
                 f"mesh file {facts.shown}: the texture '{facts.textures[name].name}' (material '{name}') "
                 "is not a readable image"
             ) from None
-    return FileMaterial(name, color, None if image is None else _rgba(image), "repeat")
+    image = getattr(m, "image", None)
+    if image is not None:  # one trimesh found itself (a PLY's "comment TextureFile"), opened lazily
+        problem = limits.pixels_problem(*image.size)
+        whose = f"mesh file {facts.shown}: the texture of material '{name}'"
+        if problem:
+            raise SceneError(f"{whose} is too large: {problem}")
+        try:
+            image = _rgba(image)
+        except (OSError, ValueError, SyntaxError):
+            raise SceneError(f"{whose} is not a readable image") from None
+    return FileMaterial(name, color, image, "repeat")
 
 
 def _part(name: str, geom, facts: FileFacts) -> FilePart | None:
@@ -245,8 +257,6 @@ def _trimesh_parts(path: Path, facts: FileFacts, access: ReadAccess) -> list[Fil
 def load_mesh_file(path: Path, shown: str, access: ReadAccess) -> MeshFile:
     """Read a mesh file's parts, and what it names only under ``access``; raises SceneError
     (without location) on failure."""
-    from lighthouse import limits
-
     limits.check_regular_file(path, "mesh file", limits.MAX_MESH_FILE_BYTES)
     facts = check_mesh_file(path, shown, access)
     found = _gltf_parts(facts) if facts.gltf is not None else _trimesh_parts(path, facts, access)

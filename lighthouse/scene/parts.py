@@ -69,7 +69,7 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
             values[key], sources[key] = getattr(Material(), key), "default"
     image = None
     unused = list(fm.unused) if fm is not None else []
-    if obj.shading.model == "physical":  # the factors are its own inputs; their texture is not yet
+    if obj.shading.model == "physical":  # the factors are its own inputs (their texture a map)
         unused = [u for u in unused if u != "metallic-roughness"]
     # albedo_map: null written in the scene turns the file's texture off (the scene's word wins).
     if values["albedo_map"] is None and sources["albedo_map"] != "scene" and file_image is not None:
@@ -78,6 +78,9 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
         else:
             unused.append("a base colour texture without texcoords")
     maps = fm.maps if fm is not None else ()
+    if obj.shading.model != "physical" and any(k == "metallic-roughness" for k, _, _ in maps):
+        unused.append("metallic-roughness texture")  # the physical model's input alone
+        maps = tuple(m for m in maps if m[0] != "metallic-roughness")
     if maps and part.mesh.uvs is None:
         unused += [f"{kind} map (no texcoords)" for kind, _, _ in maps]
         maps = ()

@@ -830,3 +830,254 @@
   after: text = path.read_text(errors="replace")
   why: 'Python''s default encoding is UTF-8 here and in CI (UTF-8 locale): the same text.'
 
+- module: lighthouse.scene.mesh_files
+  before: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+  after: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=None).reshape(-1, 3)
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+  after: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), ).reshape(-1, 3)
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: positions = np.asarray(geom.vertices, dtype=np.float64)
+  after: positions = np.asarray(geom.vertices, dtype=None)
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: positions = np.asarray(geom.vertices, dtype=np.float64)
+  after: positions = np.asarray(geom.vertices, )
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: uvs = None if uv is None or len(uv) != len(positions) else np.asarray(uv, dtype=np.float64)
+  after: uvs = None if uv is None or len(uv) != len(positions) else np.asarray(uv, dtype=None)
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: uvs = None if uv is None or len(uv) != len(positions) else np.asarray(uv, dtype=np.float64)
+  after: uvs = None if uv is None or len(uv) != len(positions) else np.asarray(uv, )
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: colors = np.asarray(visual.vertex_colors, dtype=np.float64)[:, :3] / 255
+  after: colors = np.asarray(visual.vertex_colors, dtype=None)[:, :3] / 255
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: colors = np.asarray(visual.vertex_colors, dtype=np.float64)[:, :3] / 255
+  after: colors = np.asarray(visual.vertex_colors, )[:, :3] / 255
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: colors = np.repeat(np.asarray(visual.face_colors, dtype=np.float64)[:, :3] / 255, 3, axis=0)
+  after: colors = np.repeat(np.asarray(visual.face_colors, dtype=None)[:, :3] / 255, 3, axis=0)
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: colors = np.repeat(np.asarray(visual.face_colors, dtype=np.float64)[:, :3] / 255, 3, axis=0)
+  after: colors = np.repeat(np.asarray(visual.face_colors, )[:, :3] / 255, 3, axis=0)
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: normals = np.asarray(geom.vertex_normals, dtype=np.float64) if has_normals else None
+  after: normals = np.asarray(geom.vertex_normals, dtype=None) if has_normals else None
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: normals = np.asarray(geom.vertex_normals, dtype=np.float64) if has_normals else None
+  after: normals = np.asarray(geom.vertex_normals, ) if has_normals else None
+  why: 'trimesh''s arrays are float64 (vertices, normals, UVs) or their dtype is made float by the division
+    after: the dtype changes nothing.'
+- module: lighthouse.scene.mesh_files
+  before: 'if faces.min() < 0 or faces.max() >= len(positions):'
+  after: 'if faces.min() < 0 and faces.max() >= len(positions):'
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: 'if faces.min() < 0 or faces.max() >= len(positions):'
+  after: 'if faces.min() < 0 or faces.max() > len(positions):'
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: k = int(faces.max() if faces.max() >= len(positions) else faces.min())
+  after: k = None
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: k = int(faces.max() if faces.max() >= len(positions) else faces.min())
+  after: k = int(None)
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: k = int(faces.max() if faces.max() >= len(positions) else faces.min())
+  after: k = int(faces.max() if (faces.max() >= len(positions)) and False else faces.min())
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: k = int(faces.max() if faces.max() >= len(positions) else faces.min())
+  after: k = int(faces.max() if (faces.max() >= len(positions)) or True else faces.min())
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: k = int(faces.max() if faces.max() >= len(positions) else faces.min())
+  after: k = int(faces.max() if faces.max() > len(positions) else faces.min())
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: 'raise SceneError(f"mesh file {facts.shown}: a face names vertex {k}, and it has {len(positions)}")'
+  after: raise SceneError(None)
+  why: 'Unreachable with trimesh 4: the PLY and OFF header checks (mesh_headers.py) and trimesh''s OBJ
+    and STL readers refuse a face naming a vertex out of range first (tests/scene/test_trimesh_formats.py,
+    tests/hostile/test_mesh_headers.py); kept for a reader that would not.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if (uvs is None) or True else uvs[faces].reshape(-1,
+    2)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(None,
+    2)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    None)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(2)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    )
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(+1,
+    2)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-2,
+    2)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    3)
+  why: 'trimesh''s face colours come as ColorVisuals, which hold no UVs (a file with both becomes TextureVisuals
+    and drops the colours): uvs is None in this branch.'
+- module: lighthouse.scene.mesh_files
+  before: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+  after: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-2, 3)
+  why: NumPy reads any negative size in reshape as the one to infer, as -1.
+- module: lighthouse.scene.mesh_files
+  before: positions, uvs = positions[faces].reshape(-1, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  after: positions, uvs = positions[faces].reshape(-2, 3), None if uvs is None else uvs[faces].reshape(-1,
+    2)
+  why: NumPy reads any negative size in reshape as the one to infer, as -1.
+- module: lighthouse.scene.mesh_files
+  before: faces = np.arange(faces.size).reshape(-1, 3)
+  after: faces = np.arange(faces.size).reshape(-2, 3)
+  why: NumPy reads any negative size in reshape as the one to infer, as -1.
+- module: lighthouse.scene.mesh_files
+  before: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+  after: faces = np.asarray(getattr(geom, "faces", np.zeros((0, 4))), dtype=np.int64).reshape(-1, 3)
+  why: 'trimesh''s Trimesh always has these attributes (faces, visual and its kind; a SimpleMaterial''s
+    name, diffuse and image): the getattr default is never used.'
+- module: lighthouse.scene.mesh_files
+  before: visual = getattr(geom, "visual", None)
+  after: visual = getattr(geom, "visual", )
+  why: 'trimesh''s Trimesh always has these attributes (faces, visual and its kind; a SimpleMaterial''s
+    name, diffuse and image): the getattr default is never used.'
+- module: lighthouse.scene.mesh_files
+  before: kind = getattr(visual, "kind", None)
+  after: kind = getattr(visual, "kind", )
+  why: 'trimesh''s Trimesh always has these attributes (faces, visual and its kind; a SimpleMaterial''s
+    name, diffuse and image): the getattr default is never used.'
+- module: lighthouse.scene.mesh_files
+  before: material = _material(visual, facts) if kind not in ("vertex", "face") else None
+  after: material = _material(visual, facts) if (kind not in ("vertex", "face")) or True else None
+  why: 'A part with vertex or face colours has ColorVisuals, which have no material: _material returns
+    None for it either way.'
+- module: lighthouse.scene.mesh_files
+  before: name = getattr(m, "name", None)
+  after: name = getattr(m, "name", )
+  why: 'trimesh''s Trimesh always has these attributes (faces, visual and its kind; a SimpleMaterial''s
+    name, diffuse and image): the getattr default is never used.'
+- module: lighthouse.scene.mesh_files
+  before: 'diffuse = getattr(m, "diffuse", None)  # SimpleMaterial (OBJ''s Kd, 8-bit)'
+  after: 'diffuse = getattr(m, "diffuse", )  # SimpleMaterial (OBJ''s Kd, 8-bit)'
+  why: 'trimesh''s Trimesh always has these attributes (faces, visual and its kind; a SimpleMaterial''s
+    name, diffuse and image): the getattr default is never used.'
+- module: lighthouse.scene.mesh_files
+  before: image = getattr(m, "image", None)
+  after: image = getattr(m, "image", )
+  why: 'trimesh''s Trimesh always has these attributes (faces, visual and its kind; a SimpleMaterial''s
+    name, diffuse and image): the getattr default is never used.'
+- module: lighthouse.scene.mesh_files
+  before: color = None if diffuse is None else tuple(srgb_to_linear(np.asarray(diffuse)[:3] / 255).tolist())
+  after: color = None if (diffuse is None) and False else tuple(srgb_to_linear(np.asarray(diffuse)[:3]
+    / 255).tolist())
+  why: 'A SimpleMaterial''s diffuse is never None (trimesh gives its default grey): the colour is computed
+    either way.'
+- module: lighthouse.scene.mesh_files
+  before: return FileMaterial(name, color, _rgba(im), "repeat")
+  after: return FileMaterial(None, color, _rgba(im), "repeat")
+  why: FileMaterial.name is for a reader of the part (the glTF's is named so too); no stage reads an OBJ
+    material's name from it (parts.py matches by the part's name).
+- module: lighthouse.scene.mesh_files
+  before: return FileMaterial(name, color, None if image is None else _rgba(image), "repeat")
+  after: return FileMaterial(None, color, None if image is None else _rgba(image), "repeat")
+  why: FileMaterial.name is for a reader of the part (the glTF's is named so too); no stage reads an OBJ
+    material's name from it (parts.py matches by the part's name).
+- module: lighthouse.scene.mesh_checks
+  before: several = names and len(pieces) > 1 and _beside(access, names[0], what) is None
+  after: several = names and len(pieces) > 1 or _beside(access, names[0], what) is None
+  why: 'Whether an mtllib line names several libraries: each change gives the same names unless a library''s
+    name with a space is there and so are its words'' own files, a collision no exporter writes.'
+- module: lighthouse.scene.mesh_checks
+  before: several = names and len(pieces) > 1 and _beside(access, names[0], what) is None
+  after: several = names or len(pieces) > 1 and _beside(access, names[0], what) is None
+  why: 'Whether an mtllib line names several libraries: each change gives the same names unless a library''s
+    name with a space is there and so are its words'' own files, a collision no exporter writes.'
+- module: lighthouse.scene.mesh_checks
+  before: several = names and len(pieces) > 1 and _beside(access, names[0], what) is None
+  after: several = names and len(pieces) >= 1 and _beside(access, names[0], what) is None
+  why: 'Whether an mtllib line names several libraries: each change gives the same names unless a library''s
+    name with a space is there and so are its words'' own files, a collision no exporter writes.'
+
+- module: lighthouse.scene.mesh_checks
+  before: 'facts.files.append(access.path(name, what))  # watched: its arrival reloads the file'
+  after: 'facts.files.append(access.path(name, None))  # watched: its arrival reloads the file'
+  why: 'Reached only for a missing library inside the scene''s folders (one outside is refused by _beside
+    a line above, in these words: tests/scene/test_mtl_partly_missing.py), where access.path raises nothing
+    and its wording is unused.'
+

@@ -63,10 +63,10 @@ def test_unlit_the_colour_is_the_occluded_ambient_plus_the_emission(session, tmp
     occ = 1.0 + 0.5 * (REDS / 255.0 - 1.0)  # strength 0.5
     albedo = np.array([0.5, 0.25, 0.125])  # physical's c_diff too: metallic 0
     want = 0.5 * occ[..., None] * albedo + srgb_decode(EMISSIVE) * [0.5, 1.0, 0.75]
-    np.testing.assert_allclose(ref, want, atol=1e-12)  # measured: 1e-16
+    np.testing.assert_allclose(ref, want, atol=2e-8)  # its image is float32: measured 5.8e-9
     # The GPU decodes the sRGB emissive texels by its own table: measured within 8.6e-4 (0.2 of an
-    # 8-bit step) where they glow; the occlusion (linear data) and the rest within 2e-7.
-    np.testing.assert_allclose(img[2:], want[2:], atol=1e-6)
+    # 8-bit step) where they glow; the occlusion (linear data) and the rest within 3.7e-9.
+    np.testing.assert_allclose(img[2:], want[2:], atol=1.2e-8)
     np.testing.assert_allclose(img[:2], want[:2], atol=2.6e-3)
 
 
@@ -81,9 +81,11 @@ def test_occlusion_leaves_the_lights_terms_alone(session, tmp_path):
     occ = 1.0 + 0.5 * (REDS / 255.0 - 1.0)
     ambient = 0.5 * np.array([0.5, 0.25, 0.125])
     want = plain + ambient * (occ[..., None] - 1.0) + srgb_decode(EMISSIVE) * [0.5, 1.0, 0.75]
-    np.testing.assert_allclose(img[2:], want[2:], atol=2e-5)  # as above: the glow by the GPU's table
+    # measured: 3.7e-9 where nothing glows, 8.6e-4 where the GPU's table decodes the glow; the
+    # reference's difference within 3.1e-8 of the same (its images are float32)
+    np.testing.assert_allclose(img[2:], want[2:], atol=1.2e-8)
     np.testing.assert_allclose(img[:2], want[:2], atol=2.6e-3)
-    np.testing.assert_allclose(ref, plain_ref + (want - plain), atol=1e-6)
+    np.testing.assert_allclose(ref, plain_ref + (want - plain), atol=1e-7)
 
 
 @pytest.mark.parametrize(
@@ -122,3 +124,53 @@ def test_a_map_on_another_texture_coordinate_set_is_listed_not_drawn(tmp_path):
     [node] = resolve(scene_from_text(text, str(tmp_path / "s.yaml"))).nodes
     assert [k for k, _, _ in node.maps] == ["emissive"]
     assert "occlusion map (its own texture coordinates)" in node.unused
+
+
+METAL = np.array([[0, 85, 170, 255]] * 4, dtype=np.uint8)  # B: metalness by column
+ROUGH = np.array([[255] * 4, [212] * 4, [170] * 4, [128] * 4], dtype=np.uint8)  # G: roughness by row
+METAL_ROUGH = np.stack([np.zeros_like(METAL), ROUGH, METAL], axis=2)
+
+HEAD_ON = """
+camera: {position: [0, 0, 2], target: [0, 0, 0], projection: orthographic, height: 1}
+lights: [{type: directional, direction: [0, 0, -1]}]
+objects: [{mesh: m.gltf, material: {ka: 0.5}}]
+shading: {model: %s, space: %s}
+render: {size: [4, 4]}
+"""
+
+
+def write_metal_rough(tmp_path):
+    material = {
+        "pbrMetallicRoughness": {
+            "baseColorFactor": [0.5, 0.25, 0.125, 1],
+            "metallicFactor": 1.0,
+            "roughnessFactor": 1.0,
+            "metallicRoughnessTexture": {"index": 0},
+        },
+        "doubleSided": True,
+    }
+    write_gltf(tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}], [material],
+               images=[png_bytes(METAL_ROUGH)], textures=[{"source": 0}])  # fmt: skip
+
+
+def test_the_metallic_roughness_map_head_on_by_hand(session, tmp_path):
+    """Head-on (N = V = L: H = N, F = F0, D = 1 / (pi alpha^2), Vis = 1/4) each texel's metalness m
+    and roughness r give f N.L = (1 - F0) c_diff / pi + F0 / (4 pi alpha^2), alpha = r^2, c_diff =
+    albedo (1 - m), F0 = 0.04 (1 - m) + albedo m; plus the ambient k_a c_diff."""
+    write_metal_rough(tmp_path)
+    scene = resolve(scene_from_text(HEAD_ON % ("physical", "world"), str(tmp_path / "s.yaml")))
+    img, ref = session.render(scene)[..., :3], reference_image(scene).rgba.reshape(4, 4, 4)[..., :3]
+    m, r = (METAL / 255.0)[..., None], (ROUGH / 255.0)[..., None]
+    albedo = np.array([0.5, 0.25, 0.125])
+    c_diff, f0, a2 = albedo * (1 - m), 0.04 * (1 - m) + albedo * m, (r * r) ** 2
+    want = (1 - f0) * c_diff / np.pi + f0 / (4 * np.pi * a2) + 0.5 * c_diff
+    np.testing.assert_allclose(ref, want, rtol=1.5e-7)  # measured: 4.9e-8 (its image is float32)
+    np.testing.assert_allclose(img, want, rtol=1.1e-6)  # measured: 3.6e-7
+
+
+def test_the_metallic_roughness_map_is_the_physical_models_alone(tmp_path):
+    write_metal_rough(tmp_path)
+    for model, drawn in (("physical", True), ("blinn-phong", False)):
+        [node] = resolve(scene_from_text(HEAD_ON % (model, "world"), str(tmp_path / "s.yaml"))).nodes
+        assert [k for k, _, _ in node.maps] == (["metallic-roughness"] if drawn else [])
+        assert ("metallic-roughness texture" in node.unused) is not drawn

@@ -37,3 +37,28 @@ def test_a_texture_outside_the_scenes_folders_is_refused(tmp_path):
         "texture '../secret.png' is outside the folders this scene may read (its own folder and the "
         "working directory); --allow-read DIR allows another"
     )
+
+
+@pytest.mark.parametrize(
+    ("line", "outside"),
+    [
+        ("mtllib ../secret lib.mtl", "../secret lib.mtl"),
+        ("mtllib ../secret.mtl here.mtl", "../secret.mtl here.mtl"),  # the whole line, tried first
+        ("mtllib gone.mtl ../secret.mtl", "../secret.mtl"),  # the line is no file: each name is tried
+    ],
+)
+def test_a_library_outside_the_scenes_folders_is_refused_by_name(tmp_path, line, outside):
+    """A name with a space, and two names: the whole rest of the line is the name tried first,
+    then (where no such file is there) each name, all under the policy; the one outside is refused
+    in words naming it as the file's material library."""
+    (tmp_path / "in").mkdir()
+    (tmp_path / "secret lib.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    (tmp_path / "secret.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    (tmp_path / "in" / "here.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    (tmp_path / "in" / "m.obj").write_text(line + "\n" + TWO_TRIANGLES)
+    with pytest.raises(SceneError) as exc:
+        resolve(scene_from_text("objects: [{mesh: m.obj}]", str(tmp_path / "in" / "s.yaml")))
+    assert str(exc.value).endswith(
+        f"mesh file {tmp_path / 'in' / 'm.obj'}: its material library '{outside}' is outside the folders "
+        "this scene may read (its own folder and the working directory); --allow-read DIR allows another"
+    ), str(exc.value)

@@ -78,3 +78,20 @@ def test_a_file_trimesh_cannot_read_names_its_format(tmp_path, name, text):
         f"{tmp_path / 's.yaml'}:1:18: objects[0].mesh: mesh file {tmp_path / name} is not a readable "
         f"{fmt} file (truncated or corrupt)"
     )
+
+
+def test_face_colours_give_every_corner_its_faces_colour(tmp_path):
+    """A PLY's colour per face: each face's three corners become vertices of their own, in that
+    colour (sRGB 8-bit made linear: 128 is 0.2159), the faces renumbered over them."""
+    header = PLY_SEAM.split("element face")[0].replace(
+        "property uchar red\nproperty uchar green\nproperty uchar blue\n", ""
+    )
+    text = (
+        header.replace("element vertex 6", "element vertex 4")
+        + "element face 2\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\n"
+        "property uchar blue\nend_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2 255 128 0\n3 1 3 2 0 0 255\n"
+    )
+    [node] = nodes(tmp_path, "faces.ply", text)
+    assert len(node.mesh.positions) == 6 and node.mesh.faces.tolist() == [[0, 1, 2], [3, 4, 5]]
+    np.testing.assert_allclose(node.mesh.colors, [[1, 0.2158605, 0]] * 3 + [[0, 0, 1]] * 3, atol=1e-7)
+    np.testing.assert_array_equal(node.mesh.positions[3:], [[1, 0, 0], [1, 1, 0], [0, 1, 0]])
