@@ -612,24 +612,26 @@ def render_reference(
                 material = replace(material, color=np.asarray(material.color) * colors)
         else:
             n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
-        if obj.albedo is not None:  # the map's texel at this point multiplies the colour
+        maps = (obj.albedo, obj.occlusion, obj.emissive_map, obj.metal_rough)
+        if any(m is not None for m in maps):  # the texture coordinates, found once for every map
             if obj.shape == "mesh":
                 uv = uv_at(obj.mesh, o_obj, d_obj)
             else:
                 uv = primitive_uv(obj.uv_shape, o_obj + t * d_obj)
+        if obj.albedo is not None:  # the map's texel at this point multiplies the colour
             texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
             material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
         if obj.occlusion is not None:  # glTF 3.9.4: the ambient term times 1 + strength (R - 1)
             texels, wrap, strength = obj.occlusion
-            r = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)[:, :1]
+            r = sample_texture(texels, uv, wrap)[:, :1]
             material = replace(material, ka=material.ka * (1.0 + strength * (r - 1.0)))
         if obj.emissive_map is not None:  # the emissive factor times the map's (linear) colour
             texels, wrap = obj.emissive_map
-            texel = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)
+            texel = sample_texture(texels, uv, wrap)
             material = replace(material, emissive=np.asarray(material.emissive, dtype=np.float64) * texel)
         if obj.metal_rough is not None:  # the physical model's factors times the map's B and G
             texels, wrap = obj.metal_rough
-            texel = sample_texture(texels, uv_at(obj.mesh, o_obj, d_obj), wrap)
+            texel = sample_texture(texels, uv, wrap)
             metallic, roughness = material.metallic * texel[:, 2:3], material.roughness * texel[:, 1:2]
             material = replace(material, metallic=metallic, roughness=roughness)
         n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n

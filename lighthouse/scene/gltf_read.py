@@ -319,10 +319,10 @@ def material(doc: dict, i: int | None) -> Material:
     emissive = tuple(float(c) * emissive_strength for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
     mode = "mask" if m.get("alphaMode") == "MASK" else "opaque"
     alpha = (float(factor[3]) if len(factor) > 3 else 1.0, mode, float(m.get("alphaCutoff", 0.5)))
-    double = bool(m.get("doubleSided", False))
-    name, maps_ = m.get("name"), tuple(maps)
-    unused_ = tuple(unused)
-    return Material(name, color, texture, unused_, metal, rough, emissive, alpha, double, maps_, strength)
+    return Material(
+        m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha,
+        double_sided=bool(m.get("doubleSided", False)), maps=tuple(maps), occlusion_strength=strength,
+    )  # fmt: skip
 
 
 def _texture(doc: dict, info: dict, unused: list[str]) -> tuple[int, str] | None:
