@@ -1,0 +1,59 @@
+"""A glTF material's defaults where the file leaves a field out, as glTF 2.0 (5.19, 5.22, 5.26)
+gives them: metallic and roughness factors 1, base colour factor (1, 1, 1, 1) so alpha 1, alpha
+mode OPAQUE with cutoff 0.5, single-sided; and a sampler's nearest minification filters (each of
+the three that read the nearest texel) listed as drawn linear."""
+
+from __future__ import annotations
+
+import pytest
+
+from lighthouse.scene.gltf_read import material
+
+TEXTURED = {"textures": [{"source": 0, "sampler": 0}], "images": [{"uri": "t.png"}]}
+
+
+def doc(m: dict, sampler: dict | None = None) -> dict:
+    d = {"materials": [m]}
+    if sampler is not None:
+        d.update(TEXTURED, samplers=[sampler])
+    return d
+
+
+def test_an_empty_material_has_the_specs_defaults():
+    got = material(doc({}), 0)
+    assert (got.color, got.metallic, got.roughness) == ((1.0, 1.0, 1.0), 1.0, 1.0)
+    assert got.alpha == (1.0, "opaque", 0.5) and got.double_sided is False and got.texture is None
+
+
+@pytest.mark.parametrize(
+    ("pbr", "metallic", "roughness"),
+    [({"metallicFactor": 0.25}, 0.25, 1.0), ({"roughnessFactor": 0.25}, 1.0, 0.25)],
+)
+def test_one_factor_given_leaves_the_other_at_one(pbr, metallic, roughness):
+    got = material(doc({"pbrMetallicRoughness": pbr}), 0)
+    assert (got.metallic, got.roughness) == (metallic, roughness)
+
+
+def test_the_colour_factors_fourth_component_is_alpha():
+    got = material(doc({"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 0.125, 0.75]}}), 0)
+    assert got.color == (0.5, 0.25, 0.125) and got.alpha[0] == 0.75
+
+
+@pytest.mark.parametrize("filter_", [9728, 9984, 9986])  # NEAREST, NEAREST_MIPMAP_NEAREST, _LINEAR
+def test_a_nearest_minification_filter_is_listed(filter_):
+    m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
+    assert "nearest filtering (drawn linear, mipmapped)" in material(doc(m, {"minFilter": filter_}), 0).unused
+
+
+def test_a_linear_mipmap_nearest_filter_is_not_listed():
+    """9985, LINEAR_MIPMAP_NEAREST, reads the texels linearly (the mip level nearest): as drawn."""
+    m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
+    assert material(doc(m, {"minFilter": 9985}), 0).unused == ()
+
+
+@pytest.mark.parametrize(
+    ("sampler", "wrap"), [({}, "repeat"), ({"wrapT": 33071}, "clamp"), ({"wrapS": 33071}, "clamp")]
+)
+def test_either_axis_clamped_clamps(sampler, wrap):
+    m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
+    assert material(doc(m, sampler), 0).texture == (0, wrap)
