@@ -42,6 +42,11 @@ flat out vec3 v_normal;  // one normal per face: the mesh was unwelded with face
 #else
 out vec3 v_normal;
 #endif
+#ifdef USE_NORMAL_MAP
+layout(location = TANGENT_LOC) in vec4 a_tangent;
+out vec3 v_object_normal;  // the map's frame, in object space (lib/fragment_surface.glsl)
+out vec4 v_tangent;
+#endif
 #endif
 
 void main() {
@@ -87,6 +92,10 @@ void main() {
 #endif
 #ifdef USE_VERTEX_COLOR
     v_vertex_color = a_color;
+#endif
+#ifdef USE_NORMAL_MAP
+    v_object_normal = a_normal;
+    v_tangent = a_tangent;
 #endif
 #endif
 }

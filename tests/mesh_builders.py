@@ -54,7 +54,7 @@ def write_gltf(path: Path, meshes, nodes, materials=(), images=(), samplers=(), 
     """A glTF 2.0 file (.glb binary, or .gltf with its buffer as ``bin_name`` or a data URI).
 
     ``meshes``: dicts of positions, indices and optional normals, uvs (v up, as trimesh and
-    lighthouse use: written flipped to glTF's v down), colors and material (an index).
+    lighthouse use: written flipped to glTF's v down), colors, tangents and material (an index).
     ``images``: PNG bytes, stored in the buffer.
     """
     blob = bytearray()
@@ -86,6 +86,8 @@ def write_gltf(path: Path, meshes, nodes, materials=(), images=(), samplers=(), 
             attrs["TEXCOORD_0"] = accessor(np.column_stack([uv[:, 0], 1 - uv[:, 1]]), "VEC2")
         if m.get("colors") is not None:
             attrs["COLOR_0"] = accessor(m["colors"], "VEC3")
+        if m.get("tangents") is not None:
+            attrs["TANGENT"] = accessor(m["tangents"], "VEC4")
         prim = {"attributes": attrs, "indices": accessor(m["indices"], "SCALAR", UINT)}
         if m.get("material") is not None:
             prim["material"] = m["material"]

@@ -23,6 +23,7 @@ class RefMesh:
     normals: np.ndarray | None = None  # (n, 3); None: each face's own (flat) normal
     colors: np.ndarray | None = None  # (n, 3) linear RGB, multiplying the material colour
     uvs: np.ndarray | None = None  # (n, 2) texture coordinates, v up (an albedo map's)
+    tangents: np.ndarray | None = None  # (n, 4) a normal map's frame: xyz along +u, w the handedness
 
 
 def nearest_hits(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -84,3 +85,12 @@ def uv_at(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> np.ndarray:
     faces = np.asarray(mesh.faces, dtype=np.int64)[f]
     w = np.stack([1.0 - u - v, u, v], axis=1)[:, :, None]
     return np.sum(np.asarray(mesh.uvs, dtype=np.float64)[faces] * w, axis=1)
+
+
+def tangent_at(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """(N, 4) the tangent at each ray's nearest hit: the corners' xyz by barycentric weights (not
+    unit), and w their weighted handedness (its sign is the frame's)."""
+    _, f, u, v = nearest_hits(mesh, o, d)
+    faces = np.asarray(mesh.faces, dtype=np.int64)[f]
+    w = np.stack([1.0 - u - v, u, v], axis=1)[:, :, None]
+    return np.sum(np.asarray(mesh.tangents, dtype=np.float64)[faces] * w, axis=1)

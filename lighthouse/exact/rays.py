@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike
 from lighthouse.exact import area as reference_area
 from lighthouse.exact import area_specular as reference_area_specular
 from lighthouse.exact import physical as reference_physical
-from lighthouse.exact.mesh import RefMesh, nearest_hits, surface, uv_at
+from lighthouse.exact.mesh import RefMesh, nearest_hits, surface, tangent_at, uv_at
 from lighthouse.exact.textures import primitive_uv
 from lighthouse.exact.textures import sample as sample_texture
 
@@ -113,6 +113,8 @@ class RefObject:
     occlusion: tuple[np.ndarray, str, float] | None = None
     emissive_map: tuple[np.ndarray, str] | None = None
     metal_rough: tuple[np.ndarray, str] | None = None  # (H, W, 4) linear: B metalness, G roughness
+    # A mesh file's normal map ((H, W, 3) linear, its wrap and scale), in its mesh's tangent frame.
+    normal_map: tuple[np.ndarray, str, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -565,6 +567,18 @@ def area_visibility(
     return np.divide(lit, total, out=np.ones(len(p)), where=total > 0)
 
 
+def mapped_normal(n: np.ndarray, tangent: np.ndarray, uv: np.ndarray, normal_map) -> np.ndarray:
+    """glTF 3.9.3 in object space: the map's texel t, (2 t - 1) with x and y times the scale, as
+    coordinates in the frame (T, B, N): N the unit shading normal, T the tangent's part across N
+    (unit), B = sign(w) N x T (3.7.2.1). Returns the unit mapped normal, (N, 3)."""
+    texels, wrap, scale = normal_map
+    m = (2.0 * sample_texture(texels, uv, wrap) - 1.0) * np.array([scale, scale, 1.0])
+    n = _normalize(n)
+    t = _normalize(tangent[:, :3] - n * _dot(n, tangent[:, :3]))
+    b = np.where(tangent[:, 3:] < 0.0, -1.0, 1.0) * np.cross(n, t)
+    return _normalize(m[:, :1] * t + m[:, 1:2] * b + m[:, 2:] * n)
+
+
 def render_reference(
     camera: RefCamera,
     objects: Sequence[RefObject],
@@ -612,7 +626,7 @@ def render_reference(
                 material = replace(material, color=np.asarray(material.color) * colors)
         else:
             n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
-        maps = (obj.albedo, obj.occlusion, obj.emissive_map, obj.metal_rough)
+        maps = (obj.albedo, obj.occlusion, obj.emissive_map, obj.metal_rough, obj.normal_map)
         if any(m is not None for m in maps):  # the texture coordinates, found once for every map
             if obj.shape == "mesh":
                 uv = uv_at(obj.mesh, o_obj, d_obj)
@@ -634,6 +648,8 @@ def render_reference(
             texel = sample_texture(texels, uv, wrap)
             metallic, roughness = material.metallic * texel[:, 2:3], material.roughness * texel[:, 1:2]
             material = replace(material, metallic=metallic, roughness=roughness)
+        if obj.normal_map is not None:  # the object-space normal the map gives, moved as any normal
+            n_obj = mapped_normal(n_obj, tangent_at(obj.mesh, o_obj, d_obj), uv, obj.normal_map)
         n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
         if obj.shape == "plane" and obj.two_sided:
             n = np.where(_dot(n, d) > 0.0, -n, n)

@@ -43,7 +43,9 @@ def _triangles(node) -> RefMesh:
     """A mesh file's triangles as they are: they are its exact surface (per face: flat normals)."""
     flat = node.shading.precision == "face"
     mesh = node.mesh
-    return RefMesh(mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors, mesh.uvs)
+    return RefMesh(
+        mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors, mesh.uvs, mesh.tangents
+    )
 
 
 def _ref_light(li) -> RefLight:
@@ -104,9 +106,9 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
 
 
 def _maps(node) -> tuple:
-    """(occlusion, emissive map, metallic-roughness map) of RefObject: a mesh file's other maps, as
-    its program draws them
-    (an emissive map only where the emissive factor is not black: features.py's rule)."""
+    """(occlusion, emissive map, metallic-roughness map, normal map) of RefObject: a mesh file's
+    other maps, as its program draws them (an emissive map only where the emissive factor is not
+    black: features.py's rule; parts.py already left out what a precision or space does not draw)."""
     maps = {kind: (image, wrap) for kind, image, wrap in node.maps}
     occlusion = emissive = None
     if "occlusion" in maps:
@@ -118,7 +120,11 @@ def _maps(node) -> tuple:
     if "metallic-roughness" in maps:  # data: linear as stored, B and G read
         image, wrap = maps["metallic-roughness"]
         metal_rough = (np.asarray(image, dtype=np.float64)[..., :3] / 255.0, wrap)
-    return occlusion, emissive, metal_rough
+    normal = None
+    if "normal" in maps:  # data: linear as stored, RGB read
+        image, wrap = maps["normal"]
+        normal = (np.asarray(image, dtype=np.float64)[..., :3] / 255.0, wrap, node.normal_scale)
+    return occlusion, emissive, metal_rough, normal
 
 
 def reference_image(scene: ResolvedScene) -> RefImage:

@@ -25,6 +25,7 @@ from lighthouse.frame.forward import (
     Draw,
     builtin_values,
     draw_objects,
+    map_textures,
     scene_light_texture,
     shading_values,
     surface_values,
@@ -111,6 +112,7 @@ class GeometryPass:
             uniforms = tuple(uniforms + given)
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
+            textures += map_textures(self.textures, node, features)  # the normal map alone (.screen)
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
             # A closed mesh's back faces never show; a single-sided material's are not drawn.
             cull = (node.mesh.closed and not features.two_sided) or not node.material.double_sided

@@ -10,7 +10,7 @@ from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
 from lighthouse.shaders import scene_programs
-from lighthouse.shaders.features import frame_gbuffer
+from lighthouse.shaders.features import drawn_maps, frame_gbuffer
 
 
 def _camera_line(scene: ResolvedScene) -> str:
@@ -105,6 +105,8 @@ def explain(scene: ResolvedScene) -> list[str]:
             text += f" (detail {node.detail if node.detail is not None else 'default'})"
         if node.material_from is not None:  # a mesh file's part: whose material it wears
             text += f"; material from {node.material_from}"
+        if maps := drawn_maps(node):  # the file's other maps it draws (those it does not: below)
+            text += f"; maps: {', '.join(maps)}"
         if not node.material.double_sided and not node.mesh.closed:
             text += "; single-sided: back faces culled"
         lines.append(text)

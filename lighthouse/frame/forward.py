@@ -109,7 +109,18 @@ def surface_values(node) -> dict[str, bytes]:
         "u_alpha_cutoff": _floats(m.alpha_cutoff),
         **{k.uniform: np.int32(k.unit).tobytes() for k in material_maps.TABLE.values()},
         "u_occlusion_strength": _floats(node.occlusion_strength),
+        "u_normal_scale": _floats(node.normal_scale),
     }
+
+
+def map_textures(cache, node, features) -> list[tuple[object, int]]:
+    """(texture, unit) of each of a mesh file's other maps the program draws (material_maps.py)."""
+    out = []
+    for kind, image, wrap in node.maps:
+        if kind in features.maps:
+            k = material_maps.TABLE[kind]
+            out.append((cache.albedo(image, wrap, srgb=k.srgb, wide=k.wide), k.unit))
+    return out
 
 
 def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarray) -> dict[str, bytes]:
@@ -186,10 +197,7 @@ class ForwardPass:
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
-            for kind, image, wrap in node.maps:
-                if kind in features.maps:
-                    k = material_maps.TABLE[kind]
-                    textures.append((self.textures.albedo(image, wrap, srgb=k.srgb), k.unit))
+            textures += map_textures(self.textures, node, features)
             if "u_lights" in program:
                 textures.append((light_textures[key], LIGHTS_UNIT))
             # A closed mesh's back faces never show; a single-sided material's are not drawn.

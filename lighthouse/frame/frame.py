@@ -293,7 +293,9 @@ class Frame:
 
 
 def _images(scene: ResolvedScene) -> list:
-    """The images ``scene`` samples: albedo maps and its uniforms' sampler2D images."""
+    """The images ``scene`` samples: albedo maps, a mesh file's other maps and its uniforms'
+    sampler2D images (a texture not listed here is released by retain, under a kept plan)."""
     from lighthouse.frame.user_uniforms import images
 
-    return [n.albedo for n in scene.nodes if n.albedo is not None] + images(scene)
+    maps = [image for n in scene.nodes for _, image, _ in n.maps]
+    return [n.albedo for n in scene.nodes if n.albedo is not None] + maps + images(scene)

@@ -59,6 +59,8 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_occlusion_strength": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",
     "u_emissive_map": "a mesh file's emissive map: only where a part has one (USE_EMISSIVE_MAP)",
     "u_metal_rough_map": "a mesh file's metallic-roughness map, under physical (USE_METAL_ROUGH_MAP)",
+    "u_normal_map": "a mesh file's normal map: only where a part draws one (USE_NORMAL_MAP)",
+    "u_normal_scale": "a mesh file's normal map: only where a part draws one (USE_NORMAL_MAP)",
     **BUILTINS,
 }
 
@@ -73,6 +75,8 @@ GEOMETRY_OPTIONAL: dict[str, str] = {
         k: "screen space draws none of a file's other maps (scene/material_maps.py)"
         for k in ("u_occlusion_map", "u_occlusion_strength", "u_emissive_map", "u_metal_rough_map")
     },
+    "u_normal_map": FORWARD_OPTIONAL["u_normal_map"],
+    "u_normal_scale": FORWARD_OPTIONAL["u_normal_scale"],
     **BUILTINS,
 }
 

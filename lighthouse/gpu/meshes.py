@@ -7,7 +7,7 @@ from collections import OrderedDict
 import numpy as np
 
 from lighthouse.scene.geometry import MeshData, hull_normals, unweld
-from lighthouse.shaders.features import COLOR_LOC, NORMAL_LOC, POSITION_LOC, UV_LOC
+from lighthouse.shaders.features import COLOR_LOC, NORMAL_LOC, POSITION_LOC, TANGENT_LOC, UV_LOC
 
 
 class GpuMesh:
@@ -27,6 +27,11 @@ class GpuMesh:
             if mesh.colors is None
             else ctx.buffer(np.ascontiguousarray(mesh.colors, dtype="f4").tobytes())
         )
+        self.tangents = (
+            None
+            if mesh.tangents is None
+            else ctx.buffer(np.ascontiguousarray(mesh.tangents, dtype="f4").tobytes())
+        )
         self._vaos: dict[int, object] = {}
 
     def vao(self, program):
@@ -40,6 +45,8 @@ class GpuMesh:
                 content.append((self.uvs, "2f", "a_uv"))
             if "a_color" in program and self.colors is not None:
                 content.append((self.colors, "3f", "a_color"))
+            if "a_tangent" in program and self.tangents is not None:
+                content.append((self.tangents, "4f", "a_tangent"))
             vao = self.ctx.vertex_array(program, content, index_buffer=self.indices, index_element_size=4)
             self._vaos[id(program)] = vao
         return vao
@@ -62,22 +69,21 @@ class GpuMesh:
 
     @property
     def bytes(self) -> int:
-        return sum(
-            b.size
-            for b in (self.positions, self.normals, self.indices, self.uvs, self.colors, self.hull)
-            if b is not None
-        )
+        return sum(b.size for b in self._buffers() if b is not None)
+
+    def _buffers(self) -> tuple:
+        return (self.positions, self.normals, self.indices, self.uvs, self.colors, self.tangents, self.hull)
 
     def release(self) -> None:
         for vao in self._vaos.values():
             vao.release()
-        for buf in (self.positions, self.normals, self.indices, self.uvs, self.colors, self.hull):
+        for buf in self._buffers():
             if buf is not None:
                 buf.release()
 
 
 # The shaders' layout(location) match these buffers.
-assert (POSITION_LOC, NORMAL_LOC, UV_LOC, COLOR_LOC) == (0, 1, 2, 3)
+assert (POSITION_LOC, NORMAL_LOC, UV_LOC, COLOR_LOC, TANGENT_LOC) == (0, 1, 2, 3, 4)
 
 
 class MeshBuffers:

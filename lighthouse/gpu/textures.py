@@ -29,15 +29,20 @@ class TextureCache:
         self._textures.move_to_end(key)
         return self._textures[key][1]
 
-    def albedo(self, image: np.ndarray, wrap: str, srgb: bool = True):
+    def albedo(self, image: np.ndarray, wrap: str, srgb: bool = True, wide: bool = False):
         """An sRGB8_ALPHA8 texture (so sampling returns linear values), mipmapped, trilinear; with
-        ``srgb`` false an RGBA8 one, for data stored linear (an occlusion map)."""
-        key = ("albedo" if srgb else "data", id(image), wrap)
+        ``srgb`` false an RGBA8 one, for data stored linear (an occlusion map); with ``wide`` an
+        RGBA16 one of the same 8-bit values (k 257 / 65535 is k / 255 exactly), which llvmpipe
+        filters in float where it filters 8-bit texels to an 8-bit result (a normal map's)."""
+        key = ("albedo", id(image), wrap, "srgb" if srgb else "wide" if wide else "data")
         if key not in self._textures:
             h, w = image.shape[:2]
             rows = np.ascontiguousarray(image[::-1])  # GL's first row is the bottom (v = 0)
-            kind = {"internal_format": GL_SRGB8_ALPHA8} if srgb else {}
-            tex = self.ctx.texture((w, h), 4, rows.tobytes(), **kind)
+            if wide:
+                tex = self.ctx.texture((w, h), 4, (rows.astype(np.uint16) * 257).tobytes(), dtype="nu2")
+            else:
+                kind = {"internal_format": GL_SRGB8_ALPHA8} if srgb else {}
+                tex = self.ctx.texture((w, h), 4, rows.tobytes(), **kind)
             tex.build_mipmaps()
             tex.filter = (self.ctx.LINEAR_MIPMAP_LINEAR, self.ctx.LINEAR)
             tex.repeat_x = tex.repeat_y = wrap == "repeat"
@@ -50,7 +55,7 @@ class TextureCache:
     @staticmethod
     def _bytes(tex) -> int:
         w, h = tex.size
-        per = 4 if tex.dtype == "f4" else 1
+        per = {"f4": 4, "nu2": 2}.get(tex.dtype, 1)
         return w * h * tex.components * per * 4 // 3  # with its mipmaps (at most a third more)
 
     def evict(self, budget: int, images, ramps) -> int:

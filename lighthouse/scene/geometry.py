@@ -24,14 +24,17 @@ class MeshData:
     uvs: np.ndarray | None = None  # (n, 2) float32
     closed: bool = True
     colors: np.ndarray | None = None  # (n, 3) float32 linear RGB: a mesh file's vertex colours
+    # (n, 4) float32: a normal map's tangent frame (glTF's TANGENT: xyz along +u, w the handedness,
+    # the bitangent w cross(normal, tangent) along +v), the file's or vertex_tangents'
+    tangents: np.ndarray | None = None
 
     @property
     def nbytes(self) -> int:
-        arrays = (self.positions, self.normals, self.faces, self.uvs, self.colors)
+        arrays = (self.positions, self.normals, self.faces, self.uvs, self.colors, self.tangents)
         return sum(a.nbytes for a in arrays if a is not None)
 
     @staticmethod
-    def build(positions, normals, faces, uvs=None, closed=True, colors=None) -> MeshData:
+    def build(positions, normals, faces, uvs=None, closed=True, colors=None, tangents=None) -> MeshData:
         return MeshData(
             _frozen(positions, np.float32),
             _frozen(normals, np.float32),
@@ -39,6 +42,7 @@ class MeshData:
             None if uvs is None else _frozen(uvs, np.float32),
             closed,
             None if colors is None else _frozen(colors, np.float32),
+            None if tangents is None else _frozen(tangents, np.float32),
         )
 
     @property
@@ -66,9 +70,9 @@ def unweld(mesh: MeshData) -> MeshData:
     n = np.repeat(face_normals(mesh.positions, f), 3, axis=0)
     uvs = None if mesh.uvs is None else mesh.uvs[f].reshape(-1, 2)
     colors = None if mesh.colors is None else mesh.colors[f].reshape(-1, 3)
-    return MeshData.build(
-        mesh.positions[f].reshape(-1, 3), n, np.arange(f.size).reshape(-1, 3), uvs, mesh.closed, colors
-    )
+    tangents = None if mesh.tangents is None else mesh.tangents[f].reshape(-1, 4)
+    corners = np.arange(f.size).reshape(-1, 3)
+    return MeshData.build(mesh.positions[f].reshape(-1, 3), n, corners, uvs, mesh.closed, colors, tangents)
 
 
 def normalize_rows(v: np.ndarray) -> np.ndarray:
@@ -153,6 +157,7 @@ def creased_normals(mesh: MeshData, angle: float, keep_valid: bool = False) -> M
         None if mesh.uvs is None else mesh.uvs[src],
         mesh.closed,
         None if mesh.colors is None else mesh.colors[src],
+        None if mesh.tangents is None else mesh.tangents[src],
     )
 
 
@@ -201,4 +206,5 @@ def in_locality_order(mesh: MeshData) -> MeshData:
         pick(mesh.uvs),
         mesh.closed,
         pick(mesh.colors),
+        pick(mesh.tangents),
     )

@@ -48,6 +48,7 @@ class Primitive:
     faces: np.ndarray  # (m, 3) int64
     uvs: np.ndarray | None  # (n, 2), v up (lighthouse's), from the set the base colour texture reads
     colors: np.ndarray | None  # (n, 3) linear
+    tangents: np.ndarray | None  # (n, 4): TANGENT, a normal map's frame (w the handedness)
     material: int | None  # index into materials
 
 
@@ -242,7 +243,8 @@ def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
 
 
 def _arrays(f: GltfFile, prim: dict, at: str) -> tuple | None:
-    """(positions, normals, faces, uvs, colors) of a primitive, or None where it draws no triangle."""
+    """(positions, normals, faces, uvs, colors, tangents) of a primitive, or None where it draws no
+    triangle. TANGENT is read only beside NORMAL: without normals, 3.7.2.1 says to ignore it."""
     attrs = prim["attributes"]
     positions = f.accessor(attrs["POSITION"])
     faces = _faces(f, prim, len(positions), at)
@@ -259,7 +261,8 @@ def _arrays(f: GltfFile, prim: dict, at: str) -> tuple | None:
         uvs = np.column_stack([uvs[:, 0], 1.0 - uvs[:, 1]])  # glTF's v runs down
     colors = f.accessor(attrs["COLOR_0"], normalized=True)[:, :3] if "COLOR_0" in attrs else None
     normals = f.accessor(attrs["NORMAL"]) if "NORMAL" in attrs else None
-    return positions, normals, faces, uvs, colors
+    tangents = f.accessor(attrs["TANGENT"]) if "TANGENT" in attrs and normals is not None else None
+    return positions, normals, faces, uvs, colors, tangents
 
 
 @dataclass(frozen=True)
@@ -277,6 +280,7 @@ class Material:
     double_sided: bool = False  # 3.9.5: a single-sided material's back faces are culled
     maps: tuple[tuple[str, int, str], ...] = ()  # (material_maps kind, images index, wrap)
     occlusion_strength: float = 1.0
+    normal_scale: float = 1.0  # normalTexture.scale: the map's x and y times it
 
 
 # 3.9.6: a primitive without a material has the default one, single-sided like any by default
@@ -291,8 +295,6 @@ def material(doc: dict, i: int | None) -> Material:
     unused = []
     if "metallicFactor" in pbr or "roughnessFactor" in pbr:
         unused.append("metallic-roughness")
-    if "normalTexture" in m:
-        unused.append("normal map")
     if m.get("alphaMode", "OPAQUE") == "BLEND":
         unused.append("transparency (alphaMode BLEND: drawn opaque)")
     tex = pbr.get("baseColorTexture")
@@ -311,6 +313,7 @@ def material(doc: dict, i: int | None) -> Material:
         else:
             unused.append(f"{kind.name} map ({'no image' if same else 'its own texture coordinates'})")
     strength = float((m.get("occlusionTexture") or {}).get("strength", 1.0))
+    scale = float((m.get("normalTexture") or {}).get("scale", 1.0))
     factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
     color = tuple(float(c) for c in factor[:3])
     metal, rough = float(pbr.get("metallicFactor", 1.0)), float(pbr.get("roughnessFactor", 1.0))
@@ -322,6 +325,7 @@ def material(doc: dict, i: int | None) -> Material:
     return Material(
         m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha,
         double_sided=bool(m.get("doubleSided", False)), maps=tuple(maps), occlusion_strength=strength,
+        normal_scale=scale,
     )  # fmt: skip
 
 

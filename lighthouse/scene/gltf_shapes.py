@@ -34,6 +34,7 @@ __all__ = ["check_shapes", "parse_json"]  # mesh_checks reads both from here
 ATTRIBUTES = {
     "POSITION": (("VEC3",), (5126,)),
     "NORMAL": (("VEC3",), (5126,)),
+    "TANGENT": (("VEC4",), (5126,)),
     "TEXCOORD": (("VEC2",), (5126, 5121, 5123)),
     "COLOR": (("VEC3", "VEC4"), (5126, 5121, 5123)),
 }

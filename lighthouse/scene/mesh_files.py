@@ -42,6 +42,7 @@ class FileMaterial:
     double_sided: bool | None = None  # glTF's doubleSided (false: back faces culled)
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # (material_maps kind, RGBA image, wrap)
     occlusion_strength: float = 1.0
+    normal_scale: float = 1.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -162,12 +163,12 @@ def _part(name: str, geom, facts: FileFacts) -> FilePart | None:
     return FilePart(name, mesh, has_normals, np.eye(4), material)
 
 
-def _mesh(positions, normals, faces, uvs, colors) -> MeshData:
+def _mesh(positions, normals, faces, uvs, colors, tangents=None) -> MeshData:
     if normals is None:
         normals = np.zeros_like(positions)
         np.add.at(normals, faces, face_normals(positions, faces)[:, None, :])
         normals = normalize_rows(normals)  # a stand-in: normals: auto creases them (meshes.py)
-    return MeshData.build(positions, normals, faces, uvs, is_closed(positions, faces), colors)
+    return MeshData.build(positions, normals, faces, uvs, is_closed(positions, faces), colors, tangents)
 
 
 def _gltf_parts(facts: FileFacts) -> list[FilePart]:
@@ -196,10 +197,10 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
             if images[k] is not None:
                 maps.append((kind, images[k], map_wrap))
         if p.key not in meshes:
-            meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors)
+            meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors, p.tangents)
         material = FileMaterial(
             m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
-            m.double_sided, tuple(maps), m.occlusion_strength,
+            m.double_sided, tuple(maps), m.occlusion_strength, m.normal_scale,
         )  # fmt: skip
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))

@@ -16,6 +16,7 @@ from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.geometry import MeshData, creased_normals, face_normals
 from lighthouse.scene.mesh_files import MeshFile, load_mesh_file
 from lighthouse.scene.primitives import PRIMITIVES
+from lighthouse.scene.tangents import vertex_tangents
 
 MESH_SUFFIXES = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 
@@ -67,6 +68,12 @@ def with_normals(mesh: MeshData, has_normals: bool, mode: str, crease: float) ->
     return creased_normals(mesh, crease)
 
 
+def _normal_mapped(part) -> bool:
+    """A part whose normal map can be drawn: it has texture coordinates to read it at."""
+    m = part.material
+    return m is not None and part.mesh.uvs is not None and any(k == "normal" for k, _, _ in m.maps)
+
+
 def _stamps(files) -> tuple:
     out = []
     for f in files:
@@ -114,10 +121,14 @@ class MeshCache:
             loaded = self._files[raw_key]
             done: dict[int, MeshData] = {}  # parts that share a mesh keep sharing it
             try:
+                mapped = {id(p.mesh) for p in loaded.parts if _normal_mapped(p)}
                 for p in loaded.parts:
                     if id(p.mesh) not in done:
                         own = crease if p.crease is None else p.crease  # a glTF's: flat, by its spec
-                        done[id(p.mesh)] = with_normals(p.mesh, p.has_normals, normals, own)
+                        mesh = with_normals(p.mesh, p.has_normals, normals, own)
+                        if id(p.mesh) in mapped and mesh.tangents is None:
+                            mesh = vertex_tangents(mesh)  # the frame its normal map is drawn in
+                        done[id(p.mesh)] = mesh
                 parts = tuple(replace(p, mesh=done[id(p.mesh)]) for p in loaded.parts)
             except NormalsError as exc:
                 raise NormalsError(f"mesh file {shown(path)} {exc}") from None

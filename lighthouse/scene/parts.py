@@ -18,6 +18,7 @@ import msgspec
 import numpy as np
 
 from lighthouse.errors import SceneError
+from lighthouse.scene import material_maps
 from lighthouse.scene.mesh_files import FilePart, MeshFile
 from lighthouse.scene.meshes import NormalsError
 from lighthouse.scene.model import Material
@@ -39,6 +40,7 @@ class PartMaterial:
     unused: tuple[str, ...]  # what the file's material has that the lighting models cannot use
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # its other maps (scene/material_maps.py)
     occlusion_strength: float = 1.0
+    normal_scale: float = 1.0
 
 
 def _written(src, path: tuple) -> bool:
@@ -84,17 +86,24 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
     if maps and part.mesh.uvs is None:
         unused += [f"{kind} map (no texcoords)" for kind, _, _ in maps]
         maps = ()
-    elif maps and obj.shading.space == "screen":  # the geometry buffer holds no room for them
-        unused += [f"{kind} map (not drawn in screen space)" for kind, _, _ in maps]
-        maps = ()
+    elif maps:
+        kinds = {k: material_maps.TABLE[k] for k, _, _ in maps}
+        if obj.shading.space == "screen":  # the geometry buffer holds a normal, no other map's value
+            unused += [f"{k} map (not drawn in screen space)" for k, kind in kinds.items() if not kind.screen]
+            maps = tuple(m for m in maps if kinds[m[0]].screen)
+        if obj.shading.precision != "fragment":  # one normal a vertex or a face: no bump to draw
+            said = f"drawn per fragment only, not at {obj.shading.precision} precision"
+            unused += [f"{k} map ({said})" for k, _, _ in maps if not kinds[k].per_vertex]
+            maps = tuple(m for m in maps if kinds[m[0]].per_vertex)
     used = [("color", sources["color"])]
     if values["albedo_map"] is not None or image is not None or sources["albedo_map"] == "scene":
         used.append(("texture", sources["albedo_map"]))
     kinds = {s for _, s in used}
     text = kinds.pop() if len(kinds) == 1 else ", ".join(f"{s} {name}" for name, s in used)
     strength = fm.occlusion_strength if fm is not None else 1.0
+    scale = fm.normal_scale if fm is not None else 1.0
     material = msgspec.structs.replace(obj.material, **values)
-    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength)
+    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength, scale)
 
 
 def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMaterial, np.ndarray | None]]:

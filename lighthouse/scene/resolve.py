@@ -58,9 +58,10 @@ class Node:
     ramp: np.ndarray | None = None  # (RAMP_SIZE, 3) baked cel ramp, for the ramp models
     albedo: np.ndarray | None = None  # (H, W, 4) uint8 sRGB albedo map, row 0 at the top
     # A mesh file's other maps (scene/material_maps.py): (kind, (H, W, 4) uint8 image, wrap), and
-    # the occlusion map's strength.
+    # the occlusion map's strength and the normal map's scale.
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()
     occlusion_strength: float = 1.0
+    normal_scale: float = 1.0
     outline: HullOutline | WireframeOutline | None = None
     auto: object | None = None  # the AutoChoice behind detail: auto
     part: str | None = None  # the mesh file's part this node draws (index stays the scene object's)
@@ -324,6 +325,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
                 albedo=image,
                 maps=pm.maps,
                 occlusion_strength=pm.occlusion_strength,
+                normal_scale=pm.normal_scale,
                 part=part.name,
                 material_from=pm.source,
                 unused=pm.unused,

@@ -20,6 +20,7 @@ from lighthouse.shaders.light_defines import light_defines
 # Attribute locations shared by every program and every vertex buffer layout (gpu/meshes.py).
 POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
 COLOR_LOC = 3  # a mesh file's vertex colours (USE_VERTEX_COLOR)
+TANGENT_LOC = 4  # a normal map's tangent frame (USE_NORMAL_MAP)
 # Texels a row of the light texture (lib/lights_pars.glsl; written by gpu/lights.py): the GL 3.3
 # minimum of GL_MAX_TEXTURE_SIZE, so any driver takes it.
 LIGHT_TEXTURE_WIDTH = 1024
@@ -97,8 +98,11 @@ class Features:
         d.update({k: None for k, on in flags.items() if on})
         if self.albedo_map or self.maps:  # the texture coordinates, for whichever map reads them
             d["USE_UV"] = None
-        if self.maps:
-            d.update({"USE_MATERIAL_MAPS": None, **{material_maps.TABLE[k].macro: None for k in self.maps}})
+        values = [k for k in self.maps if not material_maps.TABLE[k].normal]
+        if values:  # read into values before the light loop (lib/material_maps.glsl)
+            d.update({"USE_MATERIAL_MAPS": None, **{material_maps.TABLE[k].macro: None for k in values}})
+        if "normal" in self.maps:  # the surface's normal itself (lib/fragment_surface.glsl)
+            d.update({material_maps.TABLE["normal"].macro: None, "TANGENT_LOC": str(TANGENT_LOC)})
         if self.gbuffer_layout is not None:
             d[gbuffer_layouts.TABLE[self.gbuffer_layout].macro] = None
         if self.area_method is not None:
@@ -117,11 +121,13 @@ class Features:
             "USE_UV",
             "USE_VERTEX_COLOR",
             "USE_ALPHA_MASK",
+            "USE_NORMAL_MAP",
             "SKIP_RENORMALIZE",
             "POSITION_LOC",
             "NORMAL_LOC",
             "UV_LOC",
             "COLOR_LOC",
+            "TANGENT_LOC",
         }
 
     def geometry_defines(self) -> dict[str, str | None]:
@@ -165,7 +171,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         vertex_color=node.mesh.colors is not None,
         emissive=any(c > 0 for c in node.material.emissive),
         alpha_mask=node.material.alpha_mode == "mask",
-        maps=_maps(node),
+        maps=drawn_maps(node),
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,
@@ -180,7 +186,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
     )
 
 
-def _maps(node: Node) -> tuple[str, ...]:
+def drawn_maps(node: Node) -> tuple[str, ...]:
     """The file's other maps a part's program draws: an emissive map scales the emissive factor,
     so with a black factor it adds nothing and is not compiled."""
     glows = any(c > 0 for c in node.material.emissive)

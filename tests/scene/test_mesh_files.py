@@ -83,7 +83,8 @@ def test_each_part_has_its_files_material(tmp_path):
     # A texture without a factor: glTF's default factor 1; the sampler's clamp carried over.
     assert sticker.material.color == (1.0, 1.0, 1.0) and sticker.material.albedo_wrap == "clamp"
     assert sticker.albedo.shape == (4, 4, 4) and tuple(sticker.albedo[0, 0]) == (200, 40, 30, 255)
-    assert body.unused == ("metallic-roughness",) and sticker.unused == ("normal map",)
+    assert body.unused == ("metallic-roughness",) and sticker.unused == ()  # its normal map is drawn
+    assert [kind for kind, _, _ in sticker.maps] == ["normal"]
     assert not body.material.double_sided  # glTF's default: single-sided, culled as drawn
     assert sticker.material.emissive == (1.0, 0.0, 0.0)  # its emissiveFactor, drawn under every model
 

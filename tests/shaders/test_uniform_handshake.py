@@ -70,14 +70,21 @@ def car_for(tmp_path: Path, model: str, precision: str, overrides=()):
     return car(tmp_path, model, precision, [*overrides, *custom])
 
 
-def maps_for(tmp_path: Path, model: str, precision: str, space: str = "world", metal_rough: bool = False):
-    """A glTF quad with occlusion and emissive maps (USE_OCCLUSION_MAP, USE_EMISSIVE_MAP), or with a
-    metallic-roughness map (USE_METAL_ROUGH_MAP, the physical model's)."""
+def maps_for(
+    tmp_path: Path, model: str, precision: str, space: str = "world", metal_rough: bool = False, normal=False
+):
+    """A glTF quad with occlusion and emissive maps (USE_OCCLUSION_MAP, USE_EMISSIVE_MAP), with a
+    metallic-roughness map (USE_METAL_ROUGH_MAP, the physical model's), or a normal map alone
+    (USE_NORMAL_MAP)."""
     from tests.render.test_material_maps import write, write_metal_rough
+    from tests.render.test_normal_maps import write as write_normal_map
 
-    folder = tmp_path / f"maps-{model}-{precision}-{space}-{metal_rough}"
+    folder = tmp_path / f"maps-{model}-{precision}-{space}-{metal_rough}-{normal}"
     folder.mkdir(exist_ok=True)
-    write_metal_rough(folder) if metal_rough else write(folder)
+    if normal:
+        write_normal_map(folder)
+    else:
+        write_metal_rough(folder) if metal_rough else write(folder)
     glsl = f", glsl: {CUSTOM}" if model == "custom" else ""
     text = (
         f"lights: [{LIGHTS['point']}]\nshading: {{model: {model}, precision: {precision}, space: {space}{glsl}}}\n"
@@ -130,6 +137,8 @@ def forward_variants(tmp_path: Path):
             yield maps_for(tmp_path, model, precision)  # USE_OCCLUSION_MAP, USE_EMISSIVE_MAP
             if model == "physical":
                 yield maps_for(tmp_path, model, precision, metal_rough=True)  # USE_METAL_ROUGH_MAP
+        yield maps_for(tmp_path, model, "fragment", normal=True)  # USE_NORMAL_MAP
+        yield maps_for(tmp_path, model, "fragment", "object", normal=True)  # no normal matrix
     for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
         shading = f", cel_method: {method}" + (", cel_specular: 0.9" if band else "")
         yield scene(model, shading=shading)
@@ -174,6 +183,7 @@ def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
         "USE_OCCLUSION_MAP",
         "USE_EMISSIVE_MAP",
         "USE_METAL_ROUGH_MAP",
+        "USE_NORMAL_MAP",
     }
     defined = {name for k in seen for name, _ in k}
     assert flags <= defined, f"flags no variant set: {flags - defined}; keys: {keys[:1]}"
@@ -209,6 +219,7 @@ def screen_variants(tmp_path: Path):
         yield car_for(tmp_path, model, "fragment", ["shading.space=screen"])
         yield maps_for(tmp_path, model, "fragment", "screen")  # the maps' uniforms, supplied and not read
         yield maps_for(tmp_path, model, "fragment", "screen", metal_rough=True)
+        yield maps_for(tmp_path, model, "fragment", "screen", normal=True)  # the geometry pass's map
     for layout, lights in itertools.product(gbuffer_layouts.TABLE, MIXES):
         yield scene(space="screen", lights=lights, render=f", gbuffer: {layout}")
     for model, method in itertools.product([m for m in MODELS if m.startswith("cel")], ("ramp", "branches")):
