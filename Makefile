@@ -51,6 +51,7 @@ bench: setup
 	$(BIN)/python bench/memory.py
 	$(BIN)/python bench/dask_batch.py
 	$(BIN)/python bench/sequence.py
+	$(BIN)/python bench/blend_order.py
 	$(BIN)/lighthouse bench -o bench/results
 
 lint: setup

@@ -10,8 +10,8 @@ in vec3 v_color;
 #ifdef USE_TWO_SIDED
 in vec3 v_color_back;
 #endif
-#if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
-in vec2 v_uv;  // the cut-out reads the map per fragment, as every precision does
+#if (defined(USE_ALPHA_MASK) || defined(USE_ALPHA_BLEND)) && defined(USE_ALBEDO_MAP)
+in vec2 v_uv;  // the alpha reads the map per fragment, as every precision does
 #endif
 #else
 #include "lib/fragment_surface.glsl"
@@ -47,7 +47,15 @@ void main() {
 #endif
     vec3 color = shade(make_surface(v_position, fragment_normal(), fragment_albedo()));
 #endif
+#ifdef USE_ALPHA_BLEND
+#ifdef USE_ALBEDO_MAP
+    f_color = vec4(color, surface_alpha(v_uv));
+#else
+    f_color = vec4(color, surface_alpha(vec2(0.0)));
+#endif
+#else
     f_color = vec4(color, 1.0);
+#endif
 #ifdef USE_GBUFFER
     vec3 eye_normal = safe_normalize(v_gbuffer.xyz);
     f_gbuffer = gbuffer_encode(gl_FrontFacing ? eye_normal : -eye_normal, v_gbuffer.w);

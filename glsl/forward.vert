@@ -26,7 +26,7 @@ out vec3 v_color;
 #ifdef USE_TWO_SIDED
 out vec3 v_color_back;
 #endif
-#if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
+#if (defined(USE_ALPHA_MASK) || defined(USE_ALPHA_BLEND)) && defined(USE_ALBEDO_MAP)
 out vec2 v_uv;
 #endif
 #else
@@ -69,7 +69,7 @@ void main() {
 #ifdef USE_MATERIAL_MAPS
     read_material_maps(a_uv, true);
 #endif
-#if defined(USE_ALPHA_MASK) && defined(USE_ALBEDO_MAP)
+#if (defined(USE_ALPHA_MASK) || defined(USE_ALPHA_BLEND)) && defined(USE_ALBEDO_MAP)
     v_uv = a_uv;
 #endif
     v_color = shade(s);

@@ -115,6 +115,9 @@ class RefObject:
     metal_rough: tuple[np.ndarray, str] | None = None  # (H, W, 4) linear: B metalness, G roughness
     # A mesh file's normal map ((H, W, 3) linear, its wrap and scale), in its mesh's tangent frame.
     normal_map: tuple[np.ndarray, str, float] | None = None
+    # Transparent (alpha_mode: blend): alpha (times the albedo map's) composites it over what is
+    # behind it along each ray; its culled back faces are the GPU's (culled above).
+    blend: bool = False
 
 
 @dataclass(frozen=True)
@@ -586,7 +589,9 @@ def render_reference(
     size: tuple[int, int],
     background: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
 ) -> RefImage:
-    """Ray-cast the scene at size (width, height): shaded rgba plus hit masks, positions, normals."""
+    """Ray-cast the scene at size (width, height): shaded rgba plus hit masks, positions, normals.
+    A transparent object's surfaces (``blend``) are composited per ray over the nearest opaque one,
+    in their own order along it (exact/see_through.py); the masks and normals are the opaque ones'."""
     w, h = size
     eye, _, _, f = _basis(camera)
     ortho = camera.projection == "orthographic"
@@ -596,6 +601,8 @@ def render_reference(
     best_k = np.full(w * h, -1, dtype=np.int32)
     inverses = [np.linalg.inv(np.asarray(obj.matrix, dtype=np.float64)) for obj in objects]
     for k, (obj, inv) in enumerate(zip(objects, inverses, strict=True)):
+        if obj.blend:
+            continue  # composited over the opaque surfaces, below
         o, d = ro @ inv[:3, :3].T + inv[:3, 3], rd @ inv[:3, :3].T
         for t in _drawn_roots(obj, o, d, eye=True):
             depth = depth0 + t * depth_rate
@@ -607,68 +614,19 @@ def render_reference(
     P = np.full((w * h, 3), np.nan)
     N = np.full((w * h, 3), np.nan)
     rgb = np.zeros((w * h, 3))
-    for k, (obj, inv) in enumerate(zip(objects, inverses, strict=True)):
+    scene = _Scene(objects, inverses, lights, eye, f, ortho)
+    for k in range(len(objects)):
         sel = best_k == k
-        if not sel.any():
-            continue
-        t, o, d = best_t[sel, None], ro[sel], rd[sel]
-        p = o + t * d
-        material = obj.material
-        o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
-        if obj.shape == "mesh" and (obj.alpha_cutoff is not None or obj.culled):
-            # The drawn hit may lie behind cut-out or culled triangles: ask the mesh from just before it.
-            o_obj = o_obj + (t * (1 - 1e-6)) * d_obj
-        if obj.shape == "sphere":
-            n_obj = o_obj + t * d_obj
-        elif obj.shape == "mesh":
-            n_obj, back, colors = surface(obj.mesh, o_obj, d_obj)
-            if colors is not None:  # a colour per point: shade broadcasts it like the uniform one
-                material = replace(material, color=np.asarray(material.color) * colors)
-        else:
-            n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
-        maps = (obj.albedo, obj.occlusion, obj.emissive_map, obj.metal_rough, obj.normal_map)
-        if any(m is not None for m in maps):  # the texture coordinates, found once for every map
-            if obj.shape == "mesh":
-                uv = uv_at(obj.mesh, o_obj, d_obj)
-            else:
-                uv = primitive_uv(obj.uv_shape, o_obj + t * d_obj)
-        if obj.albedo is not None:  # the map's texel at this point multiplies the colour
-            texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
-            material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
-        if obj.occlusion is not None:  # glTF 3.9.4: the ambient term times 1 + strength (R - 1)
-            texels, wrap, strength = obj.occlusion
-            r = sample_texture(texels, uv, wrap)[:, :1]
-            material = replace(material, ka=material.ka * (1.0 + strength * (r - 1.0)))
-        if obj.emissive_map is not None:  # the emissive factor times the map's (linear) colour
-            texels, wrap = obj.emissive_map
-            texel = sample_texture(texels, uv, wrap)
-            material = replace(material, emissive=np.asarray(material.emissive, dtype=np.float64) * texel)
-        if obj.metal_rough is not None:  # the physical model's factors times the map's B and G
-            texels, wrap = obj.metal_rough
-            texel = sample_texture(texels, uv, wrap)
-            metallic, roughness = material.metallic * texel[:, 2:3], material.roughness * texel[:, 1:2]
-            material = replace(material, metallic=metallic, roughness=roughness)
-        if obj.normal_map is not None:  # the object-space normal the map gives, moved as any normal
-            n_obj = mapped_normal(n_obj, tangent_at(obj.mesh, o_obj, d_obj), uv, obj.normal_map)
-        n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
-        if obj.shape == "plane" and obj.two_sided:
-            n = np.where(_dot(n, d) > 0.0, -n, n)
-        if obj.shape == "mesh" and obj.two_sided:  # GL's gl_FrontFacing: the winding, not the normal
-            n = np.where(back[:, None], -n, n)
-        v = np.broadcast_to(-f, p.shape) if ortho else _normalize(eye - p)
-        plain = [li for li in lights if not li.shadow]
-        rgb[sel] = shade(obj.model, p, n, v, material, plain, obj.blinn_exponent, obj.npr, obj.area)
-        # A shadowed light's term alone (no ambient, no emission: added once, above) times its
-        # visibility, 0 or 1, per point.
-        alone = replace(material, ka=0.0, emissive=(0.0, 0.0, 0.0))
-        for light in (li for li in lights if li.shadow):
-            seen = sees(objects, inverses, p, n, light)
-            term = shade(obj.model, p, n, v, alone, [light], obj.blinn_exponent, obj.npr, obj.area)
-            rgb[sel] += np.where(seen[:, None], term, 0.0)
-        P[sel], N[sel] = p, n
+        if sel.any():
+            rgb[sel], P[sel], N[sel] = shade_hits(scene, k, ro[sel], rd[sel], best_t[sel])
     rgba = np.empty((w * h, 4))
     rgba[:] = np.asarray(background, dtype=np.float64)
     rgba[hit, :3], rgba[hit, 3] = rgb[hit], 1.0
+    if any(obj.blend for obj in objects):
+        from lighthouse.exact.see_through import composite
+
+        visible_depth = (camera.near, camera.far, depth0, depth_rate)
+        rgba = composite(scene, rgba, ro, rd, best_t, visible_depth)
     return RefImage(
         rgba=rgba.reshape(h, w, 4).astype(np.float32),
         mask=hit.reshape(h, w),
@@ -676,3 +634,78 @@ def render_reference(
         position=P.reshape(h, w, 3),
         normal=N.reshape(h, w, 3),
     )
+
+
+@dataclass(frozen=True, eq=False)
+class _Scene:
+    """What shading a hit reads besides the hit: every object (for shadow rays), the lights, the eye."""
+
+    objects: Sequence[RefObject]
+    inverses: list[np.ndarray]
+    lights: Sequence[RefLight]
+    eye: np.ndarray
+    forward: np.ndarray
+    ortho: bool
+
+
+def shade_hits(scene: _Scene, k: int, o: np.ndarray, d: np.ndarray, t: np.ndarray):
+    """(rgb, position, normal) of object ``k``'s surface at world rays (o, d) hit at ``t`` (each
+    finite): its normal, texture maps, lights and shadows."""
+    obj, inv = scene.objects[k], scene.inverses[k]
+    t = t[:, None]
+    p = o + t * d
+    material = obj.material
+    o_obj, d_obj = o @ inv[:3, :3].T + inv[:3, 3], d @ inv[:3, :3].T
+    if obj.shape == "mesh" and (obj.alpha_cutoff is not None or obj.culled or obj.blend):
+        # The hit may lie behind cut-out, culled or other transparent layers: ask the mesh from
+        # just before it.
+        o_obj = o_obj + (t * (1 - 1e-6)) * d_obj
+    if obj.shape == "sphere":
+        n_obj = o_obj + t * d_obj
+    elif obj.shape == "mesh":
+        n_obj, back, colors = surface(obj.mesh, o_obj, d_obj)
+        if colors is not None:  # a colour per point: shade broadcasts it like the uniform one
+            material = replace(material, color=np.asarray(material.color) * colors)
+    else:
+        n_obj = np.broadcast_to([0.0, 1.0, 0.0], p.shape)
+    maps = (obj.albedo, obj.occlusion, obj.emissive_map, obj.metal_rough, obj.normal_map)
+    if any(m is not None for m in maps):  # the texture coordinates, found once for every map
+        if obj.shape == "mesh":
+            uv = uv_at(obj.mesh, o_obj, d_obj)
+        else:
+            uv = primitive_uv(obj.uv_shape, o_obj + t * d_obj)
+    if obj.albedo is not None:  # the map's texel at this point multiplies the colour
+        texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
+        material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
+    if obj.occlusion is not None:  # glTF 3.9.4: the ambient term times 1 + strength (R - 1)
+        texels, wrap, strength = obj.occlusion
+        r = sample_texture(texels, uv, wrap)[:, :1]
+        material = replace(material, ka=material.ka * (1.0 + strength * (r - 1.0)))
+    if obj.emissive_map is not None:  # the emissive factor times the map's (linear) colour
+        texels, wrap = obj.emissive_map
+        texel = sample_texture(texels, uv, wrap)
+        material = replace(material, emissive=np.asarray(material.emissive, dtype=np.float64) * texel)
+    if obj.metal_rough is not None:  # the physical model's factors times the map's B and G
+        texels, wrap = obj.metal_rough
+        texel = sample_texture(texels, uv, wrap)
+        metallic, roughness = material.metallic * texel[:, 2:3], material.roughness * texel[:, 1:2]
+        material = replace(material, metallic=metallic, roughness=roughness)
+    if obj.normal_map is not None:  # the object-space normal the map gives, moved as any normal
+        n_obj = mapped_normal(n_obj, tangent_at(obj.mesh, o_obj, d_obj), uv, obj.normal_map)
+    n = _normalize(n_obj @ inv[:3, :3])  # row-vector form of inv(M3).T @ n
+    if obj.shape == "plane" and obj.two_sided:
+        n = np.where(_dot(n, d) > 0.0, -n, n)
+    if obj.shape == "mesh" and obj.two_sided:  # GL's gl_FrontFacing: the winding, not the normal
+        n = np.where(back[:, None], -n, n)
+    v = np.broadcast_to(-scene.forward, p.shape) if scene.ortho else _normalize(scene.eye - p)
+    lights = scene.lights
+    plain = [li for li in lights if not li.shadow]
+    rgb = shade(obj.model, p, n, v, material, plain, obj.blinn_exponent, obj.npr, obj.area)
+    # A shadowed light's term alone (no ambient, no emission: added once, above) times its
+    # visibility, 0 or 1, per point.
+    alone = replace(material, ka=0.0, emissive=(0.0, 0.0, 0.0))
+    for light in (li for li in lights if li.shadow):
+        seen = sees(scene.objects, scene.inverses, p, n, light)
+        term = shade(obj.model, p, n, v, alone, [light], obj.blinn_exponent, obj.npr, obj.area)
+        rgb = rgb + np.where(seen[:, None], term, 0.0)
+    return rgb, p, n

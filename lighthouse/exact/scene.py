@@ -98,11 +98,22 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 node.material.alpha_cutoff if node.material.alpha_mode == "mask" else None,
                 node.material.alpha,
                 None if node.albedo is None else alpha_texels(node.albedo),
-                not node.material.double_sided and not node.mesh.closed,
+                _culled(node),
                 *_maps(node),
+                blend=node.material.alpha_mode == "blend",
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]
+
+
+def _culled(node) -> bool:
+    """Whether the eye's rays pass through the node's back faces, as the GPU culls them. An opaque
+    closed mesh's never show (culled or not, the same); a transparent one's would, through its
+    front, where the GPU culls them as it culls every closed mesh's (frame/forward.py)."""
+    single_sided = not node.material.double_sided
+    if node.material.alpha_mode == "blend":
+        return node.mesh.closed or single_sided
+    return single_sided and not node.mesh.closed
 
 
 def _maps(node) -> tuple:

@@ -109,6 +109,8 @@ def explain(scene: ResolvedScene) -> list[str]:
             text += f"; maps: {', '.join(maps)}"
         if not node.material.double_sided and not node.mesh.closed:
             text += "; single-sided: back faces culled"
+        if node.material.alpha_mode == "blend":
+            text += f"; transparent (alpha {node.material.alpha:g}): drawn after the opaque, farthest first"
         lines.append(text)
     lines += _unused_file_features(scene)
     programs = scene_programs(scene)

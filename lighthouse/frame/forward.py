@@ -35,6 +35,7 @@ class Draw:
     front: str  # "ccw", or "cw" for a mirrored object (maths.mirrors): which winding faces forward
     textures: tuple[tuple[object, int], ...] = ()  # (texture, unit)
     owned: tuple[object, ...] = ()  # GPU objects of this plan alone (light textures): released with it
+    blend: bool = False  # transparent (alpha_mode: blend): composited over what is drawn before it
 
 
 def _floats(value) -> bytes:
@@ -113,6 +114,13 @@ def surface_values(node) -> dict[str, bytes]:
     }
 
 
+def view_depth(node, view: np.ndarray) -> float:
+    """How far in front of the eye the centre of ``node``'s bounding box lies (its eye-space -z)."""
+    lo, hi = node.mesh.bounds
+    centre = node.matrix @ np.append((lo + hi) / 2.0, 1.0)
+    return float(-(view @ centre)[2])
+
+
 def map_textures(cache, node, features) -> list[tuple[object, int]]:
     """(texture, unit) of each of a mesh file's other maps the program draws (material_maps.py)."""
     out = []
@@ -178,7 +186,7 @@ class ForwardPass:
     def _build(self, scene: ResolvedScene) -> list[Draw]:
         w, h = scene.render.size
         view, proj = scene.view.view_matrix(), scene.view.projection_matrix(w / h)
-        draws = []
+        draws, depths = [], []
         light_textures: dict[bytes, object] = {}  # one per lighting space (world, eye: one for all)
         for node, features, program in self.programs_for(scene):
             values = _uniform_values(scene, node, view, proj)
@@ -203,7 +211,14 @@ class ForwardPass:
             # A closed mesh's back faces never show; a single-sided material's are not drawn.
             cull = (node.mesh.closed and not features.two_sided) or not node.material.double_sided
             front = "cw" if maths.mirrors(node.matrix) else "ccw"
-            draws.append(Draw(gpu.vao(program), uniforms, cull, front, tuple(textures)))
+            blend = features.alpha_blend
+            draws.append(Draw(gpu.vao(program), uniforms, cull, front, tuple(textures), blend=blend))
+            depths.append(view_depth(node, view) if blend else 0.0)
+        # The opaque objects first, in scene order; then the transparent ones, farthest first (by
+        # the eye depth of each one's bounding box centre): "over" composites each on what is
+        # behind it only where objects do not interpenetrate (bench/blend_order.py measures it).
+        order = sorted(range(len(draws)), key=lambda k: (draws[k].blend, -depths[k], k))
+        draws = [draws[k] for k in order]
         if draws and light_textures:
             draws[0] = replace(draws[0], owned=tuple(light_textures.values()))
         return draws
@@ -228,18 +243,33 @@ class ForwardPass:
         plan = self.plan(scene)
         if SHADOW_ATLAS in outputs:  # the shadow pass ran: a shadowed light's lookups read its maps
             outputs[SHADOW_ATLAS].use(SHADOW_UNIT)
-        draw_objects(self.ctx, plan)
+        draw_objects(self.ctx, [d for d in plan if not d.blend])
+        see_through = [d for d in plan if d.blend]
+        if see_through:
+            # The colour alone: a transparent surface is not the one a post-process outline traces
+            # (the geometry buffer keeps what is behind it); depth tested, not written, so that
+            # each shows what is drawn after it too.
+            fbo = target.color_only
+            fbo.use()
+            fbo.depth_mask = False
+            ctx = self.ctx
+            ctx.blend_func = (ctx.SRC_ALPHA, ctx.ONE_MINUS_SRC_ALPHA, ctx.ONE, ctx.ONE_MINUS_SRC_ALPHA)
+            try:
+                draw_objects(ctx, see_through, ctx.BLEND)
+            finally:
+                fbo.depth_mask = True
+                ctx.disable(ctx.BLEND)
 
 
-def draw_objects(ctx, draws: list[Draw]) -> None:
+def draw_objects(ctx, draws: list[Draw], flags: int = 0) -> None:
     """Each object's draw with its uniforms and textures, depth-tested (the forward pass's and
-    screen space's geometry pass)."""
+    screen space's geometry pass), with ``flags`` enabled too (the transparent ones' BLEND)."""
     for draw in draws:
         for uniform, data in draw.uniforms:
             uniform.write(data)
         for texture, unit in draw.textures:
             texture.use(unit)
-        ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0))
+        ctx.enable_only(ctx.DEPTH_TEST | (ctx.CULL_FACE if draw.cull else 0) | flags)
         ctx.front_face = draw.front
         draw.vao.render()
     ctx.front_face = "ccw"

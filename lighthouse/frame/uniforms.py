@@ -53,7 +53,7 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_ramp_edges": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_ramp_values": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_albedo_map": "the albedo map's sampler: only with material.albedo_map (USE_ALBEDO_MAP)",
-    "u_alpha": "a cut-out's alpha: only with material.alpha_mode: mask (USE_ALPHA_MASK)",
+    "u_alpha": "a surface's alpha: only with alpha_mode mask or blend (USE_ALPHA_MASK, USE_ALPHA_BLEND)",
     "u_alpha_cutoff": "a cut-out's threshold: only with material.alpha_mode: mask (USE_ALPHA_MASK)",
     "u_occlusion_map": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",
     "u_occlusion_strength": "a mesh file's occlusion map: only where a part has one (USE_OCCLUSION_MAP)",

@@ -276,7 +276,7 @@ class Material:
     metallic: float = 1.0  # the spec's defaults (3.9.2)
     roughness: float = 1.0
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
-    alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode (BLEND: opaque), cutoff
+    alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode, cutoff
     double_sided: bool = False  # 3.9.5: a single-sided material's back faces are culled
     maps: tuple[tuple[str, int, str], ...] = ()  # (material_maps kind, images index, wrap)
     occlusion_strength: float = 1.0
@@ -295,8 +295,6 @@ def material(doc: dict, i: int | None) -> Material:
     unused = []
     if "metallicFactor" in pbr or "roughnessFactor" in pbr:
         unused.append("metallic-roughness")
-    if m.get("alphaMode", "OPAQUE") == "BLEND":
-        unused.append("transparency (alphaMode BLEND: drawn opaque)")
     tex = pbr.get("baseColorTexture")
     texture = None if tex is None else _texture(doc, tex, unused)
     maps = []
@@ -320,7 +318,7 @@ def material(doc: dict, i: int | None) -> Material:
     ext = (m.get("extensions") or {}).get("KHR_materials_emissive_strength") or {}
     emissive_strength = float(ext.get("emissiveStrength", 1.0))
     emissive = tuple(float(c) * emissive_strength for c in m.get("emissiveFactor", [0.0, 0.0, 0.0]))
-    mode = "mask" if m.get("alphaMode") == "MASK" else "opaque"
+    mode = str(m.get("alphaMode", "OPAQUE")).lower()  # gltf_shapes allowed OPAQUE, MASK and BLEND
     alpha = (float(factor[3]) if len(factor) > 3 else 1.0, mode, float(m.get("alphaCutoff", 0.5)))
     return Material(
         m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha,

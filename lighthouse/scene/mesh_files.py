@@ -37,7 +37,7 @@ class FileMaterial:
     roughness: float | None = None
     emissive: tuple[float, float, float] | None = None  # glTF's emissiveFactor x emissive strength
     alpha: float | None = None  # baseColorFactor[3]
-    alpha_mode: str | None = None  # "mask" for alphaMode MASK, "opaque" for OPAQUE (BLEND: not drawn yet)
+    alpha_mode: str | None = None  # glTF's alphaMode in lower case: "opaque", "mask" or "blend"
     alpha_cutoff: float | None = None
     double_sided: bool | None = None  # glTF's doubleSided (false: back faces culled)
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # (material_maps kind, RGBA image, wrap)

@@ -72,9 +72,10 @@ class Material(_Struct):
     ) = 0.5
     alpha: doc(Unit, "the base colour's alpha (a glTF's baseColorFactor[3]), times the albedo map's") = 1.0
     alpha_mode: doc(
-        Literal["opaque", "mask"],
-        "opaque, or mask: a cut-out where alpha (times the map's) is under alpha_cutoff, in every pass "
-        "(shadows too; glTF's alphaMode MASK)",
+        Literal["opaque", "mask", "blend"],
+        "opaque; mask: a cut-out where alpha (times the map's) is under alpha_cutoff, in every pass "
+        "(shadows too; glTF's alphaMode MASK); blend: see-through by alpha, drawn after the opaque "
+        "objects, back to front by object (glTF's BLEND; its shadow is cast whole)",
     ) = "opaque"
     alpha_cutoff: doc(Unit, "alpha_mode: mask's threshold (glTF's alphaCutoff)") = 0.5
     double_sided: doc(

@@ -353,6 +353,19 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
     ]
 
 
+def _see_through(node: Node) -> Node:
+    """A transparent node (alpha_mode: blend) asked to be lit in screen space is lit in eye space,
+    by the forward pass after the screen-space passes: the geometry buffer holds one surface a
+    pixel, and a transparent one shows another through it. The two spaces give the same image."""
+    if node.material.alpha_mode != "blend" or node.shading.space != "screen":
+        return node
+    from dataclasses import replace
+
+    import msgspec
+
+    return replace(node, shading=msgspec.structs.replace(node.shading, space="eye"))
+
+
 def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Node:
     from dataclasses import replace
 
@@ -380,7 +393,7 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     for i, obj in enumerate(scene.objects):
         if obj.mesh is None:
             continue
-        parts = _node(file, i, matrices[i], res)
+        parts = [_see_through(n) for n in _node(file, i, matrices[i], res)]
         if obj.shading.space == "object" and not all(maths.is_uniform_scale(n.matrix) for n in parts):
             warnings.append(
                 f"{src.where(('objects', i))}: {obj.name or f'objects[{i}]'}: object-space lighting under "

@@ -44,6 +44,7 @@ class Features:
     vertex_color: bool = False  # the mesh has per-vertex colours multiplying the albedo
     emissive: bool = False  # material.emissive is not black: added after lighting
     alpha_mask: bool = False  # material.alpha_mode: mask, a cut-out below alpha_cutoff
+    alpha_blend: bool = False  # material.alpha_mode: blend, its alpha the fragment's (frame/forward.py)
     maps: tuple[str, ...] = ()  # the file's other maps (scene/material_maps.py) this part draws
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
@@ -90,6 +91,7 @@ class Features:
             "USE_VERTEX_COLOR": self.vertex_color,
             "USE_EMISSIVE": self.emissive,
             "USE_ALPHA_MASK": self.alpha_mask,
+            "USE_ALPHA_BLEND": self.alpha_blend,
             "USE_CEL_SPECULAR": self.cel_specular,
             "GOOCH_RESERIALIZE": self.gooch_reserialize,
             "USE_GBUFFER": self.gbuffer,
@@ -171,6 +173,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         vertex_color=node.mesh.colors is not None,
         emissive=any(c > 0 for c in node.material.emissive),
         alpha_mask=node.material.alpha_mode == "mask",
+        alpha_blend=node.material.alpha_mode == "blend",
         maps=drawn_maps(node),
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,

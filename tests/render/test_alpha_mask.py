@@ -118,8 +118,8 @@ def test_a_gltf_mask_and_blend_are_read(tmp_path):
     masked, blended = resolve(load_scene(tmp_path / "s.yaml")).nodes
     m = masked.material
     assert (m.alpha_mode, m.alpha_cutoff, m.alpha) == ("mask", 0.25, 0.5)
-    assert blended.material.alpha_mode == "opaque"
-    assert blended.unused == ("transparency (alphaMode BLEND: drawn opaque)",)
+    assert blended.material.alpha_mode == "blend"  # drawn see-through (tests/render/test_blend.py)
+    assert blended.unused == ()
     assert not any("transparency" in u for u in masked.unused)
 
 

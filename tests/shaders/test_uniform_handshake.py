@@ -132,6 +132,11 @@ def forward_variants(tmp_path: Path):
                 model, precision, extra=f"objects: [{{mesh: sphere, detail: 4, material: {{{cut}}}}}]\n"
             )
             yield scene(model, precision, extra="objects: [{mesh: plane, material: {alpha_mode: mask}}]\n")
+            see = "albedo_map: textures/checker.png, alpha_mode: blend"  # USE_ALPHA_BLEND, map and not
+            yield scene(
+                model, precision, extra=f"objects: [{{mesh: sphere, detail: 4, material: {{{see}}}}}]\n"
+            )
+            yield scene(model, precision, extra="objects: [{mesh: plane, material: {alpha_mode: blend}}]\n")
         for precision in ("face", "vertex", "fragment"):
             yield car_for(tmp_path, model, precision)  # USE_VERTEX_COLOR (a glTF part with colours)
             yield maps_for(tmp_path, model, precision)  # USE_OCCLUSION_MAP, USE_EMISSIVE_MAP
@@ -184,6 +189,7 @@ def test_every_forward_variant_shakes_hands(session, tmp_path, monkeypatch):
         "USE_EMISSIVE_MAP",
         "USE_METAL_ROUGH_MAP",
         "USE_NORMAL_MAP",
+        "USE_ALPHA_BLEND",
     }
     defined = {name for k in seen for name, _ in k}
     assert flags <= defined, f"flags no variant set: {flags - defined}; keys: {keys[:1]}"
