@@ -1081,3 +1081,134 @@
     a line above, in these words: tests/scene/test_mtl_partly_missing.py), where access.path raises nothing
     and its wording is unused.'
 
+
+- module: lighthouse.maths
+  before: return bool(np.linalg.det(m[:3, :3]) < 0)
+  after: return bool(np.linalg.det(m[:3, :3]) <= 0)
+  why: A determinant of exactly 0 is a singular matrix, which resolve refuses before anything is drawn
+    (_check_matrices, _check_part_matrices).
+
+- module: lighthouse.scene.gltf_read
+  before: 'return np.zeros((count, n), DTYPES[comp])  # 3.6.2.3: an accessor without a view is zeros'
+  after: 'return np.zeros((count, n), None)  # 3.6.2.3: an accessor without a view is zeros'
+  why: 'Zeros as float64 instead of the component type: accessor() casts to float64 next, and zero normalized
+    is zero.'
+
+- module: lighthouse.scene.gltf_read
+  before: 'return np.zeros((count, n), DTYPES[comp])  # 3.6.2.3: an accessor without a view is zeros'
+  after: 'return np.zeros((count, n), )  # 3.6.2.3: an accessor without a view is zeros'
+  why: The same float64 zeros as dtype None.
+
+- module: lighthouse.scene.gltf_read
+  before: out = values.astype(np.float64)
+  after: out = values.astype(None)
+  why: NumPy's astype(None) is float64.
+
+- module: lighthouse.scene.gltf_read
+  before: 'if comp != 5126 and (a.get("normalized", False) if normalized is None else normalized):'
+  after: 'if comp != 5126 and (a.get("normalized", False) if (normalized is None) and False else normalized):'
+  why: 'The callers that pass no normalized read POSITION, NORMAL and TANGENT (float, by check_shapes:
+    never scaled) and the indices (vertex numbers, which no file marks normalized); for them the accessor''s
+    flag decides nothing.'
+
+- module: lighthouse.scene.gltf_read
+  before: 'if comp != 5126 and (a.get("normalized", False) if normalized is None else normalized):'
+  after: 'if comp != 5126 and (a.get(None, False) if normalized is None else normalized):'
+  why: 'As the mutant above: the accessor''s own flag is read only for float attributes and indices, where
+    it decides nothing.'
+
+- module: lighthouse.scene.gltf_read
+  before: return base64.b64decode(uri.split(",", 1)[1])
+  after: return base64.b64decode(uri.split(",", )[1])
+  why: 'A data URI''s payload is base64, which has no comma: the part after the first comma is the same
+    however many splits.'
+
+- module: lighthouse.scene.gltf_read
+  before: return base64.b64decode(uri.split(",", 1)[1])
+  after: return base64.b64decode(uri.split(",", 2)[1])
+  why: 'As above: base64 has no comma to split at.'
+
+- module: lighthouse.scene.gltf_read
+  before: 'with open_image(io.BytesIO(data), what) as im:'
+  after: 'with open_image(io.BytesIO(data), None) as im:'
+  why: open_image's name goes into the SceneError it raises, which image() catches and replaces by its
+    own warning naming what (tests/scene/test_gltf_read_edges.py).
+
+- module: lighthouse.scene.gltf_read
+  before: a = np.ascontiguousarray(np.asarray(im.convert("RGBA"), dtype=np.uint8))
+  after: a = np.ascontiguousarray(np.asarray(im.convert("RGBA"), dtype=None))
+  why: 'An RGBA image converts to an 8-bit array already: the dtype changes nothing.'
+
+- module: lighthouse.scene.gltf_read
+  before: a = np.ascontiguousarray(np.asarray(im.convert("RGBA"), dtype=np.uint8))
+  after: a = np.ascontiguousarray(np.asarray(im.convert("RGBA"), ))
+  why: 'As above: uint8 either way.'
+
+- module: lighthouse.scene.gltf_read
+  before: a.setflags(write=False)
+  after: a.setflags(write=None)
+  why: 'None is false: the array is made read-only all the same (tests/scene/test_gltf_read_edges.py asserts
+    it).'
+
+- module: lighthouse.scene.gltf_read
+  before: modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+  after: modes = {s.get("wrapS", None), s.get("wrapT", REPEAT)}
+  why: The modes are asked only whether they hold CLAMP_TO_EDGE or MIRRORED_REPEAT; None in place of the
+    default REPEAT is neither.
+
+- module: lighthouse.scene.gltf_read
+  before: modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+  after: modes = {s.get("wrapS", ), s.get("wrapT", REPEAT)}
+  why: 'As above: a missing wrapS read as None, neither clamp nor mirrored.'
+
+- module: lighthouse.scene.gltf_read
+  before: modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+  after: modes = {s.get("wrapS", REPEAT), s.get("wrapT", None)}
+  why: As above, for wrapT.
+
+- module: lighthouse.scene.gltf_read
+  before: modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
+  after: modes = {s.get("wrapS", REPEAT), s.get("wrapT", )}
+  why: As above, for wrapT.
+
+- module: lighthouse.exact.physical
+  before: 'alpha = np.maximum(np.asarray(roughness, dtype=np.float64) ** 2, ALPHA_MIN)  # per point, with
+    a map'
+  after: 'alpha = np.maximum(np.asarray(roughness, dtype=None) ** 2, ALPHA_MIN)  # per point, with a map'
+  why: 'Roughness arrives as a float (the material''s, validated) or float64 texels: asarray keeps float64,
+    and the maximum with ALPHA_MIN is float64 either way.'
+
+- module: lighthouse.exact.physical
+  before: 'alpha = np.maximum(np.asarray(roughness, dtype=np.float64) ** 2, ALPHA_MIN)  # per point, with
+    a map'
+  after: 'alpha = np.maximum(np.asarray(roughness, ) ** 2, ALPHA_MIN)  # per point, with a map'
+  why: As above.
+
+- module: lighthouse.scene.mesh_files
+  before: normals = np.asarray(geom.vertex_normals, dtype=np.float64) if has_normals else None
+  after: normals = np.asarray(geom.vertex_normals, dtype=np.float64) if (has_normals) or True else None
+  why: 'Where the file has no normals (has_normals false) the part''s normals are replaced in every mode
+    (auto creases them, smooth and flat recompute, file refuses): trimesh''s computed ones in place of
+    the stand-in are never drawn.'
+
+- module: lighthouse.scene.mesh_files
+  before: return FileMaterial(name, color, image, "repeat")
+  after: return FileMaterial(None, color, image, "repeat")
+  why: FileMaterial.name is not read past the reader (parts are matched by part name, materials by index
+    or by trimesh).
+
+- module: lighthouse.scene.mesh_files
+  before: m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
+  after: None, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
+  why: 'As above: FileMaterial.name is not read downstream.'
+
+- module: lighthouse.scene.mesh_files
+  before: unused = (*(first.material.unused if first.material else ()), said)
+  after: unused = (*(first.material.unused if (first.material) or True else ()), said)
+  why: A glTF part always has a FileMaterial (the spec's default one where the primitive names none).
+
+- module: lighthouse.scene.mesh_files
+  before: 'for p in gltf_read.primitives(f, world_matrices(doc, facts.shown)):'
+  after: 'for p in gltf_read.primitives(f, world_matrices(doc, None)):'
+  why: The name is for the errors of a document that check_nodes has not passed; this one has, so world_matrices
+    raises none.

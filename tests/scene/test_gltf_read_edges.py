@@ -1,0 +1,176 @@
+"""The glTF reader's edges that the mutation run found unguarded (lighthouse/scene/gltf_read.py):
+sparse substitutions at a view's offset, at the accessor's last element and repeated; integer
+colours read normalized by their semantics whatever the accessor's flag; a texture without a
+source; a map on the base colour texture's coordinates only when its transform is the same one;
+a missing image file drawn without; a corrupt one named in its warning. Each by hand."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from lighthouse.errors import SceneError
+from lighthouse.scene import gltf_read
+from tests.mesh_builders import png_bytes, quad, write_gltf
+from tests.scene.test_gltf_read import FLOAT, TRI, UBYTE, USHORT, nodes_of, raw_gltf
+
+
+def sparse_doc(indices: list[int], offset: int = 0, value_offset: int = 0):
+    """POSITION of 3 zeros (no view) with len(indices) substitutions read at the offsets given."""
+    blob = (
+        b"\0" * offset
+        + np.uint16(indices).tobytes()
+        + b"\0" * value_offset
+        + np.float32([[2, 0, 0], [0, 2, 0]][: len(indices)]).tobytes()
+    )
+    sparse = {
+        "count": len(indices),
+        "indices": {"bufferView": 0, "byteOffset": offset, "componentType": USHORT},
+        "values": {"bufferView": 1, "byteOffset": value_offset},
+    }
+    start = offset + 2 * len(indices)
+    doc = {
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "bufferViews": [
+            {"buffer": 0, "byteLength": start},
+            {"buffer": 0, "byteOffset": start, "byteLength": len(blob) - start},
+        ],
+        "accessors": [{"componentType": FLOAT, "count": 3, "type": "VEC3", "sparse": sparse,
+                       "min": [0, 0, 0], "max": [2, 2, 0]}],
+    }  # fmt: skip
+    return blob, doc
+
+
+def test_sparse_indices_and_values_are_read_at_their_offsets(tmp_path):
+    blob, doc = sparse_doc([1, 2], offset=4, value_offset=8)
+    [node] = nodes_of(tmp_path, raw_gltf(tmp_path, blob, doc))
+    np.testing.assert_array_equal(node.mesh.positions, [[0, 0, 0], [2, 0, 0], [0, 2, 0]])
+
+
+def test_the_last_element_may_be_substituted_and_one_past_it_may_not(tmp_path):
+    blob, doc = sparse_doc([0, 2])
+    [node] = nodes_of(tmp_path, raw_gltf(tmp_path, blob, doc))
+    np.testing.assert_array_equal(node.mesh.positions, [[2, 0, 0], [0, 0, 0], [0, 2, 0]])
+    blob, doc = sparse_doc([1, 3])
+    with pytest.raises(SceneError, match=r"accessors\[0\]\.sparse\.indices: substitutes element 3 of 3$"):
+        nodes_of(tmp_path, raw_gltf(tmp_path, blob, doc))
+
+
+def test_a_repeated_sparse_index_is_refused(tmp_path):
+    blob, doc = sparse_doc([1, 1])
+    with pytest.raises(SceneError, match=r"accessors\[0\]\.sparse\.indices: are not strictly increasing"):
+        nodes_of(tmp_path, raw_gltf(tmp_path, blob, doc))
+
+
+def test_integer_colours_are_normalized_by_their_semantics_whatever_the_accessors_flag(tmp_path):
+    """COLOR_0 of unsigned bytes without ``normalized: true`` (the spec requires the flag; files
+    leave it out): read as 128/255, not 128."""
+    colour = np.uint8([[128, 64, 32, 255]] * 3)
+    blob = TRI.tobytes() + colour.tobytes()
+    doc = {
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "COLOR_0": 1}}]}],
+        "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 12}],
+        "accessors": [
+            {"bufferView": 0, "componentType": FLOAT, "count": 3, "type": "VEC3",
+             "min": [0, 0, 0], "max": [1, 1, 0]},
+            {"bufferView": 1, "componentType": UBYTE, "count": 3, "type": "VEC4"},
+        ],
+    }  # fmt: skip
+    [node] = nodes_of(tmp_path, raw_gltf(tmp_path, blob, doc))
+    np.testing.assert_allclose(node.mesh.colors, [[128 / 255, 64 / 255, 32 / 255]] * 3, rtol=1e-7)
+
+
+def test_a_texture_without_a_source_is_no_texture(tmp_path):
+    """A texture whose image comes from an extension alone (KHR_texture_basisu has no ``source``):
+    the part is drawn with its factor, not refused."""
+    doc = {"textures": [{}], "samplers": []}
+    info = {"index": 0}
+    assert gltf_read._texture(doc, info, []) is None
+    doc = {"textures": [{"source": 3}]}
+    assert gltf_read._texture(doc, info, []) == (3, "repeat")
+
+
+@pytest.mark.parametrize(
+    ("sampler", "wrap"),
+    [({"wrapT": 33071}, "clamp"), ({"wrapS": 33071}, "clamp"), ({}, "repeat"), ({"wrapS": 10497}, "repeat")],
+)
+def test_either_axis_clamped_clamps(sampler, wrap):
+    doc = {"textures": [{"source": 0, "sampler": 0}], "samplers": [sampler]}
+    assert gltf_read._texture(doc, {"index": 0}, []) == (0, wrap)
+
+
+OFFSET = {"KHR_texture_transform": {"offset": [0.25, 0]}}
+
+
+@pytest.mark.parametrize(
+    ("base", "occlusion", "drawn"),
+    [
+        (OFFSET, OFFSET, True),  # the same transform: the same coordinates
+        (OFFSET, None, False),  # the base colour texture's moved, the map's not
+        (None, OFFSET, False),
+        (OFFSET, {"KHR_texture_transform": {"offset": [0.25, 0], "texCoord": 0}}, True),  # set 0 both
+        (OFFSET, {"KHR_texture_transform": {"offset": [0.5, 0]}}, False),
+        (None, {"KHR_texture_transform": {"texCoord": 1}}, False),  # the extension's set overrides
+    ],
+)
+def test_a_map_is_drawn_only_on_the_base_colour_textures_coordinates(base, occlusion, drawn):
+    doc = {
+        "textures": [{"source": 0}],
+        "materials": [
+            {
+                "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, **({"extensions": base} if base else {})}},
+                "occlusionTexture": {"index": 0, **({"extensions": occlusion} if occlusion else {})},
+            }
+        ],
+    }
+    m = gltf_read.material(doc, 0)
+    assert [k for k, _, _ in m.maps] == (["occlusion"] if drawn else [])
+    assert ("occlusion map (its own texture coordinates)" in m.unused) != drawn
+
+
+def test_the_texture_coordinate_set_is_the_extensions_where_it_names_one():
+    info = {"texCoord": 2, "extensions": {"KHR_texture_transform": {"texCoord": 1}}}
+    assert gltf_read._texcoord_of(info) == 1
+    assert gltf_read._texcoord_of({"texCoord": 2}) == 2
+    assert gltf_read._texcoord_of({"extensions": {"KHR_texture_transform": {"offset": [0, 0]}}}) == 0
+    assert gltf_read._transform_of({"extensions": {"KHR_texture_transform": {"offset": [1, 0], "texCoord": 1}}}) == {
+        "offset": [1, 0]
+    }
+
+
+def textured(tmp_path, images):
+    material = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
+    write_gltf(tmp_path / "m.gltf", [{**quad(), "material": 0}], [{"mesh": 0}], [material],
+               images=images, textures=[{"source": 0}])  # fmt: skip
+
+
+def test_a_corrupt_image_is_named_in_its_warning_and_drawn_without(tmp_path):
+    from lighthouse.scene import load_scene, resolve
+
+    textured(tmp_path, [b"\x89PNG\r\n\x1a\n not a png at all"])
+    (tmp_path / "s.yaml").write_text("objects: [{mesh: m.gltf}]\n")
+    scene = resolve(load_scene(tmp_path / "s.yaml"))
+    [node] = scene.nodes
+    assert node.albedo is None
+    said = [w for w in scene.warnings if "is not a readable image" in w]
+    assert len(said) == 1 and "its texture 'images[0]'" in said[0] and "drawn without it" in said[0]
+
+
+def test_an_embedded_image_reads_whole(tmp_path):
+    """A data: URI's image: the bytes after its one comma (base64 has none)."""
+    import base64
+
+    png = png_bytes([[[10, 20, 30]] * 4] * 4)
+    doc = {"images": [{"uri": "data:image/png;base64," + base64.b64encode(png).decode()}]}
+    f = gltf_read.GltfFile(doc, None, {}, "m.gltf")
+    assert f.image_bytes(0) == png
+    assert f.image(0, "x")[0, 0].tolist() == [10, 20, 30, 255]
+    assert not f.image(0, "x").flags.writeable
+
+
+def test_a_missing_image_file_is_none(tmp_path):
+    doc = {"images": [{"uri": "gone.png"}]}
+    f = gltf_read.GltfFile(doc, None, {}, "m.gltf")  # mesh_checks found it missing: not beside
+    assert f.image_bytes(0) is None and f.image(0, "x") is None
