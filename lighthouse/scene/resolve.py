@@ -354,16 +354,22 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
 
 
 def _see_through(node: Node) -> Node:
-    """A transparent node (alpha_mode: blend) asked to be lit in screen space is lit in eye space,
-    by the forward pass after the screen-space passes: the geometry buffer holds one surface a
-    pixel, and a transparent one shows another through it. The two spaces give the same image."""
-    if node.material.alpha_mode != "blend" or node.shading.space != "screen":
+    """A transparent node (alpha_mode: blend) as the passes can draw it. Asked to be lit in screen
+    space, it is lit in eye space, by the forward pass after the screen-space passes: the geometry
+    buffer holds one surface a pixel, and a transparent one shows another through it (the two
+    spaces give the same image). Its hull outline is not drawn: the hull is a dark shell behind
+    the object, which an opaque object hides and a transparent one shows whole (resolve warns)."""
+    if node.material.alpha_mode != "blend":
         return node
     from dataclasses import replace
 
     import msgspec
 
-    return replace(node, shading=msgspec.structs.replace(node.shading, space="eye"))
+    if node.shading.space == "screen":
+        node = replace(node, shading=msgspec.structs.replace(node.shading, space="eye"))
+    if isinstance(node.outline, HullOutline):
+        node = replace(node, outline=None)
+    return node
 
 
 def _auto_detail(file: SceneFile, node: Node, view: View, res: Resources) -> Node:
@@ -393,7 +399,14 @@ def resolve(file: SceneFile, resources: Resources | None = None) -> ResolvedScen
     for i, obj in enumerate(scene.objects):
         if obj.mesh is None:
             continue
-        parts = [_see_through(n) for n in _node(file, i, matrices[i], res)]
+        parts = _node(file, i, matrices[i], res)
+        if any(n.material.alpha_mode == "blend" and isinstance(n.outline, HullOutline) for n in parts):
+            warnings.append(
+                f"{src.where(('objects', i))}: {obj.name or f'objects[{i}]'}: a hull outline is not drawn on "
+                "a transparent object (alpha_mode: blend): its shell would show through it; use "
+                "outline method wireframe, or a post-process outline (sobel, canny)"
+            )
+        parts = [_see_through(n) for n in parts]
         if obj.shading.space == "object" and not all(maths.is_uniform_scale(n.matrix) for n in parts):
             warnings.append(
                 f"{src.where(('objects', i))}: {obj.name or f'objects[{i}]'}: object-space lighting under "

@@ -205,3 +205,17 @@ def test_explain_says_it_is_transparent(tmp_path):
     said = [line for line in lines if "transparent (alpha 0.5)" in line]
     assert len(said) == 1 and "objects[1]" in said[0]
     assert any("USE_ALPHA_BLEND" in line for line in lines)
+
+
+def test_a_hull_outline_is_not_drawn_on_a_transparent_object_and_says_so(session, tmp_path):
+    """The hull is a dark shell behind the object, which an opaque one hides: through a transparent
+    one it showed whole (the object drawn black, before). It is left out, with one warning."""
+    hulled = see_through(RED, 0.5, 0.5, extra=", scale: 0.5, outline: {method: hull, width: 3}")
+    scene, img, _ = render(session, tmp_path, [OPAQUE, hulled], size=16)
+    assert scene.nodes[1].outline is None
+    [said] = [w for w in scene.warnings if "hull outline is not drawn" in w]
+    assert said.startswith(str(tmp_path / "s.yaml")) and "objects[1]" in said and "\n" not in said
+    inside = np.zeros((16, 16), dtype=bool)
+    inside[4:12, 4:12] = True
+    want = over((GREEN, 1), (RED, 0.5))
+    np.testing.assert_allclose(img[inside][:, :3], np.broadcast_to(want, (64, 3)), atol=3e-7)
