@@ -72,8 +72,8 @@ def test_a_constant_map_turns_the_normal_as_its_texel_says(session, tmp_path, sp
     scene, img, ref = render(session, tmp_path, space)
     assert [k for k, _, _ in scene.nodes[0].maps] == ["normal"]
     want = lambert(M)
-    # measured: within 3.0e-8 of the formula in the forward spaces, 1.2e-6 in screen space (the
-    # geometry buffer's stored normal); the reference within 3e-8 (its image is float32)
+    # measured: within 3.6e-8 of the formula in the forward spaces, 9.3e-7 in screen space (the
+    # geometry buffer's stored normal); the reference within 6.4e-9 (its image is float32)
     np.testing.assert_allclose(img, want, atol=3e-6 if space == "screen" else 1e-7)
     np.testing.assert_allclose(ref, want, atol=1e-7)
     assert abs(want - lambert([0, 0, 1])) > 0.1
@@ -141,6 +141,7 @@ def test_the_mapped_normal_is_moved_as_any_normal_is(session, tmp_path, space, n
     the scene's stretch) moves it by its inverse transpose, as it moves the surface."""
     write(tmp_path, node=node)
     _, img, ref = render(session, tmp_path, space, place=place)
+    # measured: within 1.7e-8 in world and eye space, 2.2e-6 in screen space; the reference 1.2e-8
     np.testing.assert_allclose(img, lambert(normal), atol=3e-6 if space == "screen" else 2e-7)
     np.testing.assert_allclose(ref, lambert(normal), atol=1e-7)
 
