@@ -43,7 +43,7 @@ void main() {
 #endif
 #else
 #ifdef USE_MATERIAL_MAPS
-    read_material_maps(v_uv, false);
+    read_material_maps(v_uv, V_UV2, false);
 #endif
     vec3 color = shade(make_surface(v_position, fragment_normal(), fragment_albedo()));
 #endif

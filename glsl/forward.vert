@@ -8,6 +8,12 @@ layout(location = NORMAL_LOC) in vec3 a_normal;
 #ifdef USE_UV
 layout(location = UV_LOC) in vec2 a_uv;  // an albedo map's or the file's other maps'
 #endif
+#ifdef USE_UV2
+layout(location = UV2_LOC) in vec2 a_uv2;  // the second set some of a file's maps read
+#define A_UV2 a_uv2
+#else
+#define A_UV2 a_uv
+#endif
 #ifdef USE_VERTEX_COLOR
 layout(location = COLOR_LOC) in vec3 a_color;
 #endif
@@ -33,6 +39,9 @@ out vec2 v_uv;
 out vec3 v_position;
 #ifdef USE_UV
 out vec2 v_uv;
+#endif
+#ifdef USE_UV2
+out vec2 v_uv2;
 #endif
 #ifdef USE_VERTEX_COLOR
 out vec3 v_vertex_color;
@@ -67,7 +76,7 @@ void main() {
 #endif
     Surface s = make_surface(P, safe_normalize(N), albedo);
 #ifdef USE_MATERIAL_MAPS
-    read_material_maps(a_uv, true);
+    read_material_maps(a_uv, A_UV2, true);
 #endif
 #if (defined(USE_ALPHA_MASK) || defined(USE_ALPHA_BLEND)) && defined(USE_ALBEDO_MAP)
     v_uv = a_uv;
@@ -89,6 +98,9 @@ void main() {
 #endif
 #ifdef USE_UV
     v_uv = a_uv;
+#endif
+#ifdef USE_UV2
+    v_uv2 = a_uv2;
 #endif
 #ifdef USE_VERTEX_COLOR
     v_vertex_color = a_color;

@@ -54,7 +54,8 @@ def write_gltf(path: Path, meshes, nodes, materials=(), images=(), samplers=(), 
     """A glTF 2.0 file (.glb binary, or .gltf with its buffer as ``bin_name`` or a data URI).
 
     ``meshes``: dicts of positions, indices and optional normals, uvs (v up, as trimesh and
-    lighthouse use: written flipped to glTF's v down), colors, tangents and material (an index).
+    lighthouse use: written flipped to glTF's v down), uvs2 (TEXCOORD_1), colors, tangents and material
+    (an index).
     ``images``: PNG bytes, stored in the buffer.
     """
     blob = bytearray()
@@ -84,6 +85,9 @@ def write_gltf(path: Path, meshes, nodes, materials=(), images=(), samplers=(), 
         if m.get("uvs") is not None:
             uv = np.asarray(m["uvs"], dtype=np.float64)
             attrs["TEXCOORD_0"] = accessor(np.column_stack([uv[:, 0], 1 - uv[:, 1]]), "VEC2")
+        if m.get("uvs2") is not None:
+            uv = np.asarray(m["uvs2"], dtype=np.float64)
+            attrs["TEXCOORD_1"] = accessor(np.column_stack([uv[:, 0], 1 - uv[:, 1]]), "VEC2")
         if m.get("colors") is not None:
             attrs["COLOR_0"] = accessor(m["colors"], "VEC3")
         if m.get("tangents") is not None:

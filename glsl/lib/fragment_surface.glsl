@@ -7,6 +7,12 @@ in vec3 v_position;
 #ifdef USE_UV
 in vec2 v_uv;
 #endif
+#ifdef USE_UV2
+in vec2 v_uv2;  // the second set some of a file's maps read (lib/material_maps.glsl)
+#define V_UV2 v_uv2
+#else
+#define V_UV2 v_uv
+#endif
 #ifdef USE_VERTEX_COLOR
 in vec3 v_vertex_color;
 #endif

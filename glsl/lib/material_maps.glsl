@@ -23,17 +23,38 @@ uniform sampler2D u_emissive_map;
 uniform sampler2D u_metal_rough_map;
 #endif
 
+// Each map reads at uv, the part's first set of texture coordinates, or (<ITS MACRO>_UV2) at uv2,
+// the second set a file's maps name (a baked occlusion map's TEXCOORD_1).
+#ifdef USE_OCCLUSION_MAP_UV2
+#define OCCLUSION_UV uv2
+#else
+#define OCCLUSION_UV uv
+#endif
+#ifdef USE_EMISSIVE_MAP_UV2
+#define EMISSIVE_UV uv2
+#else
+#define EMISSIVE_UV uv
+#endif
+#ifdef USE_METAL_ROUGH_MAP_UV2
+#define METAL_ROUGH_UV uv2
+#else
+#define METAL_ROUGH_UV uv
+#endif
+
 // lod0: the vertex stage has no derivatives to pick a mip level with (as surface_albedo_lod0).
-void read_material_maps(vec2 uv, bool lod0) {
+void read_material_maps(vec2 uv, vec2 uv2, bool lod0) {
 #ifdef USE_OCCLUSION_MAP
-    float r = lod0 ? textureLod(u_occlusion_map, uv, 0.0).r : texture(u_occlusion_map, uv).r;
+    vec2 at = OCCLUSION_UV;
+    float r = lod0 ? textureLod(u_occlusion_map, at, 0.0).r : texture(u_occlusion_map, at).r;
     map_occlusion = 1.0 + u_occlusion_strength * (r - 1.0);
 #endif
 #ifdef USE_EMISSIVE_MAP
-    map_emission = lod0 ? textureLod(u_emissive_map, uv, 0.0).rgb : texture(u_emissive_map, uv).rgb;
+    vec2 ate = EMISSIVE_UV;
+    map_emission = lod0 ? textureLod(u_emissive_map, ate, 0.0).rgb : texture(u_emissive_map, ate).rgb;
 #endif
 #ifdef USE_METAL_ROUGH_MAP
-    vec4 mr = lod0 ? textureLod(u_metal_rough_map, uv, 0.0) : texture(u_metal_rough_map, uv);
+    vec2 atm = METAL_ROUGH_UV;
+    vec4 mr = lod0 ? textureLod(u_metal_rough_map, atm, 0.0) : texture(u_metal_rough_map, atm);
     map_metallic = mr.b;
     map_roughness = mr.g;
 #endif

@@ -24,6 +24,7 @@ class RefMesh:
     colors: np.ndarray | None = None  # (n, 3) linear RGB, multiplying the material colour
     uvs: np.ndarray | None = None  # (n, 2) texture coordinates, v up (an albedo map's)
     tangents: np.ndarray | None = None  # (n, 4) a normal map's frame: xyz along +u, w the handedness
+    uvs2: np.ndarray | None = None  # (n, 2) a second set, which some of a file's maps read
 
 
 def nearest_hits(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -79,12 +80,14 @@ def surface(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np
     return normal, back, colors
 
 
-def uv_at(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """(N, 2) texture coordinates at each ray's nearest hit: the corners' by barycentric weights."""
+def uv_at(mesh: RefMesh, o: np.ndarray, d: np.ndarray, second: bool = False) -> np.ndarray:
+    """(N, 2) texture coordinates at each ray's nearest hit: the corners' by barycentric weights
+    (``second``: of the second set, ``uvs2``)."""
     _, f, u, v = nearest_hits(mesh, o, d)
     faces = np.asarray(mesh.faces, dtype=np.int64)[f]
     w = np.stack([1.0 - u - v, u, v], axis=1)[:, :, None]
-    return np.sum(np.asarray(mesh.uvs, dtype=np.float64)[faces] * w, axis=1)
+    uvs = mesh.uvs2 if second else mesh.uvs
+    return np.sum(np.asarray(uvs, dtype=np.float64)[faces] * w, axis=1)
 
 
 def tangent_at(mesh: RefMesh, o: np.ndarray, d: np.ndarray) -> np.ndarray:

@@ -118,6 +118,7 @@ class RefObject:
     # Transparent (alpha_mode: blend): alpha (times the albedo map's) composites it over what is
     # behind it along each ray; its culled back faces are the GPU's (culled above).
     blend: bool = False
+    second_maps: tuple[str, ...] = ()  # the maps read at the mesh's second set (RefMesh.uvs2)
 
 
 @dataclass(frozen=True)
@@ -674,20 +675,23 @@ def shade_hits(scene: _Scene, k: int, o: np.ndarray, d: np.ndarray, t: np.ndarra
             uv = uv_at(obj.mesh, o_obj, d_obj)
         else:
             uv = primitive_uv(obj.uv_shape, o_obj + t * d_obj)
+    # The second set, where some of a file's maps read it.
+    uv2 = uv_at(obj.mesh, o_obj, d_obj, second=True) if obj.second_maps else None
+    at = lambda kind: uv2 if kind in obj.second_maps else uv  # noqa: E731
     if obj.albedo is not None:  # the map's texel at this point multiplies the colour
         texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
         material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
     if obj.occlusion is not None:  # glTF 3.9.4: the ambient term times 1 + strength (R - 1)
         texels, wrap, strength = obj.occlusion
-        r = sample_texture(texels, uv, wrap)[:, :1]
+        r = sample_texture(texels, at("occlusion"), wrap)[:, :1]
         material = replace(material, ka=material.ka * (1.0 + strength * (r - 1.0)))
     if obj.emissive_map is not None:  # the emissive factor times the map's (linear) colour
         texels, wrap = obj.emissive_map
-        texel = sample_texture(texels, uv, wrap)
+        texel = sample_texture(texels, at("emissive"), wrap)
         material = replace(material, emissive=np.asarray(material.emissive, dtype=np.float64) * texel)
     if obj.metal_rough is not None:  # the physical model's factors times the map's B and G
         texels, wrap = obj.metal_rough
-        texel = sample_texture(texels, uv, wrap)
+        texel = sample_texture(texels, at("metallic-roughness"), wrap)
         metallic, roughness = material.metallic * texel[:, 2:3], material.roughness * texel[:, 1:2]
         material = replace(material, metallic=metallic, roughness=roughness)
     if obj.normal_map is not None:  # the object-space normal the map gives, moved as any normal

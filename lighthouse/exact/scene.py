@@ -44,8 +44,9 @@ def _triangles(node) -> RefMesh:
     flat = node.shading.precision == "face"
     mesh = node.mesh
     return RefMesh(
-        mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors, mesh.uvs, mesh.tangents
-    )
+        mesh.positions, mesh.faces, None if flat else mesh.normals, mesh.colors, mesh.uvs, mesh.tangents,
+        mesh.uvs2,
+    )  # fmt: skip
 
 
 def _ref_light(li) -> RefLight:
@@ -101,6 +102,7 @@ def reference_inputs(scene: ResolvedScene) -> tuple[RefCamera, list[RefObject], 
                 _culled(node),
                 *_maps(node),
                 blend=node.material.alpha_mode == "blend",
+                second_maps=node.second_maps,
             )
         )
     return camera, objects, [_ref_light(li) for li in scene.lights]

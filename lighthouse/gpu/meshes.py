@@ -7,7 +7,7 @@ from collections import OrderedDict
 import numpy as np
 
 from lighthouse.scene.geometry import MeshData, hull_normals, unweld
-from lighthouse.shaders.features import COLOR_LOC, NORMAL_LOC, POSITION_LOC, TANGENT_LOC, UV_LOC
+from lighthouse.shaders.features import COLOR_LOC, NORMAL_LOC, POSITION_LOC, TANGENT_LOC, UV2_LOC, UV_LOC
 
 
 class GpuMesh:
@@ -19,19 +19,9 @@ class GpuMesh:
         self.positions = ctx.buffer(np.ascontiguousarray(mesh.positions, dtype="f4").tobytes())
         self.normals = ctx.buffer(np.ascontiguousarray(mesh.normals, dtype="f4").tobytes())
         self.indices = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype="u4").tobytes())
-        self.uvs = (
-            None if mesh.uvs is None else ctx.buffer(np.ascontiguousarray(mesh.uvs, dtype="f4").tobytes())
-        )
-        self.colors = (
-            None
-            if mesh.colors is None
-            else ctx.buffer(np.ascontiguousarray(mesh.colors, dtype="f4").tobytes())
-        )
-        self.tangents = (
-            None
-            if mesh.tangents is None
-            else ctx.buffer(np.ascontiguousarray(mesh.tangents, dtype="f4").tobytes())
-        )
+        optional = lambda a: None if a is None else ctx.buffer(np.ascontiguousarray(a, "f4").tobytes())  # noqa: E731
+        self.uvs, self.colors = optional(mesh.uvs), optional(mesh.colors)
+        self.tangents, self.uvs2 = optional(mesh.tangents), optional(mesh.uvs2)
         self._vaos: dict[int, object] = {}
 
     def vao(self, program):
@@ -45,6 +35,8 @@ class GpuMesh:
                 content.append((self.uvs, "2f", "a_uv"))
             if "a_color" in program and self.colors is not None:
                 content.append((self.colors, "3f", "a_color"))
+            if "a_uv2" in program and self.uvs2 is not None:
+                content.append((self.uvs2, "2f", "a_uv2"))
             if "a_tangent" in program and self.tangents is not None:
                 content.append((self.tangents, "4f", "a_tangent"))
             vao = self.ctx.vertex_array(program, content, index_buffer=self.indices, index_element_size=4)
@@ -72,7 +64,8 @@ class GpuMesh:
         return sum(b.size for b in self._buffers() if b is not None)
 
     def _buffers(self) -> tuple:
-        return (self.positions, self.normals, self.indices, self.uvs, self.colors, self.tangents, self.hull)
+        arrays = (self.positions, self.normals, self.indices, self.uvs, self.colors, self.tangents, self.uvs2)
+        return (*arrays, self.hull)
 
     def release(self) -> None:
         for vao in self._vaos.values():
@@ -83,7 +76,7 @@ class GpuMesh:
 
 
 # The shaders' layout(location) match these buffers.
-assert (POSITION_LOC, NORMAL_LOC, UV_LOC, COLOR_LOC, TANGENT_LOC) == (0, 1, 2, 3, 4)
+assert (POSITION_LOC, NORMAL_LOC, UV_LOC, COLOR_LOC, TANGENT_LOC, UV2_LOC) == (0, 1, 2, 3, 4, 5)
 
 
 class MeshBuffers:

@@ -27,14 +27,17 @@ class MeshData:
     # (n, 4) float32: a normal map's tangent frame (glTF's TANGENT: xyz along +u, w the handedness,
     # the bitangent w cross(normal, tangent) along +v), the file's or vertex_tangents'
     tangents: np.ndarray | None = None
+    uvs2: np.ndarray | None = None  # (n, 2) float32: a second set, which some of a file's maps read
 
     @property
     def nbytes(self) -> int:
-        arrays = (self.positions, self.normals, self.faces, self.uvs, self.colors, self.tangents)
+        arrays = (self.positions, self.normals, self.faces, self.uvs, self.colors, self.tangents, self.uvs2)
         return sum(a.nbytes for a in arrays if a is not None)
 
     @staticmethod
-    def build(positions, normals, faces, uvs=None, closed=True, colors=None, tangents=None) -> MeshData:
+    def build(
+        positions, normals, faces, uvs=None, closed=True, colors=None, tangents=None, uvs2=None
+    ) -> MeshData:
         return MeshData(
             _frozen(positions, np.float32),
             _frozen(normals, np.float32),
@@ -43,6 +46,7 @@ class MeshData:
             closed,
             None if colors is None else _frozen(colors, np.float32),
             None if tangents is None else _frozen(tangents, np.float32),
+            None if uvs2 is None else _frozen(uvs2, np.float32),
         )
 
     @property
@@ -71,8 +75,10 @@ def unweld(mesh: MeshData) -> MeshData:
     uvs = None if mesh.uvs is None else mesh.uvs[f].reshape(-1, 2)
     colors = None if mesh.colors is None else mesh.colors[f].reshape(-1, 3)
     tangents = None if mesh.tangents is None else mesh.tangents[f].reshape(-1, 4)
+    uvs2 = None if mesh.uvs2 is None else mesh.uvs2[f].reshape(-1, 2)
     corners = np.arange(f.size).reshape(-1, 3)
-    return MeshData.build(mesh.positions[f].reshape(-1, 3), n, corners, uvs, mesh.closed, colors, tangents)
+    positions = mesh.positions[f].reshape(-1, 3)
+    return MeshData.build(positions, n, corners, uvs, mesh.closed, colors, tangents, uvs2)
 
 
 def normalize_rows(v: np.ndarray) -> np.ndarray:
@@ -158,6 +164,7 @@ def creased_normals(mesh: MeshData, angle: float, keep_valid: bool = False) -> M
         mesh.closed,
         None if mesh.colors is None else mesh.colors[src],
         None if mesh.tangents is None else mesh.tangents[src],
+        None if mesh.uvs2 is None else mesh.uvs2[src],
     )
 
 
@@ -207,4 +214,5 @@ def in_locality_order(mesh: MeshData) -> MeshData:
         mesh.closed,
         pick(mesh.colors),
         pick(mesh.tangents),
+        pick(mesh.uvs2),
     )

@@ -49,6 +49,7 @@ class Primitive:
     uvs: np.ndarray | None  # (n, 2), v up (lighthouse's), from the set the base colour texture reads
     colors: np.ndarray | None  # (n, 3) linear
     tangents: np.ndarray | None  # (n, 4): TANGENT, a normal map's frame (w the handedness)
+    uvs2: np.ndarray | None  # (n, 2), v up: the second set (and transform) the material's maps read
     material: int | None  # index into materials
 
 
@@ -243,26 +244,34 @@ def primitives(f: GltfFile, worlds: np.ndarray) -> list[Primitive]:
 
 
 def _arrays(f: GltfFile, prim: dict, at: str) -> tuple | None:
-    """(positions, normals, faces, uvs, colors, tangents) of a primitive, or None where it draws no
-    triangle. TANGENT is read only beside NORMAL: without normals, 3.7.2.1 says to ignore it."""
+    """(positions, normals, faces, uvs, colors, tangents, uvs2) of a primitive, or None where it
+    draws no triangle; uvs2 the second set its material's maps read (Material.second_uv). TANGENT
+    is read only beside NORMAL: without normals, 3.7.2.1 says to ignore it."""
     attrs = prim["attributes"]
     positions = f.accessor(attrs["POSITION"])
     faces = _faces(f, prim, len(positions), at)
     if faces is None or len(faces) == 0:
         return None
-    uv_key = f"TEXCOORD_{_texcoord_set(f.doc, prim.get('material'))}"
-    uvs = f.accessor(attrs[uv_key], normalized=True) if uv_key in attrs else None
-    if uvs is not None:
-        transform = (_base_texture(f.doc, prim.get("material")).get("extensions") or {}).get(
-            "KHR_texture_transform"
-        )
-        if transform is not None:
-            uvs = texture_transform(uvs, transform)
-        uvs = np.column_stack([uvs[:, 0], 1.0 - uvs[:, 1]])  # glTF's v runs down
+    i = prim.get("material")
+    uvs = _uv_set(f, attrs, (_texcoord_set(f.doc, i), _transform_of(_base_texture(f.doc, i))))
+    second = material(f.doc, i).second_uv
+    uvs2 = None if second is None else _uv_set(f, attrs, second)
     colors = f.accessor(attrs["COLOR_0"], normalized=True)[:, :3] if "COLOR_0" in attrs else None
     normals = f.accessor(attrs["NORMAL"]) if "NORMAL" in attrs else None
     tangents = f.accessor(attrs["TANGENT"]) if "TANGENT" in attrs and normals is not None else None
-    return positions, normals, faces, uvs, colors, tangents
+    return positions, normals, faces, uvs, colors, tangents, uvs2
+
+
+def _uv_set(f: GltfFile, attrs: dict, uv: tuple[int, dict | None]) -> np.ndarray | None:
+    """TEXCOORD_<set> moved by its KHR_texture_transform, v up (lighthouse's); None if absent."""
+    k, transform = uv
+    key = f"TEXCOORD_{k}"
+    if key not in attrs:
+        return None
+    uvs = f.accessor(attrs[key], normalized=True)
+    if transform is not None:
+        uvs = texture_transform(uvs, transform)
+    return np.column_stack([uvs[:, 0], 1.0 - uvs[:, 1]])  # glTF's v runs down
 
 
 @dataclass(frozen=True)
@@ -281,6 +290,10 @@ class Material:
     maps: tuple[tuple[str, int, str], ...] = ()  # (material_maps kind, images index, wrap)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0  # normalTexture.scale: the map's x and y times it
+    # The maps that read a second set of texture coordinates, and that set: (texCoord, transform),
+    # the first pair a map names other than the base colour texture's (a baked occlusion map's).
+    second_maps: tuple[str, ...] = ()
+    second_uv: tuple[int, dict | None] | None = None
 
 
 # 3.9.6: a primitive without a material has the default one, single-sided like any by default
@@ -297,19 +310,28 @@ def material(doc: dict, i: int | None) -> Material:
         unused.append("metallic-roughness")
     tex = pbr.get("baseColorTexture")
     texture = None if tex is None else _texture(doc, tex, unused)
-    maps = []
+    maps, second_maps, second = [], [], None
+    first = (_texcoord_set(doc, i), _transform_of(tex or {}))
     for kind in material_maps.TABLE.values():
         info = kind.info(m)
         if info is None:
             continue
-        # The part's one set of texture coordinates is the base colour texture's (_texcoord_set):
-        # a map on another set, or moved by another transform, is not drawn.
-        same = _texcoord_of(info) == _texcoord_set(doc, i) and _transform_of(info) == _transform_of(tex or {})
-        ref = _texture(doc, info, unused) if same else None
-        if ref is not None:
-            maps.append((kind.name, *ref))
-        else:
-            unused.append(f"{kind.name} map ({'no image' if same else 'its own texture coordinates'})")
+        # A part has two sets of texture coordinates: the base colour texture's and the first other
+        # pair (set, transform) a map names. A map on a third is not drawn, nor a normal map on the
+        # second (its tangent frame is the first set's).
+        uv = (_texcoord_of(info), _transform_of(info))
+        if uv != first and second is None and not kind.normal:
+            second = uv
+        if uv != first and (uv != second or kind.normal):
+            unused.append(f"{kind.name} map (its own texture coordinates)")
+            continue
+        ref = _texture(doc, info, unused)
+        if ref is None:
+            unused.append(f"{kind.name} map (no image)")
+            continue
+        maps.append((kind.name, *ref))
+        if uv != first:
+            second_maps.append(kind.name)
     strength = float((m.get("occlusionTexture") or {}).get("strength", 1.0))
     scale = float((m.get("normalTexture") or {}).get("scale", 1.0))
     factor = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
@@ -323,7 +345,7 @@ def material(doc: dict, i: int | None) -> Material:
     return Material(
         m.get("name"), color, texture, tuple(unused), metal, rough, emissive, alpha,
         double_sided=bool(m.get("doubleSided", False)), maps=tuple(maps), occlusion_strength=strength,
-        normal_scale=scale,
+        normal_scale=scale, second_maps=tuple(second_maps), second_uv=second if second_maps else None,
     )  # fmt: skip
 
 

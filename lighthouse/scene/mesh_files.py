@@ -43,6 +43,7 @@ class FileMaterial:
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # (material_maps kind, RGBA image, wrap)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
+    second_maps: tuple[str, ...] = ()  # the maps that read the mesh's second set (MeshData.uvs2)
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,12 +164,13 @@ def _part(name: str, geom, facts: FileFacts) -> FilePart | None:
     return FilePart(name, mesh, has_normals, np.eye(4), material)
 
 
-def _mesh(positions, normals, faces, uvs, colors, tangents=None) -> MeshData:
+def _mesh(positions, normals, faces, uvs, colors, tangents=None, uvs2=None) -> MeshData:
     if normals is None:
         normals = np.zeros_like(positions)
         np.add.at(normals, faces, face_normals(positions, faces)[:, None, :])
         normals = normalize_rows(normals)  # a stand-in: normals: auto creases them (meshes.py)
-    return MeshData.build(positions, normals, faces, uvs, is_closed(positions, faces), colors, tangents)
+    closed = is_closed(positions, faces)
+    return MeshData.build(positions, normals, faces, uvs, closed, colors, tangents, uvs2)
 
 
 def _gltf_parts(facts: FileFacts) -> list[FilePart]:
@@ -197,10 +199,10 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
             if images[k] is not None:
                 maps.append((kind, images[k], map_wrap))
         if p.key not in meshes:
-            meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors, p.tangents)
+            meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors, p.tangents, p.uvs2)
         material = FileMaterial(
             m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
-            m.double_sided, tuple(maps), m.occlusion_strength, m.normal_scale,
+            m.double_sided, tuple(maps), m.occlusion_strength, m.normal_scale, m.second_maps,
         )  # fmt: skip
         crease = None if p.normals is not None else 0.0
         parts.append(FilePart(p.label, meshes[p.key], p.normals is not None, p.matrix, material, crease))

@@ -41,6 +41,7 @@ class PartMaterial:
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # its other maps (scene/material_maps.py)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
+    second_maps: tuple[str, ...] = ()  # the maps that read the mesh's second set of coordinates
 
 
 def _written(src, path: tuple) -> bool:
@@ -83,6 +84,10 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
     if obj.shading.model != "physical" and any(k == "metallic-roughness" for k, _, _ in maps):
         unused.append("metallic-roughness texture")  # the physical model's input alone
         maps = tuple(m for m in maps if m[0] != "metallic-roughness")
+    second = fm.second_maps if fm is not None else ()
+    if part.mesh.uvs2 is None and any(k in second for k, _, _ in maps):
+        unused += [f"{kind} map (no texcoords)" for kind, _, _ in maps if kind in second]
+        maps = tuple(m for m in maps if m[0] not in second)
     if maps and part.mesh.uvs is None:
         unused += [f"{kind} map (no texcoords)" for kind, _, _ in maps]
         maps = ()
@@ -103,7 +108,8 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
     strength = fm.occlusion_strength if fm is not None else 1.0
     scale = fm.normal_scale if fm is not None else 1.0
     material = msgspec.structs.replace(obj.material, **values)
-    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength, scale)
+    second = tuple(k for k in second if any(m[0] == k for m in maps))
+    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength, scale, second)
 
 
 def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMaterial, np.ndarray | None]]:

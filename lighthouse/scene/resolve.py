@@ -62,6 +62,7 @@ class Node:
     maps: tuple[tuple[str, np.ndarray, str], ...] = ()
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
+    second_maps: tuple[str, ...] = ()  # those of maps that read the mesh's second set (MeshData.uvs2)
     outline: HullOutline | WireframeOutline | None = None
     auto: object | None = None  # the AutoChoice behind detail: auto
     part: str | None = None  # the mesh file's part this node draws (index stays the scene object's)
@@ -326,6 +327,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
                 maps=pm.maps,
                 occlusion_strength=pm.occlusion_strength,
                 normal_scale=pm.normal_scale,
+                second_maps=pm.second_maps,
                 part=part.name,
                 material_from=pm.source,
                 unused=pm.unused,

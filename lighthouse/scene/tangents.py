@@ -67,4 +67,5 @@ def vertex_tangents(mesh: MeshData) -> MeshData:
         mesh.closed,
         pick(mesh.colors),
         tangents,
+        pick(mesh.uvs2),
     )

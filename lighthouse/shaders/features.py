@@ -21,6 +21,7 @@ from lighthouse.shaders.light_defines import light_defines
 POSITION_LOC, NORMAL_LOC, UV_LOC = 0, 1, 2
 COLOR_LOC = 3  # a mesh file's vertex colours (USE_VERTEX_COLOR)
 TANGENT_LOC = 4  # a normal map's tangent frame (USE_NORMAL_MAP)
+UV2_LOC = 5  # a second set of texture coordinates, which some of a file's maps read (USE_UV2)
 # Texels a row of the light texture (lib/lights_pars.glsl; written by gpu/lights.py): the GL 3.3
 # minimum of GL_MAX_TEXTURE_SIZE, so any driver takes it.
 LIGHT_TEXTURE_WIDTH = 1024
@@ -46,6 +47,7 @@ class Features:
     alpha_mask: bool = False  # material.alpha_mode: mask, a cut-out below alpha_cutoff
     alpha_blend: bool = False  # material.alpha_mode: blend, its alpha the fragment's (frame/forward.py)
     maps: tuple[str, ...] = ()  # the file's other maps (scene/material_maps.py) this part draws
+    second_maps: tuple[str, ...] = ()  # those of them that read the second set of coordinates
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
@@ -103,6 +105,9 @@ class Features:
         values = [k for k in self.maps if not material_maps.TABLE[k].normal]
         if values:  # read into values before the light loop (lib/material_maps.glsl)
             d.update({"USE_MATERIAL_MAPS": None, **{material_maps.TABLE[k].macro: None for k in values}})
+        if self.second_maps:  # each such map's own define: it samples at the second set
+            d.update({"USE_UV2": None, "UV2_LOC": str(UV2_LOC)})
+            d.update({f"{material_maps.TABLE[k].macro}_UV2": None for k in self.second_maps})
         if "normal" in self.maps:  # the surface's normal itself (lib/fragment_surface.glsl)
             d.update({material_maps.TABLE["normal"].macro: None, "TANGENT_LOC": str(TANGENT_LOC)})
         if self.gbuffer_layout is not None:
@@ -174,7 +179,8 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         emissive=any(c > 0 for c in node.material.emissive),
         alpha_mask=node.material.alpha_mode == "mask",
         alpha_blend=node.material.alpha_mode == "blend",
-        maps=drawn_maps(node),
+        maps=(maps := drawn_maps(node)),
+        second_maps=tuple(k for k in node.second_maps if k in maps),
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,

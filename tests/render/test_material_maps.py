@@ -116,14 +116,16 @@ def test_screen_space_lists_the_maps_as_not_drawn(tmp_path):
     } <= set(node.unused)
 
 
-def test_a_map_on_another_texture_coordinate_set_is_listed_not_drawn(tmp_path):
+def test_a_map_on_a_texture_coordinate_set_the_mesh_lacks_is_listed_not_drawn(tmp_path):
+    """texCoord 1 on a quad with TEXCOORD_0 alone (a second set is drawn where the mesh has it:
+    tests/render/test_second_uv_set.py)."""
     write(tmp_path)
     path = tmp_path / "m.gltf"
     path.write_text(path.read_text().replace('"strength": 0.5', '"strength": 0.5, "texCoord": 1'))
     text = SCENE.format(lights="[]", model="phong", space="world", precision="fragment", size=4)
     [node] = resolve(scene_from_text(text, str(tmp_path / "s.yaml"))).nodes
     assert [k for k, _, _ in node.maps] == ["emissive"]
-    assert "occlusion map (its own texture coordinates)" in node.unused
+    assert "occlusion map (no texcoords)" in node.unused
 
 
 METAL = np.array([[0, 85, 170, 255]] * 4, dtype=np.uint8)  # B: metalness by column

@@ -1,7 +1,8 @@
 """The glTF reader's edges that the mutation run found unguarded (lighthouse/scene/gltf_read.py):
 sparse substitutions at a view's offset, at the accessor's last element and repeated; integer
 colours read normalized by their semantics whatever the accessor's flag; a texture without a
-source; a map on the base colour texture's coordinates only when its transform is the same one;
+source; a map on the base colour texture's coordinates where its set and transform are the same,
+else on the second pair;
 a missing image file drawn without; a corrupt one named in its warning. Each by hand."""
 
 from __future__ import annotations
@@ -105,17 +106,17 @@ OFFSET = {"KHR_texture_transform": {"offset": [0.25, 0]}}
 
 
 @pytest.mark.parametrize(
-    ("base", "occlusion", "drawn"),
+    ("base", "occlusion", "second"),
     [
-        (OFFSET, OFFSET, True),  # the same transform: the same coordinates
-        (OFFSET, None, False),  # the base colour texture's moved, the map's not
-        (None, OFFSET, False),
-        (OFFSET, {"KHR_texture_transform": {"offset": [0.25, 0], "texCoord": 0}}, True),  # set 0 both
-        (OFFSET, {"KHR_texture_transform": {"offset": [0.5, 0]}}, False),
-        (None, {"KHR_texture_transform": {"texCoord": 1}}, False),  # the extension's set overrides
+        (OFFSET, OFFSET, False),  # the same transform: the base colour texture's coordinates
+        (OFFSET, None, True),  # the base colour texture's moved, the map's not: a second pair
+        (None, OFFSET, True),
+        (OFFSET, {"KHR_texture_transform": {"offset": [0.25, 0], "texCoord": 0}}, False),  # set 0 both
+        (OFFSET, {"KHR_texture_transform": {"offset": [0.5, 0]}}, True),
+        (None, {"KHR_texture_transform": {"texCoord": 1}}, True),  # the extension's set overrides
     ],
 )
-def test_a_map_is_drawn_only_on_the_base_colour_textures_coordinates(base, occlusion, drawn):
+def test_a_map_reads_the_base_colour_textures_coordinates_or_a_second_pair(base, occlusion, second):
     doc = {
         "textures": [{"source": 0}],
         "materials": [
@@ -126,8 +127,15 @@ def test_a_map_is_drawn_only_on_the_base_colour_textures_coordinates(base, occlu
         ],
     }
     m = gltf_read.material(doc, 0)
-    assert [k for k, _, _ in m.maps] == (["occlusion"] if drawn else [])
-    assert ("occlusion map (its own texture coordinates)" in m.unused) != drawn
+    assert [k for k, _, _ in m.maps] == ["occlusion"]
+    assert m.second_maps == (("occlusion",) if second else ())
+    if second:
+        t = (occlusion or {}).get("KHR_texture_transform")
+        want_set = (t or {}).get("texCoord", 0)
+        want_transform = None if t is None else {k: v for k, v in t.items() if k != "texCoord"}
+        assert m.second_uv == (want_set, want_transform)
+    else:
+        assert m.second_uv is None
 
 
 def test_the_texture_coordinate_set_is_the_extensions_where_it_names_one():
