@@ -1212,3 +1212,61 @@
   after: 'for p in gltf_read.primitives(f, world_matrices(doc, None)):'
   why: The name is for the errors of a document that check_nodes has not passed; this one has, so world_matrices
     raises none.
+
+- module: lighthouse.scene.gltf_read
+  before: children = {c for n in nodes for c in n.get("children", [])}
+  after: children = {c for n in nodes for c in n.get(None, [])}
+  why: 'Without scenes every node is a root or a root''s descendant: taking every node as a root reaches
+    the same set, which is returned sorted (tests/scene/test_gltf_read_edges.py).'
+
+- module: lighthouse.scene.gltf_read
+  before: return idx.reshape(-1, 3)
+  after: return idx.reshape(-2, 3)
+  why: 'NumPy reads any negative size as the one unknown dimension: the same (m, 3).'
+
+- module: lighthouse.scene.gltf_read
+  before: f.skipped += prim.get("mode", TRIANGLES) not in (TRIANGLES, STRIP, FAN)
+  after: f.skipped += prim.get("mode", None) not in (TRIANGLES, STRIP, FAN)
+  why: 'Counted only for a primitive that draws no triangle; one without a mode is TRIANGLES, and check_shapes
+    holds its count a positive multiple of 3 (count >= 1, count % 3 == 0): it always draws one.'
+
+- module: lighthouse.scene.gltf_read
+  before: f.skipped += prim.get("mode", TRIANGLES) not in (TRIANGLES, STRIP, FAN)
+  after: f.skipped += prim.get(TRIANGLES) not in (TRIANGLES, STRIP, FAN)
+  why: 'As above: the default is read only for a triangle list, which always draws a triangle.'
+
+- module: lighthouse.scene.gltf_read
+  before: f.skipped += prim.get("mode", TRIANGLES) not in (TRIANGLES, STRIP, FAN)
+  after: f.skipped += prim.get("mode", ) not in (TRIANGLES, STRIP, FAN)
+  why: As above.
+
+- module: lighthouse.scene.gltf_read
+  before: out.append(Primitive(name, i, key, worlds[i], *read[key], prim.get("material")))
+  after: out.append(Primitive(name, None, key, worlds[i], *read[key], prim.get("material")))
+  why: Primitive.node is not read past the reader (the part's matrix and name carry what the node gives).
+
+- module: lighthouse.scene.mesh_files
+  before: unique, k = part.name, tried.get(part.name, 2)
+  after: unique, k = part.name, tried.get(None, 2)
+  why: 'Where the numbering starts only: the loop steps past every name taken, so each part gets the same
+    name (quadratically slower where many share one).'
+
+- module: lighthouse.scene.mesh_checks
+  before: want = item.get("byteLength", 0)
+  after: want = item.get("byteLength", None)
+  why: 'check_shapes requires every buffer''s byteLength (glTF 2.0 5.10): the default is never read.'
+
+- module: lighthouse.scene.mesh_checks
+  before: want = item.get("byteLength", 0)
+  after: want = item.get("byteLength", )
+  why: As above.
+
+- module: lighthouse.scene.mesh_checks
+  before: want = item.get("byteLength", 0)
+  after: want = item.get("byteLength", 1)
+  why: As above.
+
+- module: lighthouse.scene.mesh_checks
+  before: 'problem = None  # not an image Pillow knows: the reader warns of it and draws without'
+  after: 'problem = ""  # not an image Pillow knows: the reader warns of it and draws without'
+  why: 'Read as a truth value only: an empty string is no problem, as None is.'

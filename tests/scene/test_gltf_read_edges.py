@@ -182,3 +182,85 @@ def test_a_missing_image_file_is_none(tmp_path):
     doc = {"images": [{"uri": "gone.png"}]}
     f = gltf_read.GltfFile(doc, None, {}, "m.gltf")  # mesh_checks found it missing: not beside
     assert f.image_bytes(0) is None and f.image(0, "x") is None
+
+
+def tri_doc(**extra):
+    """One triangle's POSITION (view 0) with the given extra document parts."""
+    doc = {
+        "bufferViews": [{"buffer": 0, "byteLength": 36}],
+        "accessors": [{"bufferView": 0, "componentType": FLOAT, "count": 3, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [1, 1, 0]}],
+    }  # fmt: skip
+    doc.update(extra)
+    return doc
+
+
+def test_a_buffer_shorter_than_its_byte_length_is_refused_at_it(tmp_path):
+    doc = tri_doc(nodes=[{"mesh": 0}], meshes=[{"primitives": [{"attributes": {"POSITION": 0}}]}])
+    name = raw_gltf(tmp_path, TRI.tobytes(), doc)
+    text = (tmp_path / name).read_text().replace('"byteLength": 36}]', '"byteLength": 40}]', 1)
+    text = text.replace('"buffers": [{"byteLength": 36', '"buffers": [{"byteLength": 40')
+    (tmp_path / name).write_text(text)
+    with pytest.raises(SceneError, match=r"mesh file r\.gltf: buffers\[0\]: holds 36 of its 40 bytes"):
+        gltf_read.GltfFile(__import__("json").loads(text), None, {}, "r.gltf").buffer(0)
+
+
+def test_without_scenes_every_root_is_drawn_once_through_its_children(tmp_path):
+    """3.5: no scene, so the roots (nodes no node names as a child) are drawn, each child through
+    its parent: nodes 0 (with child 1) and 2; node 1 is not drawn a second time on its own."""
+    doc = {"nodes": [{"children": [1]}, {}, {}]}
+    assert gltf_read.scene_nodes(doc) == [0, 1, 2]
+
+
+def two_meshes(tmp_path, indices_of_second, mode=None):
+    """Mesh 0 a good triangle; mesh 1's primitive 0 the one under test, its indices as given."""
+    idx = np.uint16(indices_of_second)
+    blob = TRI.tobytes() + idx.tobytes() + b"\0" * (-len(idx.tobytes()) % 4)
+    second = {"attributes": {"POSITION": 0}, "indices": 1, **({"mode": mode} if mode is not None else {})}
+    doc = tri_doc(
+        nodes=[{"mesh": 0, "name": "good", "children": [1]}, {"mesh": 1, "name": "odd"}],
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0}}]}, {"primitives": [second]}],
+    )
+    doc["bufferViews"].append({"buffer": 0, "byteOffset": 36, "byteLength": len(idx.tobytes())})
+    doc["accessors"].append({"bufferView": 1, "componentType": USHORT, "count": len(idx), "type": "SCALAR"})
+    return raw_gltf(tmp_path, blob, doc)
+
+
+def beside(tmp_path, name: str) -> str:
+    """The file with its buffer moved from a data URI to r.bin beside it: its indices are then read
+    by the reader alone (the checks of the JSON see only what is embedded)."""
+    import base64
+    import json
+
+    doc = json.loads((tmp_path / name).read_text())
+    uri = doc["buffers"][0]["uri"]
+    (tmp_path / "r.bin").write_bytes(base64.b64decode(uri.split(",", 1)[1]))
+    doc["buffers"][0]["uri"] = "r.bin"
+    (tmp_path / name).write_text(json.dumps(doc))
+    return name
+
+
+def test_an_index_one_past_the_vertices_is_refused_at_its_primitive(tmp_path):
+    name = beside(tmp_path, two_meshes(tmp_path, [0, 1, 3]))
+    with pytest.raises(SceneError) as exc:
+        nodes_of(tmp_path, name)
+    text = str(exc.value)
+    assert "meshes[1].primitives[0].indices: accessors[1] holds the vertex index 3, past the 3 vertices" in text
+    [_, odd] = nodes_of(tmp_path, two_meshes(tmp_path, [0, 1, 2]))  # the last vertex is fine
+    assert odd.mesh.triangles == 1
+
+
+def test_a_strip_of_two_indices_draws_nothing_and_the_rest_is_drawn(tmp_path):
+    [node] = nodes_of(tmp_path, two_meshes(tmp_path, [0, 1], mode=5))
+    assert node.part == "good" and node.mesh.triangles == 1
+
+
+def test_points_before_triangles_in_one_mesh_leave_the_triangles_drawn(tmp_path):
+    """A mesh's first primitive draws nothing (points), its second is a triangle: both read."""
+    doc = tri_doc(
+        nodes=[{"mesh": 0, "name": "m"}],
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "mode": 0}, {"attributes": {"POSITION": 0}},
+                                {"attributes": {"POSITION": 0}}]}],
+    )  # fmt: skip
+    parts = nodes_of(tmp_path, raw_gltf(tmp_path, TRI.tobytes(), doc))
+    assert [p.part for p in parts] == ["m_1", "m_2"]  # the k-th primitive, k > 0, is named <name>_k

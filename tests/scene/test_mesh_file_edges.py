@@ -127,3 +127,43 @@ def test_an_mtl_texture_cut_short_is_one_located_line_naming_it(tmp_path):
         nodes(tmp_path, "objects: [{mesh: m.obj}]\n")
     text = str(exc.value)
     assert "the texture 't.png' (material 'red') is not a readable image" in text and "\n" not in text, text
+
+
+def gltf_with_bin(tmp_path, extra_buffer=None):
+    """A triangle whose buffer is r.bin beside it, and an extra buffer entry (first) if given."""
+    import json
+
+    from tests.scene.test_gltf_read import FLOAT, TRI
+
+    (tmp_path / "r.bin").write_bytes(TRI.tobytes())
+    buffers = ([extra_buffer] if extra_buffer else []) + [{"byteLength": 36, "uri": "r.bin"}]
+    k = len(buffers) - 1
+    doc = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "buffers": buffers, "bufferViews": [{"buffer": k, "byteLength": 36}],
+        "accessors": [{"bufferView": 0, "componentType": FLOAT, "count": 3, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [1, 1, 0]}],
+    }  # fmt: skip
+    (tmp_path / "m.gltf").write_text(json.dumps(doc))
+
+
+def test_a_buffer_over_the_size_limit_is_refused_by_name(tmp_path, monkeypatch):
+    import os
+
+    gltf_with_bin(tmp_path)
+
+    monkeypatch.setattr(limits, "MAX_MESH_FILE_BYTES", os.path.getsize(tmp_path / "m.gltf") + 1)
+    (tmp_path / "r.bin").write_bytes(b"\0" * (os.path.getsize(tmp_path / "m.gltf") + 10))
+    with pytest.raises(SceneError) as exc:
+        nodes(tmp_path)
+    text = str(exc.value)
+    assert "r.bin: cannot read the buffer of mesh file " in text and "over the limit of" in text, text
+
+
+def test_a_missing_buffer_after_an_embedded_one_is_still_found_missing(tmp_path):
+    """The check goes on past an embedded buffer to the ones beside the file."""
+    gltf_with_bin(tmp_path, extra_buffer={"byteLength": 4, "uri": "data:;base64,AAAAAA=="})
+    (tmp_path / "r.bin").unlink()
+    with pytest.raises(SceneError, match=r"the buffer 'r\.bin' it names is missing"):
+        nodes(tmp_path)
