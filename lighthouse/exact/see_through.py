@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from lighthouse.exact.mesh import nearest_hits, uv_at
-from lighthouse.exact.rays import RefObject, _front, shade_hits
+from lighthouse.exact.rays import RefObject, _front, _roots, shade_hits
 from lighthouse.exact.textures import primitive_uv
 from lighthouse.exact.textures import sample as sample_texture
 
@@ -30,22 +30,12 @@ def _sphere_front(o: np.ndarray, d: np.ndarray, t: np.ndarray) -> np.ndarray:
 def layers(obj: RefObject, o: np.ndarray, d: np.ndarray) -> list[np.ndarray]:
     """Ray parameters (N,) of each of a transparent object's drawn surfaces along the object-space
     rays (nan where there is none): every root, less the back faces the GPU culls."""
-    if obj.shape == "sphere":
-        a = np.sum(d * d, axis=1)
-        b = np.sum(o * d, axis=1)
-        disc = b * b - a * (np.sum(o * o, axis=1) - 1.0)
-        root = np.sqrt(np.where(disc >= 0.0, disc, np.nan))
-        out = [(-b - root) / a, (-b + root) / a]
-        if obj.culled:
-            out = [np.where(_sphere_front(o, d, np.nan_to_num(t)), t, np.nan) for t in out]
-        return out
-    if obj.shape == "plane":
-        dy = d[:, 1]
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            t = np.where(dy != 0.0, -o[:, 1] / dy, np.nan)
-            p = o + np.nan_to_num(t)[:, None] * d
-        t = np.where((np.abs(p[:, 0]) <= 1.0) & (np.abs(p[:, 2]) <= 1.0), t, np.nan)
-        return [np.where(_front(obj, d, None), t, np.nan) if obj.culled else t]
+    if obj.shape != "mesh":  # a sphere's two roots, a plane's one: rays._roots, culled as GL does
+        roots = _roots(obj, o, d)
+        if not obj.culled:
+            return roots
+        front = lambda t: _sphere_front(o, d, t) if obj.shape == "sphere" else _front(obj, d, None)  # noqa: E731
+        return [np.where(front(np.nan_to_num(t)), t, np.nan) for t in roots]
     out = []
     base, origin, todo = np.zeros(len(o)), o.copy(), np.arange(len(o))
     for _ in range(MAX_LAYERS):
