@@ -1,5 +1,7 @@
 // Forward pass, vertex stage: places the vertex, and either lights it here (PRECISION_VERTEX,
 // Gouraud: the shading value is interpolated) or passes position and normal on to be interpolated.
+// The stage, for what reads a map differently here (lib/wrap.glsl: no derivatives).
+#define STAGE_VERTEX
 #include "lib/common.glsl"
 #include "lib/transform_pars.glsl"
 

@@ -3,16 +3,27 @@
 // The map is an sRGB texture, so what texture() returns is already linear; vertex colours arrive
 // linear (lighthouse/scene/mesh_files.py decodes the formats that store them as sRGB).
 
+// Outside the map's branch: the assembler includes a file once, where it first stands.
+#include "wrap.glsl"
 #ifdef USE_ALBEDO_MAP
 uniform sampler2D u_albedo_map;
 
+// The map's texel at uv (its alpha too: lib/alpha_mask.glsl); ALBEDO_TEXEL_LOD0 the vertex
+// stage's, which has no derivatives to pick a mip level with: the full-resolution level.
+#ifdef USE_ALBEDO_MAP_MIRROR
+#define ALBEDO_TEXEL(uv) TEXEL_MIRRORED(u_albedo_map, uv, USE_ALBEDO_MAP_MIRROR)
+#define ALBEDO_TEXEL_LOD0(uv) textureLod(u_albedo_map, mirror_uv(uv, USE_ALBEDO_MAP_MIRROR), 0.0)
+#else
+#define ALBEDO_TEXEL(uv) texture(u_albedo_map, uv)
+#define ALBEDO_TEXEL_LOD0(uv) textureLod(u_albedo_map, uv, 0.0)
+#endif
+
 vec3 surface_albedo(vec2 uv) {
-    return u_albedo * texture(u_albedo_map, uv).rgb;
+    return u_albedo * ALBEDO_TEXEL(uv).rgb;
 }
 
-// The vertex stage has no derivatives to pick a mip level with: it reads the full-resolution level.
 vec3 surface_albedo_lod0(vec2 uv) {
-    return u_albedo * textureLod(u_albedo_map, uv, 0.0).rgb;
+    return u_albedo * ALBEDO_TEXEL_LOD0(uv).rgb;
 }
 #endif
 

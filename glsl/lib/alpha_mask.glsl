@@ -11,7 +11,7 @@ uniform float u_alpha;         // material.alpha
 
 float surface_alpha(vec2 uv) {
 #ifdef USE_ALBEDO_MAP
-    return u_alpha * texture(u_albedo_map, uv).a;
+    return u_alpha * ALBEDO_TEXEL(uv).a;
 #else
     return u_alpha;
 #endif

@@ -41,7 +41,12 @@ vec3 mapped_normal() {
     vec3 n = safe_normalize(v_object_normal);
     vec3 t = safe_normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
     vec3 b = (v_tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t);
-    vec3 m = (texture(u_normal_map, v_uv).rgb * 2.0 - 1.0) * vec3(u_normal_scale, u_normal_scale, 1.0);
+#ifdef USE_NORMAL_MAP_MIRROR
+    vec3 texel = TEXEL_MIRRORED(u_normal_map, v_uv, USE_NORMAL_MAP_MIRROR).rgb;
+#else
+    vec3 texel = texture(u_normal_map, v_uv).rgb;
+#endif
+    vec3 m = (texel * 2.0 - 1.0) * vec3(u_normal_scale, u_normal_scale, 1.0);
     vec3 o = m.x * t + m.y * b + m.z * n;
 #ifdef SPACE_OBJECT
     return safe_normalize(o);

@@ -45,16 +45,28 @@ uniform sampler2D u_metal_rough_map;
 void read_material_maps(vec2 uv, vec2 uv2, bool lod0) {
 #ifdef USE_OCCLUSION_MAP
     vec2 at = OCCLUSION_UV;
+#ifdef USE_OCCLUSION_MAP_MIRROR
+    float r = TEXEL_MIRRORED(u_occlusion_map, at, USE_OCCLUSION_MAP_MIRROR).r;
+#else
     float r = lod0 ? textureLod(u_occlusion_map, at, 0.0).r : texture(u_occlusion_map, at).r;
+#endif
     map_occlusion = 1.0 + u_occlusion_strength * (r - 1.0);
 #endif
 #ifdef USE_EMISSIVE_MAP
     vec2 ate = EMISSIVE_UV;
+#ifdef USE_EMISSIVE_MAP_MIRROR
+    map_emission = TEXEL_MIRRORED(u_emissive_map, ate, USE_EMISSIVE_MAP_MIRROR).rgb;
+#else
     map_emission = lod0 ? textureLod(u_emissive_map, ate, 0.0).rgb : texture(u_emissive_map, ate).rgb;
+#endif
 #endif
 #ifdef USE_METAL_ROUGH_MAP
     vec2 atm = METAL_ROUGH_UV;
+#ifdef USE_METAL_ROUGH_MAP_MIRROR
+    vec4 mr = TEXEL_MIRRORED(u_metal_rough_map, atm, USE_METAL_ROUGH_MAP_MIRROR);
+#else
     vec4 mr = lod0 ? textureLod(u_metal_rough_map, atm, 0.0) : texture(u_metal_rough_map, atm);
+#endif
     map_metallic = mr.b;
     map_roughness = mr.g;
 #endif

@@ -38,6 +38,9 @@ Surface make_surface(vec3 position, vec3 normal, vec3 albedo) {
     return Surface(position, normal, view_direction(position), albedo);
 }
 
+// Every map's mirrored repeat (outside the branches: an include is made once, where it first stands).
+#include "wrap.glsl"
+
 // Here, before the models, which read its values (the physical model its metallic-roughness).
 #ifdef USE_MATERIAL_MAPS
 #include "material_maps.glsl"

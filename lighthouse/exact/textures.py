@@ -1,7 +1,7 @@
 """Albedo maps in the exact reference: the texture at each hit's texture coordinates, sampled from
 its full-resolution image by bilinear interpolation of the sRGB-decoded texels (the texture's own
 value at the pixel's centre; the renderer's mipmaps average a pixel's footprint instead, which is
-where a high-frequency texture's two images differ), with the map's repeat or clamp.
+where a high-frequency texture's two images differ), with the map's wrap on each axis.
 
 Written from the definitions, sharing only names with the renderer: the primitives' texture
 coordinates are worked out here from the analytic surface point (the renderer stores them per
@@ -49,21 +49,32 @@ def primitive_uv(shape: str, p: np.ndarray) -> np.ndarray:
     raise ValueError(f"no texture coordinates for {shape!r}")
 
 
-def sample(texels: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarray:
+def _texel_index(i: np.ndarray, size: int, wrap: str) -> np.ndarray:
+    """Texel i's index in an image of ``size`` texels along one axis, as OpenGL 4.6 (8.14.2) has
+    it: repeat takes i mod size; clamp to edge the nearest of 0 and size - 1; mirrored repeat
+    (size - 1) - mirror((i mod 2 size) - size), where mirror(a) = a for a >= 0, else -(1 + a)."""
+    if wrap == "repeat":
+        return np.mod(i, size)
+    if wrap == "clamp":
+        return np.clip(i, 0, size - 1)
+    a = np.mod(i, 2 * size) - size
+    return (size - 1) - np.where(a >= 0, a, -(1 + a))
+
+
+def sample(texels: np.ndarray, uv: np.ndarray, wrap) -> np.ndarray:
     """(N, 3) bilinear samples of ``texels`` (H, W, 3) at uv (N, 2), v up, texel centres at
-    (i + 1/2) / size; ``wrap``: repeat (the neighbours across an edge are the opposite edge's) or
-    clamp (the edge texel continues)."""
+    (i + 1/2) / size; ``wrap`` one of scene/wraps.py's names, or a (u's, v's) pair: repeat (the
+    neighbours across an edge are the opposite edge's), clamp (the edge texel continues) or mirror
+    (every other copy mirrored, the edge texel its own neighbour)."""
     h, w = texels.shape[:2]
+    wrap_u, wrap_v = (wrap, wrap) if isinstance(wrap, str) else wrap
     x = uv[:, 0] * w - 0.5
     y = (1.0 - uv[:, 1]) * h - 0.5
     x0, y0 = np.floor(x), np.floor(y)
     fx, fy = (x - x0)[:, None], (y - y0)[:, None]
 
     def at(ix, iy):
-        if wrap == "repeat":
-            ix, iy = np.mod(ix, w), np.mod(iy, h)
-        else:
-            ix, iy = np.clip(ix, 0, w - 1), np.clip(iy, 0, h - 1)
+        ix, iy = _texel_index(ix, w, wrap_u), _texel_index(iy, h, wrap_v)
         return texels[iy.astype(np.int64), ix.astype(np.int64)]
 
     top = at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx

@@ -18,6 +18,7 @@ import numpy as np
 from lighthouse import limits, maths
 from lighthouse.frame.plans import Plans
 from lighthouse.frame.shadow_fit import ShadowLayout, shadow_layout
+from lighthouse.scene import wraps
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import SHADOW_STAGES
 from lighthouse.shaders.features import shadow_defines
@@ -105,7 +106,8 @@ class ShadowPass:
         """(program, vertex array, model matrix, a cut-out's (values, texture) or None)."""
         mask = node.material.alpha_mode == "mask"
         mapped = mask and node.albedo is not None
-        program = self.programs.get(SHADOW_STAGES, shadow_defines(radial, mask, mapped))
+        mirror = wraps.mirrored(node.material.albedo_wrap) if mapped else None
+        program = self.programs.get(SHADOW_STAGES, shadow_defines(radial, mask, mapped, mirror))
         vao = self.meshes.get(node.mesh, flat=False).vao(program)
         cut = None
         if mask:

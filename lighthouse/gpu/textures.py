@@ -6,6 +6,8 @@ from collections import OrderedDict
 
 import numpy as np
 
+from lighthouse.scene import wraps
+
 GL_SRGB8_ALPHA8 = 0x8C43
 
 
@@ -29,12 +31,12 @@ class TextureCache:
         self._textures.move_to_end(key)
         return self._textures[key][1]
 
-    def albedo(self, image: np.ndarray, wrap: str, srgb: bool = True, wide: bool = False):
+    def albedo(self, image: np.ndarray, wrap, srgb: bool = True, wide: bool = False):
         """An sRGB8_ALPHA8 texture (so sampling returns linear values), mipmapped, trilinear; with
         ``srgb`` false an RGBA8 one, for data stored linear (an occlusion map); with ``wide`` an
         RGBA16 one of the same 8-bit values (k 257 / 65535 is k / 255 exactly), which llvmpipe
         filters in float where it filters 8-bit texels to an 8-bit result (a normal map's)."""
-        key = ("albedo", id(image), wrap, "srgb" if srgb else "wide" if wide else "data")
+        key = ("albedo", id(image), wraps.axes(wrap), "srgb" if srgb else "wide" if wide else "data")
         if key not in self._textures:
             h, w = image.shape[:2]
             rows = np.ascontiguousarray(image[::-1])  # GL's first row is the bottom (v = 0)
@@ -45,7 +47,8 @@ class TextureCache:
                 tex = self.ctx.texture((w, h), 4, rows.tobytes(), **kind)
             tex.build_mipmaps()
             tex.filter = (self.ctx.LINEAR_MIPMAP_LINEAR, self.ctx.LINEAR)
-            tex.repeat_x = tex.repeat_y = wrap == "repeat"
+            u, v = (wraps.TABLE[a] for a in wraps.axes(wrap))  # mirror: folded by the program
+            tex.repeat_x, tex.repeat_y = u.gpu_repeat, v.gpu_repeat
             # The image is kept in the entry, so its id() is not reused while the texture lives.
             self._textures[key] = (image, tex)
             self.bytes += self._bytes(tex)

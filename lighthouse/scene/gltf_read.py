@@ -25,12 +25,12 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
-from lighthouse.scene import material_maps
+from lighthouse.scene import material_maps, wraps
 from lighthouse.scene.gltf_data import COMPONENTS, TYPES
 
 DTYPES = {5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}
 TRIANGLES, STRIP, FAN = 4, 5, 6
-REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
+REPEAT = 10497  # a sampler's default wrap (scene/wraps.py has the others)
 NEAREST = 9728  # NEAREST_MIPMAP_NEAREST 9984, NEAREST_MIPMAP_LINEAR 9986 sample nearest within a level
 
 
@@ -280,14 +280,14 @@ class Material:
 
     name: str | None
     color: tuple[float, float, float]  # baseColorFactor's RGB, exact
-    texture: tuple[int, str] | None  # (images index, its wrap: repeat or clamp)
+    texture: tuple[int, tuple[str, str]] | None  # (images index, its (wrapS, wrapT): scene/wraps.py)
     unused: tuple[str, ...]  # "metallic-roughness": the factors, which only the physical model draws
     metallic: float = 1.0  # the spec's defaults (3.9.2)
     roughness: float = 1.0
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
     alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode, cutoff
     double_sided: bool = False  # 3.9.5: a single-sided material's back faces are culled
-    maps: tuple[tuple[str, int, str], ...] = ()  # (material_maps kind, images index, wrap)
+    maps: tuple[tuple[str, int, tuple[str, str]], ...] = ()  # (material_maps kind, images index, wrap)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0  # normalTexture.scale: the map's x and y times it
     # The maps that read a second set of texture coordinates, and that set: (texCoord, transform),
@@ -349,19 +349,17 @@ def material(doc: dict, i: int | None) -> Material:
     )  # fmt: skip
 
 
-def _texture(doc: dict, info: dict, unused: list[str]) -> tuple[int, str] | None:
-    """(images index, wrap: repeat or clamp) of a textureInfo, its sampler's modes lighthouse does
-    not draw added to ``unused``; None where its texture has no image."""
+def _texture(doc: dict, info: dict, unused: list[str]) -> tuple[int, tuple[str, str]] | None:
+    """(images index, (wrapS, wrapT) as scene/wraps.py names them) of a textureInfo, its sampler's
+    modes lighthouse does not draw added to ``unused``; None where its texture has no image."""
     t = doc["textures"][info["index"]]
     s = doc["samplers"][t["sampler"]] if "sampler" in t else {}
-    modes = {s.get("wrapS", REPEAT), s.get("wrapT", REPEAT)}
-    notes = []
-    if MIRRORED_REPEAT in modes:
-        notes.append("mirrored-repeat wrap (drawn as repeat)")
+    wrap = (wraps.BY_GLTF[s.get("wrapS", REPEAT)], wraps.BY_GLTF[s.get("wrapT", REPEAT)])
     if s.get("magFilter") == NEAREST or s.get("minFilter") in (NEAREST, 9984, 9986):
-        notes.append("nearest filtering (drawn linear, mipmapped)")  # the maps' sampler
-    unused.extend(n for n in notes if n not in unused)
-    return (t["source"], "clamp" if CLAMP_TO_EDGE in modes else "repeat") if "source" in t else None
+        note = "nearest filtering (drawn linear, mipmapped)"  # the maps' sampler
+        if note not in unused:
+            unused.append(note)
+    return (t["source"], wrap) if "source" in t else None
 
 
 def _texcoord_of(info: dict) -> int:

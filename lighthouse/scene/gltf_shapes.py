@@ -15,6 +15,7 @@ import re
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
+from lighthouse.scene import wraps
 from lighthouse.scene.gltf_data import (
     COMPONENTS,
     UNSIGNED,
@@ -40,7 +41,8 @@ ATTRIBUTES = {
 }
 TRIANGLES, STRIP = 4, 5
 MODES = (0, 1, 2, 3, 4, 5, 6)  # points, lines, line loop, line strip, triangles, strip, fan
-WRAPS, MAG_FILTERS, MIN_FILTERS = (33071, 33648, 10497), (9728, 9729), (9728, 9729, 9984, 9985, 9986, 9987)
+WRAPS = tuple(wraps.BY_GLTF)  # scene/wraps.py, the one table
+MAG_FILTERS, MIN_FILTERS = (9728, 9729), (9728, 9729, 9984, 9985, 9986, 9987)
 ARRAYS = (
     "accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
     "meshes", "nodes", "samplers", "scenes", "skins", "textures",

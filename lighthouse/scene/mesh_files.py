@@ -31,7 +31,7 @@ class FileMaterial:
     name: str | None
     color: tuple[float, float, float] | None  # linear RGB
     image: np.ndarray | None  # (H, W, 4) uint8 sRGB, row 0 at the top
-    wrap: str  # repeat or clamp
+    wrap: str | tuple[str, str]  # scene/wraps.py: one name, or (wrapS, wrapT) from a glTF sampler
     unused: tuple[str, ...] = ()  # features the lighting models cannot use (emissive, ...)
     metallic: float | None = None  # glTF's metallicFactor and roughnessFactor (the physical model's)
     roughness: float | None = None
@@ -40,7 +40,7 @@ class FileMaterial:
     alpha_mode: str | None = None  # glTF's alphaMode in lower case: "opaque", "mask" or "blend"
     alpha_cutoff: float | None = None
     double_sided: bool | None = None  # glTF's doubleSided (false: back faces culled)
-    maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # (material_maps kind, RGBA image, wrap)
+    maps: tuple[tuple[str, np.ndarray, tuple[str, str]], ...] = ()  # (material_maps kind, RGBA image, wrap)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
     second_maps: tuple[str, ...] = ()  # the maps that read the mesh's second set (MeshData.uvs2)
@@ -186,7 +186,7 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
     parts = []
     for p in gltf_read.primitives(f, world_matrices(doc, facts.shown)):
         m = gltf_read.material(doc, p.material)
-        image, wrap = None, "repeat"
+        image, wrap = None, ("repeat", "repeat")
         if m.texture is not None:
             k, wrap = m.texture
             if k not in images:

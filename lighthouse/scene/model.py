@@ -20,6 +20,7 @@ from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.lights import TABLE as LIGHTS
 from lighthouse.scene.lights.keys import Shadow, shadow_of  # noqa: F401 (the model's names)
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
+from lighthouse.scene.wraps import NAMES as WRAPS
 
 _Struct = Struct
 
@@ -88,7 +89,11 @@ class Material(_Struct):
         "an image (sRGB, mipmapped) multiplying the colour, sampled with the mesh's "
         "UVs; relative to the scene",
     ) = None
-    albedo_wrap: doc(Literal["repeat", "clamp"], "how UVs outside [0, 1] sample the albedo map") = "repeat"
+    albedo_wrap: doc(
+        Literal[WRAPS] | tuple[Literal[WRAPS], Literal[WRAPS]],
+        "how UVs outside [0, 1] sample the albedo map: repeat, clamp or mirror (mirrored repeat), "
+        "or [u's, v's]; a glTF file's sampler wrapS and wrapT",
+    ) = "repeat"
 
 
 # The shading models and what each reads: lighthouse/scene/shading_models.py, the one table.

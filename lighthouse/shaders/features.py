@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from lighthouse.scene import area_methods, gbuffer_layouts, material_maps
+from lighthouse.scene import area_methods, gbuffer_layouts, material_maps, wraps
 from lighthouse.scene.custom_model import ModelFile
 from lighthouse.scene.lights import TABLE as LIGHTS
 from lighthouse.scene.lights import shadow_views as light_views
@@ -48,6 +48,8 @@ class Features:
     alpha_blend: bool = False  # material.alpha_mode: blend, its alpha the fragment's (frame/forward.py)
     maps: tuple[str, ...] = ()  # the file's other maps (scene/material_maps.py) this part draws
     second_maps: tuple[str, ...] = ()  # those of them that read the second set of coordinates
+    # (a map's macro, (u, v) mirrored) for each map a mirrored repeat folds (lib/wrap.glsl)
+    mirrors: tuple[tuple[str, tuple[bool, bool]], ...] = ()
     cel_method: str | None = None  # "ramp" or "branches" for the ramp models
     ramp_bands: int = 0  # bands of the ramp, for the branch method's chain
     cel_specular: bool = False
@@ -108,6 +110,7 @@ class Features:
         if self.second_maps:  # each such map's own define: it samples at the second set
             d.update({"USE_UV2": None, "UV2_LOC": str(UV2_LOC)})
             d.update({f"{material_maps.TABLE[k].macro}_UV2": None for k in self.second_maps})
+        d.update(mirror_defines(self.mirrors))
         if "normal" in self.maps:  # the surface's normal itself (lib/fragment_surface.glsl)
             d.update({material_maps.TABLE["normal"].macro: None, "TANGENT_LOC": str(TANGENT_LOC)})
         if self.gbuffer_layout is not None:
@@ -129,6 +132,8 @@ class Features:
             "USE_VERTEX_COLOR",
             "USE_ALPHA_MASK",
             "USE_NORMAL_MAP",
+            "USE_ALBEDO_MAP_MIRROR",
+            "USE_NORMAL_MAP_MIRROR",
             "SKIP_RENORMALIZE",
             "POSITION_LOC",
             "NORMAL_LOC",
@@ -181,6 +186,7 @@ def program_features(scene: ResolvedScene, node: Node) -> Features:
         alpha_blend=node.material.alpha_mode == "blend",
         maps=(maps := drawn_maps(node)),
         second_maps=tuple(k for k in node.second_maps if k in maps),
+        mirrors=map_mirrors(node, maps),
         cel_method=s.cel_method if m.ramp else None,
         ramp_bands=len(ramp_bands(node.ramp)[0]) if m.ramp and s.cel_method == "branches" else 0,
         cel_specular=m.specular == "band" and s.cel_specular is not None,
@@ -202,6 +208,21 @@ def drawn_maps(node: Node) -> tuple[str, ...]:
     return tuple(k for k, _, _ in node.maps if k != "emissive" or glows)
 
 
+ALBEDO_MACRO = "USE_ALBEDO_MAP"
+
+
+def map_mirrors(node: Node, maps: tuple[str, ...]) -> tuple[tuple[str, tuple[bool, bool]], ...]:
+    """(macro, (u, v) mirrored) of the albedo map and each drawn map whose wrap mirrors an axis."""
+    wrapped = [(ALBEDO_MACRO, node.material.albedo_wrap)] if node.albedo is not None else []
+    wrapped += [(material_maps.TABLE[k].macro, wrap) for k, _, wrap in node.maps if k in maps]
+    return tuple((macro, m) for macro, wrap in wrapped if (m := wraps.mirrored(wrap)) is not None)
+
+
+def mirror_defines(mirrors) -> dict[str, str]:
+    """<MACRO>_MIRROR, bvec2(u, v) mirrored, for each folded map (lib/wrap.glsl)."""
+    return {f"{macro}_MIRROR": f"bvec2({str(u).lower()}, {str(v).lower()})" for macro, (u, v) in mirrors}
+
+
 def _area_method(scene: ResolvedScene, node: Node) -> str | None:
     """shading.area_method where it matters: a Phong-family model lit by a rect or disk light."""
     has_lobe = SHADING_MODELS[node.shading.model].specular in ("phong", "blinn")
@@ -221,15 +242,19 @@ def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:
     return gbuffer_layouts.TABLE["f32"] if scene.post_outline is not None else None
 
 
-def shadow_defines(radial: bool, mask: bool = False, albedo_map: bool = False) -> dict[str, str | None]:
+def shadow_defines(
+    radial: bool, mask: bool = False, albedo_map: bool = False, mirror: tuple[bool, bool] | None = None
+) -> dict[str, str | None]:
     """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position, and
     SHADOW_RADIAL for a spot or point light's views (the distance to the light as the depth); a
-    cut-out (USE_ALPHA_MASK) casts only where it is drawn, reading its map's alpha."""
+    cut-out (USE_ALPHA_MASK) casts only where it is drawn, reading its map's alpha (``mirror``: the
+    map's mirrored axes, wraps.mirrored)."""
     d = {"POSITION_LOC": str(POSITION_LOC), **({"SHADOW_RADIAL": None} if radial else {})}
     if mask:
         d["USE_ALPHA_MASK"] = None
         if albedo_map:
             d.update({"USE_ALBEDO_MAP": None, "UV_LOC": str(UV_LOC)})
+            d.update(mirror_defines([(ALBEDO_MACRO, mirror)] if mirror else []))
     return d
 
 

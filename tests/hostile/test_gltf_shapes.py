@@ -210,7 +210,7 @@ CASES = {
     "camera yfov of 2**64": (set_at(("cameras", 0, "perspective", "yfov"), 2**64), "cameras[0].perspective.yfov: expected a number greater than 0 (an integer of more than 64 bits is not, to numpy: write it with an exponent), got 18446744073709551616"),
     "camera type": (set_at(("cameras", 0, "type"), "fisheye"), "cameras[0].type: expected one of perspective, orthographic, got 'fisheye'"),
     "camera index": (set_at(("nodes", 3, "camera"), 1), "nodes[3].camera: 1 is not an index of cameras (it has 1)"),
-    "wrap": (set_at(("samplers", 0, "wrapS"), 1), "samplers[0].wrapS: expected one of 33071, 33648, 10497, got 1"),
+    "wrap": (set_at(("samplers", 0, "wrapS"), 1), "samplers[0].wrapS: expected one of 10497, 33071, 33648, got 1"),
     "texture source": (set_at(("textures", 0, "source"), 3), "textures[0].source: 3 is not an index of images (it has 1)"),
     "texture index": (set_at(("materials", 0, "pbrMetallicRoughness", "baseColorTexture", "index"), 1), "materials[0].pbrMetallicRoughness.baseColorTexture.index: 1 is not an index of textures (it has 1)"),
     "alphaMode": (set_at(("materials", 0, "alphaMode"), "opaque"), "materials[0].alphaMode: expected one of OPAQUE, MASK, BLEND, got 'opaque'"),

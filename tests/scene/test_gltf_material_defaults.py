@@ -52,8 +52,15 @@ def test_a_linear_mipmap_nearest_filter_is_not_listed():
 
 
 @pytest.mark.parametrize(
-    ("sampler", "wrap"), [({}, "repeat"), ({"wrapT": 33071}, "clamp"), ({"wrapS": 33071}, "clamp")]
+    ("sampler", "wrap"),
+    [
+        ({}, ("repeat", "repeat")),  # the spec's default on both axes
+        ({"wrapT": 33071}, ("repeat", "clamp")),
+        ({"wrapS": 33071}, ("clamp", "repeat")),
+        ({"wrapS": 33648, "wrapT": 33071}, ("mirror", "clamp")),
+        ({"wrapT": 33648}, ("repeat", "mirror")),
+    ],
 )
-def test_either_axis_clamped_clamps(sampler, wrap):
+def test_each_axis_keeps_its_own_wrap(sampler, wrap):
     m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
     assert material(doc(m, sampler), 0).texture == (0, wrap)

@@ -249,10 +249,8 @@ def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
 
     assert unused({}) == ()
     assert unused({"magFilter": 9728}) == ("nearest filtering (drawn linear, mipmapped)",)
-    assert unused({"minFilter": 9986, "wrapS": 33648}) == (
-        "mirrored-repeat wrap (drawn as repeat)",
-        "nearest filtering (drawn linear, mipmapped)",
-    )
+    # mirrored repeat is drawn (tests/render/test_mirrored_wrap.py): the filter alone is listed
+    assert unused({"minFilter": 9986, "wrapS": 33648}) == ("nearest filtering (drawn linear, mipmapped)",)
     assert unused({"magFilter": 9729, "minFilter": 9987}) == ()  # linear, trilinear: as drawn
 
 

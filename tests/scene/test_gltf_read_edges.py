@@ -90,14 +90,19 @@ def test_a_texture_without_a_source_is_no_texture(tmp_path):
     info = {"index": 0}
     assert gltf_read._texture(doc, info, []) is None
     doc = {"textures": [{"source": 3}]}
-    assert gltf_read._texture(doc, info, []) == (3, "repeat")
+    assert gltf_read._texture(doc, info, []) == (3, ("repeat", "repeat"))
 
 
 @pytest.mark.parametrize(
     ("sampler", "wrap"),
-    [({"wrapT": 33071}, "clamp"), ({"wrapS": 33071}, "clamp"), ({}, "repeat"), ({"wrapS": 10497}, "repeat")],
+    [
+        ({"wrapT": 33071}, ("repeat", "clamp")),
+        ({"wrapS": 33071}, ("clamp", "repeat")),
+        ({}, ("repeat", "repeat")),
+        ({"wrapS": 10497, "wrapT": 33648}, ("repeat", "mirror")),
+    ],
 )
-def test_either_axis_clamped_clamps(sampler, wrap):
+def test_each_axis_has_its_wrap(sampler, wrap):
     doc = {"textures": [{"source": 0, "sampler": 0}], "samplers": [sampler]}
     assert gltf_read._texture(doc, {"index": 0}, []) == (0, wrap)
 

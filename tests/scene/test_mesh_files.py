@@ -81,7 +81,7 @@ def test_each_part_has_its_files_material(tmp_path):
     assert paint.material.color == (1.0, 1.0, 1.0)
     np.testing.assert_allclose(paint.mesh.colors, [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]])
     # A texture without a factor: glTF's default factor 1; the sampler's clamp carried over.
-    assert sticker.material.color == (1.0, 1.0, 1.0) and sticker.material.albedo_wrap == "clamp"
+    assert sticker.material.color == (1.0, 1.0, 1.0) and sticker.material.albedo_wrap == ("clamp", "clamp")
     assert sticker.albedo.shape == (4, 4, 4) and tuple(sticker.albedo[0, 0]) == (200, 40, 30, 255)
     assert body.unused == ("metallic-roughness",) and sticker.unused == ()  # its normal map is drawn
     assert [kind for kind, _, _ in sticker.maps] == ["normal"]
@@ -91,7 +91,7 @@ def test_each_part_has_its_files_material(tmp_path):
 
 def test_repeat_is_a_samplers_default(tmp_path):
     car(tmp_path, wrap=10497)
-    assert scene(tmp_path, "[{mesh: car.glb}]").nodes[3].material.albedo_wrap == "repeat"
+    assert scene(tmp_path, "[{mesh: car.glb}]").nodes[3].material.albedo_wrap == ("repeat", "repeat")
 
 
 def test_the_scene_wins_over_the_file_and_the_file_over_the_default(tmp_path):
