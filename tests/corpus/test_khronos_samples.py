@@ -68,10 +68,11 @@ def parts(name: str) -> dict:
     return {node.part: node for node in scene.nodes}
 
 
-def ortho(session, name: str, centre, height: float, size, seen_from: int = 1):
+def ortho(session, name: str, centre, height: float, size, seen_from: int = 1, parts: str = ""):
     """The file seen head-on along -Z (seen_from 1, from +Z) or +Z (-1, from -Z), orthographic
-    ``height`` world units tall about ``centre``: (image, coverage, xs, ys), xs and ys the world
-    coordinates of each pixel's centre (row 0 at the top)."""
+    ``height`` world units tall about ``centre``, ``parts`` the object's parts: mapping's entries
+    (YAML, none by default): (image, coverage, xs, ys), xs and ys the world coordinates of each
+    pixel's centre (row 0 at the top)."""
     w, h = size
     cx, cy = centre
     camera = (
@@ -79,7 +80,7 @@ def ortho(session, name: str, centre, height: float, size, seen_from: int = 1):
         f"height: {height}}}"
     )
     text = (
-        f"objects: [{{mesh: '{FILES / name}'}}]\ncamera: {camera}\n"
+        f"objects: [{{mesh: '{FILES / name}'{f', parts: {{{parts}}}' if parts else ''}}}]\ncamera: {camera}\n"
         f"lights: [{{type: directional, direction: [0, 0, {-seen_from}]}}]\nshading: {{model: lambert}}\n"
         f"render: {{size: [{w}, {h}]}}"
     )
@@ -381,6 +382,7 @@ KHRONOS = [
     "SimpleSparseAccessor.gltf",
     "MultipleScenes.gltf",
     "SimpleMeshes.gltf",
+    "TextureSettingsTest.gltf",
 ]
 
 
