@@ -1,4 +1,4 @@
-// Mirrored repeat (scene/wraps.py; glTF's MIRRORED_REPEAT): a map whose <ITS MACRO>_MIRROR is
+// Mirrored repeat (scene/samplers.py; glTF's MIRRORED_REPEAT): a map whose <ITS MACRO>_MIRROR is
 // defined, as bvec2(u mirrored, v mirrored), reads through TEXEL_MIRRORED. moderngl's textures
 // repeat or clamp only, so the coordinate is folded here into [0, 1], 1 - |mod(x, 2) - 1|, and the
 // texture clamps on that axis: the texels and weights of GL_MIRRORED_REPEAT, whose texel past an

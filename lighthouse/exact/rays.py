@@ -97,7 +97,7 @@ class RefObject:
     # An albedo map: (H, W, 3) linear texels (exact/textures.py), its wrap, and the primitive whose
     # analytic texture coordinates it reads (sphere, icosphere, plane; a mesh's are its own).
     albedo: np.ndarray | None = None
-    albedo_wrap: str = "repeat"
+    albedo_sampler: object = "repeat"  # scene/samplers.py: a Sampler, or a wrap alone
     uv_shape: str | None = None
     # A cut-out (alpha_mode: mask): not there where alpha (times the map's alpha, (H, W, 1)) is
     # under the cutoff, for the eye's rays and the shadow rays alike; None: opaque.
@@ -442,7 +442,7 @@ def _kept(obj: RefObject, o: np.ndarray, d: np.ndarray, t: np.ndarray) -> np.nda
     """Whether the hits at t (object space rays; t finite) are drawn: alpha at or over the cutoff."""
     alpha = np.full(len(t), obj.alpha)
     if obj.alpha_map is not None:
-        alpha = alpha * sample_texture(obj.alpha_map, _uv(obj, o, d, t), obj.albedo_wrap)[:, 0]
+        alpha = alpha * sample_texture(obj.alpha_map, _uv(obj, o, d, t), obj.albedo_sampler)[:, 0]
     return alpha >= obj.alpha_cutoff
 
 
@@ -679,7 +679,7 @@ def shade_hits(scene: _Scene, k: int, o: np.ndarray, d: np.ndarray, t: np.ndarra
     uv2 = uv_at(obj.mesh, o_obj, d_obj, second=True) if obj.second_maps else None
     at = lambda kind: uv2 if kind in obj.second_maps else uv  # noqa: E731
     if obj.albedo is not None:  # the map's texel at this point multiplies the colour
-        texel = sample_texture(obj.albedo, uv, obj.albedo_wrap)
+        texel = sample_texture(obj.albedo, uv, obj.albedo_sampler)
         material = replace(material, color=np.asarray(material.color, dtype=np.float64) * texel)
     if obj.occlusion is not None:  # glTF 3.9.4: the ambient term times 1 + strength (R - 1)
         texels, wrap, strength = obj.occlusion

@@ -62,7 +62,7 @@ def _alpha(obj: RefObject, o: np.ndarray, d: np.ndarray, t: np.ndarray) -> np.nd
             uv = uv_at(obj.mesh, o + (t * (1 - 1e-6))[:, None] * d, d)
         else:
             uv = primitive_uv(obj.uv_shape, o + t[:, None] * d)
-        alpha = alpha * sample_texture(obj.alpha_map, uv, obj.albedo_wrap)[:, 0]
+        alpha = alpha * sample_texture(obj.alpha_map, uv, obj.albedo_sampler)[:, 0]
     return alpha
 
 

@@ -1,7 +1,8 @@
 """Albedo maps in the exact reference: the texture at each hit's texture coordinates, sampled from
-its full-resolution image by bilinear interpolation of the sRGB-decoded texels (the texture's own
-value at the pixel's centre; the renderer's mipmaps average a pixel's footprint instead, which is
-where a high-frequency texture's two images differ), with the map's wrap on each axis.
+its full-resolution image by bilinear interpolation of the sRGB-decoded texels, or the nearest
+texel where the map's magnification filter is nearest (the texture's own value at the pixel's
+centre; the renderer's mipmaps average a pixel's footprint instead, which is where a
+high-frequency texture's two images differ), with the map's wrap on each axis.
 
 Written from the definitions, sharing only names with the renderer: the primitives' texture
 coordinates are worked out here from the analytic surface point (the renderer stores them per
@@ -61,22 +62,29 @@ def _texel_index(i: np.ndarray, size: int, wrap: str) -> np.ndarray:
     return (size - 1) - np.where(a >= 0, a, -(1 + a))
 
 
-def sample(texels: np.ndarray, uv: np.ndarray, wrap) -> np.ndarray:
-    """(N, 3) bilinear samples of ``texels`` (H, W, 3) at uv (N, 2), v up, texel centres at
-    (i + 1/2) / size; ``wrap`` one of scene/wraps.py's names, or a (u's, v's) pair: repeat (the
-    neighbours across an edge are the opposite edge's), clamp (the edge texel continues) or mirror
-    (every other copy mirrored, the edge texel its own neighbour)."""
+def sample(texels: np.ndarray, uv: np.ndarray, sampler) -> np.ndarray:
+    """(N, C) samples of ``texels`` (H, W, C) at uv (N, 2), v up, texel centres at (i + 1/2) / size,
+    by ``sampler`` (scene/samplers.py: a Sampler, or a wrap alone: one name or a (u's, v's) pair)
+    on each axis: repeat (the neighbours across an edge are the opposite edge's), clamp (the edge
+    texel continues) or mirror (every other copy mirrored, the edge texel its own neighbour). The
+    magnification filter decides the texels' weights, the image being read at full resolution:
+    bilinear (linear), or the texel the point falls in (nearest: floor(u size))."""
     h, w = texels.shape[:2]
+    # A sampler as the scene resolved it (its fields read by name: nothing of it is imported).
+    wrap = getattr(sampler, "wrap", sampler)
     wrap_u, wrap_v = (wrap, wrap) if isinstance(wrap, str) else wrap
-    x = uv[:, 0] * w - 0.5
-    y = (1.0 - uv[:, 1]) * h - 0.5
-    x0, y0 = np.floor(x), np.floor(y)
-    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    nearest = getattr(sampler, "mag", "linear") == "nearest"
 
     def at(ix, iy):
         ix, iy = _texel_index(ix, w, wrap_u), _texel_index(iy, h, wrap_v)
         return texels[iy.astype(np.int64), ix.astype(np.int64)]
 
+    if nearest:
+        return at(np.floor(uv[:, 0] * w), np.floor((1.0 - uv[:, 1]) * h))
+    x = uv[:, 0] * w - 0.5
+    y = (1.0 - uv[:, 1]) * h - 0.5
+    x0, y0 = np.floor(x), np.floor(y)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
     top = at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx
     bottom = at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx
     return top * (1 - fy) + bottom * fy

@@ -111,7 +111,7 @@ class GeometryPass:
             given, textures = user_uniforms.pack(scene, node, program, self.textures)
             uniforms = tuple(uniforms + given)
             if node.albedo is not None:
-                textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
+                textures.append((self.textures.albedo(node.albedo, node.albedo_sampler), ALBEDO_UNIT))
             textures += map_textures(self.textures, node, features)  # the normal map alone (.screen)
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
             # A closed mesh's back faces never show; a single-sided material's are not drawn.

@@ -124,10 +124,10 @@ def view_depth(node, view: np.ndarray) -> float:
 def map_textures(cache, node, features) -> list[tuple[object, int]]:
     """(texture, unit) of each of a mesh file's other maps the program draws (material_maps.py)."""
     out = []
-    for kind, image, wrap in node.maps:
+    for kind, image, sampler in node.maps:
         if kind in features.maps:
             k = material_maps.TABLE[kind]
-            out.append((cache.albedo(image, wrap, srgb=k.srgb, wide=k.wide), k.unit))
+            out.append((cache.albedo(image, sampler, srgb=k.srgb, wide=k.wide), k.unit))
     return out
 
 
@@ -204,7 +204,7 @@ class ForwardPass:
             if features.cel_method == "ramp":
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
             if node.albedo is not None:
-                textures.append((self.textures.albedo(node.albedo, node.material.albedo_wrap), ALBEDO_UNIT))
+                textures.append((self.textures.albedo(node.albedo, node.albedo_sampler), ALBEDO_UNIT))
             textures += map_textures(self.textures, node, features)
             if "u_lights" in program:
                 textures.append((light_textures[key], LIGHTS_UNIT))

@@ -18,7 +18,7 @@ import numpy as np
 from lighthouse import limits, maths
 from lighthouse.frame.plans import Plans
 from lighthouse.frame.shadow_fit import ShadowLayout, shadow_layout
-from lighthouse.scene import wraps
+from lighthouse.scene import samplers
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import SHADOW_STAGES
 from lighthouse.shaders.features import shadow_defines
@@ -106,7 +106,7 @@ class ShadowPass:
         """(program, vertex array, model matrix, a cut-out's (values, texture) or None)."""
         mask = node.material.alpha_mode == "mask"
         mapped = mask and node.albedo is not None
-        mirror = wraps.mirrored(node.material.albedo_wrap) if mapped else None
+        mirror = samplers.mirrored(node.material.albedo_wrap) if mapped else None
         program = self.programs.get(SHADOW_STAGES, shadow_defines(radial, mask, mapped, mirror))
         vao = self.meshes.get(node.mesh, flat=False).vao(program)
         cut = None
@@ -115,7 +115,7 @@ class ShadowPass:
 
             m = node.material
             values = {"u_alpha": _floats(m.alpha), "u_alpha_cutoff": _floats(m.alpha_cutoff)}
-            texture = self.textures.albedo(node.albedo, m.albedo_wrap) if mapped else None
+            texture = self.textures.albedo(node.albedo, node.albedo_sampler) if mapped else None
             if mapped:
                 values["u_albedo_map"] = np.int32(ALBEDO_UNIT).tobytes()
             cut = (values, texture, ALBEDO_UNIT)

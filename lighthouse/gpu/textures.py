@@ -6,7 +6,7 @@ from collections import OrderedDict
 
 import numpy as np
 
-from lighthouse.scene import wraps
+from lighthouse.scene import samplers
 
 GL_SRGB8_ALPHA8 = 0x8C43
 
@@ -31,12 +31,14 @@ class TextureCache:
         self._textures.move_to_end(key)
         return self._textures[key][1]
 
-    def albedo(self, image: np.ndarray, wrap, srgb: bool = True, wide: bool = False):
-        """An sRGB8_ALPHA8 texture (so sampling returns linear values), mipmapped, trilinear; with
+    def albedo(self, image: np.ndarray, sampler, srgb: bool = True, wide: bool = False):
+        """An sRGB8_ALPHA8 texture (so sampling returns linear values), read as ``sampler`` says
+        (scene/samplers.py: a Sampler's wrap and filters, or a wrap alone, read trilinear); with
         ``srgb`` false an RGBA8 one, for data stored linear (an occlusion map); with ``wide`` an
         RGBA16 one of the same 8-bit values (k 257 / 65535 is k / 255 exactly), which llvmpipe
         filters in float where it filters 8-bit texels to an 8-bit result (a normal map's)."""
-        key = ("albedo", id(image), wraps.axes(wrap), "srgb" if srgb else "wide" if wide else "data")
+        s = sampler if isinstance(sampler, samplers.Sampler) else samplers.sampler(sampler)
+        key = ("albedo", id(image), s, "srgb" if srgb else "wide" if wide else "data")
         if key not in self._textures:
             h, w = image.shape[:2]
             rows = np.ascontiguousarray(image[::-1])  # GL's first row is the bottom (v = 0)
@@ -45,9 +47,10 @@ class TextureCache:
             else:
                 kind = {"internal_format": GL_SRGB8_ALPHA8} if srgb else {}
                 tex = self.ctx.texture((w, h), 4, rows.tobytes(), **kind)
-            tex.build_mipmaps()
-            tex.filter = (self.ctx.LINEAR_MIPMAP_LINEAR, self.ctx.LINEAR)
-            u, v = (wraps.TABLE[a] for a in wraps.axes(wrap))  # mirror: folded by the program
+            if s.mipmapped:  # only a filter between levels reads them
+                tex.build_mipmaps()
+            tex.filter = (samplers.FILTERS[s.min].gl, samplers.FILTERS[s.mag].gl)
+            u, v = (samplers.WRAPS[a] for a in s.wrap)  # mirror: folded by the program
             tex.repeat_x, tex.repeat_y = u.gpu_repeat, v.gpu_repeat
             # The image is kept in the entry, so its id() is not reused while the texture lives.
             self._textures[key] = (image, tex)

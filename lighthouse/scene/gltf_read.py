@@ -25,13 +25,12 @@ import numpy as np
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
-from lighthouse.scene import material_maps, wraps
+from lighthouse.scene import material_maps, samplers
 from lighthouse.scene.gltf_data import COMPONENTS, TYPES
 
 DTYPES = {5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}
 TRIANGLES, STRIP, FAN = 4, 5, 6
-REPEAT = 10497  # a sampler's default wrap (scene/wraps.py has the others)
-NEAREST = 9728  # NEAREST_MIPMAP_NEAREST 9984, NEAREST_MIPMAP_LINEAR 9986 sample nearest within a level
+REPEAT = 10497  # a sampler's default wrap (scene/samplers.py has the others)
 
 
 @dataclass(frozen=True)
@@ -280,14 +279,14 @@ class Material:
 
     name: str | None
     color: tuple[float, float, float]  # baseColorFactor's RGB, exact
-    texture: tuple[int, tuple[str, str]] | None  # (images index, its (wrapS, wrapT): scene/wraps.py)
+    texture: tuple[int, samplers.Sampler] | None  # (images index, its sampler: scene/samplers.py)
     unused: tuple[str, ...]  # "metallic-roughness": the factors, which only the physical model draws
     metallic: float = 1.0  # the spec's defaults (3.9.2)
     roughness: float = 1.0
     emissive: tuple[float, float, float] = (0.0, 0.0, 0.0)  # emissiveFactor x emissiveStrength
     alpha: tuple[float, str, float] = (1.0, "opaque", 0.5)  # factor[3], mode, cutoff
     double_sided: bool = False  # 3.9.5: a single-sided material's back faces are culled
-    maps: tuple[tuple[str, int, tuple[str, str]], ...] = ()  # (material_maps kind, images index, wrap)
+    maps: tuple[tuple[str, int, samplers.Sampler], ...] = ()  # (material_maps kind, images index, sampler)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0  # normalTexture.scale: the map's x and y times it
     # The maps that read a second set of texture coordinates, and that set: (texCoord, transform),
@@ -309,7 +308,7 @@ def material(doc: dict, i: int | None) -> Material:
     if "metallicFactor" in pbr or "roughnessFactor" in pbr:
         unused.append("metallic-roughness")
     tex = pbr.get("baseColorTexture")
-    texture = None if tex is None else _texture(doc, tex, unused)
+    texture = None if tex is None else _texture(doc, tex)
     maps, second_maps, second = [], [], None
     first = (_texcoord_set(doc, i), _transform_of(tex or {}))
     for kind in material_maps.TABLE.values():
@@ -325,7 +324,7 @@ def material(doc: dict, i: int | None) -> Material:
         if uv != first and (uv != second or kind.normal):
             unused.append(f"{kind.name} map (its own texture coordinates)")
             continue
-        ref = _texture(doc, info, unused)
+        ref = _texture(doc, info)
         if ref is None:
             unused.append(f"{kind.name} map (no image)")
             continue
@@ -349,17 +348,15 @@ def material(doc: dict, i: int | None) -> Material:
     )  # fmt: skip
 
 
-def _texture(doc: dict, info: dict, unused: list[str]) -> tuple[int, tuple[str, str]] | None:
-    """(images index, (wrapS, wrapT) as scene/wraps.py names them) of a textureInfo, its sampler's
-    modes lighthouse does not draw added to ``unused``; None where its texture has no image."""
+def _texture(doc: dict, info: dict) -> tuple[int, samplers.Sampler] | None:
+    """(images index, its sampler: scene/samplers.py, wrap and filters) of a textureInfo; None
+    where its texture has no image."""
     t = doc["textures"][info["index"]]
     s = doc["samplers"][t["sampler"]] if "sampler" in t else {}
-    wrap = (wraps.BY_GLTF[s.get("wrapS", REPEAT)], wraps.BY_GLTF[s.get("wrapT", REPEAT)])
-    if s.get("magFilter") == NEAREST or s.get("minFilter") in (NEAREST, 9984, 9986):
-        note = "nearest filtering (drawn linear, mipmapped)"  # the maps' sampler
-        if note not in unused:
-            unused.append(note)
-    return (t["source"], wrap) if "source" in t else None
+    wrap = (samplers.BY_GLTF[s.get("wrapS", REPEAT)], samplers.BY_GLTF[s.get("wrapT", REPEAT)])
+    mag = samplers.FILTER_BY_GL[s["magFilter"]] if "magFilter" in s else "linear"
+    lo = samplers.FILTER_BY_GL[s["minFilter"]] if "minFilter" in s else "linear-mipmap-linear"
+    return (t["source"], samplers.Sampler(wrap, mag, lo)) if "source" in t else None
 
 
 def _texcoord_of(info: dict) -> int:

@@ -15,7 +15,7 @@ import re
 
 from lighthouse import limits
 from lighthouse.errors import SceneError
-from lighthouse.scene import wraps
+from lighthouse.scene import samplers
 from lighthouse.scene.gltf_data import (
     COMPONENTS,
     UNSIGNED,
@@ -41,7 +41,7 @@ ATTRIBUTES = {
 }
 TRIANGLES, STRIP = 4, 5
 MODES = (0, 1, 2, 3, 4, 5, 6)  # points, lines, line loop, line strip, triangles, strip, fan
-WRAPS = tuple(wraps.BY_GLTF)  # scene/wraps.py, the one table
+WRAPS = tuple(samplers.BY_GLTF)  # scene/samplers.py, the one table
 MAG_FILTERS, MIN_FILTERS = (9728, 9729), (9728, 9729, 9984, 9985, 9986, 9987)
 ARRAYS = (
     "accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",

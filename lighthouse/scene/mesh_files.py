@@ -22,6 +22,7 @@ from lighthouse.output.encode import srgb_to_linear
 from lighthouse.scene.access import ReadAccess
 from lighthouse.scene.geometry import MeshData, face_normals, is_closed, normalize_rows
 from lighthouse.scene.mesh_checks import FileFacts, check_mesh_file
+from lighthouse.scene.samplers import Sampler
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,7 +32,7 @@ class FileMaterial:
     name: str | None
     color: tuple[float, float, float] | None  # linear RGB
     image: np.ndarray | None  # (H, W, 4) uint8 sRGB, row 0 at the top
-    wrap: str | tuple[str, str]  # scene/wraps.py: one name, or (wrapS, wrapT) from a glTF sampler
+    sampler: Sampler  # its texture's wrap and filters (scene/samplers.py; an OBJ's: the defaults)
     unused: tuple[str, ...] = ()  # features the lighting models cannot use (emissive, ...)
     metallic: float | None = None  # glTF's metallicFactor and roughnessFactor (the physical model's)
     roughness: float | None = None
@@ -40,7 +41,7 @@ class FileMaterial:
     alpha_mode: str | None = None  # glTF's alphaMode in lower case: "opaque", "mask" or "blend"
     alpha_cutoff: float | None = None
     double_sided: bool | None = None  # glTF's doubleSided (false: back faces culled)
-    maps: tuple[tuple[str, np.ndarray, tuple[str, str]], ...] = ()  # (material_maps kind, RGBA image, wrap)
+    maps: tuple[tuple[str, np.ndarray, Sampler], ...] = ()  # (material_maps kind, RGBA image, sampler)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
     second_maps: tuple[str, ...] = ()  # the maps that read the mesh's second set (MeshData.uvs2)
@@ -106,7 +107,7 @@ def _material(visual, facts: FileFacts) -> FileMaterial | None:
 
         try:
             with open_image(facts.textures[name], facts.textures[name].name) as im:
-                return FileMaterial(name, color, _rgba(im), "repeat")
+                return FileMaterial(name, color, _rgba(im), Sampler())
         except SceneError as exc:
             if "over the limit" in str(exc):
                 raise SceneError(f"mesh file {facts.shown}: {exc}") from None
@@ -129,7 +130,7 @@ def _material(visual, facts: FileFacts) -> FileMaterial | None:
             image = _rgba(image)
         except (OSError, ValueError, SyntaxError):
             raise SceneError(f"{whose} is not a readable image") from None
-    return FileMaterial(name, color, image, "repeat")
+    return FileMaterial(name, color, image, Sampler())
 
 
 def _part(name: str, geom, facts: FileFacts) -> FilePart | None:
@@ -186,22 +187,22 @@ def _gltf_parts(facts: FileFacts) -> list[FilePart]:
     parts = []
     for p in gltf_read.primitives(f, world_matrices(doc, facts.shown)):
         m = gltf_read.material(doc, p.material)
-        image, wrap = None, ("repeat", "repeat")
+        image, sampler = None, Sampler()
         if m.texture is not None:
-            k, wrap = m.texture
+            k, sampler = m.texture
             if k not in images:
                 images[k] = f.image(k, f"its texture '{gltf_read.image_name(doc, k)}'")
             image = images[k]
         maps = []
-        for kind, k, map_wrap in m.maps:
+        for kind, k, map_sampler in m.maps:
             if k not in images:
                 images[k] = f.image(k, f"its texture '{gltf_read.image_name(doc, k)}'")
             if images[k] is not None:
-                maps.append((kind, images[k], map_wrap))
+                maps.append((kind, images[k], map_sampler))
         if p.key not in meshes:
             meshes[p.key] = _mesh(p.positions, p.normals, p.faces, p.uvs, p.colors, p.tangents, p.uvs2)
         material = FileMaterial(
-            m.name, m.color, image, wrap, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
+            m.name, m.color, image, sampler, m.unused, m.metallic, m.roughness, m.emissive, *m.alpha,
             m.double_sided, tuple(maps), m.occlusion_strength, m.normal_scale, m.second_maps,
         )  # fmt: skip
         crease = None if p.normals is not None else 0.0

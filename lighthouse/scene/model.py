@@ -19,8 +19,8 @@ from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, Unit, Vec3, doc
 from lighthouse.scene.gbuffer_layouts import NAMES as GBUFFER_LAYOUTS
 from lighthouse.scene.lights import TABLE as LIGHTS
 from lighthouse.scene.lights.keys import Shadow, shadow_of  # noqa: F401 (the model's names)
+from lighthouse.scene.samplers import NAMES as WRAPS
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
-from lighthouse.scene.wraps import NAMES as WRAPS
 
 _Struct = Struct
 

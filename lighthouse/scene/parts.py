@@ -22,6 +22,7 @@ from lighthouse.scene import material_maps
 from lighthouse.scene.mesh_files import FilePart, MeshFile
 from lighthouse.scene.meshes import NormalsError
 from lighthouse.scene.model import Material
+from lighthouse.scene.samplers import Sampler
 from lighthouse.scene.source import format_path
 
 KEYS = (
@@ -38,10 +39,11 @@ class PartMaterial:
     image: np.ndarray | None  # the file's own texture when no albedo_map is written
     source: str  # scene, file, default, or a mix such as "scene color, file texture"
     unused: tuple[str, ...]  # what the file's material has that the lighting models cannot use
-    maps: tuple[tuple[str, np.ndarray, str], ...] = ()  # its other maps (scene/material_maps.py)
+    maps: tuple[tuple[str, np.ndarray, Sampler], ...] = ()  # its other maps (scene/material_maps.py)
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
     second_maps: tuple[str, ...] = ()  # the maps that read the mesh's second set of coordinates
+    albedo_filters: tuple[str, str] | None = None  # the file's texture's (mag, min), where it is drawn
 
 
 def _written(src, path: tuple) -> bool:
@@ -65,7 +67,7 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
         elif key == "color" and file_color is not None:
             values[key], sources[key] = tuple(file_color), "file"
         elif key == "albedo_wrap" and fm is not None and file_image is not None:
-            values[key], sources[key] = fm.wrap, "file"
+            values[key], sources[key] = fm.sampler.wrap, "file"
         elif key in FILE_KEYS and fm is not None and getattr(fm, key) is not None:
             values[key], sources[key] = getattr(fm, key), "file"
         else:
@@ -109,7 +111,9 @@ def part_material(src, i: int, obj, part: FilePart) -> PartMaterial:
     scale = fm.normal_scale if fm is not None else 1.0
     material = msgspec.structs.replace(obj.material, **values)
     second = tuple(k for k in second if any(m[0] == k for m in maps))
-    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength, scale, second)
+    # The file's texture's filters go with it; a scene's own albedo_map is read trilinear.
+    filters = (fm.sampler.mag, fm.sampler.min) if image is not None else None
+    return PartMaterial(material, image, text, tuple(unused), tuple(maps), strength, scale, second, filters)
 
 
 def file_parts(file, i: int, res, name: str) -> list[tuple[FilePart, PartMaterial, np.ndarray | None]]:

@@ -38,6 +38,7 @@ from lighthouse.scene.model import (
 from lighthouse.scene.outline_visibility import invisible_outlines
 from lighthouse.scene.parts import file_parts
 from lighthouse.scene.ramps import ramp_table
+from lighthouse.scene.samplers import Sampler, sampler
 from lighthouse.scene.uniform_values import GivenUniform, given_uniforms
 
 
@@ -57,9 +58,10 @@ class Node:
     shading: Shading
     ramp: np.ndarray | None = None  # (RAMP_SIZE, 3) baked cel ramp, for the ramp models
     albedo: np.ndarray | None = None  # (H, W, 4) uint8 sRGB albedo map, row 0 at the top
-    # A mesh file's other maps (scene/material_maps.py): (kind, (H, W, 4) uint8 image, wrap), and
-    # the occlusion map's strength and the normal map's scale.
-    maps: tuple[tuple[str, np.ndarray, str], ...] = ()
+    albedo_filters: tuple[str, str] | None = None  # its (mag, min) from a file; None: trilinear
+    # A mesh file's other maps (scene/material_maps.py): (kind, (H, W, 4) uint8 image, sampler),
+    # and the occlusion map's strength and the normal map's scale.
+    maps: tuple[tuple[str, np.ndarray, Sampler], ...] = ()
     occlusion_strength: float = 1.0
     normal_scale: float = 1.0
     second_maps: tuple[str, ...] = ()  # those of maps that read the mesh's second set (MeshData.uvs2)
@@ -70,6 +72,11 @@ class Node:
     unused: tuple[str, ...] = ()  # the file material's features the lighting models cannot use
     model_file: ModelFile | None = None  # shading.model: custom's GLSL file
     uniforms: tuple[GivenUniform, ...] = ()  # uniforms: the object's over the scene's
+
+    @property
+    def albedo_sampler(self) -> Sampler:
+        """The albedo map's sampler: material.albedo_wrap (the scene's, or the file's) and filters."""
+        return sampler(self.material.albedo_wrap, self.albedo_filters)
 
 
 class Resources:
@@ -324,6 +331,7 @@ def _node(file: SceneFile, i: int, matrix: np.ndarray, res: Resources) -> list[N
                 matrix=matrix @ part.matrix,
                 material=pm.material,
                 albedo=image,
+                albedo_filters=pm.albedo_filters if image is pm.image else None,
                 maps=pm.maps,
                 occlusion_strength=pm.occlusion_strength,
                 normal_scale=pm.normal_scale,

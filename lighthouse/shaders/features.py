@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from lighthouse.scene import area_methods, gbuffer_layouts, material_maps, wraps
+from lighthouse.scene import area_methods, gbuffer_layouts, material_maps, samplers
 from lighthouse.scene.custom_model import ModelFile
 from lighthouse.scene.lights import TABLE as LIGHTS
 from lighthouse.scene.lights import shadow_views as light_views
@@ -215,7 +215,7 @@ def map_mirrors(node: Node, maps: tuple[str, ...]) -> tuple[tuple[str, tuple[boo
     """(macro, (u, v) mirrored) of the albedo map and each drawn map whose wrap mirrors an axis."""
     wrapped = [(ALBEDO_MACRO, node.material.albedo_wrap)] if node.albedo is not None else []
     wrapped += [(material_maps.TABLE[k].macro, wrap) for k, _, wrap in node.maps if k in maps]
-    return tuple((macro, m) for macro, wrap in wrapped if (m := wraps.mirrored(wrap)) is not None)
+    return tuple((macro, m) for macro, wrap in wrapped if (m := samplers.mirrored(wrap)) is not None)
 
 
 def mirror_defines(mirrors) -> dict[str, str]:
@@ -248,7 +248,7 @@ def shadow_defines(
     """Defines of the shadow pass's depth program (shadow/depth.vert + .frag): the position, and
     SHADOW_RADIAL for a spot or point light's views (the distance to the light as the depth); a
     cut-out (USE_ALPHA_MASK) casts only where it is drawn, reading its map's alpha (``mirror``: the
-    map's mirrored axes, wraps.mirrored)."""
+    map's mirrored axes, samplers.mirrored)."""
     d = {"POSITION_LOC": str(POSITION_LOC), **({"SHADOW_RADIAL": None} if radial else {})}
     if mask:
         d["USE_ALPHA_MASK"] = None

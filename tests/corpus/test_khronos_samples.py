@@ -183,19 +183,22 @@ def ink_centroid(ink: np.ndarray, across: np.ndarray, down: np.ndarray) -> np.nd
 def texture_coordinate_view(session):
     """The four textured quads seen from -Z, the side they face (their normals and winding: -Z),
     where the node at +X, +Y is on the viewer's upper left."""
-    return ortho(session, "TextureCoordinateTest.gltf", (0, 0), 2.6, (160, 160), seen_from=-1)
+    return ortho(session, "TextureCoordinateTest.gltf", (0, 0), 2.6, (640, 640), seen_from=-1)
 
 
 @pytest.mark.parametrize("corner", CORNERS)
 def test_each_quad_shows_its_own_corner_of_the_texture(texture_coordinate_view, corner):
     """The node named for a corner sits at that corner of the view, and shows that corner of the
     image (glTF's v runs down from its top row): the dark marks it draws (the checker border and
-    the label) centre where they centre in the part of the image its TEXCOORD_0 spans, to 0.02 of
-    the quad (measured 0.01), in its named corner. Its mean colour is its baseColorFactor times that part's mean in linear light, to 0.01
-    (measured 0.001). Pixel by pixel it is that factor times the image averaged over the pixel's
-    footprint: within 9 steps RMS and at most 1% of pixels off by over 64 steps (measured 4.9-6.5
-    and 0.2-0.3%: mipmapped trilinear filtering is not a box); drawn with v upwards it is 15-21
-    steps and 4% (the corners' checker borders mirror each other, so only the labels tell)."""
+    the label) centre where they centre in the part of the image its TEXCOORD_0 spans, to 0.002 of
+    the quad (measured 5e-4), in its named corner. Its mean colour is its baseColorFactor times
+    that part's mean in linear light, to 0.01 (measured 0.001). Pixel by pixel it is that factor
+    times the image averaged over the pixel's footprint: within 3 steps RMS and at most 0.1% of
+    pixels off by over 64 steps (measured 1.2-1.5 steps and none). The view is 640 pixels, where
+    the texture is magnified (bilinear): the file's minFilter, NEAREST_MIPMAP_LINEAR, drawn as it
+    asks, put 9.6 steps RMS into a 160-pixel view, its thin borders aliased by one texel a level.
+    (At 160 pixels, read trilinear, drawn with v upwards it was 15-21 steps and 4%: the corners'
+    checker borders mirror each other, so only the labels tell.)"""
     d = gltf("TextureCoordinateTest.gltf")
     node = next(i for i, n in enumerate(d["nodes"]) if n.get("name") == f"{corner}Node")
     prim = primitive(d, node)
@@ -224,7 +227,7 @@ def test_each_quad_shows_its_own_corner_of_the_texture(texture_coordinate_view, 
     drawn = ink_centroid(
         np.where(quad, 1 - img[..., channel], 0), (x1 - xs) / (x1 - x0), (y1 - ys) / (y1 - y0)
     )
-    np.testing.assert_allclose(drawn, expected, atol=0.02)
+    np.testing.assert_allclose(drawn, expected, atol=0.002)
     assert ((drawn < 0.5) == [left, top]).all(), drawn
     inner = within(xs, ys, (x0, y0), (x1, y1), margin=0.03)
     mean = img[inner][:, :3].mean(axis=0)
@@ -241,8 +244,8 @@ def test_each_quad_shows_its_own_corner_of_the_texture(texture_coordinate_view, 
         img,
         expected_image,
         inner,
-        rmse=9 * STEP,
-        frac=0.01,
+        rmse=3 * STEP,
+        frac=0.001,
         pixel_tol=64 * STEP,
     )
 

@@ -1,4 +1,4 @@
-"""Mirrored repeat (scene/wraps.py; glTF's MIRRORED_REPEAT) and a wrap per axis: drawn by the GPU
+"""Mirrored repeat (scene/samplers.py; glTF's MIRRORED_REPEAT) and a wrap per axis: drawn by the GPU
 (the program folds the coordinate, lib/wrap.glsl) and the reference (GL's texel formula,
 exact/textures.py), each against pixels worked out by hand. Before, a glTF sampler's mirrored
 repeat was drawn as repeat and listed, and a wrapS unlike its wrapT drew both as either one."""
@@ -12,12 +12,12 @@ from PIL import Image
 from lighthouse.exact.scene import reference_image
 from lighthouse.frame.explain import explain
 from lighthouse.scene import resolve, scene_from_text
-from lighthouse.scene.wraps import TABLE, axes, mirrored
+from lighthouse.scene.samplers import WRAPS, axes, mirrored
 from lighthouse.shaders.features import program_features, shadow_defines
 from tests.handderived.hand import srgb_decode
 from tests.mesh_builders import png_bytes, write_gltf
 
-MIRROR, CLAMP = TABLE["mirror"].gltf, TABLE["clamp"].gltf
+MIRROR, CLAMP = WRAPS["mirror"].gltf, WRAPS["clamp"].gltf
 # 4 x 4 texels, each its own red (row r from the top, column c): 16 (4 r + c) + 8.
 REDS = (16 * (4 * np.arange(4)[:, None] + np.arange(4)[None, :]) + 8).astype(np.uint8)
 OCCLUSION = np.stack([REDS, np.zeros_like(REDS), np.zeros_like(REDS)], axis=2)
@@ -73,7 +73,7 @@ def test_a_gltf_mirrored_repeat_beside_a_clamp_reads_the_texels_gl_names(session
     scene = resolve(scene_from_text(SCENE.format(space=space), str(tmp_path / "s.yaml")))
     [node] = scene.nodes
     [(kind, _, wrap)] = node.maps
-    assert (kind, wrap) == ("occlusion", ("mirror", "clamp"))
+    assert (kind, wrap.wrap) == ("occlusion", ("mirror", "clamp"))
     assert not any("mirror" in u for u in node.unused)  # drawn, so not listed
     want = by_hand(MIRRORED_U, CLAMPED_V)
     np.testing.assert_allclose(session.render(scene)[..., :3], want, atol=1e-7)
@@ -86,7 +86,7 @@ def test_repeat_on_one_axis_and_clamp_on_the_other_are_each_their_own(session, t
     """Before, a clamp on either axis clamped both."""
     write_occlusion(tmp_path, 10497, CLAMP)
     scene = resolve(scene_from_text(SCENE.format(space="world"), str(tmp_path / "s.yaml")))
-    assert scene.nodes[0].maps[0][2] == ("repeat", "clamp")
+    assert scene.nodes[0].maps[0][2].wrap == ("repeat", "clamp")
     want = by_hand(REPEATED_U, CLAMPED_V)
     np.testing.assert_allclose(session.render(scene)[..., :3], want, atol=1e-7)
     np.testing.assert_allclose(reference_image(scene).rgba.reshape(8, 8, 4)[..., :3], want, atol=1e-9)
@@ -283,7 +283,7 @@ def test_a_mirrored_normal_map_turns_each_pixel_by_its_folded_texel(session, tmp
     )
     text = text.replace("ka: 0.5", "ka: 0").replace("phong", "lambert")
     scene = resolve(scene_from_text(text, str(tmp_path / "s.yaml")))
-    assert [(k, w) for k, _, w in scene.nodes[0].maps] == [("normal", ("mirror", "mirror"))]
+    assert [(k, s.wrap) for k, _, s in scene.nodes[0].maps] == [("normal", ("mirror", "mirror"))]
     m = 2.0 * columns / 255.0 - 1.0
     lit = BASE * np.maximum(0.0, (m @ L) / np.linalg.norm(m, axis=1))[:, None]  # (column, rgb)
     want = np.broadcast_to(lit[[MIRRORED_U(j) for j in range(8)]][None], (8, 8, 3))

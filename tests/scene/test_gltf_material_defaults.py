@@ -39,16 +39,24 @@ def test_the_colour_factors_fourth_component_is_alpha():
     assert got.color == (0.5, 0.25, 0.125) and got.alpha[0] == 0.75
 
 
-@pytest.mark.parametrize("filter_", [9728, 9984, 9986])  # NEAREST, NEAREST_MIPMAP_NEAREST, _LINEAR
-def test_a_nearest_minification_filter_is_listed(filter_):
+@pytest.mark.parametrize(
+    ("sampler", "mag", "min_"),
+    [
+        ({}, "linear", "linear-mipmap-linear"),  # none named: trilinear, the implementation's choice
+        ({"magFilter": 9728}, "nearest", "linear-mipmap-linear"),
+        ({"minFilter": 9728}, "linear", "nearest"),
+        ({"minFilter": 9729}, "linear", "linear"),
+        ({"minFilter": 9984}, "linear", "nearest-mipmap-nearest"),
+        ({"minFilter": 9985}, "linear", "linear-mipmap-nearest"),
+        ({"magFilter": 9729, "minFilter": 9986}, "linear", "nearest-mipmap-linear"),
+        ({"minFilter": 9987}, "linear", "linear-mipmap-linear"),
+    ],
+)
+def test_each_filter_is_read_and_drawn_not_listed(sampler, mag, min_):
     m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
-    assert "nearest filtering (drawn linear, mipmapped)" in material(doc(m, {"minFilter": filter_}), 0).unused
-
-
-def test_a_linear_mipmap_nearest_filter_is_not_listed():
-    """9985, LINEAR_MIPMAP_NEAREST, reads the texels linearly (the mip level nearest): as drawn."""
-    m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
-    assert material(doc(m, {"minFilter": 9985}), 0).unused == ()
+    got = material(doc(m, sampler), 0)
+    assert (got.texture[1].mag, got.texture[1].min) == (mag, min_)
+    assert got.unused == ()
 
 
 @pytest.mark.parametrize(
@@ -63,4 +71,4 @@ def test_a_linear_mipmap_nearest_filter_is_not_listed():
 )
 def test_each_axis_keeps_its_own_wrap(sampler, wrap):
     m = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
-    assert material(doc(m, sampler), 0).texture == (0, wrap)
+    assert material(doc(m, sampler), 0).texture[1].wrap == wrap

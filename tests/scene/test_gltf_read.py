@@ -236,7 +236,7 @@ def test_a_required_extension_refuses_the_file(tmp_path):
     assert len(nodes_of(tmp_path, "m.gltf")) == 1
 
 
-def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
+def test_a_samplers_filters_and_wraps_are_drawn_not_listed(tmp_path):
     from tests.mesh_builders import png_bytes
 
     def unused(sampler: dict) -> tuple:
@@ -247,11 +247,10 @@ def test_what_the_sampler_asks_and_is_not_drawn_is_listed(tmp_path):
         )  # fmt: skip
         return nodes_of(tmp_path, "m.gltf")[0].unused
 
+    # each drawn (tests/render/test_mirrored_wrap.py, tests/render/test_texture_filters.py)
     assert unused({}) == ()
-    assert unused({"magFilter": 9728}) == ("nearest filtering (drawn linear, mipmapped)",)
-    # mirrored repeat is drawn (tests/render/test_mirrored_wrap.py): the filter alone is listed
-    assert unused({"minFilter": 9986, "wrapS": 33648}) == ("nearest filtering (drawn linear, mipmapped)",)
-    assert unused({"magFilter": 9729, "minFilter": 9987}) == ()  # linear, trilinear: as drawn
+    assert unused({"magFilter": 9728}) == ()
+    assert unused({"minFilter": 9986, "wrapS": 33648}) == ()
 
 
 def test_points_and_lines_are_listed_as_not_drawn_and_single_sided_is_drawn_culled(tmp_path):

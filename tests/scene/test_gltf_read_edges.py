@@ -12,6 +12,7 @@ import pytest
 
 from lighthouse.errors import SceneError
 from lighthouse.scene import gltf_read
+from lighthouse.scene.samplers import Sampler
 from tests.mesh_builders import png_bytes, quad, write_gltf
 from tests.scene.test_gltf_read import FLOAT, TRI, UBYTE, USHORT, nodes_of, raw_gltf
 
@@ -88,9 +89,9 @@ def test_a_texture_without_a_source_is_no_texture(tmp_path):
     the part is drawn with its factor, not refused."""
     doc = {"textures": [{}], "samplers": []}
     info = {"index": 0}
-    assert gltf_read._texture(doc, info, []) is None
+    assert gltf_read._texture(doc, info) is None
     doc = {"textures": [{"source": 3}]}
-    assert gltf_read._texture(doc, info, []) == (3, ("repeat", "repeat"))
+    assert gltf_read._texture(doc, info) == (3, Sampler())  # repeat, trilinear: the defaults
 
 
 @pytest.mark.parametrize(
@@ -104,7 +105,7 @@ def test_a_texture_without_a_source_is_no_texture(tmp_path):
 )
 def test_each_axis_has_its_wrap(sampler, wrap):
     doc = {"textures": [{"source": 0, "sampler": 0}], "samplers": [sampler]}
-    assert gltf_read._texture(doc, {"index": 0}, []) == (0, wrap)
+    assert gltf_read._texture(doc, {"index": 0}) == (0, Sampler(wrap))
 
 
 OFFSET = {"KHR_texture_transform": {"offset": [0.25, 0]}}

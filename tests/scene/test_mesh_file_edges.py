@@ -62,7 +62,7 @@ def test_a_broken_normal_is_mended_at_the_objects_crease_angle(tmp_path):
 
 
 def test_the_first_parts_own_unused_list_is_kept_when_points_are_added(tmp_path):
-    material = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}
+    material = {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0.5}}
     points = {**quad(), "name": "dots"}
     write_gltf(
         tmp_path / "m.gltf", [{**quad(), "material": 0}, points], [{"mesh": 0}, {"mesh": 1}], [material],
@@ -75,7 +75,7 @@ def test_the_first_parts_own_unused_list_is_kept_when_points_are_added(tmp_path)
     doc["meshes"][1]["primitives"][0]["mode"] = 0  # points
     (tmp_path / "m.gltf").write_text(json.dumps(doc))
     [node] = nodes(tmp_path).nodes
-    assert node.unused == ("nearest filtering (drawn linear, mipmapped)", "points and lines (1 primitive)")
+    assert node.unused == ("metallic-roughness", "points and lines (1 primitive)")
 
 
 TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n"
@@ -104,7 +104,7 @@ def test_a_plys_own_texture_repeats(tmp_path):
     (tmp_path / "t.png").write_bytes(png_bytes([[[200, 40, 30]] * 4] * 4))
     (tmp_path / "m.ply").write_text(PLY_TEXTURED.format(texture="t.png"))
     [node] = resolve(scene_from_text("objects: [{mesh: m.ply}]", str(tmp_path / "s.yaml"))).nodes
-    assert node.albedo is not None and node.material.albedo_wrap == "repeat"
+    assert node.albedo is not None and node.material.albedo_wrap == ("repeat", "repeat")
 
 
 def test_a_material_of_the_missing_library_wears_the_objects_material(tmp_path):

@@ -28,7 +28,7 @@ def test_an_mtl_texture_repeats(tmp_path):
     (tmp_path / "m.mtl").write_text("newmtl a\nKd 1 1 1\nmap_Kd t.png\n")
     (tmp_path / "t.png").write_bytes(png_bytes([10, 20, 30]))
     [node] = load(tmp_path, "mtllib m.mtl\n" + TRIANGLE).nodes
-    assert node.albedo is not None and node.material.albedo_wrap == "repeat"
+    assert node.albedo is not None and node.material.albedo_wrap == ("repeat", "repeat")
 
 
 def test_an_mtl_texture_over_the_budget_is_refused_by_name(tmp_path):
