@@ -7,7 +7,8 @@
 //   u_shadow_bias:   (bias, slope bias, normal offset, texel): biases in texels of the map at the
 //                    receiver; texel = world units a texel (directional), per unit distance (radial)
 // The lookup needs the world position and normal, whatever the lighting space: u_space_to_world
-// carries them back (the identity in world space).
+// carries them back (the identity in world space). A directional light's cascades are its views
+// in turn (frame/cascades.py), their number in its record: shadowed_cascades picks one.
 uniform sampler2D u_shadow_atlas;
 uniform mat4 u_shadow_matrix[NUM_SHADOW_VIEWS];
 uniform vec4 u_shadow_origin[NUM_SHADOW_VIEWS];
@@ -63,6 +64,34 @@ float shadow_cube(int base, vec3 P, vec3 N) {
     vec3 a = abs(d);
     int face = a.x >= a.y && a.x >= a.z ? (d.x > 0.0 ? 0 : 1) : (a.y >= a.z ? (d.y > 0.0 ? 2 : 3) : (d.z > 0.0 ? 4 : 5));
     return shadow_view(base + face, P, N);
+}
+
+// Whether view v's map holds the world point P with its kernel and the normal offset around it.
+bool shadow_holds(int v, vec3 P) {
+    vec4 clip = u_shadow_matrix[v] * vec4(P, 1.0);
+    vec4 rect = u_shadow_rect[v];
+    float reach = float(int(rect.w) / 2) + u_shadow_bias[v].z + 1.0;  // texels
+    vec3 ndc = clip.xyz / clip.w;
+    return all(lessThan(abs(ndc.xy), vec2(1.0 - 2.0 * reach / rect.z))) && abs(ndc.z) <= 1.0;
+}
+
+// A directional light's cascades (frame/cascades.py): ``views_texel``'s w their number, their
+// views from the light's slot, finest (nearest the eye) first; the first whose map holds the point
+// decides, the last one past them all (it reaches the farthest receiver in view).
+Incident shadowed_cascades(Incident light, int slot_texel, int views_texel, Surface s) {
+    int slot = int(light_texel(slot_texel).w) - 1;
+    if (slot < 0 || light.radiance == vec3(0.0)) return light;
+    int n = int(light_texel(views_texel).w + 0.5);
+    vec3 P = (u_space_to_world * vec4(s.position, 1.0)).xyz;
+    vec3 N = safe_normalize(u_normal_space_to_world * s.normal);
+    int v = slot + n - 1;
+    for (int c = 0; c < n - 1; ++c) {
+        if (shadow_holds(slot + c, P)) {
+            v = slot + c;
+            break;
+        }
+    }
+    return Incident(light.direction, light.radiance * shadow_view(v, P, N));
 }
 
 // The light whose record holds ``slot_texel`` (its w: first view + 1, 0 for an unshadowed light),

@@ -63,6 +63,10 @@ def shadow_lines(scene: ResolvedScene) -> list[str]:
         )
         shape = SHADOW_SHAPES[projection]
         filt = "none" if v.kernel == 1 else f"pcf {v.kernel}x{v.kernel}"
+        if projection == "orthographic" and len(views) > 1:  # cascades: each its own texel
+            ends = ", ".join(f"{w.depths[1]:.3g}" for w in views)
+            shape = f"{len(views)} cascades to view depths {ends} (split {shadow.cascade_split:g})"
+            texel = "texels " + ", ".join(f"{w.texel:.3g}" for w in views) + " world units"
         lines.append(
             f"    lights[{k}] ({light.type}): {len(views)} view{'s' if len(views) > 1 else ''} of "
             f"{v.resolution}^2, {shape}; {filt}; bias {shadow.bias:g}, slope {shadow.slope_bias:g}, "

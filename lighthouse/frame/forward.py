@@ -145,8 +145,8 @@ def _uniform_values(scene: ResolvedScene, node, view: np.ndarray, proj: np.ndarr
 def scene_light_texture(ctx, scene: ResolvedScene, world_to_space: np.ndarray):
     """The light texture of ``scene`` in a lighting space, with its lights' shadow slots."""
     layout = shadow_layout(scene)
-    slots = None if layout is None else layout.slots
-    return light_texture(ctx, pack_lights(scene.lights, world_to_space, slots))
+    slots, counts = (None, None) if layout is None else (layout.slots, layout.counts)
+    return light_texture(ctx, pack_lights(scene.lights, world_to_space, slots, counts))
 
 
 def _release(plan: list[Draw]) -> None:

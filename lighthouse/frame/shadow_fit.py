@@ -21,9 +21,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from lighthouse import maths
+from lighthouse import limits, maths
+from lighthouse.frame import cascades
+from lighthouse.scene import lights as light_types
+from lighthouse.scene import shadow_cascades
 from lighthouse.scene.lights import TABLE as LIGHT_TYPES
 from lighthouse.scene.resolve import ResolvedScene
+from lighthouse.scene.shadow_cascades import MAX_CASCADES
 from lighthouse.scene.shadow_filters import kernel_width, resolution
 
 NEAR_FRACTION = 1e-4  # of far: radial depth keeps precision, so near may be small (it only clips)
@@ -51,6 +55,7 @@ class ShadowView:
     kernel: int  # texels across the lookup (1: filter none)
     bias: tuple[float, float, float]  # (bias, slope bias, normal offset), texels
     corner: tuple[int, int] = (0, 0)  # its tile's corner in the atlas, texels
+    depths: tuple[float, float] | None = None  # a cascade's slice of the view's depth (frame/cascades.py)
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,6 +63,7 @@ class ShadowLayout:
     views: tuple[ShadowView, ...]
     size: tuple[int, int]  # the atlas, texels
     slots: tuple[int, ...]  # per scene light: its first view + 1, 0 where unshadowed
+    counts: tuple[int, ...] = ()  # per scene light: its views (a directional light's cascades)
 
 
 def _boxes(scene: ResolvedScene) -> list[np.ndarray]:
@@ -86,7 +92,7 @@ def frustum(scene: ResolvedScene) -> np.ndarray:
     return world[:, :3] / world[:, 3:]
 
 
-def _in_view(box: np.ndarray, clip: np.ndarray) -> bool:
+def in_view(box: np.ndarray, clip: np.ndarray) -> bool:
     """Whether a bounding box may meet the view volume: not all its corners beyond one clip plane."""
     c = np.c_[box, np.ones(8)] @ clip.T
     w = c[:, 3]
@@ -117,7 +123,7 @@ def _region(scene: ResolvedScene, view: np.ndarray, world: list[np.ndarray]) -> 
     w, h = scene.render.size
     clip = scene.view.projection_matrix(w / h) @ scene.view.view_matrix()
     boxes = [b @ view[:3, :3].T + view[:3, 3] for b in world]
-    seen = [b for b, wb in zip(boxes, world, strict=True) if _in_view(wb, clip)] or boxes
+    seen = [b for b, wb in zip(boxes, world, strict=True) if in_view(wb, clip)] or boxes
     f = frustum(scene) @ view[:3, :3].T + view[:3, 3]
     lo = np.maximum(np.min([b.min(axis=0) for b in seen], axis=0)[:2], f[:, :2].min(axis=0))
     hi = np.minimum(np.max([b.max(axis=0) for b in seen], axis=0)[:2], f[:, :2].max(axis=0))
@@ -161,13 +167,24 @@ def _far(position, corners: np.ndarray) -> float:
     return max(float(np.linalg.norm(corners - position, axis=1).max()) * FAR_MARGIN, 1e-6)
 
 
-def light_views(k: int, light, shadow, scene: ResolvedScene, boxes: list[np.ndarray]) -> list[ShadowView]:
-    """The views of scene light ``k`` (a world light) with its shadow settings."""
+def light_views(
+    k: int, light, shadow, scene: ResolvedScene, boxes: list[np.ndarray], room: int = MAX_CASCADES
+) -> list[ShadowView]:
+    """The views of scene light ``k`` (a world light) with its shadow settings; ``room``: the most
+    cascades auto may take (what the scene's other lights leave of the shaders' arrays)."""
     kernel = kernel_width(shadow.filter, shadow.kernel)
     fit = LIGHT_TYPES[light.type].shadow
     res, bias = resolution(shadow, fit.resolution), (shadow.bias, shadow.slope_bias, shadow.normal_offset)
     if fit.projection == "orthographic":
-        return [directional_view(k, light.direction, scene, boxes, res, kernel, bias)]
+        n = shadow_cascades.count(shadow.cascades, *cascades.receiver_depths(scene, boxes))
+        each = resolution(shadow, shadow_cascades.CASCADE_RESOLUTION)  # a cascade's texels a side
+        if shadow.cascades == "auto":  # within the arrays, and a quarter of the atlas's budget
+            n = min(n, room, max(1, limits.MAX_SHADOW_ATLAS_BYTES // 4 // (4 * each * each)))
+        if n == 1:  # one map: fitted tight to the receivers in view (no cascade's sphere)
+            return [directional_view(k, light.direction, scene, boxes, res, kernel, bias)]
+        return cascades.cascade_views(
+            k, light.direction, scene, boxes, each, kernel, bias, n, shadow.cascade_split
+        )
     far = _far(light.position, _corners(boxes))
     if fit.projection == "cone":
         half = math.atan(math.tan(math.radians(light.outer)) * _pad(res, kernel))
@@ -198,16 +215,19 @@ def shadow_layout(scene: ResolvedScene) -> ShadowLayout | None:
     if casters:
         boxes = _boxes(scene)  # once a scene, for every light
         views: list[ShadowView] = []
-        slots = [0] * len(scene.lights)
-        for k, shadow in casters:
+        slots, counts = [0] * len(scene.lights), [0] * len(scene.lights)
+        least = [light_types.shadow_views(scene.lights[k]) for k, _ in casters]
+        for j, (k, shadow) in enumerate(casters):
             slots[k] = len(views) + 1
-            views += light_views(k, scene.lights[k], shadow, scene, boxes)
+            room = limits.SHADOW_VIEWS - len(views) - sum(least[j + 1 :])  # validation kept it >= 1
+            views += light_views(k, scene.lights[k], shadow, scene, boxes, room)
+            counts[k] = len(views) + 1 - slots[k]
         cell = max(v.resolution for v in views)
         cols = math.ceil(math.sqrt(len(views)))
         rows = math.ceil(len(views) / cols)
         placed = tuple(
             replace(v, corner=((i % cols) * cell, (i // cols) * cell)) for i, v in enumerate(views)
         )
-        layout = ShadowLayout(placed, (cols * cell, rows * cell), tuple(slots))
+        layout = ShadowLayout(placed, (cols * cell, rows * cell), tuple(slots), tuple(counts))
     _layouts[scene] = layout
     return layout

@@ -28,11 +28,12 @@ def capacity(ctx) -> int:
     return WIDTH * int(ctx.info["GL_MAX_TEXTURE_SIZE"])
 
 
-def pack_lights(lights, world_to_space: np.ndarray, slots=None) -> np.ndarray:
+def pack_lights(lights, world_to_space: np.ndarray, slots=None, counts=None) -> np.ndarray:
     """The texels, (rows * WIDTH, 4) float32, of world lights carried into a lighting space: each
     type's block in the table's order (scene/lights/), each packed by its own type. ``slots``: per
     light (in ``lights``' order), its first shadow view + 1, 0 where it casts none, put in the spare
-    w of its type's shadow.slot_field (the <macro>_SLOT the GLSL defines read: shaders/light_defines.py)."""
+    w of its type's shadow.slot_field (the <macro>_SLOT the GLSL defines read: shaders/light_defines.py);
+    ``counts`` its views, in the w of shadow.count_field for a type whose number of views varies."""
     blocks = []
     for t, kind in TABLE.items():
         index = [k for k, li in enumerate(lights) if li.type == t]
@@ -41,6 +42,8 @@ def pack_lights(lights, world_to_space: np.ndarray, slots=None) -> np.ndarray:
             rec = kind.world.texels(group, world_to_space)
             if slots is not None and kind.shadow is not None:
                 rec[:, kind.shadow.slot_field, 3] = [slots[k] for k in index]
+                if counts is not None and kind.shadow.count_field is not None:
+                    rec[:, kind.shadow.count_field, 3] = [counts[k] for k in index]
             blocks.append(rec.transpose(1, 0, 2).reshape(-1, 4))  # field-major: field f of light i at f*n + i
     flat = np.concatenate(blocks) if blocks else np.zeros((0, 4))
     rows = max(1, -(-len(flat) // WIDTH))

@@ -206,7 +206,11 @@ def _unknown_parent(name: str, names: dict) -> str:
 
 def _views_each() -> str:
     """The views each shadowed light type takes, in words: "a point light takes 6, ..."."""
-    each = [f"{t.name} {t.shadow.views}" for t in light_types.TABLE.values() if t.shadow is not None]
+    each = [
+        f"{t.name} {t.shadow.views}" + (" a cascade" if t.shadow.count_field is not None else "")
+        for t in light_types.TABLE.values()
+        if t.shadow is not None
+    ]
     return "views a light takes: " + ", ".join(each)
 
 
@@ -219,6 +223,13 @@ def _check_shadows(scene: Scene, src: Source) -> None:
             continue
         if shadow.kernel % 2 == 0:
             raise src.error(("lights", i, "shadow", "kernel"), f"must be odd (centred), got {shadow.kernel}")
+        kind = light_types.TABLE[light.type].shadow
+        if kind is not None and kind.count_field is None and shadow.cascades not in ("auto", 1):
+            raise src.error(
+                ("lights", i, "shadow", "cascades"),
+                f"a {light.type} light's map has no cascades (directional lights only), "
+                f"got {shadow.cascades}",
+            )
         views += light_types.shadow_views(light)
         if views > limits.SHADOW_VIEWS:
             raise src.error(

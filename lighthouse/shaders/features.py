@@ -230,8 +230,13 @@ def _area_method(scene: ResolvedScene, node: Node) -> str | None:
 
 
 def shadow_views(scene: ResolvedScene) -> int:
-    """The views of the scene's shadow maps (each type's shadow.views: a cube's six faces, or one)."""
-    return sum(light_views(li) for li in scene.lights)
+    """The views of the scene's shadow maps: a cube's six faces, a directional light's cascades (as
+    many as its fit took: frame/shadow_fit.py), or one."""
+    if not any(light_views(li) for li in scene.lights):
+        return 0
+    from lighthouse.frame.shadow_fit import shadow_layout  # the frame's: it reads the programs
+
+    return len(shadow_layout(scene).views)
 
 
 def frame_gbuffer(scene: ResolvedScene) -> gbuffer_layouts.Layout | None:

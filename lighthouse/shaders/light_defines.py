@@ -24,6 +24,9 @@ def _incident(t, shadows: bool) -> str:
     if not (shadows and t.shadow is not None):
         return call
     slot = f"{t.macro}_BASE + {t.shadow.slot_field} * NUM_{t.macro}_LIGHTS + (i)"
+    if t.shadow.count_field is not None:  # its views vary: their number is in its record too
+        views = f"{t.macro}_BASE + {t.shadow.count_field} * NUM_{t.macro}_LIGHTS + (i)"
+        return f"shadowed_cascades({call}, {slot}, {views}, s)"
     cube = "true" if t.shadow.projection == "cube" else "false"
     return f"shadowed({call}, {slot}, {cube}, s)"
 

@@ -129,7 +129,8 @@ lights:
   - {type: point, color: [1, 0.9, 0.8], intensity: 2, parent: rig, position: [2, 2, 3], attenuation: [1, 0.1, 0.01],
      range: 8, shadow: true}
   - {type: directional, color: [1, 1, 1], intensity: 0.5, parent: null, direction: [-1, -1, -1],
-     shadow: {filter: pcf, kernel: 5, resolution: 1024, bias: 0.5, slope_bias: 1, normal_offset: 1}}
+     shadow: {filter: pcf, kernel: 5, resolution: 1024, bias: 0.5, slope_bias: 1, normal_offset: 1,
+              cascades: 2, cascade_split: 0.8}}
   - {type: spot, color: [1, 1, 1], intensity: 1, parent: ball, position: [0, 3, 0], direction: [0, -1, 0], inner: 10, outer: 20,
      attenuation: [1, 0, 0], range: 5, shadow: false}
   - {type: rect, color: [1, 1, 1], intensity: 1, parent: rig, position: [0, 2, 0], direction: [0, -1, 0], up: [0, 0, -1],

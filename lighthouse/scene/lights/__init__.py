@@ -31,10 +31,17 @@ def world_light(light, parent: np.ndarray | None) -> WorldLight:
 
 
 def shadow_views(light) -> int:
-    """The views a scene or world light's shadow map takes (0: it casts none)."""
+    """The views a scene or world light's shadow map takes at the least (0: it casts none): a
+    directional light's cascades as written (auto: 1, and more as the other lights leave room:
+    frame/shadow_fit.py), a type's own views otherwise."""
     kind = TABLE[light.type]
-    cast = getattr(light, "shadow", None) not in (None, False)
-    return kind.shadow.views if cast and kind.shadow is not None else 0
+    given = getattr(light, "shadow", None)
+    if given in (None, False) or kind.shadow is None:
+        return 0
+    if kind.shadow.count_field is not None:
+        cascades = getattr(given, "cascades", "auto")
+        return 1 if cascades == "auto" else int(cascades)
+    return kind.shadow.views
 
 
 def check_limits(scene_lights, placed: Sequence[WorldLight | None], src) -> None:

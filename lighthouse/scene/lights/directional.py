@@ -20,7 +20,7 @@ class DirectionalLight(SceneLight, tag="directional"):
 
 @dataclass(frozen=True, eq=False)
 class DirectionalWorldLight(world.WorldLight, kind="directional", texels=2):
-    """Its record: (direction the light travels, 0), (radiance, shadow slot)."""
+    """Its record: (direction the light travels, shadow views), (radiance, shadow slot)."""
 
     direction: np.ndarray
 
@@ -42,7 +42,7 @@ TYPE = LightType(
     DirectionalWorldLight,
     macro="DIR",
     chunk="lights/directional.glsl",
-    shadow=Shadowing(views=1, projection="orthographic", slot_field=1, resolution=2048),
+    shadow=Shadowing(views=1, projection="orthographic", slot_field=1, resolution=2048, count_field=0),
     check=lambda light: world.zero_length(light, "direction"),
     example="{type: directional, direction: [-1, -1, -1]}",
 )

@@ -22,6 +22,9 @@ class Shadowing:
     projection: str
     slot_field: int  # the record's field whose spare w holds the light's first view + 1
     resolution: int
+    # The record's field whose spare w holds the light's views (a directional light's cascades:
+    # frame/cascades.py), where their number varies; None where it is fixed (views).
+    count_field: int | None = None
 
     @property
     def radial(self) -> bool:

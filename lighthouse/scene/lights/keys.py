@@ -8,7 +8,8 @@ from typing import Annotated, Literal
 from msgspec import Meta
 
 from lighthouse.scene import shadow_filters as sf
-from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, doc
+from lighthouse.scene.fields import Color, NonNeg, Pos, Struct, Unit, doc
+from lighthouse.scene.shadow_cascades import DEFAULT_SPLIT, MAX_CASCADES
 
 
 class SceneLight(Struct, tag_field="type"):
@@ -44,12 +45,21 @@ class Shadow(Struct):
     normal_offset: doc(NonNeg, "the lookup moved off the surface along its normal, texels") = (
         sf.DEFAULT_NORMAL_OFFSET
     )
+    cascades: doc(
+        Annotated[int, Meta(ge=1, le=MAX_CASCADES)] | Literal["auto"],
+        "directional: maps over slices of the view's depth, finest nearest the eye, each of resolution^2 "
+        "(1 to 4); auto: one a decade of the depth ratio the receivers in view span, so one for a scene "
+        "seen whole",
+    ) = "auto"
+    cascade_split: doc(
+        Unit, "directional cascades: where the slices split, 0 uniform in depth to 1 logarithmic"
+    ) = DEFAULT_SPLIT
 
 
 ShadowKey = doc(
     bool | Shadow,
     "cast shadows from a shadow map: true (the defaults) or {filter, kernel, resolution, bias, slope_bias, "
-    "normal_offset}; false: none",
+    "normal_offset, cascades, cascade_split}; false: none",
 )
 Attenuation = doc(tuple[NonNeg, NonNeg, NonNeg], "[constant, linear, quadratic]: 1 / (c + l d + q d^2)")
 Range = doc(
