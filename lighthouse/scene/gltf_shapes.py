@@ -42,7 +42,8 @@ ATTRIBUTES = {
 TRIANGLES, STRIP = 4, 5
 MODES = (0, 1, 2, 3, 4, 5, 6)  # points, lines, line loop, line strip, triangles, strip, fan
 WRAPS = tuple(samplers.BY_GLTF)  # scene/samplers.py, the one table
-MAG_FILTERS, MIN_FILTERS = (9728, 9729), (9728, 9729, 9984, 9985, 9986, 9987)
+MAG_FILTERS = tuple(samplers.FILTERS[n].gl for n in samplers.MAG_FILTERS)
+MIN_FILTERS = tuple(f.gl for f in samplers.FILTERS.values())
 ARRAYS = (
     "accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
     "meshes", "nodes", "samplers", "scenes", "skins", "textures",
