@@ -150,6 +150,23 @@ def test_a_closed_transparent_mesh_shows_its_front_faces_alone(session, tmp_path
     assert np.abs(over((GREEN, 1), (RED, 0.5), (RED, 0.5)) - want).max() > 0.1  # two layers
 
 
+def test_a_transparent_sphere_shows_its_front_alone(session, tmp_path):
+    """A sphere of radius 0.5 at alpha 0.5 before the green plane: its front, lit n . L = n_z, over
+    the plane; its back (closed, so culled, and facing away from the light) adds no second layer,
+    in the renderer (detail 64) and in the reference's exact sphere (its own roots and culling)."""
+    sphere = "{mesh: sphere, detail: 64, scale: 0.5, translate: [0, 0, 1], material: {color: [1, 0, 0], alpha: 0.5, alpha_mode: blend}}"
+    _, img, ref = render(session, tmp_path, [OPAQUE, sphere])
+    # The four centre pixels' centres, (+-0.125, +-0.125) from the axis: n_z = sqrt(r^2 - x^2 - y^2) / r.
+    nz = np.sqrt(0.25 - 2 * 0.125**2) / 0.5
+    want = over((GREEN, 1), (RED * nz, 0.5))
+    centre = (slice(3, 5), slice(3, 5))
+    # measured: the reference within 7.6e-9, the tessellated sphere within 2.7e-5 (its normals)
+    np.testing.assert_allclose(ref[centre][..., :3], np.broadcast_to(want, (2, 2, 3)), atol=1e-6)
+    np.testing.assert_allclose(img[centre][..., :3], np.broadcast_to(want, (2, 2, 3)), atol=1e-4)
+    # its back composited too, a black layer (lit from behind) between: the plane's green halved
+    assert np.abs(over((GREEN, 1), ((0, 0, 0), 0.5), (RED * nz, 0.5)) - want).max() > 0.1
+
+
 def test_screen_space_draws_a_transparent_object_in_eye_space(session, tmp_path):
     """The geometry buffer holds one surface a pixel: a transparent object is lit in eye space by
     the forward pass, after the screen-space passes have drawn the opaque ones (the same image)."""
