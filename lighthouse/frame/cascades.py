@@ -65,7 +65,7 @@ def cascade_views(
     k: int, direction, scene, boxes: list[np.ndarray], res: int, kernel: int, bias, n: int, lam: float
 ):
     """The n views of directional light ``k``'s cascades, finest (nearest the eye) first."""
-    from lighthouse.frame.shadow_fit import ShadowView, _ortho, _pad, _up, frustum
+    from lighthouse.frame.shadow_fit import _pad, _up, casters_over, frustum, orthographic_view
 
     d = maths.normalize(np.asarray(direction, dtype=np.float64))
     light = maths.look_at(-d, np.zeros(3), _up(d))  # fixed to the world: the snapping's grid
@@ -81,13 +81,6 @@ def cascade_views(
         mid = (light[:3, :3] @ c + light[:3, 3])[:2]
         mid = np.round(mid / texel) * texel  # whole texels: the map moves as its texels do
         lo, hi = mid - half, mid + half
-        over = [
-            q for q in casters if (q[:, :2].min(axis=0) <= hi).all() and (q[:, :2].max(axis=0) >= lo).all()
-        ]
-        depth = np.concatenate(over or casters)[:, 2]
-        span = max(float(depth.max() - depth.min()), 1e-6)
-        near, far = -float(depth.max()) - 0.01 * span, -float(depth.min()) + 0.01 * span
-        proj = _ortho(lo[0], hi[0], lo[1], hi[1], near, far)
-        origin = (*map(float, d), -1.0 / (far - near))
-        views.append(ShadowView(k, proj @ light, origin, texel, res, kernel, bias, depths=(a, b)))
+        z = casters_over(casters, lo, hi)
+        views.append(orthographic_view(k, d, light, lo, hi, z, texel, res, kernel, bias, depths=(a, b)))
     return views

@@ -132,9 +132,28 @@ def _region(scene: ResolvedScene, view: np.ndarray, world: list[np.ndarray]) -> 
             np.min([b.min(axis=0) for b in seen], axis=0)[:2],
             np.max([b.max(axis=0) for b in seen], axis=0)[:2],
         )
+    z_lo, z_hi = casters_over(boxes, lo, hi)
+    return np.r_[lo, z_lo], np.r_[hi, z_hi]
+
+
+def casters_over(boxes: list[np.ndarray], lo, hi) -> tuple[float, float]:
+    """(lowest, highest) light-space z of the boxes over the square [lo, hi] across the light (of
+    every box where none is over it): any of them may cast into it, in view or not."""
     over = [b for b in boxes if (b[:, :2].min(axis=0) <= hi).all() and (b[:, :2].max(axis=0) >= lo).all()]
     depth = np.concatenate(over or boxes)[:, 2]
-    return np.r_[lo, depth.min()], np.r_[hi, depth.max()]
+    return float(depth.min()), float(depth.max())
+
+
+def orthographic_view(
+    k: int, d, view, lo, hi, z, texel: float, res: int, kernel: int, bias, depths=None
+) -> ShadowView:
+    """The directional view of light ``k`` over the light-space square [lo, hi] (``texel`` its
+    side over res) and depths z (low, high), with a hundredth of their span's margin at both ends."""
+    span = max(z[1] - z[0], 1e-6)
+    near, far = -z[1] - 0.01 * span, -z[0] + 0.01 * span
+    proj = _ortho(lo[0], hi[0], lo[1], hi[1], near, far)
+    origin = (*map(float, d), -1.0 / (far - near))
+    return ShadowView(k, proj @ view, origin, texel, res, kernel, bias, depths=depths)
 
 
 def directional_view(
@@ -148,11 +167,8 @@ def directional_view(
     half = 0.5 * (hi[:2] - lo[:2]).max() * _pad(res, kernel)  # square texels
     half = max(half, 1e-6)
     mid = 0.5 * (lo[:2] + hi[:2])
-    depth = max(hi[2] - lo[2], 1e-6)
-    near, far = -hi[2] - 0.01 * depth, -lo[2] + 0.01 * depth
-    proj = _ortho(mid[0] - half, mid[0] + half, mid[1] - half, mid[1] + half, near, far)
-    origin = (*map(float, d), -1.0 / (far - near))
-    return ShadowView(k, proj @ view, origin, 2 * half / res, res, kernel, bias)
+    z = (lo[2], hi[2])
+    return orthographic_view(k, d, view, mid - half, mid + half, z, 2 * half / res, res, kernel, bias)
 
 
 def _radial(k: int, position, axis, up, fov: float, far: float, res: int, kernel: int, bias) -> ShadowView:
