@@ -34,20 +34,22 @@ vec3 edge_irradiance(vec3 a, vec3 b) {
     return s > 1e-30 ? c * (atan(s, dot(a, b)) / s) : vec3(0.0);
 }
 
-// F at P, of the polygon cut to N.v >= 0 where clip is true (a convex polygon crosses the horizon
-// at most twice: the part below is replaced by the edge along the horizon from where it leaves to
-// where it comes back). Zero behind the emitting side.
-vec3 area_vector_irradiance(AreaLight l, vec3 P, vec3 N, bool clip) {
+// F of the polygon's vertices T (v - P), cut to axis.a >= 0 where clip is true (a convex polygon
+// crosses the horizon at most twice: the part below is replaced by the edge along the horizon from
+// where it leaves to where it comes back). Zero behind the emitting side. T is the identity for
+// the light's own irradiance; the linearly transformed cosines' M^-1 for their specular
+// (lib/area_specular.glsl), whose cut is at the transformed cosine's horizon, z = 0.
+vec3 area_polygon_irradiance(AreaLight l, vec3 P, mat3 T, vec3 axis, bool clip) {
     if (dot(P - l.center, l.normal) <= 0.0) return vec3(0.0);
     vec3 F = vec3(0.0);
     vec3 leaves = vec3(0.0);
     vec3 returns = vec3(0.0);
     bool crossed = false;
-    vec3 a = area_vertex(l, 0) - P;
-    float ha = clip ? dot(N, a) : 1.0;
+    vec3 a = T * (area_vertex(l, 0) - P);
+    float ha = clip ? dot(axis, a) : 1.0;
     for (int k = 1; k <= l.edges; ++k) {
-        vec3 b = area_vertex(l, k % l.edges) - P;
-        float hb = clip ? dot(N, b) : 1.0;
+        vec3 b = T * (area_vertex(l, k % l.edges) - P);
+        float hb = clip ? dot(axis, b) : 1.0;
         if (ha >= 0.0 && hb >= 0.0) {
             F += edge_irradiance(a, b);
         } else if (ha >= 0.0) {
@@ -63,6 +65,11 @@ vec3 area_vector_irradiance(AreaLight l, vec3 P, vec3 N, bool clip) {
     }
     if (crossed) F += edge_irradiance(leaves, returns);
     return 0.5 * F;
+}
+
+// F at P, of the polygon cut to N.v >= 0 where clip is true.
+vec3 area_vector_irradiance(AreaLight l, vec3 P, vec3 N, bool clip) {
+    return area_polygon_irradiance(l, P, mat3(1.0), N, clip);
 }
 
 #include "area_specular.glsl"

@@ -7,7 +7,11 @@
 //     own (2 pi / (e + 1) for (R.L)^e: the Phong form of Karis's energy normalisation).
 //   AREA_SPECULAR_SAMPLED: AREA_SAMPLES point lights at the cells of a stratified grid on the area,
 //     each of intensity L dA cos(light) / d^2.
-#if defined(AREA_SPECULAR_REPRESENTATIVE) || defined(AREA_SPECULAR_SAMPLED)
+//   AREA_SPECULAR_LTC: linearly transformed cosines (Heitz et al. 2016): the lobe as |f| times a
+//     clamped cosine seen through a matrix M, whose integral over the polygon is the cosine's over
+//     the polygon transformed by M^-1, cut at z = 0 (area_polygon_irradiance); M^-1 and |f| from
+//     the table scripts/ltc/fit.py fitted to this model's lobe (lighthouse/data/ltc.npz).
+#if defined(AREA_SPECULAR_REPRESENTATIVE) || defined(AREA_SPECULAR_SAMPLED) || defined(AREA_SPECULAR_LTC)
 #define AREA_SPECULAR_METHOD
 
 // The model's specular alone for one direction and radiance.
@@ -90,5 +94,57 @@ vec3 area_specular(AreaLight l, Surface s) {
         }
     }
     return sum;
+}
+#endif
+
+#ifdef AREA_SPECULAR_LTC
+// LTC_SIZE x 2 LTC_SIZE texels, linear: rows [0, LTC_SIZE) M^-1's entries (m00, m02, m20, m22)
+// over m11, rows [LTC_SIZE, 2 LTC_SIZE) the amplitudes (|f|, |f| weighted by (1 - V.H)^5); a
+// texel's column is t = sqrt(1 - N.V) and its row the lobe's width r, both on LTC_SIZE nodes
+// from 0 (LTC_R_MIN) to 1 (lighthouse/shaders/ltc.py).
+uniform sampler2D u_ltc;
+
+// The lobe's width r: physical, the perceptual roughness; the Phong family, the exponent's
+// (2 / (e + 2))^(1/4), the fit's own axis.
+float ltc_width() {
+#if defined(MODEL_PHYSICAL)
+    return physical_roughness();
+#elif defined(MODEL_PHONG)
+    return pow(2.0 / (max(u_shininess, 0.0) + 2.0), 0.25);
+#else
+    return pow(2.0 / (max(u_blinn_exponent * u_shininess, 0.0) + 2.0), 0.25);
+#endif
+}
+
+// The table's value at (r, t) in its block (0: the matrix, 1: the amplitudes), between nodes
+// linearly, never across the two blocks' edge.
+vec4 ltc_texel(float r, float t, int block) {
+    float row = (clamp(r, LTC_R_MIN, 1.0) - LTC_R_MIN) / (1.0 - LTC_R_MIN);
+    vec2 node = vec2(clamp(t, 0.0, 1.0), row) * float(LTC_SIZE - 1) + vec2(0.5, 0.5 + float(block * LTC_SIZE));
+    return texture(u_ltc, node / vec2(float(LTC_SIZE), float(2 * LTC_SIZE)));
+}
+
+vec3 area_specular(AreaLight l, Surface s) {
+    vec3 N = s.normal;
+    float NV = clamp(dot(N, s.view), 0.0, 1.0);
+    // The frame of the fit: the view in the x-z plane (T1 along its tangent part); seen along the
+    // normal, any tangent (the lobe is symmetric about N there).
+    vec3 T1 = s.view - N * dot(N, s.view);
+    T1 = dot(T1, T1) > 1e-12 ? normalize(T1) : normalize(abs(N.x) < 0.9 ? cross(N, vec3(1.0, 0.0, 0.0))
+                                                                         : cross(N, vec3(0.0, 1.0, 0.0)));
+    vec3 T2 = cross(N, T1);
+    float r = ltc_width();
+    float t = sqrt(1.0 - NV);
+    vec4 m = ltc_texel(r, t, 0);
+    vec2 amplitude = ltc_texel(r, t, 1).xy;
+    mat3 inverse_m = mat3(vec3(m.x, 0.0, m.z), vec3(0.0, 1.0, 0.0), vec3(m.y, 0.0, m.w)) *
+                     transpose(mat3(T1, T2, N));
+    float integral = area_polygon_irradiance(l, s.position, inverse_m, vec3(0.0, 0.0, 1.0), true).z / AREA_PI;
+#ifdef MODEL_PHYSICAL
+    vec3 f0 = physical_f0(s.albedo);  // F = f0 (1 - w) + w, w the Schlick weight
+    return l.radiance * (f0 * (amplitude.x - amplitude.y) + amplitude.y) * max(integral, 0.0);
+#else
+    return l.radiance * u_ks * (amplitude.x * max(integral, 0.0));
+#endif
 }
 #endif

@@ -23,6 +23,7 @@ float physical_roughness() { return u_roughness; }
 #endif
 
 vec3 physical_c_diff(vec3 albedo) { return mix(albedo, vec3(0.0), physical_metallic()); }
+vec3 physical_f0(vec3 albedo) { return mix(vec3(0.04), albedo, physical_metallic()); }
 
 void RE_Direct(Incident light, Surface s, inout Reflected r) {
     float NL = dot(s.normal, light.direction);
@@ -34,7 +35,7 @@ void RE_Direct(Incident light, Surface s, inout Reflected r) {
     float rough = physical_roughness();
     float alpha = max(rough * rough, PHYSICAL_ALPHA_MIN);
     float a2 = alpha * alpha;
-    vec3 f0 = mix(vec3(0.04), s.albedo, physical_metallic());
+    vec3 f0 = physical_f0(s.albedo);
     float m = 1.0 - VH;
     vec3 F = f0 + (1.0 - f0) * (m * m * m * m * m);
     float d = NH * NH * (a2 - 1.0) + 1.0;

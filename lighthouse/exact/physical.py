@@ -30,8 +30,11 @@ def smith_g(NL, NV, a2) -> np.ndarray:
     return 1.0 / (1.0 + lam(NL) + lam(NV))
 
 
-def reflected(N, V, L, NL, albedo, metallic: float, roughness: float, terminator: float) -> np.ndarray:
-    """f(L, V) N.L per unit radiance, (..., 3): zero where N.L <= ``terminator``."""
+def reflected(
+    N, V, L, NL, albedo, metallic: float, roughness: float, terminator: float, specular: bool = True
+) -> np.ndarray:
+    """f(L, V) N.L per unit radiance, (..., 3): zero where N.L <= ``terminator``; without
+    ``specular``, the diffuse term alone (an area light's, whose specular is its method's)."""
     alpha = np.maximum(np.asarray(roughness, dtype=np.float64) ** 2, ALPHA_MIN)  # per point, with a map
     a2 = alpha * alpha
     s = L + V
@@ -48,7 +51,7 @@ def reflected(N, V, L, NL, albedo, metallic: float, roughness: float, terminator
     safe_nl = np.where(lit, NL, 1.0)
     G = smith_g(safe_nl, NV, a2)
     vis = G / (4.0 * safe_nl * np.maximum(NV, 1e-300))
-    f = (1.0 - F) * c_diff / np.pi + F * D * vis
+    f = (1.0 - F) * c_diff / np.pi + (F * D * vis if specular else 0.0)
     return np.where(lit, f * safe_nl, 0.0)
 
 

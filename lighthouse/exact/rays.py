@@ -41,6 +41,13 @@ MODELS = ("lambert", "half-lambert", "phong", "blinn-phong", "cel", "gooch", "ce
 AREA_LIGHTS = ("rect", "disk")
 # The models whose diffuse is max(0, N.L): an area light is cut to their horizon (conventions.md).
 HORIZON_CLIPPED = ("lambert", "phong", "blinn-phong", "physical")
+# The models each area-light specular method serves (scene/area_methods.py's lobes); the others
+# see the light along its vector irradiance.
+AREA_METHOD_MODELS = {
+    "representative": ("phong", "blinn-phong"),
+    "sampled": ("phong", "blinn-phong"),
+    "ltc": ("phong", "blinn-phong", "physical"),
+}
 
 
 @dataclass(frozen=True)
@@ -272,17 +279,29 @@ def _area_lights(lights: Sequence[RefLight], P: np.ndarray, N: np.ndarray, clip:
     return np.array(L), np.array(radiance)
 
 
-def _area_specular(model, P, N, V, lights, a: float, blinn_exponent: float, area: tuple[str, int]):
-    """sum over area lights of L times the method's specular per unit ks L (conventions.md)."""
+def _area_specular(model, P, N, V, lights, material: RefMaterial, albedo, blinn_exponent: float, area):
+    """sum over area lights of L times the method's specular (conventions.md): the Phong family's
+    ks times its lobe's; physical's F-weighted."""
     flat = [np.broadcast_to(x, P.shape).reshape(-1, 3) for x in (P, N, V)]
     method, samples = area
+    a = max(float(material.shininess), 0.0)
     out = np.zeros(P.shape)
     for li in lights:
-        if method == "sampled":
-            s = reference_area_specular.sampled(model, *flat, li, a, blinn_exponent, samples)
+        if method == "ltc":
+            rough = np.broadcast_to(material.roughness, P.shape[:-1] + (1,)).reshape(-1)
+            width = reference_area_specular.ltc_width(model, a, blinn_exponent, rough)
+            both = reference_area_specular.ltc(model, *flat, li, width).reshape(P.shape[:-1] + (2,))
+            if model == "physical":
+                f0 = reference_physical.DIELECTRIC_F0 * (1.0 - material.metallic) + albedo * material.metallic
+                s = f0 * (both[..., :1] - both[..., 1:]) + both[..., 1:]
+            else:
+                s = material.ks * both[..., :1]
+        elif method == "sampled":
+            s = material.ks * reference_area_specular.sampled(model, *flat, li, a, blinn_exponent, samples)
         else:
-            s = reference_area_specular.representative(model, *flat, li, a, blinn_exponent)
-        out += s.reshape(P.shape[:-1] + (1,)) * (np.asarray(li.color, dtype=np.float64) * li.intensity)
+            s = material.ks * reference_area_specular.representative(model, *flat, li, a, blinn_exponent)
+        s = s.reshape(P.shape[:-1] + (-1,))
+        out += s * (np.asarray(li.color, dtype=np.float64) * li.intensity)
     return out
 
 
@@ -333,13 +352,16 @@ def shade(
     for run in _batches(lights, points):
         if run[0].type in AREA_LIGHTS:
             L, radiance = _area_lights(run, P, N, model in HORIZON_CLIPPED)
-            if model in ("phong", "blinn-phong"):  # the diffuse exact, the specular by the method
+            if model in AREA_METHOD_MODELS[area[0]]:  # the diffuse exact, the specular by the method
                 NL = _dot(N, L)
-                diffuse = replace(material, ks=0.0)
-                out += _direct(model, N, V, L, NL, radiance, albedo, diffuse, a, blinn_exponent, npr).sum(
-                    axis=0
-                )
-                out += material.ks * _area_specular(model, P, N, V, run, a, blinn_exponent, area)
+                if model == "physical":
+                    out += (radiance * _physical(N, V, L, NL, albedo, material, specular=False)).sum(axis=0)
+                else:
+                    diffuse = replace(material, ks=0.0)
+                    out += _direct(model, N, V, L, NL, radiance, albedo, diffuse, a, blinn_exponent, npr).sum(
+                        axis=0
+                    )
+                out += _area_specular(model, P, N, V, run, material, albedo, blinn_exponent, area)
                 continue
         else:
             L, radiance = _lights(run, P)  # (k, ..., 3): the sums below add over the run's axis 0
@@ -348,14 +370,18 @@ def shade(
     return out
 
 
+def _physical(N, V, L, NL, albedo, material: RefMaterial, specular: bool = True):
+    return reference_physical.reflected(
+        N, V, L, NL, albedo, material.metallic, material.roughness, TERMINATOR_EPS, specular
+    )
+
+
 def _direct(model, N, V, L, NL, radiance, albedo, material: RefMaterial, a, blinn_exponent, npr: RefNPR):
     """Each light's reflection, (k, ..., 3), for the lights of a run."""
     if model == "lambert":
         return radiance * albedo * np.maximum(NL, 0.0)
     if model == "physical":
-        return radiance * reference_physical.reflected(
-            N, V, L, NL, albedo, material.metallic, material.roughness, TERMINATOR_EPS
-        )
+        return radiance * _physical(N, V, L, NL, albedo, material)
     if model == "half-lambert":
         return radiance * albedo * _serialized(NL, L)
     if model == "cel":

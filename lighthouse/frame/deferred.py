@@ -25,6 +25,7 @@ from lighthouse.frame.forward import (
     Draw,
     builtin_values,
     draw_objects,
+    ltc_textures,
     map_textures,
     scene_light_texture,
     shading_values,
@@ -233,6 +234,7 @@ class LightingPass:
             textures = list(shared_textures) + textures
             if features.cel_method == "ramp":
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
+            textures += ltc_textures(self.textures, features)
             mvp = proj @ view @ node.matrix
             draws.append(
                 LightingDraw(self._vao(program), uniforms, screen_rect(node, mvp, size), tuple(textures))

@@ -19,12 +19,13 @@ from lighthouse.frame.shadows import SHADOW_UNIT, shadow_values
 from lighthouse.frame.space import lighting_space
 from lighthouse.frame.uniforms import FORWARD_OPTIONAL, bind, overridden
 from lighthouse.gpu.lights import light_texture, pack_lights
-from lighthouse.scene import material_maps
+from lighthouse.scene import area_methods, material_maps
 from lighthouse.scene.ramps import ramp_bands
 from lighthouse.scene.resolve import ResolvedScene
 from lighthouse.shaders import FORWARD_STAGES, program_set
 
 RAMP_UNIT, ALBEDO_UNIT, LIGHTS_UNIT = 0, 1, 2
+LTC_UNIT = 8  # area_method: ltc's table (the user's samplers start after it: user_uniforms.py)
 
 
 @dataclass(frozen=True, eq=False)
@@ -80,6 +81,7 @@ def shading_values(scene: ResolvedScene, node, view: np.ndarray) -> dict[str, by
         "u_gooch_bya": _floats((g.b, g.y, g.alpha, g.beta)),
         "u_ramp": np.int32(RAMP_UNIT).tobytes(),
         "u_lights": np.int32(LIGHTS_UNIT).tobytes(),
+        "u_ltc": np.int32(LTC_UNIT).tobytes(),
     }
     if node.ramp is not None:
         edges, bands = ramp_bands(node.ramp)
@@ -112,6 +114,13 @@ def surface_values(node) -> dict[str, bytes]:
         "u_occlusion_strength": _floats(node.occlusion_strength),
         "u_normal_scale": _floats(node.normal_scale),
     }
+
+
+def ltc_textures(cache, features) -> list[tuple[object, int]]:
+    """The fitted table an area_method: ltc program reads, at its unit (or nothing)."""
+    if features.area_method is None or not area_methods.TABLE[features.area_method].table:
+        return []
+    return [(cache.ltc(features.ltc_lobe), LTC_UNIT)]
 
 
 def view_depth(node, view: np.ndarray) -> float:
@@ -203,6 +212,7 @@ class ForwardPass:
             gpu = self.meshes.get(node.mesh, flat=features.precision == "face")
             if features.cel_method == "ramp":
                 textures.append((self.textures.ramp(node.ramp), RAMP_UNIT))
+            textures += ltc_textures(self.textures, features)
             if node.albedo is not None:
                 textures.append((self.textures.albedo(node.albedo, node.albedo_sampler), ALBEDO_UNIT))
             textures += map_textures(self.textures, node, features)

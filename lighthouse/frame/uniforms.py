@@ -50,6 +50,7 @@ FORWARD_OPTIONAL: dict[str, str] = {
     "u_gooch_warm": _MODEL,
     "u_gooch_bya": _MODEL,
     "u_ramp": "the ramp texture: only with cel_method: ramp (USE_RAMP_TEXTURE)",
+    "u_ltc": "the fitted table: only with area_method: ltc on a lobe it serves, under area lights",
     "u_ramp_edges": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_ramp_values": "the branch chain's bands: only with cel_method: branches (USE_RAMP_BRANCHES)",
     "u_albedo_map": "the albedo map's sampler: only with material.albedo_map (USE_ALBEDO_MAP)",
@@ -99,6 +100,7 @@ _FROM_FORWARD = (
     "u_gooch_warm",
     "u_gooch_bya",
     "u_ramp",
+    "u_ltc",
     "u_ramp_edges",
     "u_ramp_values",
 )

@@ -37,7 +37,7 @@ EXPECTED = {
     "vec4": "a list of 4 numbers",
     "sampler2D": "an image path",
 }
-USER_UNIT = 8  # the first texture unit of the user's samplers: the passes' own use 0 to 6
+USER_UNIT = 9  # the first texture unit of the user's samplers: the passes' own use 0 to 8
 
 
 def shown_file(path: Path, scene: ResolvedScene) -> str:

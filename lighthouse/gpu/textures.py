@@ -19,12 +19,24 @@ class TextureCache:
 
     def ramp(self, table: np.ndarray):
         """A RAMP_SIZE x 1 RGB32F texture of a baked ramp, read with texelFetch (no filtering)."""
-        key = ("ramp", table.tobytes())
+        return self._float_table(("ramp", table.tobytes()), table[None], self.ctx.NEAREST)
+
+    def ltc(self, lobe: str):
+        """The linearly transformed cosines' table of ``lobe`` (shaders/ltc.py): an RGBA32F
+        texture, filtered linearly between its nodes, clamped at its edges."""
+        from lighthouse.shaders import ltc
+
+        key = ("ltc", lobe)
+        return self._float_table(key, None if key in self._textures else ltc.texels(lobe), self.ctx.LINEAR)
+
+    def _float_table(self, key: tuple, rows, gl_filter):
+        """A float texture of ``rows`` (h, w, components), clamped at its edges, made once under
+        ``key`` (rows may be None where it is made already)."""
         if key not in self._textures:
-            tex = self.ctx.texture(
-                (len(table), 1), 3, np.ascontiguousarray(table, np.float32).tobytes(), dtype="f4"
-            )
-            tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+            data = np.ascontiguousarray(rows, np.float32)
+            h, w, components = data.shape
+            tex = self.ctx.texture((w, h), components, data.tobytes(), dtype="f4")
+            tex.filter = (gl_filter, gl_filter)
             tex.repeat_x = tex.repeat_y = False
             self._textures[key] = (None, tex)
             self.bytes += self._bytes(tex)
@@ -72,7 +84,7 @@ class TextureCache:
         for key in list(self._textures):
             if total <= budget:
                 break
-            if key[:2] in keep:
+            if key[:2] in keep or key[0] == "ltc":  # the tables: 3 at most, 32 KiB each, kept
                 continue
             tex = self._textures.pop(key)[1]
             total -= self._bytes(tex)

@@ -162,8 +162,9 @@ class Shading(_Struct):
     gooch: doc(Gooch, "gooch and cel-gooch parameters") = Gooch()
     area_method: doc(
         Literal[AREA_METHODS],
-        "phong and blinn-phong under rect and disk lights: the specular by representative (Karis's "
-        "representative point) or sampled (area_samples point lights); the diffuse is exact either way",
+        "the specular under rect and disk lights: representative (Karis's representative point) or "
+        "sampled (area_samples point lights), for phong and blinn-phong; ltc (linearly transformed "
+        "cosines from a fitted table) for those and physical; the diffuse is exact whatever the method",
     ) = "representative"
     area_samples: doc(
         Annotated[int, Meta(ge=1, le=1024)],

@@ -14,6 +14,7 @@ from lighthouse.scene.lights import shadow_views as light_views
 from lighthouse.scene.ramps import RAMP_SIZE, ramp_bands
 from lighthouse.scene.resolve import Node, ResolvedScene
 from lighthouse.scene.shading_models import TABLE as SHADING_MODELS
+from lighthouse.shaders import ltc
 from lighthouse.shaders.assemble import defines_key
 from lighthouse.shaders.light_defines import light_defines
 
@@ -58,9 +59,14 @@ class Features:
     gbuffer_layout: str | None = None  # the frame's geometry-buffer layout, where it has one
     skip_renormalize: bool = False  # debug: a failure mode measured by the stability suite
     model_file: ModelFile | None = None  # shading.model: custom's file (assembled into the program)
-    area_method: str | None = None  # the Phong family's area-light specular, where it has area lights
+    area_method: str | None = None  # the area-light specular of the model's lobe, where it has area lights
     area_samples: int = 0  # area_method: sampled: point lights an area light
     shadow_views: int = 0  # views of the scene's shadow maps (lights[].shadow; frame/shadow_fit.py)
+
+    @property
+    def ltc_lobe(self) -> str | None:
+        """The fitted table an ltc program reads: its model's lobe (scene/area_methods.py)."""
+        return area_methods.lobe(SHADING_MODELS[self.model])
 
     @property
     def model_path(self) -> Path | None:
@@ -119,6 +125,8 @@ class Features:
             d[area_methods.TABLE[self.area_method].macro] = None
             if area_methods.TABLE[self.area_method].samples:
                 d["AREA_SAMPLES_SIDE"] = str(math.isqrt(self.area_samples))
+            if area_methods.TABLE[self.area_method].table:
+                d.update(ltc.defines(self.ltc_lobe))
         return d
 
     def _surface_keys(self) -> set[str]:
@@ -224,9 +232,11 @@ def mirror_defines(mirrors) -> dict[str, str]:
 
 
 def _area_method(scene: ResolvedScene, node: Node) -> str | None:
-    """shading.area_method where it matters: a Phong-family model lit by a rect or disk light."""
-    has_lobe = SHADING_MODELS[node.shading.model].specular in ("phong", "blinn")
-    return node.shading.area_method if has_lobe and any(LIGHTS[li.type].area for li in scene.lights) else None
+    """shading.area_method where it matters: a model whose lobe the method computes (the Phong
+    family; ltc: physical too), lit by a rect or disk light."""
+    method = area_methods.TABLE[node.shading.area_method]
+    has_lobe = area_methods.lobe(SHADING_MODELS[node.shading.model]) in method.lobes
+    return method.name if has_lobe and any(LIGHTS[li.type].area for li in scene.lights) else None
 
 
 def shadow_views(scene: ResolvedScene) -> int:

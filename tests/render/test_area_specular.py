@@ -17,15 +17,15 @@ from lighthouse.scene import resolve, scene_from_text
 from lighthouse.shaders.features import program_features
 from tests.helpers import STEP, assert_close, covered
 
-CASE = al.SCENE.replace("model: phong", "model: {model}")
-
 
 def render_and_definition(session, model, method, camera, light, half, a):
     """The render of the floor under ``light`` (specular alone) and the method's NumPy definition
     of it (lighthouse/exact/area_specular.py) on the reference's exact points; and the points'
     (P, N, V, light) for more checks."""
     m, n = al.METHODS[method]
-    text = CASE.format(camera=camera, light=light, half=half, a=a, method=m, samples=n, px=64, model=model)
+    text = al.SCENE.format(
+        camera=camera, light=light, half=half, a=a, r=al.roughness(a), method=m, samples=n, px=64, model=model
+    )
     sc = resolve(scene_from_text(text))
     img, ref = session.render(sc), reference_image(sc)
     mask = ref.mask

@@ -32,7 +32,14 @@ from tests.render.test_mesh_materials import car
 ROOT = Path(__file__).parents[2]
 CUSTOM = ROOT / "tests/render/data/custom_blinn_phong.glsl"
 BUILTINS = ROOT / "tests/render/data/custom_builtins.glsl"
-LIGHTS = {"point": "{type: point}", "directional": "{type: directional}", "spot": "{type: spot}"}
+LIGHTS = {
+    "point": "{type: point}",
+    "directional": "{type: directional}",
+    "spot": "{type: spot}",
+    "rect": "{type: rect}",
+    "disk": "{type: disk}",
+}
+AREA_METHODS = ("representative", "sampled", "ltc")
 MIXES = [("point", "directional", "spot"), ("point",), ("directional",), ("spot",), ()]
 
 
@@ -144,6 +151,9 @@ def forward_variants(tmp_path: Path):
                 yield maps_for(tmp_path, model, precision, metal_rough=True)  # USE_METAL_ROUGH_MAP
         yield maps_for(tmp_path, model, "fragment", normal=True)  # USE_NORMAL_MAP
         yield maps_for(tmp_path, model, "fragment", "object", normal=True)  # no normal matrix
+    # Area lights under each area-light specular method (ltc: the table's sampler, u_ltc).
+    for model, method, precision in itertools.product(MODELS, AREA_METHODS, ("vertex", "fragment")):
+        yield scene(model, precision, lights=("rect", "disk"), shading=f", area_method: {method}")
     for model, method, band in itertools.product(ramp_models, ("ramp", "branches"), (True, False)):
         shading = f", cel_method: {method}" + (", cel_specular: 0.9" if band else "")
         yield scene(model, shading=shading)
@@ -233,6 +243,8 @@ def screen_variants(tmp_path: Path):
     for model in ("gooch", "cel-gooch"):
         yield scene(model, space="screen", shading=", gooch: {reserialize: false}")
     yield scene("custom", space="screen", shading=f", glsl: {BUILTINS}")
+    for model, method in itertools.product(MODELS, AREA_METHODS):
+        yield scene(model, space="screen", lights=("rect",), shading=f", area_method: {method}")
     for model, lights in itertools.product(MODELS, MIXES[:4]):
         yield scene(model, space="screen", lights=lights, shadow=True)
 

@@ -8,7 +8,8 @@ at 48x48 against 128 x 128 cells (bench/scenes/area_lights.py), measured on llvm
 of the figure plus 0.02 step. It has to be: the representative point's lobe cap at 2 pi / (e + 2)
 in place of 2 pi / (e + 1) moves the near case only from 20.2 to 18.8 (7%), and 10% let it by. The figures are the methods' definitions
 meeting the exact answer: the representative point's solid-angle cap, the sampled grid's points
-and weights, and the quadrature itself all move them.
+and weights, the linearly transformed cosines' table and its amplitudes' renormalisation, and the
+quadrature itself all move them.
 """
 
 from __future__ import annotations
@@ -18,10 +19,10 @@ import pytest
 from bench.scenes import area_lights as al
 
 MEASURED = {  # case: {method: RMSE in 8-bit steps}
-    "near": {"representative": 20.23, "sampled-4": 4.853, "sampled-16": 0.599, "sampled-64": 0.133},
-    "large-close": {"representative": 21.60, "sampled-4": 297.9, "sampled-16": 139.1, "sampled-64": 48.23},
-    "high-shininess": {"representative": 8.993, "sampled-4": 54.29, "sampled-16": 23.86, "sampled-64": 4.128},
-    "grazing": {"representative": 13.06, "sampled-4": 0.424, "sampled-16": 0.086, "sampled-64": 0.021},
+    "near": {"representative": 20.23, "sampled-4": 4.853, "sampled-16": 0.599, "sampled-64": 0.133, "ltc": 1.809},
+    "large-close": {"representative": 21.60, "sampled-4": 297.9, "sampled-16": 139.1, "sampled-64": 48.23, "ltc": 2.328},
+    "high-shininess": {"representative": 8.993, "sampled-4": 54.29, "sampled-16": 23.86, "sampled-64": 4.128, "ltc": 1.530},
+    "grazing": {"representative": 13.06, "sampled-4": 0.424, "sampled-16": 0.086, "sampled-64": 0.021, "ltc": 1.115},
 }
 
 
