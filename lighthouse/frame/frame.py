@@ -279,6 +279,7 @@ class Frame:
         self.textures.retain(
             _images(scene),
             [n.ramp for n in scene.nodes if n.ramp is not None],
+            _ltc_lobes(scene),
         )
 
     def release(self) -> None:
@@ -290,6 +291,19 @@ class Frame:
         self.textures.release()
         self.meshes.release()
         self.programs.release()
+
+
+def _ltc_lobes(scene: ResolvedScene) -> set[str]:
+    """The fitted tables ``scene``'s programs read (area_method: ltc under area lights)."""
+    from lighthouse.scene import area_methods
+    from lighthouse.shaders import program_set
+
+    lobes = set()
+    for node in scene.nodes:
+        f = program_set(scene).of(node)
+        if f.area_method is not None and area_methods.TABLE[f.area_method].table:
+            lobes.add(f.ltc_lobe)
+    return lobes
 
 
 def _images(scene: ResolvedScene) -> list:

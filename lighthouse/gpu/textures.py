@@ -93,14 +93,12 @@ class TextureCache:
         self.bytes = total
         return dropped
 
-    def retain(self, images, ramps) -> None:
-        """Release every texture not made from ``images`` (albedo maps) or ``ramps`` (tables)."""
-        keep_images = {id(i) for i in images}
-        keep_ramps = {r.tobytes() for r in ramps}
+    def retain(self, images, ramps, lobes=()) -> None:
+        """Release every texture not made from ``images`` (albedo maps), ``ramps`` (tables) or
+        ``lobes`` (the fitted tables of area_method: ltc)."""
+        keep = {"albedo": {id(i) for i in images}, "ramp": {r.tobytes() for r in ramps}, "ltc": set(lobes)}
         for key in list(self._textures):
-            if (key[0] == "albedo" and key[1] not in keep_images) or (
-                key[0] == "ramp" and key[1] not in keep_ramps
-            ):
+            if key[1] not in keep[key[0]]:
                 tex = self._textures.pop(key)[1]
                 self.bytes -= self._bytes(tex)
                 tex.release()

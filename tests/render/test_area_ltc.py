@@ -193,3 +193,17 @@ def test_ltc_reaches_the_lobes_it_serves():
 def test_the_tables_unit_is_its_own():
     """The table's sampler unit is neither the shadow atlas's nor any of the user's samplers'."""
     assert SHADOW_UNIT < LTC_UNIT < USER_UNIT
+
+
+def test_watch_keeps_a_drawn_scenes_table_and_releases_it_after(session):
+    """Frame.retain (watch, after each frame) keeps the table a kept scene's plans draw with, and
+    releases it once no kept scene reads it (a watch run must not grow; a plan must not draw with
+    a released texture)."""
+    frame = session.frame
+    sc = case("physical", "rect")
+    first = session.render(sc)
+    frame.retain(sc)
+    assert ("ltc", "ggx") in frame.textures._textures
+    np.testing.assert_array_equal(session.render(sc), first)
+    frame.retain(case("physical", "rect", method="representative"))  # no table read
+    assert not any(k[0] == "ltc" for k in frame.textures._textures)
