@@ -435,6 +435,7 @@ def compare(
     keep_floats: bool = True,
     progress=None,
     raise_errors: bool = False,
+    flip: bool = False,
 ) -> Sheet:
     """The comparison sheet of the scene file ``scene`` at every combination of ``vary``'s values
     (key path -> values, or "key=v1,v2" strings as --vary), as ``lighthouse compare`` makes it:
@@ -442,11 +443,15 @@ def compare(
     the reference, or to the ``baseline`` = (key, value) or "key=value" cell). ``jobs`` > 1: the
     cells in that many worker processes; ``keep_floats=False`` keeps only what a PNG sheet draws
     (memory as the sheet's pixels); ``progress`` wraps the iteration over the cells (a progress
-    bar); ``raise_errors``: a cell's exception propagates instead of becoming its error tile."""
+    bar); ``raise_errors``: a cell's exception propagates instead of becoming its error tile;
+    ``flip`` (with ``reference``): each cell's NVIDIA FLIP beside its RMSE (the optional
+    flip-evaluator package: ``pip install 'lighthouse-shader[flip]'``)."""
     from lighthouse.jobs.comparison import sweep_sheet
 
     options = dict(reference=reference, diff=diff, baseline=baseline, set=set, size=size, session=session)
-    options.update(jobs=jobs, keep_floats=keep_floats, progress=progress, raise_errors=raise_errors)
+    options.update(
+        jobs=jobs, keep_floats=keep_floats, progress=progress, raise_errors=raise_errors, flip=flip
+    )
     result, inner, meta = _swept(scene, vary, options)
     sheet, table = sweep_sheet(
         result, inner.gpu_info(), meta["scene"], "analytic" if meta["reference"] else None
@@ -457,7 +462,7 @@ def compare(
 
 _COMPARE_OPTIONS = {
     "reference": False, "diff": False, "baseline": None, "set": None, "size": None, "session": None,
-    "jobs": 1, "keep_floats": True, "progress": None, "raise_errors": False,
+    "jobs": 1, "keep_floats": True, "progress": None, "raise_errors": False, "flip": False,
 }  # fmt: skip
 
 
@@ -474,6 +479,7 @@ def _swept(scene, vary, options: dict, shard=None):
     o = {**_COMPARE_OPTIONS, **options}
     path, varies, base = _compare_arguments(scene, vary, o["baseline"])
     reference, diff = args.flag("reference", o["reference"]), args.flag("diff", o["diff"])
+    flip = args.flag("flip", o["flip"])
     floats, raises = args.flag("keep_floats", o["keep_floats"]), args.flag("raise_errors", o["raise_errors"])
     session, progress = o["session"], o["progress"]
     if session is not None and not isinstance(session, Session):
@@ -486,7 +492,7 @@ def _swept(scene, vary, options: dict, shard=None):
     overrides = _overrides(o["set"], o["size"])
     inner = (session or _session())._session
     result = sweep(
-        inner, path, varies, overrides, reference, diff, base, progress, raises, floats, jobs, shard,
+        inner, path, varies, overrides, reference, diff, base, progress, raises, floats, jobs, shard, flip,
     )  # fmt: skip
     meta = {"scene": path, "varies": varies, "overrides": overrides, "reference": reference, "diff": diff}
     return result, inner, {**meta, "baseline": base, "floats": floats}

@@ -41,6 +41,8 @@ class Bench:
         paths = report.write_tables(self.rows, self.extras, self.machine, folder)
         if any(r.get("rmse_steps") is not None for r in self.rows):
             paths.append(report.chart(self.rows, self.machine, folder / "bench.png"))
+        if any(r.get("flip") is not None for r in self.rows):
+            paths.append(report.chart(self.rows, self.machine, folder / "bench_flip.png", y="flip"))
         return paths
 
     def write_part(self, folder: str | Path) -> Path:
@@ -83,12 +85,12 @@ class Bench:
     @staticmethod
     def measure_in_worker(task) -> dict:
         """One configuration of the built-in suite measured in a worker process's session (the work
-        bench hands each of its ``jobs``): ``task`` is (index, config, frames, traceback)."""
+        bench hands each of its ``jobs``): ``task`` is (index, config, frames, flip, traceback)."""
         from lighthouse.benchmark.measure import Measurer
         from lighthouse.jobs.batch import worker_session
 
-        _, config, frames, _ = task
-        return _row(Measurer(worker_session(), frames), config)
+        _, config, frames, flip, _ = task
+        return _row(Measurer(worker_session(), frames, flip), config)
 
 
 def _row(measurer, config) -> dict:
@@ -105,9 +107,11 @@ def bench(
     shard: tuple[int, int] | None = None,
     backend: str | None = None,
     progress: Callable | None = None,
+    flip: bool = False,
 ) -> Bench:
     """Measure the built-in suite on analytic primitives (``quick``: a small subset), or each method
-    of ``scenes``, ``frames`` timed frames a configuration (their median), and the extras.
+    of ``scenes``, ``frames`` timed frames a configuration (their median), and the extras;
+    ``flip``: each row's NVIDIA FLIP beside its RMSE (the optional flip-evaluator package).
     ``jobs`` > 1: the suite's configurations in that many worker processes (the times then shared
     cores'); ``shard`` (K, N): only part K of the suite (the extras in part 0), for ``write_part``;
     ``progress(items, label)`` wraps each loop (a progress bar)."""
@@ -121,6 +125,14 @@ def bench(
     frames = args.whole("frames", frames, "a number of timed frames", 1, 10**6)
     jobs = args.whole("jobs", jobs, "a number of worker processes", 1, 256)
     args.backend(backend)
+    flip = args.flag("flip", flip)
+    if flip:
+        from lighthouse.metrics import FLIP_MISSING
+
+        try:  # before anything is measured: a plain install has no FLIP
+            import flip_evaluator  # noqa: F401
+        except ImportError:
+            raise SceneError(FLIP_MISSING) from None
     bar = progress or (lambda items, label: items)
     if shard is not None and scenes:
         raise SceneError("--shard splits the built-in suite's configurations, not SCENES")
@@ -128,7 +140,7 @@ def bench(
     ranks = [r for r in range(len(configs)) if shard is None or r % shard[1] == shard[0]]
     with Renderer(backend) as session:
         meta = report.machine(session.frame.gpu.info())
-        measurer = Measurer(session, frames)
+        measurer = Measurer(session, frames, flip)
         if scenes:
             rows = scene_rows(session, measurer, scenes, lambda c: bar(c, "configurations"))
         elif jobs > 1:
@@ -142,7 +154,8 @@ def bench(
                 next(shown, None)
                 rows.append(row)
 
-            in_workers(jobs, Bench.measure_in_worker, [(c, frames) for c in mine], backend, None, emit)
+            tasks = [(c, frames, flip) for c in mine]
+            in_workers(jobs, Bench.measure_in_worker, tasks, backend, None, emit)
         else:
             rows = [_row(measurer, c) for c in bar([configs[r] for r in ranks], "configurations")]
         if shard is not None:

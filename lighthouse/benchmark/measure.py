@@ -29,12 +29,14 @@ class Measurement:
     max_steps: float | None = None
     frac_over_step: float | None = None
     coverage_mismatch: float | None = None
+    flip: float | None = None  # NVIDIA FLIP against the reference, where asked (bench --flip)
 
 
 class Measurer:
-    def __init__(self, session, frames: int = FRAMES) -> None:
+    def __init__(self, session, frames: int = FRAMES, flip: bool = False) -> None:
         self.session = session
         self.frames = frames
+        self.flip = flip
         self._refs: dict[str, object] = {}
 
     def reference(self, scene, key: str):
@@ -76,8 +78,10 @@ class Measurer:
         )
         if ref_key is not None:
             ref = self.reference(scene, ref_key)
-            s = error_stats(image, ref.rgba, coverage, ref.mask, expected_objects=ref.object_index)
-            m.rmse_steps, m.max_steps = s.rmse_steps, s.max_steps
+            s = error_stats(
+                image, ref.rgba, coverage, ref.mask, expected_objects=ref.object_index, flip=self.flip
+            )
+            m.rmse_steps, m.max_steps, m.flip = s.rmse_steps, s.max_steps, s.flip
             m.frac_over_step, m.coverage_mismatch = s.frac_over_step, s.coverage_mismatch
         self.session.frame.retain(scene)  # long sweeps must not keep every mesh
         return m

@@ -55,7 +55,15 @@ def write_tables(rows: list[dict], extras: dict, meta: dict, out: Path) -> list[
     return paths
 
 
-def chart(rows: list[dict], meta: dict, path: Path) -> Path:
+# What each chartable error is called on its axis (bench.png plots RMSE; bench_flip.png FLIP, where
+# the rows have it: bench --flip).
+METRICS = {
+    "rmse_steps": "RMSE against the exact reference (8-bit steps)",
+    "flip": "FLIP against the exact reference (0 identical, 1 most different)",
+}
+
+
+def chart(rows: list[dict], meta: dict, path: Path, y: str = "rmse_steps") -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -71,19 +79,19 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
     colours = {m: plt.get_cmap("tab10")(i % 10) for i, m in enumerate(models)}
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(15, 6.5))
     for r in rows:
-        if r.get("rmse_steps") is None:
+        if r.get(y) is None:
             continue
-        y = max(r["rmse_steps"], FLOOR)
+        value = max(r[y], FLOOR)
         style = dict(
             marker=MARKERS.get(r["precision"], "o"), color=colours[r["model"]], s=18, alpha=0.7, lw=0
         )
-        ax.scatter(r["draw_ms"], y, **style)
-        bx.scatter(r["triangles"], y, **style)
-    front = pareto(rows)
+        ax.scatter(r["draw_ms"], value, **style)
+        bx.scatter(r["triangles"], value, **style)
+    front = pareto(rows, y=y)
     if front:
         ax.plot(
             [r["draw_ms"] for r in front],
-            [max(r["rmse_steps"], FLOOR) for r in front],
+            [max(r[y], FLOOR) for r in front],
             "k-",
             lw=1,
             drawstyle="steps-post",
@@ -92,7 +100,7 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
         for r in front:
             ax.annotate(
                 f"{r['model']}/{r['precision']}/d{r['detail']}",
-                (r["draw_ms"], max(r["rmse_steps"], FLOOR)),
+                (r["draw_ms"], max(r[y], FLOOR)),
                 fontsize=7,
                 xytext=(4, 3),
                 textcoords="offset points",
@@ -100,8 +108,9 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
     for a in (ax, bx):
         a.set_xscale("log")
         a.set_yscale("log")
-        a.axhline(1.0, color="grey", lw=0.8, ls="--")
-        a.set_ylabel("RMSE against the exact reference (8-bit steps)")
+        if y == "rmse_steps":
+            a.axhline(1.0, color="grey", lw=0.8, ls="--")
+        a.set_ylabel(METRICS[y])
         a.grid(True, which="both", alpha=0.2)
     ax.set_xlabel("frame cost: the passes, synced (ms, median)")
     bx.set_xlabel("triangles")
@@ -109,10 +118,9 @@ def chart(rows: list[dict], meta: dict, path: Path) -> Path:
     bx.set_title("error against tessellation")
     handles = [plt.Line2D([], [], color=colours[m], marker="o", lw=0, label=m) for m in models]
     handles += [plt.Line2D([], [], color="k", marker=mk, lw=0, label=p) for p, mk in MARKERS.items()]
-    handles += [
-        plt.Line2D([], [], color="k", lw=1, label="Pareto front"),
-        plt.Line2D([], [], color="grey", ls="--", lw=0.8, label="one 8-bit step"),
-    ]
+    handles += [plt.Line2D([], [], color="k", lw=1, label="Pareto front")]
+    if y == "rmse_steps":
+        handles += [plt.Line2D([], [], color="grey", ls="--", lw=0.8, label="one 8-bit step")]
     bx.legend(handles=handles, fontsize=8, loc="upper right")
     fig.suptitle(
         f"lighthouse bench: {meta.get('renderer')} via {meta.get('backend')}, {meta.get('cpu_count')} cores",

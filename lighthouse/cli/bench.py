@@ -9,7 +9,7 @@ import click
 
 import lighthouse
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import allow_read_option, jobs_option, progress
+from lighthouse.cli.options import allow_read_option, flip_option, jobs_option, progress
 from lighthouse.errors import SceneError
 from lighthouse.shards import parse_shard
 
@@ -41,6 +41,7 @@ def _bar(items, label: str):
 @click.option(
     "--detail-table", is_flag=True, help="Measure the detail: auto table and write it into the package."
 )
+@flip_option("Each configuration")
 @jobs_option("the built-in suite's configurations")
 @click.option(
     "--shard",
@@ -57,6 +58,7 @@ def command(
     quick: bool,
     frames: int,
     detail_table: bool,
+    flip: bool,
     jobs: int,
     shard: str | None,
 ) -> None:
@@ -72,8 +74,9 @@ def command(
     part = parse_shard(shard)
     shard_ = None if part is None else (part.index, part.count)
     run = lighthouse.bench(
-        scenes, quick=quick, frames=frames, jobs=jobs, shard=shard_, backend=app.backend, progress=_bar
-    )
+        scenes, quick=quick, frames=frames, jobs=jobs, shard=shard_, backend=app.backend, progress=_bar,
+        flip=flip,
+    )  # fmt: skip
     if part is not None:
         click.echo(str(run.write_part(out)))
         return

@@ -9,7 +9,7 @@ import click
 
 import lighthouse
 from lighthouse.cli.app import App, pass_app
-from lighthouse.cli.options import allow_read_option, jobs_option, set_option
+from lighthouse.cli.options import allow_read_option, flip_option, jobs_option, set_option
 from lighthouse.cli.sheets import compared, publish, scene_part, scene_sheet
 from lighthouse.errors import SceneError
 from lighthouse.output.formats import NAMES, format_of_suffix, keeps_floats
@@ -38,6 +38,7 @@ __all__ = ["command", "scene_sheet"]  # scene_sheet: the tests make sheets throu
 @click.option(
     "--diff", is_flag=True, help="Add a heat map of each cell's difference to the reference or baseline."
 )
+@flip_option("With --reference: each cell")
 @click.option(
     "--baseline",
     default=None,
@@ -74,15 +75,15 @@ __all__ = ["command", "scene_sheet"]  # scene_sheet: the tests make sheets throu
 @set_option
 @pass_app
 def command(
-    app: App, inputs, varies, reference, diff, baseline, out, fmt, as_json, size, jobs, shard, sets
+    app: App, inputs, varies, reference, diff, flip, baseline, out, fmt, as_json, size, jobs, shard, sets
 ) -> None:
     """Compare SCENE across --vary settings, or image files A.png B.exr ..., in one sheet."""
     files = [p for p in inputs if format_of_suffix(p.suffix)]
     if files and len(files) != len(inputs):
         raise SceneError("compare takes one scene file, or image files (.png, .exr), not both")
     if files:
-        if varies or reference or sets or size:
-            raise SceneError("--vary, --reference, --set and --size need a scene, not image files")
+        if varies or reference or sets or size or flip:
+            raise SceneError("--vary, --reference, --flip, --set and --size need a scene, not image files")
         default = files[0].with_name(f"{files[0].stem}_compare")
     else:
         if len(inputs) != 1:
@@ -103,7 +104,7 @@ def command(
         cells = (app, inputs[0], list(varies), list(sets), size, reference, diff, baseline)
         cells += (keeps_floats(chosen), jobs)
         if part is not None:  # one part of an array job's cells, written for lighthouse merge
-            click.echo(str(scene_part(*cells, part, sheet_path)))
+            click.echo(str(scene_part(*cells, part, sheet_path, flip=flip)))
             return
-        sheet = compared(*cells)
+        sheet = compared(*cells, flip=flip)
     publish(app, sheet, sheet_path, chosen, json_path)

@@ -71,6 +71,16 @@ def progress(items, label: str, show=None):
         yield iter(items)
 
 
+def flip_option(what: str):
+    """``--flip`` of compare and bench: NVIDIA's FLIP beside RMSE (lighthouse/metrics.py flip_mean)."""
+    return click.option(
+        "--flip",
+        is_flag=True,
+        help=f"{what}'s NVIDIA FLIP (perceptual, 0 to 1) beside its RMSE; needs the optional "
+        "flip-evaluator package (pip install 'lighthouse-shader[flip]').",
+    )
+
+
 def jobs_option(what: str):
     """``-j/--jobs N`` of compare and bench: worker processes, each with its own context, sharing
     ``what`` (render's own default differs: lighthouse/cli/render.py)."""

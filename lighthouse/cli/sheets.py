@@ -19,19 +19,20 @@ def _cells(items):
         yield from bar
 
 
-def _keywords(app: App, sets, size, reference, diff, baseline, floats, jobs) -> dict:
+def _keywords(app: App, sets, size, reference, diff, baseline, floats, jobs, flip=False) -> dict:
     """lighthouse.compare's and compare_part's keywords from the options."""
     return dict(
         reference=reference is not None, diff=diff, baseline=baseline, set=sets + size_sets(size), jobs=jobs,
-        keep_floats=floats, progress=_cells, raise_errors=app.traceback,
+        keep_floats=floats, progress=_cells, raise_errors=app.traceback, flip=flip,
     )  # fmt: skip
 
 
 def compared(
-    app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False, jobs: int = 1
+    app: App, scene_path: Path, varies, sets, size, reference, diff, baseline, floats=False, jobs: int = 1,
+    flip: bool = False,
 ) -> lighthouse.Sheet:
     """The sheet of lighthouse.compare with the options; its cells' warnings said."""
-    keywords = _keywords(app, sets, size, reference, diff, baseline, floats, jobs)
+    keywords = _keywords(app, sets, size, reference, diff, baseline, floats, jobs, flip)
     with lighthouse.Session(app.backend) as session:
         sheet = lighthouse.compare(scene_path, varies, session=session, **keywords)
     for w in sheet.warnings:
@@ -46,10 +47,11 @@ def scene_sheet(app: App, scene_path: Path, *options) -> tuple:
 
 
 def scene_part(
-    app: App, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs, part, sheet_path
+    app: App, scene_path, varies, sets, size, reference, diff, baseline, floats, jobs, part, sheet_path,
+    flip: bool = False,
 ) -> Path:
     """One part of an array job's comparison: its cells rendered, written for lighthouse merge."""
-    keywords = _keywords(app, sets, size, reference, diff, baseline, floats, jobs)
+    keywords = _keywords(app, sets, size, reference, diff, baseline, floats, jobs, flip)
     with lighthouse.Session(app.backend) as session:
         return lighthouse.compare_part(
             scene_path, varies, (part.index, part.count), sheet_path, session=session, on_warning=app.warn,

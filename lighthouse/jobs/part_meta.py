@@ -41,7 +41,7 @@ def _long_text(value: object, where: Where) -> str:
 def _typed(annotation: object) -> Spec:
     """The spec of a dataclass field, from its annotation: the writer's own types, never listed twice."""
     name = getattr(annotation, "__name__", annotation)
-    return {"int": integer(), "float": number(), "str": text}[name]
+    return {"int": integer(), "float": number(), "str": text, "float | None": nullable(number())}[name]
 
 
 def _scalar(value: object, where: Where) -> object:

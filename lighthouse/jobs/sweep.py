@@ -93,8 +93,11 @@ def outline_pixels(session, scene, image: np.ndarray, covered: np.ndarray) -> np
     return np.any(image != drawn.image, axis=-1) | (covered != (drawn.coverage > 0))
 
 
-def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: bool) -> CellResult:
-    """One cell rendered and timed, with its error against its exact reference where asked."""
+def _render_cell(
+    session, scene, cell: CellResult, reference: bool, traceback: bool, flip: bool = False
+) -> CellResult:
+    """One cell rendered and timed, with its error against its exact reference where asked (and
+    FLIP's beside it with ``flip``)."""
     from lighthouse.exact.scene import reference_image
 
     try:
@@ -117,7 +120,7 @@ def _render_cell(session, scene, cell: CellResult, reference: bool, traceback: b
                 compared = cell.coverage & ~outlined
                 cell.outline_pixels = int(outlined.sum())
             cell.stats = error_stats(
-                cell.image, ref.rgba, compared, ref.mask, expected_objects=ref.object_index
+                cell.image, ref.rgba, compared, ref.mask, expected_objects=ref.object_index, flip=flip
             )
     except Exception as exc:
         _fail(cell, exc, traceback)
@@ -128,14 +131,14 @@ def _cell_work(task) -> CellResult:
     """A cell in a worker process (lighthouse/jobs/batch.in_workers): loaded, resolved, rendered."""
     from lighthouse.jobs.batch import worker_session
 
-    _, path, cell_sets, cell, reference, traceback = task
+    _, path, cell_sets, cell, reference, flip, traceback = task
     session = worker_session()
     try:
         scene = resolve(load_cell(Path(path), cell_sets)[0], session.resources)
     except Exception as exc:
         _fail(cell, exc, traceback)
         return cell
-    return _render_cell(session, scene, cell, reference, traceback)
+    return _render_cell(session, scene, cell, reference, traceback, flip)
 
 
 def part_cells(indices: list[tuple], base, shard) -> set[tuple]:
@@ -202,12 +205,14 @@ def sweep(
     floats: bool = True,
     jobs: int = 1,
     shard=None,
+    flip: bool = False,
 ) -> Sweep:
     """Validate every cell first (bad input stops everything), then render them all. ``floats``:
     keep each cell's float image (an EXR sheet); else each cell is reduced to what a PNG sheet
     draws (its 8-bit sRGB tile, its difference map, its error figures) as soon as it is rendered,
     so memory follows the sheet's pixels, not the cells' floats (issue #12). ``jobs`` > 1: the
-    cells rendered (and their references computed) in that many worker processes."""
+    cells rendered (and their references computed) in that many worker processes. ``flip``: each
+    cell's FLIP against its reference beside its RMSE (needs ``reference``)."""
     from lighthouse.exact.scene import reference_inputs
 
     varies = [parse_vary(v) for v in vary_options]
@@ -216,6 +221,15 @@ def sweep(
     base = parse_baseline(baseline, varies)
     if diff and base is None and not reference:
         raise SceneError("--diff needs --reference analytic or --baseline key=value")
+    if flip and not reference:
+        raise SceneError("--flip compares each cell with its exact reference: give --reference analytic")
+    if flip:
+        from lighthouse.metrics import FLIP_MISSING
+
+        try:  # before anything renders: a plain install has no FLIP
+            import flip_evaluator  # noqa: F401
+        except ImportError:
+            raise SceneError(FLIP_MISSING) from None
     result = Sweep(varies)
     scenes, files, sets_of = {}, [], {}
     for index in cell_overrides(varies):
@@ -271,7 +285,7 @@ def sweep(
 
     shown = iter(progress(ordered)) if progress else iter(ordered)
     if jobs > 1:
-        tasks = [(str(path), sets_of[index], result.cells[index], reference) for index, _ in ordered]
+        tasks = [(str(path), sets_of[index], result.cells[index], reference, flip) for index, _ in ordered]
 
         def emit(cell: CellResult) -> None:
             index, _ = next(shown)
@@ -286,7 +300,7 @@ def sweep(
             pass
     else:
         for index, scene in shown:
-            finish(index, _render_cell(session, scene, result.cells[index], reference, traceback))
+            finish(index, _render_cell(session, scene, result.cells[index], reference, traceback, flip))
     result.seconds = time.perf_counter() - start
     if shard is not None:  # a part of an array job: its cells alone (jobs/sweep_parts.py)
         result.cells = {i: c for i, c in result.cells.items() if i in mine}

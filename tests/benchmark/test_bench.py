@@ -163,7 +163,7 @@ def test_bench_jobs_measure_the_same_errors_in_worker_processes(session):
         for c in configs
     ]
     rows: list = []
-    in_workers(2, _measure_config, [(c, 1) for c in configs], None, None, rows.append)
+    in_workers(2, _measure_config, [(c, 1, False) for c in configs], None, None, rows.append)
     assert [r["model"] for r in rows] == [r["model"] for r in alone]
     for a, b in zip(alone, rows, strict=True):
         assert a["rmse_steps"] == pytest.approx(b["rmse_steps"], abs=1e-9) and a["triangles"] == b["triangles"]
