@@ -19,7 +19,7 @@ SBATCH_OPTIONS = {"job-name", "array", "cpus-per-task", "mem", "time", "requeue"
 
 
 def render_flags() -> set[str]:
-    command = cli.commands["render"]
+    command = cli.get_command(None, "render")
     return {opt for p in command.params for opt in getattr(p, "opts", [])}
 
 

@@ -14,8 +14,33 @@ from lighthouse import __version__
 from lighthouse.cli.app import App
 from lighthouse.errors import LighthouseError
 
+# Each command's module, imported only when that command is chosen (or listed: --help): a render
+# does not pay for bench's, compare's and watch's imports at start-up (issue #29).
+COMMANDS = {
+    name: f"lighthouse.cli.{module}"
+    for name, module in (
+        ("render", "render"), ("compare", "compare"), ("merge", "merge"), ("check", "check"),
+        ("watch", "watch"), ("bench", "bench"), ("info", "info"), ("shaders", "shaders"),
+        ("keys", "keys"), ("schema", "schema"), ("examples", "examples"),
+    )
+}  # fmt: skip
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+
+class _LazyGroup(click.Group):
+    """A click group whose commands are COMMANDS' modules' ``command``, imported on first use."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx: click.Context, name: str) -> click.Command | None:
+        if name not in self.commands and name in COMMANDS:
+            import importlib
+
+            self.add_command(importlib.import_module(COMMANDS[name]).command, name)
+        return self.commands.get(name)
+
+
+@click.group(cls=_LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.option(
     "--backend",
     type=click.Choice(["auto", "egl", "osmesa"]),
@@ -32,26 +57,6 @@ def cli(ctx: click.Context, backend: str | None, traceback: bool) -> None:
     App.current = ctx.obj
 
 
-def _register() -> None:
-    from lighthouse.cli import (
-        bench,
-        check,
-        compare,
-        examples,
-        info,
-        keys,
-        merge,
-        render,
-        schema,
-        shaders,
-        watch,
-    )
-
-    for module in (render, compare, merge, check, watch, bench, info, shaders, keys, schema, examples):
-        cli.add_command(module.command)
-
-
-_register()
 
 
 def main(argv: list[str] | None = None) -> None:
