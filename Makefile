@@ -48,6 +48,7 @@ bench: setup
 	$(BIN)/python bench/screen_space.py
 	$(BIN)/python bench/area_lights.py
 	$(BIN)/python bench/shadows.py
+	$(BIN)/python bench/cascades.py
 	$(BIN)/python bench/memory.py
 	$(BIN)/python bench/dask_batch.py
 	$(BIN)/python bench/sequence.py

@@ -22,44 +22,14 @@ import itertools
 
 import numpy as np
 import pytest
-from scipy import ndimage
 
+from bench.scenes.cascades import each_shadow, floor
 from lighthouse.errors import SceneError
 from lighthouse.frame.explain import explain
 from lighthouse.frame.shadow_fit import shadow_layout
 from lighthouse.scene import resolve, scene_from_text
 from lighthouse.scene.shadow_cascades import count, split_depths
 from tests.shadow_helpers import measure, scene_text
-
-WHITE = "{color: [1, 1, 1], ka: 0, kd: 1, ks: 0}"
-FLOOR = f"""
-camera: {{position: [{{x}}, 1.5, 0], target: [{{x}}, 0, -10], fov: 60}}
-lights: [{{type: directional, direction: [-0.6, -1, -0.3], shadow: {{shadow}}}}]
-objects:
-  - {{mesh: sphere, detail: 64, translate: [2, 1, -5], material: {WHITE}}}
-  - {{mesh: sphere, detail: 64, translate: [0.5, 1, -13], material: {WHITE}}}
-  - {{mesh: sphere, detail: 64, translate: [-7, 1, -30], material: {WHITE}}}
-  - {{mesh: plane, detail: 32, scale: 100, material: {WHITE}}}
-shading: {{model: lambert}}
-render: {{size: [512, 512], background: [0, 0, 0, 0]}}
-"""
-
-
-def floor(shadow: str = "true", x: float = 0.0) -> str:
-    return FLOOR.replace("{x}", repr(x)).replace("{shadow}", shadow)
-
-
-def each_shadow(m) -> list[float]:
-    """The IoU within each sphere's shadow (the regions of either image's shadow, apart on the
-    floor), nearest (largest) first."""
-    regions, n = ndimage.label(ndimage.binary_dilation(m.ref_shadow | m.gl_shadow, iterations=2))
-    out = []
-    for k in range(1, n + 1):
-        r = regions == k
-        exact, drawn = m.ref_shadow & r, m.gl_shadow & r
-        if exact.sum() >= 20:
-            out.append((exact.sum(), (exact & drawn).sum() / (exact | drawn).sum()))
-    return [iou for _, iou in sorted(out, reverse=True)]
 
 
 @pytest.fixture(scope="module")
