@@ -126,13 +126,10 @@ def bench(
     jobs = args.whole("jobs", jobs, "a number of worker processes", 1, 256)
     args.backend(backend)
     flip = args.flag("flip", flip)
-    if flip:
-        from lighthouse.metrics import FLIP_MISSING
+    if flip:  # before anything runs: a plain install has no FLIP
+        from lighthouse.metrics import require_flip
 
-        try:  # before anything is measured: a plain install has no FLIP
-            import flip_evaluator  # noqa: F401
-        except ImportError:
-            raise SceneError(FLIP_MISSING) from None
+        require_flip()
     bar = progress or (lambda items, label: items)
     if shard is not None and scenes:
         raise SceneError("--shard splits the built-in suite's configurations, not SCENES")

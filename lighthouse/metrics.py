@@ -95,6 +95,18 @@ FLIP_MISSING = (
 )
 
 
+def require_flip():
+    """The flip-evaluator module, or the one-line error a plain install gets (compare and bench ask
+    before anything renders)."""
+    try:
+        import flip_evaluator
+    except ImportError:
+        from lighthouse.errors import SceneError
+
+        raise SceneError(FLIP_MISSING) from None
+    return flip_evaluator
+
+
 def flip_mean(actual: np.ndarray, expected: np.ndarray, mask: np.ndarray) -> float:
     """LDR-FLIP (Andersson et al. 2020; the flip-evaluator package) of ``actual`` against
     ``expected`` (H, W, 4 linear), both sRGB-encoded and clipped as a PNG holds them, averaged over
@@ -102,12 +114,7 @@ def flip_mean(actual: np.ndarray, expected: np.ndarray, mask: np.ndarray) -> flo
     out adds nothing, though FLIP's filters still see the neighbourhood of each compared pixel.
     0 is identical; 1 the most different. About half a second at 512x512 on this machine, so it
     is asked for (``--flip``), not always computed."""
-    try:
-        import flip_evaluator
-    except ImportError:
-        from lighthouse.errors import SceneError
-
-        raise SceneError(FLIP_MISSING) from None
+    flip_evaluator = require_flip()
     from lighthouse.output.encode import linear_to_srgb
 
     if not mask.any():

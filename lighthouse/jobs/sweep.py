@@ -223,13 +223,10 @@ def sweep(
         raise SceneError("--diff needs --reference analytic or --baseline key=value")
     if flip and not reference:
         raise SceneError("--flip compares each cell with its exact reference: give --reference analytic")
-    if flip:
-        from lighthouse.metrics import FLIP_MISSING
+    if flip:  # before anything runs: a plain install has no FLIP
+        from lighthouse.metrics import require_flip
 
-        try:  # before anything renders: a plain install has no FLIP
-            import flip_evaluator  # noqa: F401
-        except ImportError:
-            raise SceneError(FLIP_MISSING) from None
+        require_flip()
     result = Sweep(varies)
     scenes, files, sets_of = {}, [], {}
     for index in cell_overrides(varies):
