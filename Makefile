@@ -65,7 +65,7 @@ readme-keys: setup
 	$(BIN)/python -c "import re, pathlib; from lighthouse.scene.keys import key_table; p = pathlib.Path('docs/scenes.md'); p.write_text(re.sub(r'(<!-- keys:start -->\n).*?(\n<!-- keys:end -->)', lambda m: m.group(1) + key_table() + m.group(2), p.read_text(), flags=re.S))"
 
 # The linearly transformed cosines' tables of shading.area_method: ltc (scripts/ltc/fit.py; about
-# 20 minutes here). The committed lighthouse/data/ltc.npz is its output; tests check its stated fit.
+# 25 minutes here). The committed lighthouse/data/ltc.npz is its output; tests check its stated fit.
 ltc: setup
 	$(BIN)/python scripts/ltc/fit.py --out lighthouse/data/ltc.npz
 
