@@ -28,11 +28,19 @@ class LocalCluster:
         self.workers: dict[str, subprocess.Popen] = {}
         self._log = open(folder / "cluster.log", "wb")  # noqa: SIM115  (closed in close())
         self.scheduler = self._start(["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard"])
-        _wait(lambda: self.scheduler_file.exists(), "the scheduler's file", self.scheduler)
-        self.address = json.loads(self.scheduler_file.read_text())["address"]
+        # The scheduler writes its file in place: it can exist and still be empty or half-written
+        # (a fresh-clone run read it empty), so wait for its address, not for the file.
+        _wait(lambda: self._address() is not None, "the scheduler's file", self.scheduler)
+        self.address = self._address()
         for k in range(workers):
             self.add_worker(f"w{k}")
         self.wait_for(workers)
+
+    def _address(self) -> str | None:
+        try:
+            return json.loads(self.scheduler_file.read_text())["address"]
+        except (OSError, ValueError, KeyError):
+            return None
 
     def _start(self, args: list[str]) -> subprocess.Popen:
         return subprocess.Popen(
