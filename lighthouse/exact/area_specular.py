@@ -18,12 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from lighthouse.exact.area import _clipped_sum, frame, polygon
+from lighthouse.exact.physical import ALPHA_MIN, smith_g
 
 # The fitted tables (scripts/ltc/fit.py), read here from the file itself: the data is shared with
 # the renderer, the lookup and the integral are not.
 LTC_PATH = Path(__file__).resolve().parents[1] / "data" / "ltc.npz"
-DIELECTRIC_F0 = 0.04
-ALPHA_MIN = 1e-3
 
 TERMINATOR_EPS = 1e-5
 
@@ -153,9 +152,7 @@ def physical_lobe(N, V, W, roughness) -> tuple[np.ndarray, np.ndarray]:
     lit = NW > TERMINATOR_EPS
     nl = np.where(lit, NW, 1.0)
     D = a2 / (math.pi * (NH * NH * (a2 - 1.0) + 1.0) ** 2)
-    # Heitz 2014's height-correlated Smith G over 4 N.L N.V (exact/physical.py's form).
-    lam = lambda c: 0.5 * (np.sqrt(1.0 + a2 * (1.0 - c * c) / np.maximum(c * c, 1e-300)) - 1.0)  # noqa: E731
-    G = 1.0 / (1.0 + lam(nl) + lam(NV))
+    G = smith_g(nl, NV, a2)  # over 4 N.L N.V below, as exact/physical.py's reflected
     f = np.where(lit, D * G / (4.0 * np.maximum(NV, 1e-300)), 0.0)
     w = (1.0 - np.clip(np.abs(np.sum(V * H, axis=-1)), 0.0, 1.0)) ** 5
     return f, f * w
